@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.16)
+project(crass VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Cavity filling in point clouds of body scans with Bezier patches")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(CRASS_WERROR "Treat compiler warnings as errors" OFF)
+option(CRASS_BUILD_TESTS "Build the Catch2 test suites" ON)
+option(CRASS_BUILD_TOOLS "Build the command-line tools" ON)
+
+include(GNUInstallDirs)
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(CrassTargets)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(PCL 1.12 REQUIRED COMPONENTS common kdtree search filters features io)
+
+add_subdirectory(modules)
+if(CRASS_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
+if(CRASS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# --- install and export -------------------------------------------------------
+include(CMakePackageConfigHelpers)
+set(CRASS_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/crass)
+install(EXPORT crassTargets NAMESPACE crass:: DESTINATION ${CRASS_CMAKE_DIR})
+configure_package_config_file(cmake/crassConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/crassConfig.cmake INSTALL_DESTINATION ${CRASS_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/crassConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/crassConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/crassConfigVersion.cmake
+        DESTINATION ${CRASS_CMAKE_DIR})

@@ -1,0 +1,13 @@
+crass_add_module(core
+  SOURCES
+    src/plane_fit.cpp
+    src/wedge_angle.cpp
+    src/bernstein.cpp
+    src/bezier_patch.cpp
+    src/patch_fit.cpp
+    src/convex_hull.cpp
+    src/point_in_polygon.cpp
+    src/average_minimum_distance.cpp
+    src/privileged_nearest.cpp
+    src/patch_sampling.cpp
+  PUBLIC_DEPS Eigen3::Eigen)

@@ -1,0 +1,10 @@
+crass_add_module(filters
+  SOURCES
+    src/amd_estimation.cpp
+    src/boundary_selection.cpp
+    src/cavity.cpp
+    src/cavity_extraction.cpp
+    src/cavity_filling.cpp
+    src/plane_fit_smoothing.cpp
+    src/min_distance_simplification.cpp
+  PUBLIC_DEPS crass::core pcl_common pcl_kdtree pcl_search pcl_filters OpenMP::OpenMP_CXX)

@@ -1,0 +1,61 @@
+#pragma once
+
+#include <pcl/types.h>
+
+#include <Eigen/Core>
+
+#include <string>
+
+namespace crass {
+
+/// One cavity found by `CavityExtraction`: its ordered boundary polyline and the
+/// boundary points used to fit its patch.
+struct Cavity {
+  /// Sequential id, in the order the cavities were extracted (deterministic).
+  int id = 0;
+  /// The polyline of the paper's growth (Sec. 3.6), in order along the rim.
+  pcl::Indices polyline;
+  /// The polyline plus the strip points absorbed into it: the boundary set Q of the
+  /// fit (paper eq. 3.13).
+  pcl::Indices boundary;
+  /// True when the polyline's ends met, i.e. the rim is a loop.
+  bool closed = false;
+};
+
+/// What happened to a cavity in `CavityFilling`.
+enum class CavityStatus {
+  Filled,         ///< a patch was fitted and sampled
+  Open,           ///< the boundary polyline is not closed
+  TooLarge,       ///< diameter above max_cavity_diameter (e.g. the rim of a partial scan)
+  NotHeightField, ///< boundary normals too far from the cavity plane's normal
+  Covered,        ///< the outline's interior is already sampled: not a hole
+  TooFewPoints,   ///< fewer fitting points than control points
+  FitFailed,      ///< the least-squares system was rank deficient
+  NoSamples,      ///< no patch sample fell inside the outline
+  Skipped,        ///< skipped on request (per-cavity override)
+};
+
+/// Stable lower-case name of a status, as written in reports ("filled", "open", ...).
+const char*
+toString(CavityStatus status);
+
+/// One row of `CavityFilling::getReport()`.
+struct CavityReport {
+  int id = 0;
+  std::size_t boundary_points = 0;
+  bool closed = false;
+  /// Largest distance between two boundary points, cloud units.
+  double diameter = 0.0;
+  /// Centroid of the boundary points (the origin of the cavity frame).
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  int degree_u = 0;
+  int degree_v = 0;
+  /// RMS distance of the fitting points (boundary and surrounding) to the patch, in AMD.
+  double rms_residual_amd = 0.0;
+  std::size_t points_added = 0;
+  CavityStatus status = CavityStatus::Filled;
+  /// Human-readable reason for a skipped cavity (empty when filled).
+  std::string detail;
+};
+
+} // namespace crass

@@ -1,0 +1,108 @@
+#pragma once
+
+#include <crass/core/length.h>
+#include <crass/filters/amd_estimation.h>
+#include <crass/filters/cavity.h>
+
+#include <pcl/pcl_base.h>
+#include <pcl/PointIndices.h>
+
+#include <vector>
+
+namespace crass {
+
+/// Parameters of the cavity extraction (paper Sec. 3.6, Table 6).
+struct CavityExtractionParameters {
+  /// d_maxExtnd: the largest step between consecutive polyline points, and the
+  /// largest gap between the ends of a closed polyline. Cloud units or AMD; default
+  /// 10 AMD, reference > 2.95 AMD.
+  Length max_extension_distance = Length::amd(10.0);
+  /// phi_forbidDir: a candidate extends a polyline end only when the angle at the end
+  /// between the previous point and the candidate is larger than this (no sharp
+  /// turn back). Radians; default 0.048 pi, reference 0-0.17 pi.
+  double forbidden_direction_angle = 0.048 * EIGEN_PI;
+  /// Free boundary points this close to a finished polyline join its cavity (the
+  /// boundary is a strip a few points wide). Default 2 AMD.
+  Length absorb_distance = Length::amd(2.0);
+  /// Cavities with fewer boundary points (after absorption) are dropped as noise.
+  std::size_t min_cavity_points = 10;
+};
+
+/// Groups boundary points into cavities by the paper's polyline growth (Sec. 3.6).
+///
+/// The boundary points are `*indices_` (for example the output of
+/// `BoundarySelection`). Seeds are taken in index order: a free point and its
+/// nearest free boundary neighbour within d_maxExtnd start a polyline; each end then
+/// grows by the nearest free boundary point within d_maxExtnd whose turn angle is
+/// above phi_forbidDir, until neither end can grow or the ends meet (the other end
+/// is nearer than any free candidate: the loop is closed). Free points within
+/// `absorb_distance` of the finished polyline join the cavity.
+///
+/// \code
+/// crass::CavityExtraction<pcl::PointNormal> extraction;
+/// extraction.setInputCloud(cloud);
+/// extraction.setIndices(boundary);          // from BoundarySelection
+/// extraction.setAmd(amd);
+/// std::vector<crass::Cavity> cavities;
+/// extraction.extract(cavities);
+/// \endcode
+template <typename PointT>
+class CavityExtraction : public pcl::PCLBase<PointT> {
+public:
+  using Ptr = std::shared_ptr<CavityExtraction<PointT>>;
+  using ConstPtr = std::shared_ptr<const CavityExtraction<PointT>>;
+  using Parameters = CavityExtractionParameters;
+
+  CavityExtraction() = default;
+
+  void
+  setParameters(const Parameters& parameters)
+  {
+    parameters_ = parameters;
+  }
+
+  const Parameters&
+  getParameters() const
+  {
+    return parameters_;
+  }
+
+  /// AMD for the AMD-relative lengths; 0 (default) estimates it from the input.
+  void
+  setAmd(double amd)
+  {
+    amd_ = amd;
+  }
+
+  double
+  getResolvedAmd() const
+  {
+    return resolved_amd_;
+  }
+
+  void
+  setAmdParameters(const AmdParameters& parameters)
+  {
+    amd_parameters_ = parameters;
+  }
+
+  /// Extracts the cavities; an empty list (and a PCL_ERROR) on invalid input.
+  void
+  extract(std::vector<Cavity>& cavities);
+
+  /// Same, each cavity's boundary set as `pcl::PointIndices`.
+  void
+  extract(std::vector<pcl::PointIndices>& cavities);
+
+private:
+  Parameters parameters_;
+  AmdParameters amd_parameters_;
+  double amd_ = 0.0;
+  double resolved_amd_ = 0.0;
+};
+
+} // namespace crass
+
+#ifdef CRASS_NO_PRECOMPILE
+#include <crass/filters/impl/cavity_extraction.hpp>
+#endif

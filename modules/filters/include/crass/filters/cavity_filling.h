@@ -1,0 +1,247 @@
+#pragma once
+
+#include <crass/core/bezier_patch.h>
+#include <crass/core/length.h>
+#include <crass/filters/amd_estimation.h>
+#include <crass/filters/boundary_selection.h>
+#include <crass/filters/cavity.h>
+#include <crass/filters/cavity_extraction.h>
+
+#include <pcl/filters/filter.h>
+#include <pcl/search/search.h>
+
+#include <functional>
+#include <optional>
+#include <vector>
+
+namespace crass {
+
+/// Parameters of one cavity's patch (paper Sec. 3.7, Table 6). They can differ per
+/// cavity (`CavityFilling::setPatchOverride`).
+struct PatchParameters {
+  /// N: Bezier degree in u, 1-6. Default 2 (paper: 2 or 3).
+  int degree_u = 2;
+  /// M: Bezier degree in v, 1-6. Default 2 (paper: 2 or 3).
+  int degree_v = 2;
+  /// mu_b: weight of the boundary points in the fit. Default 1.5.
+  double boundary_weight = 1.5;
+  /// mu_r: weight of the surrounding points in the fit. Default 1.0.
+  double surrounding_weight = 1.0;
+  /// Enlargement of the boundary's bounding rectangle that becomes [0,1]^2 in (u,v)
+  /// (fraction of each side). Default 0.1 (the paper's 10 %).
+  double uv_margin = 0.1;
+  /// Spacing of the patch samples in the cavity plane. Default 1 AMD.
+  Length sampling_step = Length::amd(1.0);
+  /// Leave this cavity unfilled (reported as skipped).
+  bool skip = false;
+};
+
+/// Parameters of `CavityFilling`: the stages it runs and the gate that decides
+/// which cavities are filled.
+struct CavityFillingParameters {
+  BoundarySelectionParameters boundary;
+  CavityExtractionParameters extraction;
+  PatchParameters patch;
+  AmdParameters amd;
+  /// Cavities whose boundary is wider than this are not filled (the outer rim of a
+  /// 2.5D scan is one). Default 150 AMD.
+  Length max_cavity_diameter = Length::amd(150.0);
+  /// Height-field gate: at least 90 % of the boundary normals must lie within this
+  /// angle of the cavity plane's normal (only for point types with normals). Radians;
+  /// default 80 degrees.
+  double max_boundary_normal_angle = 80.0 / 180.0 * EIGEN_PI;
+  /// Emptiness gate: at least this fraction of the patch samples must have no input
+  /// point within 1 AMD, or the outline encloses measured surface (the rim of a
+  /// partial scan, two rims merged) and is not filled. Default 0.1.
+  double min_empty_fraction = 0.1;
+};
+
+/// Fills the cavities of a point cloud with Bezier patches (the CRASS method).
+///
+/// Unless given cavities (`setCavities`), it runs `BoundarySelection` and
+/// `CavityExtraction` itself, on the queried points (`*indices_`, all by default).
+/// For each cavity that passes the gate (closed, diameter at most
+/// max_cavity_diameter, height field over its plane, interior empty) it
+/// builds the cavity frame (PCA plane of the boundary, origin at its centroid, z along
+/// the boundary normals), picks the surrounding points on the enlarged bounding
+/// rectangle with the paper's z privilege, fits the patch by weighted least squares
+/// and samples it at `sampling_step` inside the convex hull of the projected boundary,
+/// with analytic normals. Cavities are fitted in parallel.
+///
+/// The output holds every input point unchanged and in input order (non-finite ones
+/// included), followed by the patch points cavity by cavity. It is unorganised.
+/// `getReport()` has a row per cavity, `getCavityLabels()` a label per output point.
+///
+/// \code
+/// #include <crass/filters/cavity_filling.h>
+/// crass::CavityFilling<pcl::PointNormal> f;
+/// f.setInputCloud(cloud);
+/// f.filter(out);                       // every parameter at its AMD default
+/// for (const auto& row : f.getReport()) ...
+/// \endcode
+template <typename PointT>
+class CavityFilling : public pcl::Filter<PointT> {
+public:
+  using Ptr = std::shared_ptr<CavityFilling<PointT>>;
+  using ConstPtr = std::shared_ptr<const CavityFilling<PointT>>;
+  using Parameters = CavityFillingParameters;
+  using PointCloud = pcl::PointCloud<PointT>;
+  using SearchPtr = typename pcl::search::Search<PointT>::Ptr;
+  /// Called once per cavity before its fit, with the cavity and its boundary
+  /// centroid; may change that cavity's patch parameters (or set `skip`).
+  using PatchOverride =
+      std::function<void(const Cavity& cavity, const Eigen::Vector3d& centroid, PatchParameters& patch)>;
+
+  CavityFilling() : pcl::Filter<PointT>(false) { this->filter_name_ = "CavityFilling"; }
+
+  void
+  setParameters(const Parameters& parameters)
+  {
+    parameters_ = parameters;
+  }
+
+  const Parameters&
+  getParameters() const
+  {
+    return parameters_;
+  }
+
+  /// AMD for the AMD-relative lengths; 0 (default) estimates it from the input.
+  void
+  setAmd(double amd)
+  {
+    amd_ = amd;
+  }
+
+  /// The AMD used by the last `filter` call.
+  double
+  getResolvedAmd() const
+  {
+    return resolved_amd_;
+  }
+
+  /// Use these cavities instead of running boundary selection and extraction.
+  void
+  setCavities(const std::vector<Cavity>& cavities)
+  {
+    given_cavities_ = cavities;
+  }
+
+  /// Back to running selection and extraction.
+  void
+  clearCavities()
+  {
+    given_cavities_.reset();
+  }
+
+  void
+  setPatchOverride(PatchOverride override_function)
+  {
+    patch_override_ = std::move(override_function);
+  }
+
+  /// A search structure already holding the input cloud (built when not given).
+  void
+  setSearchMethod(const SearchPtr& search)
+  {
+    search_ = search;
+  }
+
+  /// Threads for selection and fitting; 0 uses all cores. The output does not depend
+  /// on it.
+  void
+  setNumberOfThreads(unsigned int threads)
+  {
+    threads_ = threads;
+  }
+
+  /// Per cavity of the last run: counts, gate result, degree, residual, points added.
+  const std::vector<CavityReport>&
+  getReport() const
+  {
+    return report_;
+  }
+
+  /// The cavities of the last run (extracted or given).
+  const std::vector<Cavity>&
+  getCavities() const
+  {
+    return cavities_;
+  }
+
+  /// Boundary points found by the last run's selection (empty when cavities were given).
+  const pcl::Indices&
+  getBoundaryIndices() const
+  {
+    return boundary_indices_;
+  }
+
+  /// Output indices of the patch points.
+  const pcl::Indices&
+  getAddedIndices() const
+  {
+    return added_indices_;
+  }
+
+  /// Per output point: -1 for input points, the cavity id for patch points.
+  const std::vector<int>&
+  getCavityLabels() const
+  {
+    return labels_;
+  }
+
+  /// alpha_max per input point from the selection (NaN where not computed).
+  const std::vector<float>&
+  getWedgeAngles() const
+  {
+    return wedge_angles_;
+  }
+
+  /// Centroid offset per input point from the selection (NaN where not computed).
+  const std::vector<float>&
+  getCentroidOffsets() const
+  {
+    return centroid_offsets_;
+  }
+
+protected:
+  using pcl::Filter<PointT>::applyFilter;
+  void
+  applyFilter(PointCloud& output) override;
+
+private:
+  struct Sample {
+    Eigen::Vector3f position;
+    Eigen::Vector3f normal;
+  };
+  struct Fill {
+    CavityReport report;
+    std::vector<Sample> samples;
+    Eigen::Vector3f colour = Eigen::Vector3f::Zero();
+  };
+
+  Fill
+  fillCavity(const Cavity& cavity, const pcl::search::Search<PointT>& search, double amd) const;
+
+  Parameters parameters_;
+  double amd_ = 0.0;
+  double resolved_amd_ = 0.0;
+  std::optional<std::vector<Cavity>> given_cavities_;
+  PatchOverride patch_override_;
+  SearchPtr search_;
+  unsigned int threads_ = 0;
+
+  std::vector<CavityReport> report_;
+  std::vector<Cavity> cavities_;
+  pcl::Indices boundary_indices_;
+  pcl::Indices added_indices_;
+  std::vector<int> labels_;
+  std::vector<float> wedge_angles_;
+  std::vector<float> centroid_offsets_;
+};
+
+} // namespace crass
+
+#ifdef CRASS_NO_PRECOMPILE
+#include <crass/filters/impl/cavity_filling.hpp>
+#endif

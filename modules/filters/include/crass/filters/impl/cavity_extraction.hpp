@@ -1,0 +1,166 @@
+#pragma once
+
+#include <crass/filters/cavity_extraction.h>
+#include <crass/filters/impl/amd_estimation.hpp>
+#include <crass/filters/point_access.h>
+#include <crass/filters/search_factory.h>
+
+#include <pcl/console/print.h>
+
+#include <cmath>
+#include <deque>
+
+namespace crass {
+
+namespace detail {
+
+/// The angle at `end` between the directions to `previous` and to `candidate`.
+inline double
+turnAngle(const Eigen::Vector3d& previous, const Eigen::Vector3d& end, const Eigen::Vector3d& candidate)
+{
+  const Eigen::Vector3d a = previous - end;
+  const Eigen::Vector3d b = candidate - end;
+  const double denom = a.norm() * b.norm();
+  if (denom <= 0.0)
+    return 0.0;
+  return std::acos(std::clamp(a.dot(b) / denom, -1.0, 1.0));
+}
+
+} // namespace detail
+
+template <typename PointT>
+void
+CavityExtraction<PointT>::extract(std::vector<Cavity>& cavities)
+{
+  cavities.clear();
+  resolved_amd_ = 0.0;
+  if (!this->initCompute())
+    return;
+  const auto& cloud = *this->input_;
+  const pcl::Indices boundary = finiteIndices(cloud, this->indices_.get());
+  if (boundary.size() < 2) {
+    this->deinitCompute();
+    return;
+  }
+
+  resolved_amd_ = amd_;
+  if (!(resolved_amd_ > 0.0)) {
+    const pcl::Indices all = finiteIndices(cloud);
+    resolved_amd_ = estimateAmd(cloud, all, *makeSearch<PointT>(this->input_, all), amd_parameters_);
+  }
+  if (!(resolved_amd_ > 0.0)) {
+    PCL_ERROR("[crass::CavityExtraction::extract] Cannot estimate the average minimum "
+              "distance of the input cloud.\n");
+    this->deinitCompute();
+    return;
+  }
+  const double d_max = parameters_.max_extension_distance.resolve(resolved_amd_);
+  const double phi = parameters_.forbidden_direction_angle;
+  const double absorb = parameters_.absorb_distance.resolve(resolved_amd_);
+
+  // A search over the boundary points only, and their free/used state.
+  const auto search = makeSearch<PointT>(this->input_, boundary);
+  std::vector<unsigned char> free(cloud.size(), 0);
+  for (pcl::index_t i : boundary)
+    free[static_cast<std::size_t>(i)] = 1;
+  const auto pos = [&](pcl::index_t i) { return positionOf(cloud[static_cast<std::size_t>(i)]); };
+
+  pcl::Indices nn;
+  std::vector<float> d2;
+  int next_id = 0;
+  for (pcl::index_t seed : boundary) {
+    if (!free[static_cast<std::size_t>(seed)])
+      continue;
+    search->radiusSearch(cloud[static_cast<std::size_t>(seed)], d_max, nn, d2);
+    pcl::index_t partner = -1;
+    for (pcl::index_t j : nn)
+      if (j != seed && free[static_cast<std::size_t>(j)]) {
+        partner = j;
+        break;
+      }
+    if (partner < 0)
+      continue; // isolated: stays free, may still be absorbed by a later polyline
+
+    std::deque<pcl::index_t> line{seed, partner};
+    free[static_cast<std::size_t>(seed)] = free[static_cast<std::size_t>(partner)] = 0;
+    double path_length = (pos(seed) - pos(partner)).norm();
+    bool closed = false;
+
+    // Grows one end; returns false when it cannot. Sets `closed` when the nearest
+    // admissible neighbour of the end is the other end of a long enough polyline.
+    const auto grow = [&](bool at_back) {
+      const pcl::index_t end = at_back ? line.back() : line.front();
+      const pcl::index_t previous = at_back ? line[line.size() - 2] : line[1];
+      const pcl::index_t other = at_back ? line.front() : line.back();
+      const Eigen::Vector3d p_end = pos(end);
+      const Eigen::Vector3d p_prev = pos(previous);
+      search->radiusSearch(cloud[static_cast<std::size_t>(end)], d_max, nn, d2);
+      for (std::size_t k = 0; k < nn.size(); ++k) {
+        const pcl::index_t j = nn[k];
+        const bool is_other = j == other && line.size() >= 6 &&
+                              path_length > 3.0 * std::sqrt(double(d2[k]));
+        if (!is_other && !free[static_cast<std::size_t>(j)])
+          continue;
+        const Eigen::Vector3d p_j = pos(j);
+        if (detail::turnAngle(p_prev, p_end, p_j) <= phi)
+          continue;
+        if (is_other) {
+          closed = true;
+          return false;
+        }
+        free[static_cast<std::size_t>(j)] = 0;
+        path_length += (p_j - p_end).norm();
+        if (at_back)
+          line.push_back(j);
+        else
+          line.push_front(j);
+        return true;
+      }
+      return false;
+    };
+    bool back_open = true, front_open = true;
+    while ((back_open || front_open) && !closed) {
+      if (back_open)
+        back_open = grow(true);
+      if (front_open && !closed)
+        front_open = grow(false);
+    }
+    if (!closed)
+      closed = line.size() >= 3 && (pos(line.front()) - pos(line.back())).norm() <= d_max;
+
+    Cavity cavity;
+    cavity.polyline.assign(line.begin(), line.end());
+    cavity.boundary = cavity.polyline;
+    cavity.closed = closed;
+    for (pcl::index_t i : cavity.polyline) {
+      search->radiusSearch(cloud[static_cast<std::size_t>(i)], absorb, nn, d2);
+      for (pcl::index_t j : nn)
+        if (free[static_cast<std::size_t>(j)]) {
+          free[static_cast<std::size_t>(j)] = 0;
+          cavity.boundary.push_back(j);
+        }
+    }
+    if (cavity.boundary.size() < parameters_.min_cavity_points)
+      continue;
+    cavity.id = next_id++;
+    cavities.push_back(std::move(cavity));
+  }
+  this->deinitCompute();
+}
+
+template <typename PointT>
+void
+CavityExtraction<PointT>::extract(std::vector<pcl::PointIndices>& cavities)
+{
+  std::vector<Cavity> found;
+  extract(found);
+  cavities.clear();
+  cavities.reserve(found.size());
+  for (const Cavity& c : found) {
+    pcl::PointIndices pi;
+    pi.indices = c.boundary;
+    cavities.push_back(std::move(pi));
+  }
+}
+
+} // namespace crass

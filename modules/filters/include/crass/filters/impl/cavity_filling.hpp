@@ -1,0 +1,367 @@
+#pragma once
+
+#include <crass/core/convex_hull.h>
+#include <crass/core/patch_fit.h>
+#include <crass/core/patch_sampling.h>
+#include <crass/core/plane_fit.h>
+#include <crass/core/privileged_nearest.h>
+#include <crass/filters/cavity_filling.h>
+#include <crass/filters/impl/amd_estimation.hpp>
+#include <crass/filters/impl/boundary_selection.hpp>
+#include <crass/filters/impl/cavity_extraction.hpp>
+#include <crass/filters/point_access.h>
+#include <crass/filters/search_factory.h>
+#include <crass/filters/threads.h>
+
+#include <pcl/common/point_tests.h>
+#include <pcl/console/print.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace crass {
+
+namespace detail {
+
+/// The cavity frame of paper Sec. 3.7: PCA plane of the boundary, origin at the
+/// boundary centroid, z turned to agree with the mean boundary normal when there is
+/// one. Returned with the projected boundary (2 x n) and the fitting targets (3 x n).
+struct CavityGeometry {
+  LocalFrame frame;
+  Eigen::Matrix3Xd world;
+  Eigen::Matrix3Xd local;
+  Eigen::Vector3d mean_normal = Eigen::Vector3d::Zero();
+  std::size_t normals = 0;
+};
+
+template <typename PointT>
+CavityGeometry
+cavityGeometry(const pcl::PointCloud<PointT>& cloud, const pcl::Indices& boundary)
+{
+  CavityGeometry g;
+  const auto n = static_cast<Eigen::Index>(boundary.size());
+  g.world.resize(3, n);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const PointT& p = cloud[static_cast<std::size_t>(boundary[static_cast<std::size_t>(k)])];
+    g.world.col(k) = positionOf(p);
+    if (hasUsableNormal(p)) {
+      g.mean_normal += normalOf(p).normalized();
+      ++g.normals;
+    }
+  }
+  const Plane plane = fitPlane(g.world);
+  g.frame.origin = plane.centroid;
+  g.frame.axes = plane.axes;
+  if (g.normals > 0 && g.mean_normal.dot(plane.normal()) < 0.0) {
+    g.frame.axes.col(1) = -g.frame.axes.col(1); // stay right-handed
+    g.frame.axes.col(2) = -g.frame.axes.col(2);
+  }
+  g.local = g.frame.axes.transpose() * (g.world.colwise() - g.frame.origin);
+  return g;
+}
+
+} // namespace detail
+
+template <typename PointT>
+typename CavityFilling<PointT>::Fill
+CavityFilling<PointT>::fillCavity(const Cavity& cavity,
+                                  const pcl::search::Search<PointT>& search,
+                                  double amd) const
+{
+  const auto& cloud = *this->input_;
+  Fill fill;
+  CavityReport& r = fill.report;
+  r.id = cavity.id;
+  r.closed = cavity.closed;
+  const pcl::Indices boundary = finiteIndices(cloud, &cavity.boundary);
+  r.boundary_points = boundary.size();
+  if (boundary.size() < 3) {
+    r.status = CavityStatus::TooFewPoints;
+    r.detail = "fewer than 3 finite boundary points";
+    return fill;
+  }
+
+  const detail::CavityGeometry g = detail::cavityGeometry(cloud, boundary);
+  r.centroid = g.frame.origin;
+  const Eigen::Matrix2Xd xy = g.local.topRows<2>();
+  const std::vector<int> hull_ids = convexHull2d(xy);
+  for (std::size_t a = 0; a < hull_ids.size(); ++a)
+    for (std::size_t b = a + 1; b < hull_ids.size(); ++b)
+      r.diameter = std::max(r.diameter, (g.world.col(hull_ids[a]) - g.world.col(hull_ids[b])).norm());
+
+  PatchParameters patch = parameters_.patch;
+  if (patch_override_)
+    patch_override_(cavity, r.centroid, patch);
+  r.degree_u = patch.degree_u;
+  r.degree_v = patch.degree_v;
+
+  // The gate: only closed, small, height-field rims whose inside is empty are filled.
+  if (patch.skip) {
+    r.status = CavityStatus::Skipped;
+    r.detail = "skipped on request";
+    return fill;
+  }
+  if (!cavity.closed) {
+    r.status = CavityStatus::Open;
+    r.detail = "boundary polyline is not closed";
+    return fill;
+  }
+  const double max_diameter = parameters_.max_cavity_diameter.resolve(amd);
+  if (r.diameter > max_diameter) {
+    r.status = CavityStatus::TooLarge;
+    r.detail = "diameter " + std::to_string(r.diameter / amd) + " AMD above " +
+               std::to_string(max_diameter / amd) + " AMD";
+    return fill;
+  }
+  if (g.normals > 0) {
+    const double cos_max = std::cos(parameters_.max_boundary_normal_angle);
+    const Eigen::Vector3d z = g.frame.axes.col(2);
+    std::size_t aligned = 0;
+    for (pcl::index_t i : boundary) {
+      const PointT& p = cloud[static_cast<std::size_t>(i)];
+      if (hasUsableNormal(p) && normalOf(p).normalized().dot(z) >= cos_max)
+        ++aligned;
+    }
+    if (double(aligned) < 0.9 * double(g.normals)) {
+      r.status = CavityStatus::NotHeightField;
+      r.detail = std::to_string(g.normals - aligned) + " of " + std::to_string(g.normals) +
+                 " boundary normals beyond the angle limit";
+      return fill;
+    }
+  }
+  if (hull_ids.size() < 3) {
+    r.status = CavityStatus::TooFewPoints;
+    r.detail = "boundary is degenerate (collinear in its plane)";
+    return fill;
+  }
+
+  // (u,v) domain: the bounding rectangle of the projected boundary, enlarged.
+  UvDomain domain;
+  {
+    const Eigen::Vector2d lo = xy.rowwise().minCoeff();
+    const Eigen::Vector2d hi = xy.rowwise().maxCoeff();
+    const Eigen::Vector2d centre = 0.5 * (lo + hi);
+    const Eigen::Vector2d half = 0.5 * (hi - lo) * (1.0 + patch.uv_margin);
+    domain.min = centre - half;
+    domain.max = centre + half;
+  }
+
+  // Surrounding points: for each sample of the rectangle border, the cloud point
+  // nearest to it in the cavity frame with the paper's z privilege.
+  const int unknowns = (patch.degree_u + 1) * (patch.degree_v + 1);
+  const Eigen::Matrix2Xd border = rectangleBorderPoints(domain, std::max(8, unknowns));
+  std::vector<Eigen::Vector3d> surrounding;
+  surrounding.reserve(static_cast<std::size_t>(border.cols()));
+  pcl::Indices nn;
+  std::vector<float> d2;
+  for (Eigen::Index k = 0; k < border.cols(); ++k) {
+    const Eigen::Vector3d at = g.frame.toWorld(Eigen::Vector3d(border(0, k), border(1, k), 0.0));
+    PointT query;
+    query.getVector3fMap() = at.cast<float>();
+    if (search.nearestKSearch(query, 1, nn, d2) < 1)
+      continue;
+    search.radiusSearch(query, std::sqrt(double(d2[0])) + 2.0 * amd, nn, d2);
+    bool found = false;
+    LocalOffset best_offset;
+    Eigen::Vector3d best = Eigen::Vector3d::Zero();
+    for (pcl::index_t j : nn) {
+      const Eigen::Vector3d q = g.frame.toLocal(positionOf(cloud[static_cast<std::size_t>(j)]));
+      const LocalOffset offset{(q.head<2>() - border.col(k)).norm(), std::abs(q.z())};
+      if (!found || privilegedCloser(offset, best_offset, kPrivilegeRatio)) {
+        best_offset = offset;
+        best = q;
+        found = true;
+      }
+    }
+    if (found)
+      surrounding.push_back(best);
+  }
+
+  // Weighted least squares over boundary (mu_b) and surrounding (mu_r) points.
+  const Eigen::Index nb = g.local.cols();
+  const Eigen::Index ns = static_cast<Eigen::Index>(surrounding.size());
+  Eigen::Matrix3Xd targets(3, nb + ns);
+  Eigen::VectorXd weights(nb + ns);
+  targets.leftCols(nb) = g.local;
+  weights.head(nb).setConstant(patch.boundary_weight);
+  for (Eigen::Index k = 0; k < ns; ++k)
+    targets.col(nb + k) = surrounding[static_cast<std::size_t>(k)];
+  weights.tail(ns).setConstant(patch.surrounding_weight);
+  Eigen::Matrix2Xd uv(2, nb + ns);
+  for (Eigen::Index k = 0; k < nb + ns; ++k)
+    uv.col(k) = domain.toUv(targets.col(k).head<2>());
+  if (nb + ns < unknowns) {
+    r.status = CavityStatus::TooFewPoints;
+    r.detail = std::to_string(nb + ns) + " fitting points for " + std::to_string(unknowns) +
+               " control points";
+    return fill;
+  }
+  const PatchFitResult fit =
+      fitBezierPatch(patch.degree_u, patch.degree_v, uv, targets, weights, g.frame);
+  if (!fit.ok) {
+    r.status = CavityStatus::FitFailed;
+    r.detail = fit.error;
+    return fill;
+  }
+  r.rms_residual_amd = fit.rms_residual / amd;
+
+  // Sample inside the convex hull of the projected boundary.
+  Eigen::Matrix2Xd hull(2, static_cast<Eigen::Index>(hull_ids.size()));
+  for (std::size_t k = 0; k < hull_ids.size(); ++k)
+    hull.col(static_cast<Eigen::Index>(k)) = xy.col(hull_ids[k]);
+  const PatchSamples samples =
+      samplePatchInPolygon(fit.patch, domain, hull, patch.sampling_step.resolve(amd));
+  if (samples.positions.cols() == 0) {
+    r.status = CavityStatus::NoSamples;
+    r.detail = "no patch sample inside the cavity outline";
+    return fill;
+  }
+
+  fill.samples.resize(static_cast<std::size_t>(samples.positions.cols()));
+  std::size_t empty = 0;
+  const double amd2 = amd * amd;
+  const Eigen::Vector3d z = g.frame.axes.col(2);
+  for (Eigen::Index k = 0; k < samples.positions.cols(); ++k) {
+    const Eigen::Vector3d p = g.frame.toWorld(samples.positions.col(k));
+    Eigen::Vector3d n = g.frame.directionToWorld(samples.normals.col(k));
+    if (n.dot(z) < 0.0)
+      n = -n;
+    Sample& s = fill.samples[static_cast<std::size_t>(k)];
+    s.position = p.cast<float>();
+    s.normal = n.cast<float>();
+    PointT query;
+    query.getVector3fMap() = s.position;
+    if (search.nearestKSearch(query, 1, nn, d2) < 1 || double(d2[0]) > amd2)
+      ++empty;
+  }
+  const double empty_fraction = double(empty) / double(fill.samples.size());
+  if (empty_fraction < parameters_.min_empty_fraction) {
+    fill.samples.clear();
+    r.status = CavityStatus::Covered;
+    r.detail = "only " + std::to_string(100.0 * empty_fraction) +
+               " % of the outline is unsampled: not a hole";
+    return fill;
+  }
+
+  if constexpr (pcl::traits::has_color_v<PointT>) {
+    for (pcl::index_t i : boundary)
+      fill.colour += cloud[static_cast<std::size_t>(i)].getRGBVector3i().template cast<float>();
+    fill.colour /= float(boundary.size());
+  }
+  r.points_added = fill.samples.size();
+  r.status = CavityStatus::Filled;
+  return fill;
+}
+
+template <typename PointT>
+void
+CavityFilling<PointT>::applyFilter(PointCloud& output)
+{
+  report_.clear();
+  cavities_.clear();
+  boundary_indices_.clear();
+  added_indices_.clear();
+  labels_.clear();
+  wedge_angles_.clear();
+  centroid_offsets_.clear();
+  resolved_amd_ = 0.0;
+
+  const auto& cloud = *this->input_;
+  // Whatever happens below, the output starts as the unchanged input.
+  output = cloud;
+  labels_.assign(cloud.size(), -1);
+  if (cloud.empty()) {
+    PCL_ERROR("[crass::%s::applyFilter] The input cloud is empty.\n", this->getClassName().c_str());
+    return;
+  }
+  const pcl::Indices finite = finiteIndices(cloud);
+  if (finite.size() < 10) {
+    PCL_ERROR("[crass::%s::applyFilter] The input cloud has %zu finite points; at least 10 "
+              "are needed. Output left unchanged.\n",
+              this->getClassName().c_str(), finite.size());
+    return;
+  }
+  if (finite.size() < cloud.size())
+    PCL_WARN("[crass::%s::applyFilter] Ignoring %zu non-finite points (kept in the output).\n",
+             this->getClassName().c_str(), cloud.size() - finite.size());
+
+  SearchPtr search = search_;
+  if (!search)
+    search = makeSearch<PointT>(this->input_, finite);
+  resolved_amd_ = amd_ > 0.0 ? amd_ : estimateAmd(cloud, finite, *search, parameters_.amd);
+  if (!(resolved_amd_ > 0.0)) {
+    PCL_ERROR("[crass::%s::applyFilter] Cannot estimate the average minimum distance (all "
+              "points duplicated?). Output left unchanged.\n",
+              this->getClassName().c_str());
+    return;
+  }
+
+  if (given_cavities_) {
+    cavities_ = *given_cavities_;
+  }
+  else {
+    BoundarySelection<PointT> selection;
+    selection.setInputCloud(this->input_);
+    selection.setIndices(this->indices_);
+    selection.setParameters(parameters_.boundary);
+    selection.setAmd(resolved_amd_);
+    selection.setSearchMethod(search);
+    selection.setNumberOfThreads(threads_);
+    selection.filter(boundary_indices_);
+    wedge_angles_ = selection.getWedgeAngles();
+    centroid_offsets_ = selection.getCentroidOffsets();
+
+    CavityExtraction<PointT> extraction;
+    extraction.setInputCloud(this->input_);
+    extraction.setIndices(std::make_shared<const pcl::Indices>(boundary_indices_));
+    extraction.setParameters(parameters_.extraction);
+    extraction.setAmd(resolved_amd_);
+    extraction.extract(cavities_);
+  }
+  if (cavities_.empty()) {
+    PCL_WARN("[crass::%s::applyFilter] No cavities found; output equals input.\n",
+             this->getClassName().c_str());
+    return;
+  }
+
+  std::vector<Fill> fills(cavities_.size());
+  const int count = static_cast<int>(cavities_.size());
+  // Each cavity is independent; results land in their own slot, so the output does
+  // not depend on the thread count.
+#pragma omp parallel for schedule(dynamic, 1) num_threads(resolveThreads(threads_))
+  for (int c = 0; c < count; ++c)
+    fills[static_cast<std::size_t>(c)] = fillCavity(cavities_[static_cast<std::size_t>(c)], *search, resolved_amd_);
+
+  std::size_t added = 0;
+  for (const Fill& f : fills)
+    added += f.samples.size();
+  output.reserve(cloud.size() + added);
+  labels_.reserve(cloud.size() + added);
+  added_indices_.reserve(added);
+  for (const Fill& f : fills) {
+    report_.push_back(f.report);
+    for (const Sample& s : f.samples) {
+      PointT p;
+      p.getVector3fMap() = s.position;
+      if constexpr (pcl::traits::has_normal_v<PointT>) {
+        p.normal_x = s.normal.x();
+        p.normal_y = s.normal.y();
+        p.normal_z = s.normal.z();
+        p.curvature = 0.0f;
+      }
+      if constexpr (pcl::traits::has_color_v<PointT>) {
+        p.r = static_cast<std::uint8_t>(std::lround(f.colour.x()));
+        p.g = static_cast<std::uint8_t>(std::lround(f.colour.y()));
+        p.b = static_cast<std::uint8_t>(std::lround(f.colour.z()));
+        p.a = 255;
+      }
+      added_indices_.push_back(static_cast<pcl::index_t>(output.size()));
+      output.push_back(p);
+      labels_.push_back(f.report.id);
+    }
+  }
+  output.width = static_cast<std::uint32_t>(output.size());
+  output.height = 1;
+}
+
+} // namespace crass

@@ -1,0 +1,77 @@
+#pragma once
+
+#include <crass/core/plane_fit.h>
+#include <crass/filters/impl/amd_estimation.hpp>
+#include <crass/filters/plane_fit_smoothing.h>
+#include <crass/filters/point_access.h>
+#include <crass/filters/search_factory.h>
+#include <crass/filters/threads.h>
+
+#include <pcl/common/point_tests.h>
+#include <pcl/console/print.h>
+
+namespace crass {
+
+template <typename PointT>
+void
+PlaneFitSmoothing<PointT>::applyFilter(PointCloud& output)
+{
+  const auto& cloud = *this->input_;
+  output = cloud;
+  resolved_amd_ = 0.0;
+  const pcl::Indices finite = finiteIndices(cloud);
+  if (finite.size() < 2) {
+    PCL_ERROR("[crass::%s::applyFilter] Fewer than two finite points; output left "
+              "unchanged.\n",
+              this->getClassName().c_str());
+    return;
+  }
+  SearchPtr search = search_ ? search_ : makeSearch<PointT>(this->input_, finite);
+  resolved_amd_ = amd_ > 0.0 ? amd_ : estimateAmd(cloud, finite, *search);
+  if (!(resolved_amd_ > 0.0) && parameters_.radius.isAmd()) {
+    PCL_ERROR("[crass::%s::applyFilter] Cannot estimate the average minimum distance; "
+              "output left unchanged.\n",
+              this->getClassName().c_str());
+    return;
+  }
+  const double radius = parameters_.radius.resolve(resolved_amd_);
+  const pcl::Indices& query = *this->indices_;
+  const int n = static_cast<int>(query.size());
+
+#pragma omp parallel num_threads(resolveThreads(threads_))
+  {
+    pcl::Indices nn;
+    std::vector<float> d2;
+#pragma omp for schedule(dynamic, 512)
+    for (int q = 0; q < n; ++q) {
+      const auto idx = static_cast<std::size_t>(query[static_cast<std::size_t>(q)]);
+      const PointT& pt = cloud[idx];
+      if (!pcl::isXYZFinite(pt) || search->radiusSearch(pt, radius, nn, d2) < 3)
+        continue;
+      const Eigen::Vector3d p = positionOf(pt);
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
+      for (pcl::index_t j : nn) {
+        const Eigen::Vector3d d = positionOf(cloud[static_cast<std::size_t>(j)]) - p;
+        sum += d;
+        outer += d * d.transpose();
+      }
+      const Eigen::Vector3d mean = sum / double(nn.size());
+      const Plane plane = fitPlane(mean, outer / double(nn.size()) - mean * mean.transpose());
+      const Eigen::Vector3d normal = plane.normal();
+      const Eigen::Vector3d moved = p - normal * normal.dot(-mean); // (p - (p + mean)) . n
+      output[idx].getVector3fMap() = moved.cast<float>();
+      if constexpr (pcl::traits::has_normal_v<PointT>) {
+        if (parameters_.update_normals) {
+          const Eigen::Vector3d old = normalOf(pt);
+          const Eigen::Vector3d oriented = old.dot(normal) < 0.0 ? Eigen::Vector3d(-normal) : normal;
+          output[idx].normal_x = static_cast<float>(oriented.x());
+          output[idx].normal_y = static_cast<float>(oriented.y());
+          output[idx].normal_z = static_cast<float>(oriented.z());
+        }
+      }
+    }
+  }
+}
+
+} // namespace crass

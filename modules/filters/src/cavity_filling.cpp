@@ -1,0 +1,7 @@
+#include <crass/filters/impl/cavity_filling.hpp>
+
+#include <pcl/point_types.h>
+
+template class crass::CavityFilling<pcl::PointXYZ>;
+template class crass::CavityFilling<pcl::PointNormal>;
+template class crass::CavityFilling<pcl::PointXYZRGBNormal>;
