@@ -1,4 +1,5 @@
 #include <crass/core/average_minimum_distance.h>
+#include <crass/core/random.h>
 
 #include <algorithm>
 #include <cmath>
@@ -19,18 +20,6 @@ averageMinimumDistance(const std::vector<double>& nearest_distances)
   return used == 0 ? 0.0 : sum / double(used);
 }
 
-namespace {
-// SplitMix64: a tiny generator whose output is fixed by its definition, unlike the
-// standard distributions, so a seed picks the same sample everywhere.
-std::uint64_t
-splitMix64(std::uint64_t& state)
-{
-  std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}
-} // namespace
 
 std::vector<std::size_t>
 sampleIndices(std::size_t population, std::size_t count, std::uint64_t seed)
@@ -40,9 +29,9 @@ sampleIndices(std::size_t population, std::size_t count, std::uint64_t seed)
   if (count >= population)
     return all;
   // Partial Fisher-Yates: the first `count` slots end up a uniform sample.
-  std::uint64_t state = seed;
+  SplitMix64 random(seed);
   for (std::size_t k = 0; k < count; ++k) {
-    const std::size_t pick = k + static_cast<std::size_t>(splitMix64(state) % (population - k));
+    const std::size_t pick = k + random.below(population - k);
     std::swap(all[k], all[pick]);
   }
   all.resize(count);

@@ -1,6 +1,8 @@
 #include <crass/core/bernstein.h>
 #include <crass/core/bezier_patch.h>
 
+#include <Eigen/Geometry>
+
 #include <cassert>
 
 namespace crass {

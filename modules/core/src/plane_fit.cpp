@@ -1,6 +1,7 @@
 #include <crass/core/plane_fit.h>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 
 namespace crass {
 

@@ -18,8 +18,9 @@ struct BoundarySelectionParameters {
   /// default 1.5 AMD, reference range 1.25-1.75 AMD.
   Length distance_radius = Length::amd(1.5);
   /// eps_dist: a point passes the distance test when it lies at least this far from
-  /// the centroid of its r_dist neighbours. Default 0.4 AMD, reference 0.2-0.6 AMD.
-  Length distance_threshold = Length::amd(0.4);
+  /// the centroid of its r_dist neighbours. Default 0.3 AMD (see docs/parameters.md),
+  /// reference 0.2-0.6 AMD.
+  Length distance_threshold = Length::amd(0.3);
   /// r_ang: radius of the neighbourhood of the wedge-angle test. Default 1.5 AMD,
   /// reference 1.25-1.75 AMD.
   Length angle_radius = Length::amd(1.5);
@@ -61,7 +62,8 @@ public:
   using Parameters = BoundarySelectionParameters;
   using SearchPtr = typename pcl::search::Search<PointT>::Ptr;
 
-  BoundarySelection() : pcl::FilterIndices<PointT>(false)
+  explicit BoundarySelection(bool extract_removed_indices = false)
+  : pcl::FilterIndices<PointT>(extract_removed_indices)
   {
     this->filter_name_ = "BoundarySelection";
   }

@@ -35,7 +35,8 @@ public:
   using Parameters = MinDistanceSimplificationParameters;
   using SearchPtr = typename pcl::search::Search<PointT>::Ptr;
 
-  MinDistanceSimplification() : pcl::FilterIndices<PointT>(false)
+  explicit MinDistanceSimplification(bool extract_removed_indices = false)
+  : pcl::FilterIndices<PointT>(extract_removed_indices)
   {
     this->filter_name_ = "MinDistanceSimplification";
   }

@@ -1,0 +1,102 @@
+#include <crass/core/privileged_nearest.h>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+using crass::LocalOffset;
+using crass::privilegedCloser;
+
+TEST_CASE("the privilege ratio is sqrt(5)", "[privileged_nearest]")
+{
+  CHECK(crass::kPrivilegeRatio == Approx(std::sqrt(5.0)).epsilon(1e-15));
+}
+
+TEST_CASE("privilegedCloser: z dominates", "[privileged_nearest]")
+{
+  const double r = crass::kPrivilegeRatio;
+  // b is nearer in xy by 0.5, a nearer in z by 2 > sqrt(5) * 0.5: a wins.
+  const LocalOffset a{1.0, 0.0};
+  const LocalOffset b{0.5, 2.0};
+  CHECK(privilegedCloser(a, b, r));
+  CHECK_FALSE(privilegedCloser(b, a, r));
+
+  SECTION("the sign of z does not matter")
+  {
+    const LocalOffset below{0.5, -2.0};
+    CHECK(privilegedCloser(a, below, r));
+    CHECK_FALSE(privilegedCloser(below, a, r));
+    const LocalOffset a_below{1.0, -0.1};
+    CHECK(privilegedCloser(a_below, b, r));
+  }
+
+  SECTION("a point on the far side of a thin body loses to a farther one on this side")
+  {
+    // Far side: 0.2 away in xy, 3 away in z. This side: 1.0 away in xy, 0.05 in z.
+    const LocalOffset far_side{0.2, 3.0};
+    const LocalOffset this_side{1.0, 0.05};
+    CHECK(privilegedCloser(this_side, far_side, r));
+    CHECK_FALSE(privilegedCloser(far_side, this_side, r));
+  }
+}
+
+TEST_CASE("privilegedCloser: xy dominates", "[privileged_nearest]")
+{
+  const double r = crass::kPrivilegeRatio;
+  // a nearer in xy by 0.8, b nearer in z by 0.5 < sqrt(5) * 0.8: a wins.
+  const LocalOffset a{0.2, 1.0};
+  const LocalOffset b{1.0, 0.5};
+  CHECK(privilegedCloser(a, b, r));
+  CHECK_FALSE(privilegedCloser(b, a, r));
+
+  SECTION("equal z: plain xy comparison")
+  {
+    CHECK(privilegedCloser(LocalOffset{0.3, 0.7}, LocalOffset{0.4, 0.7}, r));
+    CHECK_FALSE(privilegedCloser(LocalOffset{0.4, 0.7}, LocalOffset{0.3, 0.7}, r));
+  }
+
+  SECTION("a point nearer in both wins either way")
+  {
+    CHECK(privilegedCloser(LocalOffset{0.1, 0.1}, LocalOffset{1.0, 1.0}, r));
+    CHECK(privilegedCloser(LocalOffset{0.1, 0.1}, LocalOffset{0.2, 5.0}, r));
+    CHECK(privilegedCloser(LocalOffset{0.1, 0.1}, LocalOffset{5.0, 0.2}, r));
+  }
+}
+
+TEST_CASE("privilegedCloser: the sqrt(5) threshold", "[privileged_nearest]")
+{
+  const double r = crass::kPrivilegeRatio;
+  // xy differ by 1 (a nearer in xy), z differ by just above / below sqrt(5) (b nearer
+  // in z).
+  const LocalOffset a{1.0, 10.0};
+  const LocalOffset b_above{2.0, 10.0 - (r + 1e-6)};
+  const LocalOffset b_below{2.0, 10.0 - (r - 1e-6)};
+  CHECK_FALSE(privilegedCloser(a, b_above, r)); // z branch: b wins
+  CHECK(privilegedCloser(b_above, a, r));
+  CHECK(privilegedCloser(a, b_below, r)); // xy branch: a wins
+  CHECK_FALSE(privilegedCloser(b_below, a, r));
+
+  SECTION("the ratio argument is used")
+  {
+    // A z difference of 1.5 against an xy difference of 1: z wins for ratio 1, xy for 3.
+    const LocalOffset p{1.0, 2.0};
+    const LocalOffset q{2.0, 0.5};
+    CHECK(privilegedCloser(q, p, 1.0));
+    CHECK(privilegedCloser(p, q, 3.0));
+  }
+}
+
+TEST_CASE("privilegedCloser is antisymmetric for distinct offsets", "[privileged_nearest]")
+{
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> xy(0.0, 3.0), z(-3.0, 3.0);
+  for (int trial = 0; trial < 2000; ++trial) {
+    const LocalOffset a{xy(rng), z(rng)};
+    const LocalOffset b{xy(rng), z(rng)};
+    INFO("a = (" << a.xy << ", " << a.z << "), b = (" << b.xy << ", " << b.z << ")");
+    CHECK(privilegedCloser(a, b, crass::kPrivilegeRatio) !=
+          privilegedCloser(b, a, crass::kPrivilegeRatio));
+    CHECK_FALSE(privilegedCloser(a, a, crass::kPrivilegeRatio));
+  }
+}
