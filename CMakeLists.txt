@@ -20,7 +20,13 @@ include(CrassTargets)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
-find_package(PCL 1.12 REQUIRED COMPONENTS common kdtree search filters features io)
+# Debian 12's VTK 9.1 names MPI::MPI_C in the link interface of VTK::mpi without
+# finding MPI, and pcl_features drags VTK in through pcl_2d. Nothing in crass links
+# VTK::mpi, so an empty stand-in lets the bench link pcl_features.
+if(NOT TARGET MPI::MPI_C)
+  add_library(MPI::MPI_C INTERFACE IMPORTED)
+endif()
+find_package(PCL 1.12 REQUIRED COMPONENTS common kdtree search filters features)
 
 add_subdirectory(modules)
 if(CRASS_BUILD_TOOLS)

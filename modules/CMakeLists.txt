@@ -1,3 +1,4 @@
 add_subdirectory(core)
 add_subdirectory(filters)
 add_subdirectory(assess)
+add_subdirectory(io)

@@ -1,4 +1,4 @@
 find_package(Catch2 REQUIRED)
 include(Catch)
-#add_subdirectory(core)
+add_subdirectory(core)
 add_subdirectory(filters)
