@@ -2,3 +2,7 @@ find_package(Catch2 REQUIRED)
 include(Catch)
 add_subdirectory(core)
 add_subdirectory(filters)
+
+# find_package(crass) from another project, against the installed package.
+add_test(NAME consumer.find_package
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${CMAKE_BINARY_DIR})

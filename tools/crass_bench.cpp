@@ -61,7 +61,7 @@ usage(const char* error)
   std::fprintf(error ? stderr : stdout,
                "usage: crass-bench [--points N] [--cavities K] [--runs R] [--threads T] "
                "[--seed S] [--no-baseline]\n"
-               "Defaults: 1000000 points, 250 cavities of radius 3-30 AMD, 3 runs, 2 threads.\n");
+               "Defaults: 1250000 points before cutting (about 1M after), 250 cavities of radius 3-30 AMD, 3 runs, 2 threads.\n");
   return error ? 2 : 0;
 }
 
@@ -71,7 +71,7 @@ int
 main(int argc, char** argv)
 {
   crass::tools::SceneOptions options;
-  options.points = 1000000;
+  options.points = 1250000; // about 1M points remain once the cavities are cut
   options.cavities = 250;
   int runs = 3;
   unsigned threads = 2;

@@ -67,7 +67,7 @@ TEST_CASE("Bernstein basis is a partition of unity", "[bernstein]")
     }
 }
 
-TEST_CASE("Bernstein basis is non-negative on [0, 1]", "[bernstein]")
+TEST_CASE("Bernstein basis is non-negative on the unit interval", "[bernstein]")
 {
   for (int degree = 0; degree <= crass::kMaxBezierDegree; ++degree)
     for (double t : sampleTs()) {

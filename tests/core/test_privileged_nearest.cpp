@@ -31,6 +31,16 @@ TEST_CASE("privilegedCloser: z dominates", "[privileged_nearest]")
     CHECK(privilegedCloser(a_below, b, r));
   }
 
+  SECTION("z is compared as a distance: opposite sides at similar depth")
+  {
+    // |z| differ by 0.1 only, so xy decides (b is nearer in xy), although the signed z
+    // values differ by 4.1.
+    const LocalOffset above{1.0, 2.0};
+    const LocalOffset below{0.5, -2.1};
+    CHECK(privilegedCloser(below, above, r));
+    CHECK_FALSE(privilegedCloser(above, below, r));
+  }
+
   SECTION("a point on the far side of a thin body loses to a farther one on this side")
   {
     // Far side: 0.2 away in xy, 3 away in z. This side: 1.0 away in xy, 0.05 in z.

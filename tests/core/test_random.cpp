@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <vector>
@@ -31,36 +32,45 @@ TEST_CASE("SplitMix64 matches the reference sequence", "[random]")
   CHECK(g.next() == 0x06C45D188009454FULL);
 }
 
-TEST_CASE("SplitMix64 uniform() lies in [0, 1) with mean 1/2", "[random]")
+TEST_CASE("SplitMix64 uniform() lies in 0 <= u < 1 with mean 1/2", "[random]")
 {
   crass::SplitMix64 g(7);
   const int n = 100000;
   double sum = 0.0, sum_sq = 0.0;
   int low = 0;
+  double smallest = 1.0, largest = 0.0;
   for (int k = 0; k < n; ++k) {
     const double u = g.uniform();
-    REQUIRE(u >= 0.0);
-    REQUIRE(u < 1.0);
+    smallest = std::min(smallest, u);
+    largest = std::max(largest, u);
     sum += u;
     sum_sq += u * u;
     low += u < 0.25;
   }
+  CHECK(smallest >= 0.0);
+  CHECK(largest < 1.0);
+  CHECK(smallest < 1e-3);
+  CHECK(largest > 1.0 - 1e-3);
   CHECK(sum / n == Approx(0.5).margin(0.01));
   CHECK(sum_sq / n - (sum / n) * (sum / n) == Approx(1.0 / 12.0).margin(0.005));
   CHECK(double(low) / n == Approx(0.25).margin(0.01));
 }
 
-TEST_CASE("SplitMix64 below(n) lies in [0, n) and hits every value", "[random]")
+TEST_CASE("SplitMix64 below(n) lies in 0 <= x < n and hits every value", "[random]")
 {
   crass::SplitMix64 g(99);
   for (std::size_t n : {std::size_t(1), std::size_t(2), std::size_t(7), std::size_t(1000)}) {
     INFO("n = " << n);
     std::vector<int> hits(n, 0);
+    std::size_t out_of_range = 0;
     for (std::size_t k = 0; k < 50 * n + 100; ++k) {
       const std::size_t x = g.below(n);
-      REQUIRE(x < n);
-      ++hits[x];
+      if (x < n)
+        ++hits[x];
+      else
+        ++out_of_range;
     }
+    CHECK(out_of_range == 0);
     for (std::size_t v = 0; v < n; ++v)
       CHECK(hits[v] > 0);
   }

@@ -8,6 +8,7 @@
 #include <crass/filters/cavity_extraction.h>
 
 #include <pcl/filters/filter.h>
+#include <pcl/point_types.h>
 #include <pcl/search/search.h>
 
 #include <functional>
