@@ -212,16 +212,14 @@ TEST_CASE("random directions agree with a brute-force gap search", "[wedge_angle
   }
 }
 
-// Hidden (not run by default, not registered with CTest): a reproducer for a contract
-// violation in maxAngularGap, which documents that the angles are "reduced to [0, 2 pi)".
-// A tiny negative angle becomes fmod(a, 2 pi) + 2 pi, which rounds to exactly 2 pi.
-// The returned gap is still right. Run with: test_core "[bug]"
-TEST_CASE("maxAngularGap reduces tiny negative angles below 2 pi", "[.][bug]")
+// A tiny negative angle becomes fmod(a, 2 pi) + 2 pi, which rounds to exactly 2 pi;
+// the documented range is [0, 2 pi).
+TEST_CASE("maxAngularGap reduces tiny negative angles below 2 pi", "[wedge_angle]")
 {
   std::vector<double> angles = {-1e-20, 1.0};
   CHECK(crass::maxAngularGap(angles) == Approx(2.0 * kPi - 1.0));
   for (double a : angles) {
     CHECK(a >= 0.0);
-    CHECK(a < 2.0 * kPi); // fails: the first angle is reduced to exactly 2 pi
+    CHECK(a < 2.0 * kPi);
   }
 }

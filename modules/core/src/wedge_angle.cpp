@@ -18,6 +18,8 @@ maxAngularGap(std::vector<double>& polar_angles)
     a = std::fmod(a, kTwoPi);
     if (a < 0.0)
       a += kTwoPi;
+    if (a >= kTwoPi) // a tiny negative angle rounds up to exactly 2 pi
+      a -= kTwoPi;
   }
   std::sort(polar_angles.begin(), polar_angles.end());
   // The wrap-around gap, from the last direction back to the first.
