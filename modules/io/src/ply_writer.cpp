@@ -1,7 +1,7 @@
 #include <crass/io/atomic_file.h>
 #include <crass/io/ply_writer.h>
 
-#include <pcl/point_traits.h>
+#include <pcl/type_traits.h>
 #include <pcl/point_types.h>
 
 #include <cstring>

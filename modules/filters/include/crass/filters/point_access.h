@@ -1,7 +1,7 @@
 #pragma once
 
 #include <pcl/point_cloud.h>
-#include <pcl/point_traits.h>
+#include <pcl/type_traits.h>
 #include <pcl/types.h>
 
 #include <Eigen/Core>
