@@ -111,6 +111,16 @@ TEST_CASE("min-distance simplification keeps earlier points and spaces the rest"
   for (const auto& p : *kept_cloud)
     REQUIRE(tree.radiusSearch(p, 0.49, nn, d2) == 1);
 
+  // The same result with one thread and with two.
+  simplify.setNumberOfThreads(1);
+  pcl::Indices one;
+  simplify.filter(one);
+  simplify.setNumberOfThreads(2);
+  pcl::Indices two;
+  simplify.filter(two);
+  CHECK(one == kept);
+  CHECK(two == kept);
+
   // setNegative swaps the two sets.
   simplify.setNegative(true);
   pcl::Indices negated;

@@ -86,6 +86,15 @@ public:
     amd_parameters_ = parameters;
   }
 
+  /// Threads for the neighbour searches (the growth itself is sequential: each
+  /// polyline depends on the points taken before it); 0 uses all cores. The result
+  /// does not depend on it.
+  void
+  setNumberOfThreads(unsigned int threads)
+  {
+    threads_ = threads;
+  }
+
   /// Extracts the cavities; an empty list (and a PCL_ERROR) on invalid input.
   void
   extract(std::vector<Cavity>& cavities);
@@ -99,6 +108,7 @@ private:
   AmdParameters amd_parameters_;
   double amd_ = 0.0;
   double resolved_amd_ = 0.0;
+  unsigned int threads_ = 0;
 };
 
 } // namespace crass

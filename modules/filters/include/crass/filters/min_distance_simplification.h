@@ -72,6 +72,14 @@ public:
     search_ = search;
   }
 
+  /// Threads for the neighbour searches (the greedy pass is sequential); 0 uses all
+  /// cores. The result does not depend on it.
+  void
+  setNumberOfThreads(unsigned int threads)
+  {
+    threads_ = threads;
+  }
+
 protected:
   using pcl::FilterIndices<PointT>::applyFilter;
   void
@@ -82,6 +90,7 @@ private:
   double amd_ = 0.0;
   double resolved_amd_ = 0.0;
   SearchPtr search_;
+  unsigned int threads_ = 0;
 };
 
 } // namespace crass

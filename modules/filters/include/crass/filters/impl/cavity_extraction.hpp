@@ -4,6 +4,7 @@
 #include <crass/filters/impl/amd_estimation.hpp>
 #include <crass/filters/point_access.h>
 #include <crass/filters/search_factory.h>
+#include <crass/filters/threads.h>
 
 #include <pcl/console/print.h>
 
@@ -58,26 +59,44 @@ CavityExtraction<PointT>::extract(std::vector<Cavity>& cavities)
   const double phi = parameters_.forbidden_direction_angle;
   const double absorb = parameters_.absorb_distance.resolve(resolved_amd_);
 
-  // A search over the boundary points only, and their free/used state.
+  // Neighbour lists among the boundary points, searched once and in parallel (the
+  // growth below is sequential and only reads them). Sorted by distance.
+  const double reach = std::max(d_max, absorb);
+  const float d_max2 = static_cast<float>(d_max * d_max);
+  const float absorb2 = static_cast<float>(absorb * absorb);
   const auto search = makeSearch<PointT>(this->input_, boundary);
+  std::vector<pcl::index_t> slot(cloud.size(), -1);
+  for (std::size_t k = 0; k < boundary.size(); ++k)
+    slot[static_cast<std::size_t>(boundary[k])] = static_cast<pcl::index_t>(k);
+  std::vector<pcl::Indices> near_ids(boundary.size());
+  std::vector<std::vector<float>> near_d2(boundary.size());
+  const int count = static_cast<int>(boundary.size());
+#pragma omp parallel for schedule(dynamic, 256) num_threads(resolveThreads(threads_))
+  for (int k = 0; k < count; ++k)
+    search->radiusSearch(cloud[static_cast<std::size_t>(boundary[static_cast<std::size_t>(k)])], reach,
+                         near_ids[static_cast<std::size_t>(k)], near_d2[static_cast<std::size_t>(k)]);
+  const auto neighbours = [&](pcl::index_t i) -> std::size_t {
+    return static_cast<std::size_t>(slot[static_cast<std::size_t>(i)]);
+  };
+
   std::vector<unsigned char> free(cloud.size(), 0);
   for (pcl::index_t i : boundary)
     free[static_cast<std::size_t>(i)] = 1;
   const auto pos = [&](pcl::index_t i) { return positionOf(cloud[static_cast<std::size_t>(i)]); };
 
-  pcl::Indices nn;
-  std::vector<float> d2;
   int next_id = 0;
   for (pcl::index_t seed : boundary) {
     if (!free[static_cast<std::size_t>(seed)])
       continue;
-    search->radiusSearch(cloud[static_cast<std::size_t>(seed)], d_max, nn, d2);
+    const std::size_t ks = neighbours(seed);
     pcl::index_t partner = -1;
-    for (pcl::index_t j : nn)
+    for (std::size_t k = 0; k < near_ids[ks].size() && near_d2[ks][k] <= d_max2; ++k) {
+      const pcl::index_t j = near_ids[ks][k];
       if (j != seed && free[static_cast<std::size_t>(j)]) {
         partner = j;
         break;
       }
+    }
     if (partner < 0)
       continue; // isolated: stays free, may still be absorbed by a later polyline
 
@@ -94,8 +113,10 @@ CavityExtraction<PointT>::extract(std::vector<Cavity>& cavities)
       const pcl::index_t other = at_back ? line.front() : line.back();
       const Eigen::Vector3d p_end = pos(end);
       const Eigen::Vector3d p_prev = pos(previous);
-      search->radiusSearch(cloud[static_cast<std::size_t>(end)], d_max, nn, d2);
-      for (std::size_t k = 0; k < nn.size(); ++k) {
+      const std::size_t ke = neighbours(end);
+      const pcl::Indices& nn = near_ids[ke];
+      const std::vector<float>& d2 = near_d2[ke];
+      for (std::size_t k = 0; k < nn.size() && d2[k] <= d_max2; ++k) {
         const pcl::index_t j = nn[k];
         const bool is_other = j == other && line.size() >= 6 &&
                               path_length > 3.0 * std::sqrt(double(d2[k]));
@@ -133,9 +154,9 @@ CavityExtraction<PointT>::extract(std::vector<Cavity>& cavities)
     cavity.boundary = cavity.polyline;
     cavity.closed = closed;
     for (pcl::index_t i : cavity.polyline) {
-      search->radiusSearch(cloud[static_cast<std::size_t>(i)], absorb, nn, d2);
-      for (pcl::index_t j : nn)
-        if (free[static_cast<std::size_t>(j)]) {
+      const std::size_t ki = neighbours(i);
+      for (std::size_t k = 0; k < near_ids[ki].size() && near_d2[ki][k] <= absorb2; ++k)
+        if (const pcl::index_t j = near_ids[ki][k]; free[static_cast<std::size_t>(j)]) {
           free[static_cast<std::size_t>(j)] = 0;
           cavity.boundary.push_back(j);
         }

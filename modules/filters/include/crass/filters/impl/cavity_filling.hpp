@@ -316,6 +316,7 @@ CavityFilling<PointT>::applyFilter(PointCloud& output)
     extraction.setIndices(std::make_shared<const pcl::Indices>(boundary_indices_));
     extraction.setParameters(parameters_.extraction);
     extraction.setAmd(resolved_amd_);
+    extraction.setNumberOfThreads(threads_);
     extraction.extract(cavities_);
   }
   if (cavities_.empty()) {

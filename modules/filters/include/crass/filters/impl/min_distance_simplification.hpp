@@ -4,6 +4,7 @@
 #include <crass/filters/min_distance_simplification.h>
 #include <crass/filters/point_access.h>
 #include <crass/filters/search_factory.h>
+#include <crass/filters/threads.h>
 
 #include <pcl/common/point_tests.h>
 #include <pcl/console/print.h>
@@ -27,19 +28,39 @@ MinDistanceSimplification<PointT>::applyFilter(pcl::Indices& indices)
     SearchPtr search = search_ ? search_ : makeSearch<PointT>(this->input_, finite);
     resolved_amd_ = amd_ > 0.0 ? amd_ : estimateAmd(cloud, finite, *search);
     distance = parameters_.min_distance.resolve(resolved_amd_);
-    pcl::Indices nn;
-    std::vector<float> d2;
     const float limit2 = static_cast<float>(distance * distance);
-    for (pcl::index_t i : query) {
-      const PointT& p = cloud[static_cast<std::size_t>(i)];
-      if (!pcl::isXYZFinite(p))
+    // Neighbour lists in parallel; the greedy pass that reads them is sequential.
+    const int n = static_cast<int>(query.size());
+    std::vector<pcl::Indices> near(query.size());
+    if (distance > 0.0) {
+#pragma omp parallel num_threads(resolveThreads(threads_))
+      {
+        std::vector<float> d2;
+#pragma omp for schedule(dynamic, 1024)
+        for (int q = 0; q < n; ++q) {
+          const PointT& p = cloud[static_cast<std::size_t>(query[static_cast<std::size_t>(q)])];
+          if (!pcl::isXYZFinite(p))
+            continue;
+          pcl::Indices& list = near[static_cast<std::size_t>(q)];
+          search->radiusSearch(p, distance, list, d2);
+          std::size_t keep = 0; // strictly closer than the limit only
+          for (std::size_t k = 0; k < list.size(); ++k)
+            if (d2[k] < limit2)
+              list[keep++] = list[k];
+          list.resize(keep);
+        }
+      }
+    }
+    for (int q = 0; q < n; ++q) {
+      const pcl::index_t i = query[static_cast<std::size_t>(q)];
+      if (!pcl::isXYZFinite(cloud[static_cast<std::size_t>(i)]))
         continue; // non-finite points are removed
       bool conflict = false;
-      if (distance > 0.0) {
-        search->radiusSearch(p, distance, nn, d2);
-        for (std::size_t k = 0; k < nn.size() && !conflict; ++k)
-          conflict = kept[static_cast<std::size_t>(nn[k])] != 0 && d2[k] < limit2;
-      }
+      for (pcl::index_t j : near[static_cast<std::size_t>(q)])
+        if (kept[static_cast<std::size_t>(j)] != 0) {
+          conflict = true;
+          break;
+        }
       if (!conflict)
         kept[static_cast<std::size_t>(i)] = 1;
     }
