@@ -6,3 +6,6 @@ add_subdirectory(filters)
 # find_package(crass) from another project, against the installed package.
 add_test(NAME consumer.find_package
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${CMAKE_BINARY_DIR})
+if(TARGET crass)
+  add_subdirectory(tools)
+endif()

@@ -22,10 +22,11 @@ usage(const char* error)
   if (error)
     std::fprintf(stderr, "crass-demo: %s\n", error);
   std::fprintf(error ? stderr : stdout,
-               "usage: crass-demo [-o OUT.ply] [--points N] [--cavities K] [--seed S] "
-               "[--threads T]\n"
+               "usage: crass-demo [-o OUT.ply] [--scan SCAN.ply] [--points N] [--cavities K] "
+               "[--seed S] [--threads T]\n"
                "Generates a sphere of N points (default 200000) at unit spacing with K disc\n"
-               "cavities (default 12), fills them and writes OUT (default crass_demo_filled.ply).\n");
+               "cavities (default 12), fills them and writes OUT (default crass_demo_filled.ply);\n"
+               "--scan also writes the generated scan before filling (an input for `crass fill`).\n");
   return error ? 2 : 0;
 }
 
@@ -44,6 +45,7 @@ main(int argc, char** argv)
 {
   crass::tools::SceneOptions options;
   std::string output = "crass_demo_filled.ply";
+  std::string scan_path;
   unsigned long long threads = 0;
   for (int k = 1; k < argc; ++k) {
     const std::string arg = argv[k];
@@ -55,6 +57,8 @@ main(int argc, char** argv)
     unsigned long long n = 0;
     if (arg == "-o")
       output = value;
+    else if (arg == "--scan")
+      scan_path = value;
     else if (!parseCount(value, n))
       return usage(("not a non-negative integer for " + arg + ": " + value).c_str());
     else if (arg == "--points")
@@ -75,6 +79,17 @@ main(int argc, char** argv)
   const crass::tools::Scene scene = crass::tools::makeScene(options);
   std::printf("scene: sphere of %zu points (radius %.1f), %zu cavities cut, %zu points removed\n",
               scene.cut->size(), scene.radius, scene.cavities.size(), scene.removed.size());
+
+  if (!scan_path.empty()) {
+    try {
+      crass::writePly(scan_path, *scene.cut);
+    }
+    catch (const crass::IoError& error) {
+      std::fprintf(stderr, "crass-demo: %s\n", error.what());
+      return 1;
+    }
+    std::printf("wrote the scan to %s\n", scan_path.c_str());
+  }
 
   crass::CavityFilling<pcl::PointNormal> fill;
   fill.setInputCloud(scene.cut);

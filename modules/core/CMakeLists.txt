@@ -10,4 +10,5 @@ crass_add_module(core
     src/average_minimum_distance.cpp
     src/privileged_nearest.cpp
     src/patch_sampling.cpp
+    src/spanning_tree.cpp
   PUBLIC_DEPS Eigen3::Eigen)

@@ -7,4 +7,5 @@ crass_add_module(filters
     src/cavity_filling.cpp
     src/plane_fit_smoothing.cpp
     src/min_distance_simplification.cpp
+    src/normal_estimation.cpp
   PUBLIC_DEPS crass::core pcl_common pcl_kdtree pcl_search pcl_filters OpenMP::OpenMP_CXX)

@@ -1,5 +1,6 @@
 #include <crass/io/atomic_file.h>
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 
@@ -12,9 +13,12 @@ writeFileAtomically(const std::string& path, const std::function<void(std::ostre
 {
   namespace fs = std::filesystem;
   const fs::path target(path);
-  // Same directory, so the rename is atomic; the pid keeps parallel writers apart.
+  // Same directory, so the rename is atomic; the pid and a per-process counter keep
+  // parallel writers (processes or threads) apart.
+  static std::atomic<unsigned long> serial{0};
   const fs::path temporary =
-      target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()));
+      target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()) +
+                              "." + std::to_string(serial++));
   std::error_code ignored;
   try {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);

@@ -148,6 +148,14 @@ public:
     search_ = search;
   }
 
+  /// Called after each cavity is fitted, with the number done and the total (from
+  /// one thread at a time, in no particular cavity order).
+  void
+  setProgressCallback(std::function<void(std::size_t done, std::size_t total)> callback)
+  {
+    progress_ = std::move(callback);
+  }
+
   /// Threads for selection and fitting; 0 uses all cores. The output does not depend
   /// on it.
   void
@@ -229,6 +237,7 @@ private:
   double resolved_amd_ = 0.0;
   std::optional<std::vector<Cavity>> given_cavities_;
   PatchOverride patch_override_;
+  std::function<void(std::size_t, std::size_t)> progress_;
   SearchPtr search_;
   unsigned int threads_ = 0;
 

@@ -329,9 +329,15 @@ CavityFilling<PointT>::applyFilter(PointCloud& output)
   const int count = static_cast<int>(cavities_.size());
   // Each cavity is independent; results land in their own slot, so the output does
   // not depend on the thread count.
+  std::size_t done = 0;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(resolveThreads(threads_))
-  for (int c = 0; c < count; ++c)
+  for (int c = 0; c < count; ++c) {
     fills[static_cast<std::size_t>(c)] = fillCavity(cavities_[static_cast<std::size_t>(c)], *search, resolved_amd_);
+    if (progress_) {
+#pragma omp critical(crass_cavity_filling_progress)
+      progress_(++done, cavities_.size());
+    }
+  }
 
   std::size_t added = 0;
   for (const Fill& f : fills)

@@ -1,0 +1,52 @@
+# Paper Table 6: the values used for the model of a human body (an 8-directional SLI
+# scan at about 1 mm spacing). Lengths in AMD, so the file also fits scans in metres.
+# Run: crass run config/human_body.yaml scans/*.ply
+
+amd:
+  sample_size: 5000            # the paper estimates the AMD on 5000 random points
+  seed: 5489
+
+pipeline:
+  - stage: normals             # only for files without normals
+    when: missing
+    radius: 2.5 amd
+    orientation: outward       # full body scans are closed surfaces
+
+  - stage: boundary_selection
+    distance_radius: 1.5 amd   # r_dist (Table 6: 1.5 AMD; reference 1.25-1.75)
+    distance_threshold: 0.3 amd  # eps_dist (Table 6 leaves it blank; reference 0.2-0.6;
+                                 # 0.3 keeps rims complete, see docs/parameters.md)
+    angle_radius: 1.5 amd      # r_ang (Table 6: 1.5 AMD; reference 1.25-1.75)
+    wedge_angle_threshold: 0.48 pi  # eps_bangle (Table 6: 0.48 pi; reference 0.4-0.9 pi)
+
+  - stage: fill
+    max_extension_distance: 10 amd     # d_maxExtnd (Table 6: 10 AMD; reference > 2.95)
+    forbidden_direction_angle: 0.048 pi  # phi_forbidDir (Table 6: 0.048 pi; reference 0-0.17 pi)
+    absorb_distance: 2 amd             # crass: rim strip points joining their cavity
+    min_cavity_points: 10              # crass: smaller boundary groups are noise
+    max_cavity_diameter: 150 amd       # crass gate: 15 cm at 1 mm, larger than any armpit
+    max_boundary_normal_angle: 80 deg  # crass gate: the rim must be a height field
+    min_empty_fraction: 0.1            # crass gate: the outline must enclose a hole
+    degree: [2, 2]                     # N, M (Table 6: 2 or 3; 3 follows muscles better
+                                       # but overshoots more, paper Sec. 5.2.3)
+    boundary_weight: 1.5               # mu_b (Table 6)
+    surrounding_weight: 1.0            # mu_r (Table 6)
+    uv_margin: 0.1                     # the bounding rectangle enlarged by 10 % (Sec. 3.7)
+    sampling_step: 1 amd               # patch samples at the scan's own spacing
+
+  # Post-processing (paper Sec. 3.8), as the paper used it for the figures: blend the
+  # patches into the scan and even out the density near them. It moves measured
+  # points near the patches; remove these two stages for measurement work.
+  - stage: smoothing
+    radius: 1.5 amd            # r_postSmooth
+    near_patches: 3 amd        # only the patches and the scan within 3 AMD of them
+  - stage: simplification
+    min_distance: 0.5 amd      # d_postSimpl, below 1 AMD so no measured point is lost
+    patches_only: true
+
+cavities: []                   # per-cavity overrides, e.g. - {id: 12, degree: [3, 3]}
+
+outputs:
+  cloud: "{stem}_filled.ply"
+  report: "{stem}_report.json"
+  maps: ""

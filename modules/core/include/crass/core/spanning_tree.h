@@ -1,0 +1,62 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace crass {
+
+/// An undirected weighted graph in compressed sparse row form: the neighbours of
+/// vertex v are `targets[offsets[v] .. offsets[v + 1])`, with their edge weights at the
+/// same positions of `weights`. Every edge is stored in both directions, with the same
+/// weight both ways.
+struct WeightedGraph {
+  /// vertexCount() + 1 entries, non-decreasing, first 0, last targets.size().
+  std::vector<std::size_t> offsets;
+  std::vector<std::int32_t> targets;
+  std::vector<float> weights;
+
+  std::size_t
+  vertexCount() const
+  {
+    return offsets.empty() ? 0 : offsets.size() - 1;
+  }
+};
+
+/// The undirected graph of a neighbour table: `neighbours` holds `k` entries per
+/// vertex (vertices * k in all, row v = the neighbours of v), each a vertex index or
+/// -1 for none. Every entry becomes an edge in both directions; duplicates (u listed by
+/// v and v by u) are merged, self loops and -1 entries dropped. Each vertex's
+/// neighbours come in ascending order. Weights are set to 0, for the caller to fill.
+WeightedGraph
+symmetricGraph(std::size_t vertices, const std::vector<std::int32_t>& neighbours, std::size_t k);
+
+/// A spanning forest: one tree per connected component.
+struct SpanningForest {
+  /// Per vertex, its parent in the tree, -1 for the roots.
+  std::vector<std::int32_t> parent;
+  /// Every vertex once, each after its parent (the order the trees grew in), the
+  /// components one after the other.
+  std::vector<std::int32_t> order;
+  /// Per vertex, its component: 0, 1, ... in the order of the components' roots.
+  std::vector<std::int32_t> component;
+  /// Number of components (isolated vertices count as components of their own).
+  std::size_t components = 0;
+};
+
+/// Minimum spanning forest by Prim's algorithm with a binary heap, O(E log E). The
+/// root of each component is its lowest-index vertex. Edges are compared by weight,
+/// then by their lower, then their higher end vertex, a strict total order: the forest
+/// is unique, and so does not depend on the roots or on the order of the adjacency
+/// lists. NaN weights count as +infinity.
+///
+/// \code
+/// crass::WeightedGraph g = crass::symmetricGraph(n, knn_table, 8);
+/// for (std::size_t e = 0; e < g.targets.size(); ++e) g.weights[e] = ...;
+/// const crass::SpanningForest f = crass::minimumSpanningForest(g);
+/// for (std::int32_t v : f.order) if (f.parent[v] >= 0) ... // parents first
+/// \endcode
+SpanningForest
+minimumSpanningForest(const WeightedGraph& graph);
+
+} // namespace crass

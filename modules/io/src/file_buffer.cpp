@@ -1,0 +1,58 @@
+#include "file_buffer.h"
+
+#include <crass/io/atomic_file.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace crass::detail {
+
+namespace {
+
+// Closes the descriptor on every path out of the constructor.
+struct Descriptor {
+  int fd;
+  ~Descriptor()
+  {
+    if (fd >= 0)
+      ::close(fd);
+  }
+};
+
+} // namespace
+
+FileBuffer::FileBuffer(const std::string& path)
+{
+  Descriptor file{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
+  if (file.fd < 0)
+    throw IoError(path + ": cannot open: " + std::strerror(errno));
+  struct stat info {};
+  if (::fstat(file.fd, &info) != 0)
+    throw IoError(path + ": cannot stat: " + std::strerror(errno));
+  if (S_ISDIR(info.st_mode))
+    throw IoError(path + ": is a directory, not a point cloud file");
+  if (!S_ISREG(info.st_mode))
+    throw IoError(path + ": not a regular file");
+  size_ = static_cast<std::size_t>(info.st_size);
+  // Uninitialised on purpose: every byte is overwritten by read().
+  data_.reset(new char[size_ == 0 ? 1 : size_]);
+  std::size_t done = 0;
+  while (done < size_) {
+    const ssize_t got = ::read(file.fd, data_.get() + done, size_ - done);
+    if (got < 0) {
+      if (errno == EINTR)
+        continue;
+      throw IoError(path + ": read failed: " + std::strerror(errno));
+    }
+    if (got == 0) // the file shrank while we read it
+      break;
+    done += static_cast<std::size_t>(got);
+  }
+  size_ = done;
+}
+
+} // namespace crass::detail

@@ -1,0 +1,537 @@
+#include "file_buffer.h"
+#include "point_fields.h"
+#include "scalar_type.h"
+#include "text_scan.h"
+
+#include <crass/io/atomic_file.h>
+#include <crass/io/ply_reader.h>
+
+#include <algorithm>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace crass {
+
+namespace {
+
+using detail::BinarySlot;
+using detail::Field;
+using detail::LineCursor;
+using detail::Point;
+using detail::ScalarType;
+using detail::Tokens;
+
+enum class Encoding { Ascii, BinaryLittle, BinaryBig };
+
+struct PlyProperty {
+  std::string name;
+  bool is_list = false;
+  ScalarType type = ScalarType::Float32; // the item type of a list
+  ScalarType count_type = ScalarType::UInt8;
+};
+
+struct PlyElement {
+  std::string name;
+  std::uint64_t count = 0;
+  std::vector<PlyProperty> properties;
+};
+
+struct PlyHeader {
+  Encoding encoding = Encoding::Ascii;
+  std::vector<PlyElement> elements;
+  std::size_t data_offset = 0; // first byte after the end_header line
+  std::size_t data_line = 0;   // number of the first line after end_header
+};
+
+[[noreturn]] void
+fail(const std::string& path, const std::string& what)
+{
+  throw IoError(path + ": " + what);
+}
+
+[[noreturn]] void
+failAt(const std::string& path, std::size_t line, const std::string& what)
+{
+  throw IoError(path + ": line " + std::to_string(line) + ": " + what);
+}
+
+std::optional<ScalarType>
+plyType(std::string_view name)
+{
+  if (name == "char" || name == "int8")
+    return ScalarType::Int8;
+  if (name == "uchar" || name == "uint8")
+    return ScalarType::UInt8;
+  if (name == "short" || name == "int16")
+    return ScalarType::Int16;
+  if (name == "ushort" || name == "uint16")
+    return ScalarType::UInt16;
+  if (name == "int" || name == "int32")
+    return ScalarType::Int32;
+  if (name == "uint" || name == "uint32")
+    return ScalarType::UInt32;
+  if (name == "float" || name == "float32")
+    return ScalarType::Float32;
+  if (name == "double" || name == "float64")
+    return ScalarType::Float64;
+  return std::nullopt;
+}
+
+std::optional<Field>
+plyField(std::string_view name)
+{
+  if (name == "x")
+    return Field::X;
+  if (name == "y")
+    return Field::Y;
+  if (name == "z")
+    return Field::Z;
+  if (name == "nx" || name == "normal_x")
+    return Field::NormalX;
+  if (name == "ny" || name == "normal_y")
+    return Field::NormalY;
+  if (name == "nz" || name == "normal_z")
+    return Field::NormalZ;
+  if (name == "red" || name == "r" || name == "diffuse_red")
+    return Field::Red;
+  if (name == "green" || name == "g" || name == "diffuse_green")
+    return Field::Green;
+  if (name == "blue" || name == "b" || name == "diffuse_blue")
+    return Field::Blue;
+  if (name == "alpha")
+    return Field::Alpha;
+  if (name == "curvature")
+    return Field::Curvature;
+  if (name == "cavity")
+    return Field::Cavity;
+  return std::nullopt;
+}
+
+PlyHeader
+parseHeader(std::string_view data, const std::string& path)
+{
+  if (data.empty())
+    fail(path, "empty file");
+  LineCursor lines(data);
+  std::string_view line;
+  lines.next(line);
+  {
+    Tokens tokens(line);
+    std::string_view magic;
+    if (!tokens.next(magic) || magic != "ply" || tokens.remaining() != 0)
+      fail(path, "not a PLY file (the first line is not 'ply')");
+  }
+  PlyHeader header;
+  bool have_format = false;
+  bool ended = false;
+  while (lines.next(line)) {
+    const std::size_t number = lines.lineNumber();
+    Tokens tokens(line);
+    std::string_view key;
+    if (!tokens.next(key))
+      continue;
+    if (key == "comment" || key == "obj_info")
+      continue;
+    if (key == "end_header") {
+      ended = true;
+      break;
+    }
+    if (key == "format") {
+      std::string_view encoding, version;
+      if (!tokens.next(encoding) || !tokens.next(version))
+        failAt(path, number, "format line needs an encoding and a version");
+      if (encoding == "ascii")
+        header.encoding = Encoding::Ascii;
+      else if (encoding == "binary_little_endian")
+        header.encoding = Encoding::BinaryLittle;
+      else if (encoding == "binary_big_endian")
+        header.encoding = Encoding::BinaryBig;
+      else
+        failAt(path, number, "unknown PLY encoding " + detail::quoted(encoding));
+      have_format = true;
+    }
+    else if (key == "element") {
+      std::string_view name, count;
+      PlyElement element;
+      if (!tokens.next(name) || !tokens.next(count) || !detail::parseCount(count, element.count))
+        failAt(path, number, "element line needs a name and a non-negative count");
+      element.name = std::string(name);
+      header.elements.push_back(std::move(element));
+    }
+    else if (key == "property") {
+      if (header.elements.empty())
+        failAt(path, number, "property before any element");
+      PlyProperty property;
+      std::string_view type, name;
+      if (!tokens.next(type))
+        failAt(path, number, "property line needs a type and a name");
+      if (type == "list") {
+        std::string_view count_type, item_type;
+        if (!tokens.next(count_type) || !tokens.next(item_type) || !tokens.next(name))
+          failAt(path, number, "list property needs a count type, an item type and a name");
+        const auto count = plyType(count_type);
+        const auto item = plyType(item_type);
+        if (!count || detail::isFloating(*count))
+          failAt(path, number, "bad list count type " + detail::quoted(count_type));
+        if (!item)
+          failAt(path, number, "unknown property type " + detail::quoted(item_type));
+        property.is_list = true;
+        property.count_type = *count;
+        property.type = *item;
+      }
+      else {
+        const auto scalar = plyType(type);
+        if (!scalar)
+          failAt(path, number, "unknown property type " + detail::quoted(type));
+        if (!tokens.next(name))
+          failAt(path, number, "property line needs a type and a name");
+        property.type = *scalar;
+      }
+      property.name = std::string(name);
+      header.elements.back().properties.push_back(std::move(property));
+    }
+    else {
+      failAt(path, number, "unknown PLY header keyword " + detail::quoted(key));
+    }
+  }
+  if (!ended)
+    fail(path, "the PLY header has no end_header line (truncated or not a PLY file)");
+  if (!have_format)
+    fail(path, "the PLY header has no format line");
+  header.data_offset = lines.offset();
+  header.data_line = lines.lineNumber() + 1;
+  return header;
+}
+
+/// Which vertex properties feed which point fields, and what the file therefore has.
+struct VertexLayout {
+  std::vector<std::optional<Field>> field_of; // per vertex property
+  bool has_normals = false;
+  bool has_colour = false;
+  bool has_cavity = false;
+};
+
+VertexLayout
+vertexLayout(const PlyElement& vertex, const std::string& path)
+{
+  VertexLayout layout;
+  layout.field_of.resize(vertex.properties.size());
+  bool seen[static_cast<int>(Field::Cavity) + 1] = {};
+  for (std::size_t i = 0; i < vertex.properties.size(); ++i) {
+    const PlyProperty& property = vertex.properties[i];
+    const auto field = plyField(property.name);
+    if (!field)
+      continue;
+    if (property.is_list)
+      fail(path, "vertex property '" + property.name + "' is a list, not a scalar");
+    if (seen[static_cast<int>(*field)])
+      continue; // the first of two spellings (nx, normal_x) wins
+    seen[static_cast<int>(*field)] = true;
+    layout.field_of[i] = field;
+  }
+  const auto has = [&](Field f) { return seen[static_cast<int>(f)]; };
+  for (const auto& [field, name] : {std::pair{Field::X, "x"}, {Field::Y, "y"}, {Field::Z, "z"}})
+    if (!has(field))
+      fail(path, std::string("the vertex element has no '") + name + "' property");
+  layout.has_normals = has(Field::NormalX) && has(Field::NormalY) && has(Field::NormalZ);
+  layout.has_colour = has(Field::Red) && has(Field::Green) && has(Field::Blue);
+  layout.has_cavity = has(Field::Cavity);
+  // A lone nx or red would leave half a normal or colour: drop partial sets.
+  for (auto& field : layout.field_of) {
+    if (!field)
+      continue;
+    const bool normal = *field == Field::NormalX || *field == Field::NormalY || *field == Field::NormalZ;
+    const bool colour = *field == Field::Red || *field == Field::Green || *field == Field::Blue;
+    if ((normal && !layout.has_normals) || (colour && !layout.has_colour))
+      field.reset();
+  }
+  return layout;
+}
+
+// --- binary ----------------------------------------------------------------------
+
+class BinaryData {
+public:
+  BinaryData(std::string_view data, bool swap, const std::string& path)
+  : data_(data), swap_(swap), path_(path)
+  {}
+
+  /// Bytes from `pos` to the end.
+  std::size_t
+  left(std::size_t pos) const
+  {
+    return pos <= data_.size() ? data_.size() - pos : 0;
+  }
+
+  const char*
+  at(std::size_t pos) const
+  {
+    return data_.data() + pos;
+  }
+
+  bool
+  swap() const
+  {
+    return swap_;
+  }
+
+  /// Walks one instance of an element from `pos`; returns its size in bytes.
+  std::size_t
+  instanceSize(const PlyElement& element, std::size_t pos, std::uint64_t index,
+               std::size_t* property_offsets) const
+  {
+    std::size_t size = 0;
+    for (std::size_t k = 0; k < element.properties.size(); ++k) {
+      const PlyProperty& property = element.properties[k];
+      if (property_offsets)
+        property_offsets[k] = size;
+      if (!property.is_list) {
+        size += detail::scalarSize(property.type);
+        continue;
+      }
+      const std::size_t count_size = detail::scalarSize(property.count_type);
+      if (left(pos + size) < count_size)
+        truncated(element, index);
+      long long count = 0;
+      detail::loadInteger(at(pos + size), property.count_type, swap_, count);
+      if (count < 0)
+        fail(path_, "negative list length " + std::to_string(count) + " in " + element.name + " " +
+                        std::to_string(index));
+      size += count_size;
+      const std::size_t item = detail::scalarSize(property.type);
+      if (static_cast<unsigned long long>(count) > left(pos + size) / item)
+        truncated(element, index);
+      size += static_cast<std::size_t>(count) * item;
+    }
+    if (left(pos) < size)
+      truncated(element, index);
+    return size;
+  }
+
+  /// Skips a whole element from `pos`; returns the position after it.
+  std::size_t
+  skip(const PlyElement& element, std::size_t pos) const
+  {
+    if (const std::size_t fixed = fixedSize(element)) {
+      if (element.count > left(pos) / fixed)
+        truncated(element, left(pos) / fixed);
+      return pos + static_cast<std::size_t>(element.count) * fixed;
+    }
+    for (std::uint64_t i = 0; i < element.count; ++i)
+      pos += instanceSize(element, pos, i, nullptr);
+    return pos;
+  }
+
+  /// The record size of an element without list properties, else 0.
+  static std::size_t
+  fixedSize(const PlyElement& element)
+  {
+    std::size_t size = 0;
+    for (const PlyProperty& property : element.properties) {
+      if (property.is_list)
+        return 0;
+      size += detail::scalarSize(property.type);
+    }
+    return size;
+  }
+
+  [[noreturn]] void
+  truncated(const PlyElement& element, std::uint64_t index) const
+  {
+    fail(path_, "truncated: the data ends in " + element.name + " " + std::to_string(index) + " of " +
+                    std::to_string(element.count) + " (the file has " + std::to_string(data_.size()) +
+                    " bytes)");
+  }
+
+private:
+  std::string_view data_;
+  bool swap_;
+  const std::string& path_;
+};
+
+void
+readBinaryVertices(const BinaryData& data, std::size_t pos, const PlyElement& vertex,
+                   const VertexLayout& layout, LoadedCloud& out, const std::string& path)
+{
+  std::vector<BinarySlot> slots;
+  std::vector<std::size_t> slot_property;
+  std::size_t offset = 0;
+  for (std::size_t k = 0; k < vertex.properties.size(); ++k) {
+    if (layout.field_of[k]) {
+      slots.push_back({*layout.field_of[k], vertex.properties[k].type, offset});
+      slot_property.push_back(k);
+    }
+    offset += detail::scalarSize(vertex.properties[k].type); // only used when fixed
+  }
+  const std::size_t fixed = BinaryData::fixedSize(vertex);
+  if (fixed != 0 && vertex.count > data.left(pos) / fixed)
+    fail(path, "truncated: the header declares " + std::to_string(vertex.count) + " vertices of " +
+                   std::to_string(fixed) + " bytes, but only " + std::to_string(data.left(pos)) +
+                   " bytes follow it");
+  const std::size_t count = static_cast<std::size_t>(vertex.count);
+  auto& points = out.cloud->points;
+  points.reserve(fixed != 0 ? count : std::min<std::size_t>(count, data.left(pos)));
+  if (layout.has_cavity)
+    out.cavity.reserve(points.capacity());
+  const Point start = detail::defaultPoint();
+  const bool swap = data.swap();
+  std::vector<std::size_t> property_offsets(vertex.properties.size());
+  for (std::size_t i = 0; i < count; ++i) {
+    const char* record = data.at(pos);
+    if (fixed != 0) {
+      pos += fixed;
+    }
+    else {
+      pos += data.instanceSize(vertex, pos, i, property_offsets.data());
+      for (std::size_t s = 0; s < slots.size(); ++s)
+        slots[s].offset = property_offsets[slot_property[s]];
+    }
+    Point p = start;
+    int cavity = 0;
+    for (const BinarySlot& slot : slots)
+      if (!detail::decodeBinary(record, slot, swap, p, cavity))
+        fail(path, "vertex " + std::to_string(i) + ": the cavity value is not an integer that fits an int");
+    points.push_back(p);
+    if (layout.has_cavity)
+      out.cavity.push_back(cavity);
+  }
+}
+
+// --- ascii -----------------------------------------------------------------------
+
+class AsciiData {
+public:
+  AsciiData(std::string_view text, std::size_t first_line, const std::string& path)
+  : lines_(text, first_line), path_(path)
+  {}
+
+  /// The next non-blank line; fails naming the element when the text ends.
+  std::string_view
+  next(const PlyElement& element, std::uint64_t index)
+  {
+    std::string_view line;
+    while (lines_.next(line))
+      if (!detail::isBlankLine(line))
+        return line;
+    fail(path_, "unexpected end of file: " + element.name + " " + std::to_string(index) + " of " +
+                    std::to_string(element.count) + " is missing");
+  }
+
+  /// Fails when anything but blank lines is left.
+  void
+  expectEnd(const PlyElement& last)
+  {
+    std::string_view line;
+    while (lines_.next(line))
+      if (!detail::isBlankLine(line))
+        failAt(path_, lines_.lineNumber(), "data after the last element (the header declares " +
+                                               std::to_string(last.count) + " " + last.name + ")");
+  }
+
+  std::size_t
+  lineNumber() const
+  {
+    return lines_.lineNumber();
+  }
+
+private:
+  LineCursor lines_;
+  const std::string& path_;
+};
+
+void
+readAsciiVertices(AsciiData& text, const PlyElement& vertex, const VertexLayout& layout,
+                  LoadedCloud& out, std::size_t bytes_left, const std::string& path)
+{
+  auto& points = out.cloud->points;
+  // Each vertex takes at least two characters, so a lying count cannot reserve more.
+  points.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(vertex.count, bytes_left / 2 + 1)));
+  const Point start = detail::defaultPoint();
+  for (std::uint64_t i = 0; i < vertex.count; ++i) {
+    Tokens tokens(text.next(vertex, i));
+    const std::size_t line = text.lineNumber();
+    Point p = start;
+    int cavity = 0;
+    std::string_view token;
+    for (std::size_t k = 0; k < vertex.properties.size(); ++k) {
+      const PlyProperty& property = vertex.properties[k];
+      if (!tokens.next(token))
+        failAt(path, line, "vertex " + std::to_string(i) + " has fewer values than the header's " +
+                               std::to_string(vertex.properties.size()) + " properties");
+      if (property.is_list) {
+        std::uint64_t length = 0;
+        if (!detail::parseCount(token, length))
+          failAt(path, line, "bad list length " + detail::quoted(token) + " for property '" +
+                                 property.name + "'");
+        for (std::uint64_t j = 0; j < length; ++j)
+          if (!tokens.next(token))
+            failAt(path, line, "list '" + property.name + "' is shorter than its length");
+        continue;
+      }
+      if (layout.field_of[k] && !detail::decodeText(token, *layout.field_of[k], property.type, p, cavity))
+        failAt(path, line, "bad value " + detail::quoted(token) + " for property '" + property.name + "'");
+    }
+    if (tokens.next(token))
+      failAt(path, line, "vertex " + std::to_string(i) + " has more values than the header's " +
+                             std::to_string(vertex.properties.size()) + " properties");
+    points.push_back(p);
+    if (layout.has_cavity)
+      out.cavity.push_back(cavity);
+  }
+}
+
+LoadedCloud
+readPly(const std::string& path)
+{
+  const detail::FileBuffer file(path);
+  const std::string_view data = file.view();
+  const PlyHeader header = parseHeader(data, path);
+
+  const auto vertex_it = std::find_if(header.elements.begin(), header.elements.end(),
+                                      [](const PlyElement& e) { return e.name == "vertex"; });
+  if (vertex_it == header.elements.end())
+    fail(path, "the PLY header has no vertex element");
+  const std::size_t vertex_index = static_cast<std::size_t>(vertex_it - header.elements.begin());
+  const PlyElement& vertex = *vertex_it;
+  const VertexLayout layout = vertexLayout(vertex, path);
+
+  LoadedCloud out;
+  out.cloud.reset(new pcl::PointCloud<Point>);
+  out.has_normals = layout.has_normals;
+  out.has_colour = layout.has_colour;
+
+  if (header.encoding == Encoding::Ascii) {
+    out.format = "ply ascii";
+    AsciiData text(data.substr(header.data_offset), header.data_line, path);
+    for (std::size_t e = 0; e < vertex_index; ++e)
+      for (std::uint64_t i = 0; i < header.elements[e].count; ++i)
+        text.next(header.elements[e], i);
+    readAsciiVertices(text, vertex, layout, out, data.size() - header.data_offset, path);
+    if (vertex_index + 1 == header.elements.size())
+      text.expectEnd(vertex);
+  }
+  else {
+    const bool little = header.encoding == Encoding::BinaryLittle;
+    out.format = little ? "ply binary_little_endian" : "ply binary_big_endian";
+    const BinaryData binary(data, little != detail::host_is_little_endian, path);
+    std::size_t pos = header.data_offset;
+    for (std::size_t e = 0; e < vertex_index; ++e)
+      pos = binary.skip(header.elements[e], pos);
+    // Elements after the vertices are not needed: reading stops here.
+    readBinaryVertices(binary, pos, vertex, layout, out, path);
+  }
+  detail::finishCloud(*out.cloud, static_cast<std::uint32_t>(out.cloud->size()), 1);
+  return out;
+}
+
+} // namespace
+
+LoadedCloud
+loadPly(const std::string& path)
+{
+  return detail::guarded(path, [&] { return readPly(path); });
+}
+
+} // namespace crass

@@ -1,0 +1,257 @@
+#pragma once
+
+#include "scalar_type.h"
+#include "text_scan.h"
+
+#include <crass/io/atomic_file.h>
+#include <crass/io/loaded_cloud.h>
+
+#include <pcl/point_types.h>
+
+#include <climits>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <new>
+#include <string>
+#include <string_view>
+
+namespace crass::detail {
+
+using Point = pcl::PointXYZRGBNormal;
+
+/// A point field that a file can fill; everything else in a file is skipped.
+enum class Field : std::uint8_t {
+  X,
+  Y,
+  Z,
+  NormalX,
+  NormalY,
+  NormalZ,
+  Curvature,
+  Red,
+  Green,
+  Blue,
+  Alpha,
+  PackedRgb,  // PCD `rgb`: 0x00RRGGBB in a 4-byte word, alpha ignored
+  PackedRgba, // PCD `rgba`: 0xAARRGGBB
+  Cavity
+};
+
+/// The point a reader starts from: the values of the fields a file does not have.
+inline Point
+defaultPoint()
+{
+  Point p;
+  p.x = p.y = p.z = 0.0f;
+  p.normal_x = p.normal_y = p.normal_z = std::numeric_limits<float>::quiet_NaN();
+  p.curvature = 0.0f;
+  p.r = p.g = p.b = 255;
+  p.a = 255;
+  return p;
+}
+
+/// A colour channel from a stored value: floating types are 0-1, integers 0-255;
+/// both are clamped (NaN gives 0).
+inline std::uint8_t
+colourChannel(double value, bool floating)
+{
+  if (floating)
+    value *= 255.0;
+  if (!(value > 0.0))
+    return 0;
+  if (value >= 255.0)
+    return 255;
+  return static_cast<std::uint8_t>(std::lround(value));
+}
+
+inline void
+setPacked(Point& p, std::uint32_t packed, bool with_alpha)
+{
+  p.r = static_cast<std::uint8_t>(packed >> 16);
+  p.g = static_cast<std::uint8_t>(packed >> 8);
+  p.b = static_cast<std::uint8_t>(packed);
+  p.a = with_alpha ? static_cast<std::uint8_t>(packed >> 24) : 255;
+}
+
+inline bool
+fitsInt(long long value)
+{
+  return value >= INT_MIN && value <= INT_MAX;
+}
+
+/// Where one wanted field sits in a binary record.
+struct BinarySlot {
+  Field field;
+  ScalarType type;
+  std::size_t offset;
+};
+
+/// Decodes one field of a binary record into `p` (or `cavity`); false only when a
+/// cavity value is not an integer that fits an int.
+inline bool
+decodeBinary(const char* record, const BinarySlot& slot, bool swap, Point& p, int& cavity)
+{
+  const char* at = record + slot.offset;
+  switch (slot.field) {
+  case Field::X:
+    p.x = loadFloat(at, slot.type, swap);
+    return true;
+  case Field::Y:
+    p.y = loadFloat(at, slot.type, swap);
+    return true;
+  case Field::Z:
+    p.z = loadFloat(at, slot.type, swap);
+    return true;
+  case Field::NormalX:
+    p.normal_x = loadFloat(at, slot.type, swap);
+    return true;
+  case Field::NormalY:
+    p.normal_y = loadFloat(at, slot.type, swap);
+    return true;
+  case Field::NormalZ:
+    p.normal_z = loadFloat(at, slot.type, swap);
+    return true;
+  case Field::Curvature:
+    p.curvature = loadFloat(at, slot.type, swap);
+    return true;
+  case Field::Red:
+    p.r = slot.type == ScalarType::UInt8
+              ? static_cast<std::uint8_t>(*at)
+              : colourChannel(loadDouble(at, slot.type, swap), isFloating(slot.type));
+    return true;
+  case Field::Green:
+    p.g = slot.type == ScalarType::UInt8
+              ? static_cast<std::uint8_t>(*at)
+              : colourChannel(loadDouble(at, slot.type, swap), isFloating(slot.type));
+    return true;
+  case Field::Blue:
+    p.b = slot.type == ScalarType::UInt8
+              ? static_cast<std::uint8_t>(*at)
+              : colourChannel(loadDouble(at, slot.type, swap), isFloating(slot.type));
+    return true;
+  case Field::Alpha:
+    p.a = slot.type == ScalarType::UInt8
+              ? static_cast<std::uint8_t>(*at)
+              : colourChannel(loadDouble(at, slot.type, swap), isFloating(slot.type));
+    return true;
+  case Field::PackedRgb:
+  case Field::PackedRgba:
+    setPacked(p, loadRaw<std::uint32_t>(at, swap), slot.field == Field::PackedRgba);
+    return true;
+  case Field::Cavity: {
+    long long value = 0;
+    if (!loadInteger(at, slot.type, swap, value) || !fitsInt(value))
+      return false;
+    cavity = static_cast<int>(value);
+    return true;
+  }
+  }
+  return true;
+}
+
+/// Decodes one text token into `p` (or `cavity`); false when it is not a number of
+/// the right kind.
+inline bool
+decodeText(std::string_view token, Field field, ScalarType type, Point& p, int& cavity)
+{
+  switch (field) {
+  case Field::X:
+    return parseNumber(token, p.x);
+  case Field::Y:
+    return parseNumber(token, p.y);
+  case Field::Z:
+    return parseNumber(token, p.z);
+  case Field::NormalX:
+    return parseNumber(token, p.normal_x);
+  case Field::NormalY:
+    return parseNumber(token, p.normal_y);
+  case Field::NormalZ:
+    return parseNumber(token, p.normal_z);
+  case Field::Curvature:
+    return parseNumber(token, p.curvature);
+  case Field::Red:
+  case Field::Green:
+  case Field::Blue:
+  case Field::Alpha: {
+    double value = 0.0;
+    if (!parseNumber(token, value))
+      return false;
+    const std::uint8_t channel = colourChannel(value, isFloating(type));
+    (field == Field::Red ? p.r : field == Field::Green ? p.g : field == Field::Blue ? p.b : p.a) =
+        channel;
+    return true;
+  }
+  case Field::PackedRgb:
+  case Field::PackedRgba: {
+    // PCL writes the packed word as an unsigned integer even for TYPE F (many opaque
+    // colours are NaN as floats); older writers printed the float whose bits it is.
+    std::uint64_t word = 0;
+    if (parseCount(token, word) && word <= UINT32_MAX) {
+      setPacked(p, static_cast<std::uint32_t>(word), field == Field::PackedRgba);
+      return true;
+    }
+    long long negative = 0;
+    if (!isFloating(type) && parseNumber(token, negative) && negative >= INT32_MIN && negative < 0) {
+      setPacked(p, static_cast<std::uint32_t>(negative), field == Field::PackedRgba);
+      return true;
+    }
+    float bits = 0.0f;
+    if (!isFloating(type) || !parseNumber(token, bits))
+      return false;
+    std::uint32_t packed = 0;
+    std::memcpy(&packed, &bits, 4);
+    setPacked(p, packed, field == Field::PackedRgba);
+    return true;
+  }
+  case Field::Cavity: {
+    long long value = 0;
+    if (!parseNumber(token, value) || !fitsInt(value))
+      return false;
+    cavity = static_cast<int>(value);
+    return true;
+  }
+  }
+  return true;
+}
+
+/// Sets the organisation and `is_dense` once all points are in.
+inline void
+finishCloud(pcl::PointCloud<Point>& cloud, std::uint32_t width, std::uint32_t height)
+{
+  cloud.width = width;
+  cloud.height = height;
+  bool dense = true;
+  for (const Point& p : cloud.points)
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+      dense = false;
+      break;
+    }
+  cloud.is_dense = dense;
+}
+
+/// Runs a reader or writer so that only IoError leaves it: allocation failures and
+/// any other standard exception become an IoError naming the file.
+template <typename Function>
+inline auto
+guarded(const std::string& path, Function&& function) -> decltype(function())
+{
+  try {
+    return function();
+  }
+  catch (const IoError&) {
+    throw;
+  }
+  catch (const std::bad_alloc&) {
+    throw IoError(path + ": out of memory");
+  }
+  catch (const std::exception& error) {
+    throw IoError(path + ": " + error.what());
+  }
+  catch (...) {
+    throw IoError(path + ": unexpected error");
+  }
+}
+
+} // namespace crass::detail

@@ -1,0 +1,56 @@
+#pragma once
+
+#include <crass/pipeline/config.h>
+#include <crass/pipeline/run_state.h>
+
+#include <map>
+#include <string>
+
+namespace crass {
+
+/// Per-run options that are not part of the configuration.
+struct RunOptions {
+  /// Threads inside the scan's stages; 0 uses all cores.
+  unsigned threads = 0;
+  ProgressCallback progress;
+  /// Called when a stage (load, amd, each configured stage, save) has finished.
+  std::function<void(const std::string& stage, double seconds)> stage_finished;
+  /// Explicit output paths (empty: the config's `outputs` patterns).
+  std::string cloud_path;
+  std::string report_path;
+};
+
+/// What happened to one scan.
+struct ScanSummary {
+  std::string input;
+  bool ok = false;
+  /// One line: what went wrong (empty when ok).
+  std::string error;
+  std::string cloud_path, report_path, maps_path;
+  std::size_t input_points = 0, non_finite = 0, output_points = 0, added = 0;
+  std::size_t cavities = 0, filled = 0;
+  /// Skipped cavities by reason ("open", "too_large", ...).
+  std::map<std::string, std::size_t> skipped;
+  double amd = 0.0;
+  double seconds = 0.0;
+  bool normals_estimated = false;
+};
+
+/// Loads `input`, runs the configured stages and writes the filled cloud, the run
+/// report and (when configured) the maps. Never throws: failures are in the
+/// summary, and a failed run leaves no output file behind (outputs are written
+/// atomically, and only after every stage succeeded). An output path equal to the
+/// input is refused.
+ScanSummary
+runScan(const PipelineConfig& config, const std::string& input, const RunOptions& options = RunOptions());
+
+/// Expands {stem}, {name}, {ext} and {dir} of an output pattern for `input`.
+std::string
+expandOutputPattern(const std::string& pattern, const std::string& input);
+
+/// Every stage key of `config` resolved for a cloud with this AMD (the report's
+/// `parameters`, and `crass amd`).
+Json
+resolvedParameters(const PipelineConfig& config, double amd);
+
+} // namespace crass

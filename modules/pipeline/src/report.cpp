@@ -1,0 +1,103 @@
+#include "report.h"
+
+#include <crass/filters/cavity.h>
+
+namespace crass::detail {
+
+namespace {
+Json
+vector3(const Eigen::Vector3d& v)
+{
+  Json a = Json::array();
+  for (int k = 0; k < 3; ++k)
+    a.push(Json::number(v(k)));
+  return a;
+}
+} // namespace
+
+Json
+buildReport(const ReportInput& in)
+{
+  const RunState& state = *in.state;
+  const ScanSummary& s = *in.summary;
+  Json report = Json::object();
+  report.set("crass_version", Json::string(CRASS_VERSION_STRING));
+  report.set("config", Json::string(in.config->file));
+
+  Json input = Json::object();
+  input.set("path", Json::string(s.input));
+  input.set("format", Json::string(in.format));
+  input.set("points", Json::number(double(s.input_points)));
+  input.set("non_finite_dropped", Json::number(double(s.non_finite)));
+  input.set("normals", Json::string(in.normals_source));
+  report.set("input", input);
+
+  Json amd = Json::object();
+  amd.set("value", Json::number(s.amd));
+  amd.set("source", Json::string(in.config->amd.value ? "config" : "estimated"));
+  amd.set("sample_size", Json::number(double(in.config->amd.sample_size)));
+  amd.set("seed", Json::number(double(in.config->amd.seed)));
+  report.set("amd", amd);
+
+  report.set("parameters", resolvedParameters(*in.config, s.amd));
+  Json overrides = Json::array();
+  for (const CavityOverride& o : in.config->cavities)
+    overrides.push(Json::string(o.where));
+  report.set("cavity_overrides", overrides);
+
+  Json timings = Json::object();
+  double total = 0.0;
+  for (const auto& [stage, seconds] : state.timings) {
+    timings.set(stage, Json::number(seconds));
+    total += seconds;
+  }
+  timings.set("total", Json::number(total));
+  report.set("timings_s", timings);
+
+  Json output = Json::object();
+  output.set("cloud", Json::string(s.cloud_path));
+  output.set("points", Json::number(double(s.output_points)));
+  output.set("points_added", Json::number(double(s.added)));
+  if (!s.maps_path.empty())
+    output.set("maps", Json::string(s.maps_path));
+  report.set("output", output);
+
+  Json summary = Json::object();
+  summary.set("cavities", Json::number(double(s.cavities)));
+  summary.set("filled", Json::number(double(s.filled)));
+  Json skipped = Json::object();
+  for (const auto& [reason, count] : s.skipped)
+    skipped.set(reason, Json::number(double(count)));
+  summary.set("skipped", skipped);
+  report.set("summary", summary);
+
+  Json cavities = Json::array();
+  for (const CavityReport& c : state.cavities) {
+    Json row = Json::object();
+    row.set("id", Json::number(c.id));
+    row.set("status", Json::string(toString(c.status)));
+    if (!c.detail.empty())
+      row.set("detail", Json::string(c.detail));
+    row.set("boundary_points", Json::number(double(c.boundary_points)));
+    row.set("closed", Json::boolean(c.closed));
+    row.set("diameter", Json::number(c.diameter));
+    row.set("diameter_amd", Json::number(s.amd > 0 ? c.diameter / s.amd : 0.0));
+    row.set("centroid", vector3(c.centroid));
+    Json degree = Json::array();
+    degree.push(Json::number(c.degree_u));
+    degree.push(Json::number(c.degree_v));
+    row.set("degree", degree);
+    row.set("rms_residual_amd", Json::number(c.rms_residual_amd));
+    row.set("points_added", Json::number(double(c.points_added)));
+    cavities.push(row);
+  }
+  report.set("cavities", cavities);
+
+  Json notes = Json::array();
+  for (const std::string& n : state.notes)
+    notes.push(Json::string(n));
+  report.set("notes", notes);
+  return report;
+}
+
+} // namespace crass::detail

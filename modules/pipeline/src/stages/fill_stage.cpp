@@ -1,0 +1,120 @@
+#include "stages.h"
+
+#include <crass/filters/cavity_extraction.h>
+#include <crass/filters/cavity_filling.h>
+#include <crass/pipeline/cavity_override.h>
+
+namespace crass::stages {
+
+std::vector<KeySpec>
+patchKeys()
+{
+  return {{"degree", KeyType::Degree, "[2, 2]", "N, M: Bezier degrees, 1-6 (paper: 2 or 3)"},
+          {"boundary_weight", KeyType::Number, "1.5", "mu_b: weight of the boundary points"},
+          {"surrounding_weight", KeyType::Number, "1.0", "mu_r: weight of the surrounding points"},
+          {"uv_margin", KeyType::Number, "0.1", "enlargement of the bounding rectangle (paper: 10 %)"},
+          {"sampling_step", KeyType::Length, "1 amd", "spacing of the patch samples"}};
+}
+
+namespace {
+
+CavityFillingParameters
+fillParameters(const StageConfig& c)
+{
+  CavityFillingParameters p;
+  p.extraction.max_extension_distance = c.length("max_extension_distance");
+  p.extraction.forbidden_direction_angle = c.number("forbidden_direction_angle");
+  p.extraction.absorb_distance = c.length("absorb_distance");
+  p.extraction.min_cavity_points = static_cast<std::size_t>(c.number("min_cavity_points"));
+  p.patch.degree_u = c.get("degree").degree[0];
+  p.patch.degree_v = c.get("degree").degree[1];
+  p.patch.boundary_weight = c.number("boundary_weight");
+  p.patch.surrounding_weight = c.number("surrounding_weight");
+  p.patch.uv_margin = c.number("uv_margin");
+  p.patch.sampling_step = c.length("sampling_step");
+  p.max_cavity_diameter = c.length("max_cavity_diameter");
+  p.max_boundary_normal_angle = c.number("max_boundary_normal_angle");
+  p.min_empty_fraction = c.number("min_empty_fraction");
+  return p;
+}
+
+/// Cavity extraction and filling (paper Sec. 3.6, 3.7). Uses the boundary of a
+/// preceding boundary_selection stage, or runs the selection at its defaults.
+class FillStage : public Stage {
+public:
+  explicit FillStage(const StageConfig& config) : parameters_(fillParameters(config)) {}
+
+  void
+  run(RunState& state) const override
+  {
+    CavityFilling<PipelinePoint> fill;
+    fill.setParameters(parameters_);
+    fill.setAmd(state.amd);
+    fill.setNumberOfThreads(state.threads);
+    fill.setInputCloud(state.cloud);
+    fill.setProgressCallback([&state](std::size_t done, std::size_t total) {
+      reportProgress(state, "fill", total ? double(done) / double(total) : 1.0);
+    });
+    if (state.boundary_current) {
+      CavityExtraction<PipelinePoint> extraction;
+      extraction.setParameters(parameters_.extraction);
+      extraction.setAmd(state.amd);
+      extraction.setNumberOfThreads(state.threads);
+      extraction.setInputCloud(state.cloud);
+      extraction.setIndices(std::make_shared<const pcl::Indices>(state.boundary));
+      std::vector<Cavity> cavities;
+      extraction.extract(cavities);
+      fill.setCavities(cavities);
+    }
+    const std::vector<CavityOverride>* overrides = &state.overrides;
+    const double amd = state.amd;
+    fill.setPatchOverride([overrides, amd](const Cavity& cavity, const Eigen::Vector3d& centroid,
+                                           PatchParameters& patch) {
+      for (const CavityOverride& o : *overrides) // later entries win
+        if (o.selects(cavity, centroid, amd))
+          o.apply(patch, amd);
+    });
+
+    const std::size_t before = state.cloud->size();
+    auto out = std::make_shared<PipelineCloud>();
+    fill.filter(*out);
+    if (!state.boundary_current) {
+      state.wedge_angles = fill.getWedgeAngles();
+      state.centroid_offsets = fill.getCentroidOffsets();
+      state.boundary = fill.getBoundaryIndices();
+      state.maps_cloud = state.cloud;
+    }
+    state.cavity_sets = fill.getCavities();
+    state.labels.resize(before, -1);
+    const auto& labels = fill.getCavityLabels();
+    state.labels.insert(state.labels.end(), labels.begin() + static_cast<std::ptrdiff_t>(before), labels.end());
+    state.cloud = out;
+    state.cavities = fill.getReport();
+    state.boundary_current = false;
+  }
+
+private:
+  CavityFillingParameters parameters_;
+};
+
+} // namespace
+
+StageInfo
+fill()
+{
+  std::vector<KeySpec> keys{
+      {"max_extension_distance", KeyType::Length, "10 amd", "d_maxExtnd; reference > 2.95 amd"},
+      {"forbidden_direction_angle", KeyType::Angle, "0.048 pi", "phi_forbidDir; reference 0-0.17 pi"},
+      {"absorb_distance", KeyType::Length, "2 amd", "boundary strip points this close join the cavity"},
+      {"min_cavity_points", KeyType::Integer, "10", "smaller cavities are dropped as noise"},
+      {"max_cavity_diameter", KeyType::Length, "150 amd", "gate: wider rims (a partial scan's edge) are not filled"},
+      {"max_boundary_normal_angle", KeyType::Angle, "80 deg", "gate: 90 % of rim normals within this of the plane normal"},
+      {"min_empty_fraction", KeyType::Number, "0.1", "gate: share of patch samples with no measured point within 1 amd"}};
+  const std::vector<KeySpec> patch = patchKeys();
+  keys.insert(keys.end(), patch.begin(), patch.end());
+  return {"fill",
+          "cavity extraction and Bezier patch filling with the gate (paper 3.6, 3.7); per-cavity overrides apply",
+          keys, [](const StageConfig& c) { return std::make_unique<FillStage>(c); }};
+}
+
+} // namespace crass::stages

@@ -1,0 +1,63 @@
+#include "stages.h"
+
+#include <crass/filters/min_distance_simplification.h>
+
+namespace crass::stages {
+
+namespace {
+
+/// Minimum-distance simplification (paper Sec. 3.4, 3.8). Measured points come first
+/// in the cloud, so they win every conflict with patch points.
+class SimplificationStage : public Stage {
+public:
+  explicit SimplificationStage(const StageConfig& config)
+  : distance_(config.length("min_distance")), patches_only_(config.boolean("patches_only"))
+  {}
+
+  void
+  run(RunState& state) const override
+  {
+    MinDistanceSimplification<PipelinePoint> simplify;
+    MinDistanceSimplificationParameters p;
+    p.min_distance = distance_;
+    simplify.setParameters(p);
+    simplify.setAmd(state.amd);
+    simplify.setNumberOfThreads(state.threads);
+    simplify.setInputCloud(state.cloud);
+    pcl::Indices kept;
+    simplify.filter(kept);
+    if (patches_only_) {
+      // Every measured point stays; only patch points may go.
+      pcl::Indices merged;
+      std::size_t k = 0;
+      for (std::size_t i = 0; i < state.cloud->size(); ++i) {
+        const bool measured = state.labels.empty() || state.labels[i] < 0;
+        const bool in_kept = k < kept.size() && static_cast<std::size_t>(kept[k]) == i;
+        if (in_kept)
+          ++k;
+        if (measured || in_kept)
+          merged.push_back(static_cast<pcl::index_t>(i));
+      }
+      kept.swap(merged);
+    }
+    state.keepPoints(kept);
+  }
+
+private:
+  Length distance_;
+  bool patches_only_;
+};
+
+} // namespace
+
+StageInfo
+simplification()
+{
+  return {"simplification",
+          "minimum-distance simplification: drop points closer than d to an earlier kept point (paper 3.4, 3.8)",
+          {{"min_distance", KeyType::Length, "0.5 amd", "d_preSimpl / d_postSimpl; keep below 1 amd after fill"},
+           {"patches_only", KeyType::Boolean, "false", "never drop a measured point, only patch points"}},
+          [](const StageConfig& c) { return std::make_unique<SimplificationStage>(c); }};
+}
+
+} // namespace crass::stages

@@ -1,0 +1,91 @@
+#include "cli.h"
+#include "commands.h"
+#include "summary.h"
+
+#include <crass/filters/amd_estimation.h>
+#include <crass/filters/point_access.h>
+#include <crass/filters/search_factory.h>
+#include <crass/io/cloud_io.h>
+#include <crass/pipeline/cavity_override.h>
+#include <crass/pipeline/stage_registry.h>
+
+#include <cstdio>
+
+namespace crass::cli {
+
+namespace {
+void
+printKeys(const std::vector<KeySpec>& keys)
+{
+  for (const KeySpec& k : keys)
+    std::printf("    %-26s %-8s %-18s %s\n", k.name.c_str(), toString(k.type),
+                k.default_value.empty() ? "\"\"" : k.default_value.c_str(), k.doc.c_str());
+}
+} // namespace
+
+int
+stagesCommand(const std::vector<std::string>& args)
+{
+  const Arguments a(args, {}, {"--help", "-h"});
+  if (a.has("--help") || a.has("-h")) {
+    std::printf("usage: crass stages\n\nLists the built-in pipeline stages, their keys, types and defaults.\n");
+    return kOk;
+  }
+  if (!a.positional().empty())
+    throw UsageError("stages takes no arguments");
+  std::printf("Lengths: a number in cloud units or \"<x> amd\"; angles: radians, \"<x> pi\" or \"<x> deg\".\n");
+  for (const StageInfo& s : builtinStages()) {
+    std::printf("\n%s\n  %s\n", s.name.c_str(), s.doc.c_str());
+    printKeys(s.keys);
+  }
+  std::printf("\ncavities: (per-cavity overrides) select with id: N, sphere: {centre, radius} or box: {min, max}\n");
+  printKeys(cavityOverrideKeys());
+  return kOk;
+}
+
+int
+amdCommand(const std::vector<std::string>& args)
+{
+  const Arguments a(args, {"-c", "--set"}, {"--help", "-h"});
+  if (a.has("--help") || a.has("-h")) {
+    std::printf("usage: crass amd IN [-c CONFIG] [--set stage.key=value ...]\n\n"
+                "Prints the average minimum distance of IN and every parameter of the\n"
+                "configuration (default: the built-in one, paper Table 6) resolved for it.\n");
+    return kOk;
+  }
+  if (a.positional().size() != 1)
+    throw UsageError("amd needs exactly one input file");
+  const PipelineConfig config = chooseConfig(a.value("-c"), a.values("--set"));
+  const LoadedCloud loaded = loadCloud(a.positional()[0]);
+  const pcl::Indices finite = finiteIndices(*loaded.cloud);
+  AmdParameters p;
+  p.sample_size = config.amd.sample_size;
+  p.seed = config.amd.seed;
+  const double amd = config.amd.value ? *config.amd.value
+                                      : estimateAmd(*loaded.cloud, finite,
+                                                    *makeSearch<pcl::PointXYZRGBNormal>(loaded.cloud, finite), p);
+  if (!(amd > 0.0)) {
+    std::fprintf(stderr, "crass amd: %s: cannot estimate the average minimum distance (%zu finite points)\n",
+                 a.positional()[0].c_str(), finite.size());
+    return kFailed;
+  }
+  std::printf("%s: %zu points (%zu finite), %s, normals %s\n", a.positional()[0].c_str(), loaded.cloud->size(),
+              finite.size(), loaded.format.c_str(), loaded.has_normals ? "from the file" : "missing");
+  std::printf("AMD %.6g (%s, sample %zu, seed %llu)\n\n", amd, config.amd.value ? "fixed" : "estimated",
+              config.amd.sample_size, static_cast<unsigned long long>(config.amd.seed));
+  std::printf("%-22s %-26s %-14s %s\n", "stage", "key", "as configured", "resolved");
+  for (const StageConfig& stage : config.stages) {
+    const StageInfo* info = findStage(stage.stage());
+    for (const KeySpec& k : info->keys) {
+      const Value& v = stage.get(k.name);
+      std::string given = describeValue(v, 1.0);
+      if (v.type == KeyType::Length && v.length.isAmd())
+        given = describeValue(v, 1.0) + " amd";
+      std::printf("%-22s %-26s %-14s %s\n", stage.stage().c_str(), k.name.c_str(), given.c_str(),
+                  describeValue(v, amd).c_str());
+    }
+  }
+  return kOk;
+}
+
+} // namespace crass::cli
