@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Sets crass up on a fresh Debian 12 machine: installs the missing Debian packages,
 # builds in ./build (Release, warnings as errors), then
-#   demo  runs crass-demo on a generated scan (no downloads), or
+#   demo  generates a scan with cavities (no downloads) and fills it with `crass fill`, or
 #   test  runs the whole test suite with ctest (including the out-of-tree consumer).
 set -euo pipefail
 mode=${1:-demo}
@@ -27,7 +27,9 @@ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCRASS_WERROR=
 cmake --build "$build" --parallel "$(nproc)"
 
 if [ "$mode" = demo ]; then
-  cd "$build" && ./tools/crass-demo -o crass_demo_filled.ply
+  cd "$build"
+  ./tools/crass-demo --scan demo_scan.ply -o demo_library_filled.ply > /dev/null
+  ./tools/crass fill demo_scan.ply -o demo_filled.ply
 else
   ctest --test-dir "$build" --output-on-failure --timeout 900
 fi

@@ -2,6 +2,8 @@ find_package(Catch2 REQUIRED)
 include(Catch)
 add_subdirectory(core)
 add_subdirectory(filters)
+add_subdirectory(io)
+add_subdirectory(pipeline)
 
 # find_package(crass) from another project, against the installed package.
 add_test(NAME consumer.find_package

@@ -207,9 +207,8 @@ TEST_CASE("bad PCD files raise one-line IoErrors naming the file", "[pcd_reader]
   for (int i = 0; i < 6; ++i)
     six.put(float(i));
   CHECK_THAT(error("trunc.pcd", xyz_binary + six.str().substr(0, 23)), Catch::Contains("truncated"));
-  CHECK(crass::loadPcd(dir.file("trunc.pcd").substr(0, 0) + (writeBytes(dir.file("ok.pcd"), xyz_binary + six.str()),
-                                                              dir.file("ok.pcd")))
-            .cloud->size() == 2);
+  writeBytes(dir.file("ok.pcd"), xyz_binary + six.str());
+  CHECK(crass::loadPcd(dir.file("ok.pcd")).cloud->size() == 2);
 
   const std::string literal = char(23) + six.str();
   const auto compressed = [&](std::uint32_t packed, std::uint32_t expanded, const std::string& block) {
@@ -222,7 +221,7 @@ TEST_CASE("bad PCD files raise one-line IoErrors naming the file", "[pcd_reader]
                                       Bytes().put(std::uint32_t(2)).put(std::uint32_t(12000)).str() + "ab"),
              Catch::Contains("inconsistent"));
   CHECK_THAT(error("c_bad.pcd", compressed(25, 24, char(30) + six.str())), Catch::Contains("bad binary_compressed"));
-  CHECK_THAT(error("c_less.pcd", compressed(13, 24, literal.substr(0, 13))), Catch::Contains("expands to 12"));
+  CHECK_THAT(error("c_less.pcd", compressed(13, 24, char(11) + six.str().substr(0, 12))), Catch::Contains("expands to 12"));
 }
 
 TEST_CASE("PCD reader never crashes on any truncation of a valid file", "[pcd_reader]")

@@ -79,20 +79,22 @@ minimumSpanningForest(const WeightedGraph& graph)
 {
   const std::size_t n = graph.vertexCount();
   constexpr float infinity = std::numeric_limits<float>::infinity();
+  constexpr std::int32_t unseen = -1, in_tree = -2;
   SpanningForest forest;
   forest.parent.assign(n, -1);
   forest.component.assign(n, -1);
   forest.order.reserve(n);
 
-  // best[v]: the lightest known edge from the tree to v (lazy heap: stale entries are
-  // skipped when popped, an entry is pushed only when it beats best[v]).
-  std::vector<HeapEdge> best(n, HeapEdge{infinity, -1, -1});
-  std::vector<unsigned char> in_tree(n, 0);
+  // best[v]: the lightest known edge from the tree to v, its `from` `unseen` before
+  // any, `in_tree` once v is attached (one array, so a neighbour costs one cache
+  // miss). The heap is lazy: an edge is pushed only when it beats best[v], stale
+  // entries are skipped when popped.
+  std::vector<HeapEdge> best(n, HeapEdge{infinity, unseen, -1});
   std::vector<HeapEdge> heap;
   const auto heavier = [](const HeapEdge& a, const HeapEdge& b) { return lighter(b, a); };
 
   for (std::size_t root = 0; root < n; ++root) {
-    if (in_tree[root])
+    if (best[root].from == in_tree)
       continue;
     const auto id = static_cast<std::int32_t>(forest.components++);
     heap.push_back(HeapEdge{0.0f, -1, static_cast<std::int32_t>(root)});
@@ -101,21 +103,21 @@ minimumSpanningForest(const WeightedGraph& graph)
       const HeapEdge e = heap.back();
       heap.pop_back();
       const auto v = static_cast<std::size_t>(e.to);
-      if (in_tree[v])
+      if (best[v].from == in_tree)
         continue;
-      in_tree[v] = 1;
+      best[v].from = in_tree;
       forest.parent[v] = e.from;
       forest.component[v] = id;
       forest.order.push_back(e.to);
       for (std::size_t a = graph.offsets[v]; a < graph.offsets[v + 1]; ++a) {
         const std::int32_t u = graph.targets[a];
-        const auto uu = static_cast<std::size_t>(u);
-        if (in_tree[uu])
+        HeapEdge& known = best[static_cast<std::size_t>(u)];
+        if (known.from == in_tree)
           continue;
         const float w = std::isnan(graph.weights[a]) ? infinity : graph.weights[a];
         const HeapEdge candidate{w, e.to, u};
-        if (best[uu].from < 0 || lighter(candidate, best[uu])) {
-          best[uu] = candidate;
+        if (known.from == unseen || lighter(candidate, known)) {
+          known = candidate;
           heap.push_back(candidate);
           std::push_heap(heap.begin(), heap.end(), heavier);
         }

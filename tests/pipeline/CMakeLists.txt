@@ -1,0 +1,5 @@
+add_executable(test_pipeline main.cpp test_value.cpp test_json.cpp test_config.cpp test_cavity_override.cpp
+               test_runner.cpp)
+target_link_libraries(test_pipeline PRIVATE crass::pipeline crass::assess Catch2::Catch2)
+crass_set_warnings(test_pipeline)
+catch_discover_tests(test_pipeline)

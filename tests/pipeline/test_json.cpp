@@ -1,0 +1,29 @@
+#include <crass/pipeline/json.h>
+
+#include <yaml-cpp/yaml.h>
+
+#include <catch2/catch.hpp>
+
+#include <limits>
+
+TEST_CASE("json documents serialise in order and parse back", "[json]")
+{
+  crass::Json doc = crass::Json::object();
+  doc.set("name", crass::Json::string("a \"quoted\"\nline\\"));
+  doc.set("count", crass::Json::number(3));
+  doc.set("nan", crass::Json::number(std::numeric_limits<double>::quiet_NaN()));
+  crass::Json list = crass::Json::array();
+  list.push(crass::Json::number(1.5));
+  list.push(crass::Json::boolean(true));
+  doc.set("list", list);
+  doc.set("count", crass::Json::number(4)); // replaces, keeps the position
+  const std::string text = doc.dump();
+  CHECK(text.find("\"name\"") < text.find("\"count\""));
+  const YAML::Node back = YAML::Load(text);
+  CHECK(back["name"].as<std::string>() == "a \"quoted\"\nline\\");
+  CHECK(back["count"].as<int>() == 4);
+  CHECK(back["nan"].IsNull());
+  CHECK(back["list"][0].as<double>() == 1.5);
+  CHECK(back["list"][1].as<bool>());
+  CHECK(doc.at("missing").kind() == crass::Json::Kind::Null);
+}

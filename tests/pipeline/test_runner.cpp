@@ -1,0 +1,63 @@
+#include <crass/assess/artificial_cavities.h>
+#include <crass/assess/synthetic.h>
+#include <crass/io/cloud_io.h>
+#include <crass/pipeline/runner.h>
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
+TEST_CASE("output patterns expand the input's parts", "[runner]")
+{
+  CHECK(crass::expandOutputPattern("{stem}_filled.ply", "scans/a.b.xyz") == "a.b_filled.ply");
+  CHECK(crass::expandOutputPattern("{dir}/{name}.{ext}.out", "scans/a.ply") == "scans/a.ply.ply.out");
+  CHECK(crass::expandOutputPattern("{dir}/x", "a.ply") == "./x");
+}
+
+TEST_CASE("runScan fills a scan, writes its outputs and reports failures", "[runner]")
+{
+  namespace fs = std::filesystem;
+  char pattern[] = "/tmp/crass_runner_XXXXXX";
+  const fs::path dir = ::mkdtemp(pattern);
+  const auto sphere = crass::makeSphere(20000, crass::sphereRadiusForSpacing(20000, 1.0));
+  const auto cut = crass::cutCavities(sphere, crass::randomDiscCavities(sphere, 2, 4.0, 6.0, 14.0, 3));
+  pcl::PointCloud<pcl::PointXYZRGBNormal> scan;
+  pcl::copyPointCloud(cut.kept, scan);
+  crass::saveCloud((dir / "scan.pcd").string(), scan);
+
+  crass::PipelineConfig config = crass::parseConfig(crass::defaultConfigText(), "default");
+  config.outputs.cloud = (dir / "{stem}_out.ply").string();
+  config.outputs.report = (dir / "{stem}_out.json").string();
+  config.outputs.maps = (dir / "{stem}_maps.ply").string();
+  std::vector<std::string> stages;
+  crass::RunOptions options;
+  options.threads = 1;
+  options.stage_finished = [&](const std::string& stage, double) { stages.push_back(stage); };
+  const crass::ScanSummary s = crass::runScan(config, (dir / "scan.pcd").string(), options);
+  INFO(s.error);
+  REQUIRE(s.ok);
+  CHECK(s.filled == 2);
+  CHECK(s.output_points == scan.size() + s.added);
+  CHECK(fs::exists(dir / "scan_out.ply"));
+  CHECK(fs::exists(dir / "scan_out.json"));
+  const crass::LoadedCloud maps = crass::loadCloud((dir / "scan_maps.ply").string());
+  CHECK(maps.cloud->size() == scan.size());
+  CHECK(stages.front() == "load");
+  CHECK(stages.back() == "save");
+
+  // The same run with two threads writes the same cloud.
+  config.outputs.cloud = (dir / "{stem}_two.ply").string();
+  options.threads = 2;
+  REQUIRE(crass::runScan(config, (dir / "scan.pcd").string(), options).ok);
+  const auto one = crass::loadCloud((dir / "scan_out.ply").string());
+  const auto two = crass::loadCloud((dir / "scan_two.ply").string());
+  REQUIRE(one.cloud->size() == two.cloud->size());
+  CHECK(one.cavity == two.cavity);
+  for (std::size_t i = 0; i < one.cloud->size(); ++i)
+    REQUIRE(one.cloud->at(i).getVector3fMap() == two.cloud->at(i).getVector3fMap());
+
+  const crass::ScanSummary missing = crass::runScan(config, (dir / "nothere.ply").string(), options);
+  CHECK(!missing.ok);
+  CHECK(missing.error.find("nothere.ply") != std::string::npos);
+  fs::remove_all(dir);
+}

@@ -1,0 +1,60 @@
+#include <crass/pipeline/errors.h>
+#include <crass/pipeline/value.h>
+
+#include <catch2/catch.hpp>
+
+using crass::KeySpec;
+using crass::KeyType;
+
+namespace {
+crass::Value
+parse(const std::string& yaml, KeyType type)
+{
+  const KeySpec spec{"k", type, "", ""};
+  return crass::parseValue(YAML::Load(yaml), spec, "test.yaml:1");
+}
+} // namespace
+
+TEST_CASE("lengths are cloud units or amd multiples", "[value]")
+{
+  const auto cloud = parse("2.5", KeyType::Length);
+  CHECK(!cloud.length.isAmd());
+  CHECK(cloud.length.resolve(0.1) == Approx(2.5));
+  const auto amd = parse("\"1.5 amd\"", KeyType::Length);
+  CHECK(amd.length.isAmd());
+  CHECK(amd.length.resolve(2.0) == Approx(3.0));
+  CHECK_THROWS_WITH(parse("\"1.5 mm\"", KeyType::Length), Catch::Contains("bad unit 'mm'"));
+  CHECK_THROWS_WITH(parse("-1", KeyType::Length), Catch::Contains("negative"));
+  CHECK_THROWS_WITH(parse("[1, 2]", KeyType::Length), Catch::Contains("expected a length"));
+  CHECK_THROWS_WITH(parse("abc", KeyType::Length), Catch::Contains("key 'k'"));
+}
+
+TEST_CASE("angles are radians, pi multiples or degrees", "[value]")
+{
+  CHECK(parse("1.5", KeyType::Angle).number == Approx(1.5));
+  CHECK(parse("\"0.5 pi\"", KeyType::Angle).number == Approx(EIGEN_PI / 2));
+  CHECK(parse("\"90 deg\"", KeyType::Angle).number == Approx(EIGEN_PI / 2));
+  CHECK_THROWS_WITH(parse("\"2 grad\"", KeyType::Angle), Catch::Contains("bad unit 'grad'"));
+}
+
+TEST_CASE("degrees, integers, booleans and points", "[value]")
+{
+  CHECK(parse("3", KeyType::Degree).degree == std::array<int, 2>{{3, 3}});
+  CHECK(parse("[2, 4]", KeyType::Degree).degree == std::array<int, 2>{{2, 4}});
+  CHECK_THROWS(parse("7", KeyType::Degree));
+  CHECK_THROWS(parse("[0, 2]", KeyType::Degree));
+  CHECK_THROWS(parse("2.5", KeyType::Degree));
+  CHECK(parse("12", KeyType::Integer).number == 12);
+  CHECK_THROWS_WITH(parse("1.5", KeyType::Integer), Catch::Contains("whole number"));
+  CHECK(parse("true", KeyType::Boolean).boolean);
+  CHECK(!parse("no", KeyType::Boolean).boolean);
+  CHECK_THROWS(parse("maybe", KeyType::Boolean));
+  CHECK(parse("[1, 2, 3]", KeyType::Point).point == Eigen::Vector3d(1, 2, 3));
+  CHECK_THROWS(parse("[1, 2]", KeyType::Point));
+}
+
+TEST_CASE("describeValue resolves lengths for a report", "[value]")
+{
+  CHECK(crass::describeValue(parse("\"2 amd\"", KeyType::Length), 0.5) == "1");
+  CHECK(crass::describeValue(parse("[2, 3]", KeyType::Degree), 1.0) == "[2, 3]");
+}
