@@ -108,6 +108,11 @@ TEST_CASE("ties are broken by vertex index, NaN weights come last", "[spanning_t
       crass::minimumSpanningForest(graphOf(4, {{0, 1, nan}, {1, 2, 0.4f}, {0, 2, 0.6f}, {2, 3, nan}}));
   CHECK(h.components == 1);
   CHECK(h.parent == std::vector<std::int32_t>{-1, 2, 0, 2});
+
+  // Negative weights sort below zero and positive ones.
+  const crass::SpanningForest m =
+      crass::minimumSpanningForest(graphOf(3, {{0, 1, 0.0f}, {1, 2, -2.0f}, {0, 2, -1.0f}}));
+  CHECK(m.parent == std::vector<std::int32_t>{-1, 2, 0});
 }
 
 TEST_CASE("the forest is minimal and independent of the adjacency order", "[spanning_tree]")

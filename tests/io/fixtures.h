@@ -122,7 +122,8 @@ public:
   {
     static std::atomic<int> serial{0};
     path_ = std::filesystem::temp_directory_path() /
-            ("crass_test_io_" + std::to_string(::getpid()) + "_" + std::to_string(serial++));
+            ("crass_test_io_" + std::to_string(::getpid()) + "_" +
+             std::to_string(serial++));
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }
@@ -132,7 +133,8 @@ public:
     std::filesystem::remove_all(path_, ignored);
   }
   TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
+  TempDir&
+  operator=(const TempDir&) = delete;
 
   std::string
   file(const std::string& name) const
@@ -240,7 +242,8 @@ sharedDataDir()
     dir = CRASS_SHARED_DATA_DIR;
 #endif
   std::error_code ignored;
-  return !dir.empty() && std::filesystem::is_directory(dir, ignored) ? dir : std::string();
+  return !dir.empty() && std::filesystem::is_directory(dir, ignored) ? dir
+                                                                     : std::string();
 }
 
 /// A small LZF compressor (greedy, brute-force match search), so that tests can
@@ -262,7 +265,8 @@ lzfCompress(const std::string& in)
     std::size_t best = 0, distance = 0;
     for (std::size_t d = 1; d <= std::min<std::size_t>(i, 2048); ++d) {
       std::size_t length = 0;
-      while (length < 264 && i + length < in.size() && in[i + length] == in[i - d + length])
+      while (length < 264 && i + length < in.size() &&
+             in[i + length] == in[i - d + length])
         ++length;
       if (length > best)
         best = length, distance = d;

@@ -27,7 +27,7 @@ TEST_CASE("every built-in stage's defaults are valid", "[config]")
   }
 }
 
-TEST_CASE("--set overrides reach the right stage and section", "[config]")
+TEST_CASE("set overrides reach the right stage and section", "[config]")
 {
   const auto c = crass::parseConfig(crass::defaultConfigText(), "default",
                                     {"fill.degree=[3, 4]", "amd.seed=7", "outputs.cloud=x.pcd"});

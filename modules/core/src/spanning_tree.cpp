@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace crass {
@@ -52,24 +53,41 @@ symmetricGraph(std::size_t vertices, const std::vector<std::int32_t>& neighbours
 
 namespace {
 
-/// An edge as Prim's heap sees it: weight, the tree vertex it leaves, the vertex it
-/// reaches.
-struct HeapEdge {
-  float weight;
-  std::int32_t from;
-  std::int32_t to;
-};
-
-/// The strict total order on edges: weight, then lower end, then higher end.
-inline bool
-lighter(const HeapEdge& a, const HeapEdge& b)
+/// A float's bits as an unsigned integer that sorts like the float (negative values
+/// first, -0 as +0); NaN counts as +infinity.
+inline std::uint32_t
+sortableBits(float w)
 {
-  if (a.weight != b.weight)
-    return a.weight < b.weight;
-  const std::int32_t a_lo = std::min(a.from, a.to), b_lo = std::min(b.from, b.to);
-  if (a_lo != b_lo)
-    return a_lo < b_lo;
-  return std::max(a.from, a.to) < std::max(b.from, b.to);
+  if (std::isnan(w))
+    w = std::numeric_limits<float>::infinity();
+  if (w == 0.0f)
+    w = 0.0f;
+  std::uint32_t bits;
+  std::memcpy(&bits, &w, sizeof bits);
+  return (bits & 0x80000000u) ? ~bits : (bits | 0x80000000u);
+}
+
+/// Sorts 64-bit keys in place, least significant 11-bit digit first, skipping digits
+/// that are the same in every key. Linear in the number of keys.
+void
+radixSort(std::vector<std::uint64_t>& keys)
+{
+  constexpr int bits = 11;
+  constexpr std::size_t buckets = std::size_t(1) << bits;
+  std::vector<std::uint64_t> scratch(keys.size());
+  std::vector<std::size_t> count(buckets + 1);
+  for (int shift = 0; shift < 64; shift += bits) {
+    std::fill(count.begin(), count.end(), 0);
+    for (std::uint64_t key : keys)
+      ++count[((key >> shift) & (buckets - 1)) + 1];
+    if (std::any_of(count.begin() + 1, count.end(), [&](std::size_t c) { return c == keys.size(); }))
+      continue;
+    for (std::size_t b = 1; b <= buckets; ++b)
+      count[b] += count[b - 1];
+    for (std::uint64_t key : keys)
+      scratch[count[(key >> shift) & (buckets - 1)]++] = key;
+    keys.swap(scratch);
+  }
 }
 
 } // namespace
@@ -78,49 +96,90 @@ SpanningForest
 minimumSpanningForest(const WeightedGraph& graph)
 {
   const std::size_t n = graph.vertexCount();
-  constexpr float infinity = std::numeric_limits<float>::infinity();
-  constexpr std::int32_t unseen = -1, in_tree = -2;
+
+  // Each undirected edge once, numbered in (lower end, higher end) order as the rows
+  // are walked in order and sorted: the key (weight, number) is the total order.
+  std::vector<std::int32_t> lower, higher;
+  std::vector<std::uint64_t> keys;
+  lower.reserve(graph.targets.size() / 2);
+  higher.reserve(graph.targets.size() / 2);
+  keys.reserve(graph.targets.size() / 2);
+  for (std::size_t v = 0; v < n; ++v)
+    for (std::size_t a = graph.offsets[v]; a < graph.offsets[v + 1]; ++a) {
+      const std::int32_t u = graph.targets[a];
+      if (u < 0 || static_cast<std::size_t>(u) <= v)
+        continue;
+      keys.push_back((std::uint64_t(sortableBits(graph.weights[a])) << 32) | lower.size());
+      lower.push_back(static_cast<std::int32_t>(v));
+      higher.push_back(u);
+    }
+  radixSort(keys);
+
+  // Kruskal: take the edges in order when they join two trees (union-find with path
+  // halving; which root survives does not change the edges taken).
+  std::vector<std::int32_t> root(n);
+  for (std::size_t v = 0; v < n; ++v)
+    root[v] = static_cast<std::int32_t>(v);
+  const auto find = [&](std::int32_t v) {
+    while (root[static_cast<std::size_t>(v)] != v) {
+      const std::int32_t up = root[static_cast<std::size_t>(root[static_cast<std::size_t>(v)])];
+      root[static_cast<std::size_t>(v)] = up;
+      v = up;
+    }
+    return v;
+  };
+  std::vector<std::uint32_t> taken;
+  taken.reserve(n);
+  for (std::uint64_t key : keys) {
+    if (taken.size() + 1 >= n)
+      break; // a spanning tree already
+    const auto e = static_cast<std::uint32_t>(key & 0xffffffffu);
+    std::int32_t a = find(lower[e]);
+    std::int32_t b = find(higher[e]);
+    if (a == b)
+      continue;
+    if (a < b)
+      std::swap(a, b);
+    root[static_cast<std::size_t>(a)] = b;
+    taken.push_back(e);
+  }
+  std::vector<std::uint64_t>().swap(keys);
+
+  // The forest's adjacency, then each tree breadth first from its lowest vertex.
+  std::vector<std::size_t> first(n + 1, 0);
+  for (std::uint32_t e : taken) {
+    ++first[static_cast<std::size_t>(lower[e]) + 1];
+    ++first[static_cast<std::size_t>(higher[e]) + 1];
+  }
+  for (std::size_t v = 0; v < n; ++v)
+    first[v + 1] += first[v];
+  std::vector<std::int32_t> adjacent(first[n]);
+  std::vector<std::size_t> fill(first.begin(), first.end() - 1);
+  for (std::uint32_t e : taken) {
+    adjacent[fill[static_cast<std::size_t>(lower[e])]++] = higher[e];
+    adjacent[fill[static_cast<std::size_t>(higher[e])]++] = lower[e];
+  }
+
   SpanningForest forest;
   forest.parent.assign(n, -1);
   forest.component.assign(n, -1);
   forest.order.reserve(n);
-
-  // best[v]: the lightest known edge from the tree to v, its `from` `unseen` before
-  // any, `in_tree` once v is attached (one array, so a neighbour costs one cache
-  // miss). The heap is lazy: an edge is pushed only when it beats best[v], stale
-  // entries are skipped when popped.
-  std::vector<HeapEdge> best(n, HeapEdge{infinity, unseen, -1});
-  std::vector<HeapEdge> heap;
-  const auto heavier = [](const HeapEdge& a, const HeapEdge& b) { return lighter(b, a); };
-
-  for (std::size_t root = 0; root < n; ++root) {
-    if (best[root].from == in_tree)
+  for (std::size_t r = 0; r < n; ++r) {
+    if (forest.component[r] >= 0)
       continue;
     const auto id = static_cast<std::int32_t>(forest.components++);
-    heap.push_back(HeapEdge{0.0f, -1, static_cast<std::int32_t>(root)});
-    while (!heap.empty()) {
-      std::pop_heap(heap.begin(), heap.end(), heavier);
-      const HeapEdge e = heap.back();
-      heap.pop_back();
-      const auto v = static_cast<std::size_t>(e.to);
-      if (best[v].from == in_tree)
-        continue;
-      best[v].from = in_tree;
-      forest.parent[v] = e.from;
-      forest.component[v] = id;
-      forest.order.push_back(e.to);
-      for (std::size_t a = graph.offsets[v]; a < graph.offsets[v + 1]; ++a) {
-        const std::int32_t u = graph.targets[a];
-        HeapEdge& known = best[static_cast<std::size_t>(u)];
-        if (known.from == in_tree)
+    std::size_t head = forest.order.size();
+    forest.component[r] = id;
+    forest.order.push_back(static_cast<std::int32_t>(r));
+    for (; head < forest.order.size(); ++head) {
+      const auto v = static_cast<std::size_t>(forest.order[head]);
+      for (std::size_t a = first[v]; a < first[v + 1]; ++a) {
+        const auto u = static_cast<std::size_t>(adjacent[a]);
+        if (forest.component[u] >= 0)
           continue;
-        const float w = std::isnan(graph.weights[a]) ? infinity : graph.weights[a];
-        const HeapEdge candidate{w, e.to, u};
-        if (known.from == unseen || lighter(candidate, known)) {
-          known = candidate;
-          heap.push_back(candidate);
-          std::push_heap(heap.begin(), heap.end(), heavier);
-        }
+        forest.component[u] = id;
+        forest.parent[u] = static_cast<std::int32_t>(v);
+        forest.order.push_back(adjacent[a]);
       }
     }
   }

@@ -9,7 +9,8 @@
 namespace crass {
 
 void
-writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write)
+writeFileAtomically(const std::string& path,
+                    const std::function<void(std::ostream&)>& write)
 {
   namespace fs = std::filesystem;
   const fs::path target(path);
@@ -17,14 +18,17 @@ writeFileAtomically(const std::string& path, const std::function<void(std::ostre
   // parallel writers (processes or threads) apart.
   static std::atomic<unsigned long> serial{0};
   const fs::path temporary =
-      target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()) +
-                              "." + std::to_string(serial++));
+      target.parent_path() /
+      ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()) + "." +
+       std::to_string(serial++));
   std::error_code ignored;
   try {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out)
-      throw IoError(path + ": cannot create a temporary file in " +
-                    (target.parent_path().empty() ? fs::path(".") : target.parent_path()).string());
+      throw IoError(
+          path + ": cannot create a temporary file in " +
+          (target.parent_path().empty() ? fs::path(".") : target.parent_path())
+              .string());
     write(out);
     out.flush();
     if (!out)

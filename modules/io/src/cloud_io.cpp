@@ -24,7 +24,9 @@ formatFromPath(const std::string& path)
   catch (const std::exception&) {
     extension.clear();
   }
-  std::transform(extension.begin(), extension.end(), extension.begin(),
+  std::transform(extension.begin(),
+                 extension.end(),
+                 extension.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (extension == ".ply")
     return CloudFormat::Ply;
@@ -35,8 +37,9 @@ formatFromPath(const std::string& path)
   if (extension == ".xyz" || extension == ".txt" || extension == ".pts")
     return CloudFormat::Xyz;
   throw IoError(path + ": " +
-                (extension.empty() ? std::string("no file extension")
-                                   : "unknown point cloud extension '" + extension + "'") +
+                (extension.empty()
+                     ? std::string("no file extension")
+                     : "unknown point cloud extension '" + extension + "'") +
                 " (expected .ply, .pcd, .obj, .xyz, .txt or .pts)");
 }
 
@@ -59,7 +62,9 @@ loadCloud(const std::string& path)
 }
 
 void
-saveCloud(const std::string& path, const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud, const SaveOptions& options)
+saveCloud(const std::string& path,
+          const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
+          const SaveOptions& options)
 {
   detail::guarded(path, [&] {
     switch (formatFromPath(path)) {

@@ -45,8 +45,8 @@ resolveIndex(std::string_view token, std::size_t count, long long& index)
     return true;
   }
   long long value = 0;
-  if (token.empty() || token[0] != '-' || !detail::parseNumber(token, value) || value >= 0 ||
-      token.find_first_of(".eE") != std::string_view::npos)
+  if (token.empty() || token[0] != '-' || !detail::parseNumber(token, value) ||
+      value >= 0 || token.find_first_of(".eE") != std::string_view::npos)
     return false;
   index = static_cast<long long>(count) + value;
   return index >= 0;
@@ -90,7 +90,10 @@ readObj(const std::string& path)
         ++count;
       }
       if (count < 3 || count == 5)
-        failAt(path, number, "a 'v' line needs x y z [w] or x y z r g b, not " + std::to_string(count) + " values");
+        failAt(path,
+               number,
+               "a 'v' line needs x y z [w] or x y z r g b, not " +
+                   std::to_string(count) + " values");
       Point p = start;
       p.x = values[0];
       p.y = values[1];
@@ -126,7 +129,8 @@ readObj(const std::string& path)
         if (!resolveIndex(token.substr(second + 1), normals.size(), normal))
           failAt(path, number, "bad face normal index in " + detail::quoted(token));
         face_normals = true;
-        if (static_cast<std::size_t>(vertex) < points.size() && static_cast<std::size_t>(normal) < normals.size()) {
+        if (static_cast<std::size_t>(vertex) < points.size() &&
+            static_cast<std::size_t>(normal) < normals.size()) {
           if (normal_of[static_cast<std::size_t>(vertex)] < 0)
             normal_of[static_cast<std::size_t>(vertex)] = normal;
         }
@@ -141,11 +145,15 @@ readObj(const std::string& path)
   if (face_normals) {
     for (const DeferredCorner& corner : deferred) {
       if (static_cast<std::size_t>(corner.vertex) >= count)
-        failAt(path, corner.line, "face vertex " + std::to_string(corner.vertex + 1) + " does not exist (" +
-                                      std::to_string(count) + " vertices)");
+        failAt(path,
+               corner.line,
+               "face vertex " + std::to_string(corner.vertex + 1) +
+                   " does not exist (" + std::to_string(count) + " vertices)");
       if (static_cast<std::size_t>(corner.normal) >= normals.size())
-        failAt(path, corner.line, "face normal " + std::to_string(corner.normal + 1) + " does not exist (" +
-                                      std::to_string(normals.size()) + " normals)");
+        failAt(path,
+               corner.line,
+               "face normal " + std::to_string(corner.normal + 1) +
+                   " does not exist (" + std::to_string(normals.size()) + " normals)");
       if (normal_of[static_cast<std::size_t>(corner.vertex)] < 0)
         normal_of[static_cast<std::size_t>(corner.vertex)] = corner.normal;
     }
@@ -176,14 +184,16 @@ readObj(const std::string& path)
 }
 
 void
-writeObjFile(const std::string& path, const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
+writeObjFile(const std::string& path,
+             const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
              const SaveOptions& options)
 {
   if (options.cavity && options.cavity->size() != cloud.size())
-    throw IoError(path + ": " + std::to_string(options.cavity->size()) + " cavity labels for " +
-                  std::to_string(cloud.size()) + " points");
+    throw IoError(path + ": " + std::to_string(options.cavity->size()) +
+                  " cavity labels for " + std::to_string(cloud.size()) + " points");
   writeFileAtomically(path, [&](std::ostream& out) {
-    std::string text = "# written by crass: " + std::to_string(cloud.size()) + " vertices\n";
+    std::string text =
+        "# written by crass: " + std::to_string(cloud.size()) + " vertices\n";
     if (options.cavity)
       text += "# crass cavity labels not stored in OBJ\n";
     constexpr std::size_t block = 65536;
@@ -232,7 +242,9 @@ loadObj(const std::string& path)
 }
 
 void
-saveObj(const std::string& path, const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud, const SaveOptions& options)
+saveObj(const std::string& path,
+        const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
+        const SaveOptions& options)
 {
   detail::guarded(path, [&] { writeObjFile(path, cloud, options); });
 }

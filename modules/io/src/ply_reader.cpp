@@ -155,7 +155,8 @@ parseHeader(std::string_view data, const std::string& path)
     else if (key == "element") {
       std::string_view name, count;
       PlyElement element;
-      if (!tokens.next(name) || !tokens.next(count) || !detail::parseCount(count, element.count))
+      if (!tokens.next(name) || !tokens.next(count) ||
+          !detail::parseCount(count, element.count))
         failAt(path, number, "element line needs a name and a non-negative count");
       element.name = std::string(name);
       header.elements.push_back(std::move(element));
@@ -170,7 +171,9 @@ parseHeader(std::string_view data, const std::string& path)
       if (type == "list") {
         std::string_view count_type, item_type;
         if (!tokens.next(count_type) || !tokens.next(item_type) || !tokens.next(name))
-          failAt(path, number, "list property needs a count type, an item type and a name");
+          failAt(path,
+                 number,
+                 "list property needs a count type, an item type and a name");
         const auto count = plyType(count_type);
         const auto item = plyType(item_type);
         if (!count || detail::isFloating(*count))
@@ -232,18 +235,22 @@ vertexLayout(const PlyElement& vertex, const std::string& path)
     layout.field_of[i] = field;
   }
   const auto has = [&](Field f) { return seen[static_cast<int>(f)]; };
-  for (const auto& [field, name] : {std::pair{Field::X, "x"}, {Field::Y, "y"}, {Field::Z, "z"}})
+  for (const auto& [field, name] :
+       {std::pair{Field::X, "x"}, {Field::Y, "y"}, {Field::Z, "z"}})
     if (!has(field))
       fail(path, std::string("the vertex element has no '") + name + "' property");
-  layout.has_normals = has(Field::NormalX) && has(Field::NormalY) && has(Field::NormalZ);
+  layout.has_normals =
+      has(Field::NormalX) && has(Field::NormalY) && has(Field::NormalZ);
   layout.has_colour = has(Field::Red) && has(Field::Green) && has(Field::Blue);
   layout.has_cavity = has(Field::Cavity);
   // A lone nx or red would leave half a normal or colour: drop partial sets.
   for (auto& field : layout.field_of) {
     if (!field)
       continue;
-    const bool normal = *field == Field::NormalX || *field == Field::NormalY || *field == Field::NormalZ;
-    const bool colour = *field == Field::Red || *field == Field::Green || *field == Field::Blue;
+    const bool normal = *field == Field::NormalX || *field == Field::NormalY ||
+                        *field == Field::NormalZ;
+    const bool colour =
+        *field == Field::Red || *field == Field::Green || *field == Field::Blue;
     if ((normal && !layout.has_normals) || (colour && !layout.has_colour))
       field.reset();
   }
@@ -279,7 +286,9 @@ public:
 
   /// Walks one instance of an element from `pos`; returns its size in bytes.
   std::size_t
-  instanceSize(const PlyElement& element, std::size_t pos, std::uint64_t index,
+  instanceSize(const PlyElement& element,
+               std::size_t pos,
+               std::uint64_t index,
                std::size_t* property_offsets) const
   {
     std::size_t size = 0;
@@ -297,8 +306,9 @@ public:
       long long count = 0;
       detail::loadInteger(at(pos + size), property.count_type, swap_, count);
       if (count < 0)
-        fail(path_, "negative list length " + std::to_string(count) + " in " + element.name + " " +
-                        std::to_string(index));
+        fail(path_,
+             "negative list length " + std::to_string(count) + " in " + element.name +
+                 " " + std::to_string(index));
       size += count_size;
       const std::size_t item = detail::scalarSize(property.type);
       if (static_cast<unsigned long long>(count) > left(pos + size) / item)
@@ -340,9 +350,10 @@ public:
   [[noreturn]] void
   truncated(const PlyElement& element, std::uint64_t index) const
   {
-    fail(path_, "truncated: the data ends in " + element.name + " " + std::to_string(index) + " of " +
-                    std::to_string(element.count) + " (the file has " + std::to_string(data_.size()) +
-                    " bytes)");
+    fail(path_,
+         "truncated: the data ends in " + element.name + " " + std::to_string(index) +
+             " of " + std::to_string(element.count) + " (the file has " +
+             std::to_string(data_.size()) + " bytes)");
   }
 
 private:
@@ -352,8 +363,12 @@ private:
 };
 
 void
-readBinaryVertices(const BinaryData& data, std::size_t pos, const PlyElement& vertex,
-                   const VertexLayout& layout, LoadedCloud& out, const std::string& path)
+readBinaryVertices(const BinaryData& data,
+                   std::size_t pos,
+                   const PlyElement& vertex,
+                   const VertexLayout& layout,
+                   LoadedCloud& out,
+                   const std::string& path)
 {
   std::vector<BinarySlot> slots;
   std::vector<std::size_t> slot_property;
@@ -367,9 +382,10 @@ readBinaryVertices(const BinaryData& data, std::size_t pos, const PlyElement& ve
   }
   const std::size_t fixed = BinaryData::fixedSize(vertex);
   if (fixed != 0 && vertex.count > data.left(pos) / fixed)
-    fail(path, "truncated: the header declares " + std::to_string(vertex.count) + " vertices of " +
-                   std::to_string(fixed) + " bytes, but only " + std::to_string(data.left(pos)) +
-                   " bytes follow it");
+    fail(path,
+         "truncated: the header declares " + std::to_string(vertex.count) +
+             " vertices of " + std::to_string(fixed) + " bytes, but only " +
+             std::to_string(data.left(pos)) + " bytes follow it");
   const std::size_t count = static_cast<std::size_t>(vertex.count);
   auto& points = out.cloud->points;
   points.reserve(fixed != 0 ? count : std::min<std::size_t>(count, data.left(pos)));
@@ -377,22 +393,36 @@ readBinaryVertices(const BinaryData& data, std::size_t pos, const PlyElement& ve
     out.cavity.reserve(points.capacity());
   const Point start = detail::defaultPoint();
   const bool swap = data.swap();
+  if (fixed != 0) {
+    const detail::RecordDecoder decoder(slots, swap);
+    const char* record = data.at(pos);
+    for (std::size_t i = 0; i < count; ++i, record += fixed) {
+      Point p = start;
+      int cavity = 0;
+      if (!decoder.decode(record, p, cavity))
+        fail(path,
+             "vertex " + std::to_string(i) +
+                 ": the cavity value is not an integer that fits an int");
+      points.push_back(p);
+      if (layout.has_cavity)
+        out.cavity.push_back(cavity);
+    }
+    return;
+  }
+  // Vertices with list properties: each record's layout is found by walking it.
   std::vector<std::size_t> property_offsets(vertex.properties.size());
   for (std::size_t i = 0; i < count; ++i) {
     const char* record = data.at(pos);
-    if (fixed != 0) {
-      pos += fixed;
-    }
-    else {
-      pos += data.instanceSize(vertex, pos, i, property_offsets.data());
-      for (std::size_t s = 0; s < slots.size(); ++s)
-        slots[s].offset = property_offsets[slot_property[s]];
-    }
+    pos += data.instanceSize(vertex, pos, i, property_offsets.data());
+    for (std::size_t s = 0; s < slots.size(); ++s)
+      slots[s].offset = property_offsets[slot_property[s]];
     Point p = start;
     int cavity = 0;
     for (const BinarySlot& slot : slots)
       if (!detail::decodeBinary(record, slot, swap, p, cavity))
-        fail(path, "vertex " + std::to_string(i) + ": the cavity value is not an integer that fits an int");
+        fail(path,
+             "vertex " + std::to_string(i) +
+                 ": the cavity value is not an integer that fits an int");
     points.push_back(p);
     if (layout.has_cavity)
       out.cavity.push_back(cavity);
@@ -415,8 +445,9 @@ public:
     while (lines_.next(line))
       if (!detail::isBlankLine(line))
         return line;
-    fail(path_, "unexpected end of file: " + element.name + " " + std::to_string(index) + " of " +
-                    std::to_string(element.count) + " is missing");
+    fail(path_,
+         "unexpected end of file: " + element.name + " " + std::to_string(index) +
+             " of " + std::to_string(element.count) + " is missing");
   }
 
   /// Fails when anything but blank lines is left.
@@ -426,8 +457,10 @@ public:
     std::string_view line;
     while (lines_.next(line))
       if (!detail::isBlankLine(line))
-        failAt(path_, lines_.lineNumber(), "data after the last element (the header declares " +
-                                               std::to_string(last.count) + " " + last.name + ")");
+        failAt(path_,
+               lines_.lineNumber(),
+               "data after the last element (the header declares " +
+                   std::to_string(last.count) + " " + last.name + ")");
   }
 
   std::size_t
@@ -442,12 +475,17 @@ private:
 };
 
 void
-readAsciiVertices(AsciiData& text, const PlyElement& vertex, const VertexLayout& layout,
-                  LoadedCloud& out, std::size_t bytes_left, const std::string& path)
+readAsciiVertices(AsciiData& text,
+                  const PlyElement& vertex,
+                  const VertexLayout& layout,
+                  LoadedCloud& out,
+                  std::size_t bytes_left,
+                  const std::string& path)
 {
   auto& points = out.cloud->points;
   // Each vertex takes at least two characters, so a lying count cannot reserve more.
-  points.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(vertex.count, bytes_left / 2 + 1)));
+  points.reserve(static_cast<std::size_t>(
+      std::min<std::uint64_t>(vertex.count, bytes_left / 2 + 1)));
   const Point start = detail::defaultPoint();
   for (std::uint64_t i = 0; i < vertex.count; ++i) {
     Tokens tokens(text.next(vertex, i));
@@ -458,24 +496,35 @@ readAsciiVertices(AsciiData& text, const PlyElement& vertex, const VertexLayout&
     for (std::size_t k = 0; k < vertex.properties.size(); ++k) {
       const PlyProperty& property = vertex.properties[k];
       if (!tokens.next(token))
-        failAt(path, line, "vertex " + std::to_string(i) + " has fewer values than the header's " +
-                               std::to_string(vertex.properties.size()) + " properties");
+        failAt(path,
+               line,
+               "vertex " + std::to_string(i) + " has fewer values than the header's " +
+                   std::to_string(vertex.properties.size()) + " properties");
       if (property.is_list) {
         std::uint64_t length = 0;
         if (!detail::parseCount(token, length))
-          failAt(path, line, "bad list length " + detail::quoted(token) + " for property '" +
-                                 property.name + "'");
+          failAt(path,
+                 line,
+                 "bad list length " + detail::quoted(token) + " for property '" +
+                     property.name + "'");
         for (std::uint64_t j = 0; j < length; ++j)
           if (!tokens.next(token))
-            failAt(path, line, "list '" + property.name + "' is shorter than its length");
+            failAt(
+                path, line, "list '" + property.name + "' is shorter than its length");
         continue;
       }
-      if (layout.field_of[k] && !detail::decodeText(token, *layout.field_of[k], property.type, p, cavity))
-        failAt(path, line, "bad value " + detail::quoted(token) + " for property '" + property.name + "'");
+      if (layout.field_of[k] &&
+          !detail::decodeText(token, *layout.field_of[k], property.type, p, cavity))
+        failAt(path,
+               line,
+               "bad value " + detail::quoted(token) + " for property '" +
+                   property.name + "'");
     }
     if (tokens.next(token))
-      failAt(path, line, "vertex " + std::to_string(i) + " has more values than the header's " +
-                             std::to_string(vertex.properties.size()) + " properties");
+      failAt(path,
+             line,
+             "vertex " + std::to_string(i) + " has more values than the header's " +
+                 std::to_string(vertex.properties.size()) + " properties");
     points.push_back(p);
     if (layout.has_cavity)
       out.cavity.push_back(cavity);
@@ -489,11 +538,14 @@ readPly(const std::string& path)
   const std::string_view data = file.view();
   const PlyHeader header = parseHeader(data, path);
 
-  const auto vertex_it = std::find_if(header.elements.begin(), header.elements.end(),
-                                      [](const PlyElement& e) { return e.name == "vertex"; });
+  const auto vertex_it =
+      std::find_if(header.elements.begin(),
+                   header.elements.end(),
+                   [](const PlyElement& e) { return e.name == "vertex"; });
   if (vertex_it == header.elements.end())
     fail(path, "the PLY header has no vertex element");
-  const std::size_t vertex_index = static_cast<std::size_t>(vertex_it - header.elements.begin());
+  const std::size_t vertex_index =
+      static_cast<std::size_t>(vertex_it - header.elements.begin());
   const PlyElement& vertex = *vertex_it;
   const VertexLayout layout = vertexLayout(vertex, path);
 
@@ -508,7 +560,8 @@ readPly(const std::string& path)
     for (std::size_t e = 0; e < vertex_index; ++e)
       for (std::uint64_t i = 0; i < header.elements[e].count; ++i)
         text.next(header.elements[e], i);
-    readAsciiVertices(text, vertex, layout, out, data.size() - header.data_offset, path);
+    readAsciiVertices(
+        text, vertex, layout, out, data.size() - header.data_offset, path);
     if (vertex_index + 1 == header.elements.size())
       text.expectEnd(vertex);
   }

@@ -29,7 +29,9 @@ constexpr std::size_t block_points = 65536;
 
 template <typename PointT>
 void
-writeBinaryBody(std::ostream& out, const pcl::PointCloud<PointT>& cloud, const PlyLayout& layout)
+writeBinaryBody(std::ostream& out,
+                const pcl::PointCloud<PointT>& cloud,
+                const PlyLayout& layout)
 {
   const std::size_t width = 12 + (layout.normals ? 12 : 0) + (layout.colour ? 3 : 0) +
                             (layout.cavity ? 4 : 0);
@@ -70,7 +72,9 @@ writeBinaryBody(std::ostream& out, const pcl::PointCloud<PointT>& cloud, const P
 
 template <typename PointT>
 void
-writeAsciiBody(std::ostream& out, const pcl::PointCloud<PointT>& cloud, const PlyLayout& layout)
+writeAsciiBody(std::ostream& out,
+               const pcl::PointCloud<PointT>& cloud,
+               const PlyLayout& layout)
 {
   std::string text;
   for (std::size_t first = 0; first < cloud.size(); first += block_points) {
@@ -108,21 +112,24 @@ writeAsciiBody(std::ostream& out, const pcl::PointCloud<PointT>& cloud, const Pl
 
 template <typename PointT>
 void
-writePlyFile(const std::string& path, const pcl::PointCloud<PointT>& cloud, PlyLayout layout)
+writePlyFile(const std::string& path,
+             const pcl::PointCloud<PointT>& cloud,
+             PlyLayout layout)
 {
   layout.normals = layout.normals && pcl::traits::has_normal_v<PointT>;
   layout.colour = layout.colour && pcl::traits::has_color_v<PointT>;
   if (layout.cavity && layout.cavity->size() != cloud.size())
-    throw IoError(path + ": " + std::to_string(layout.cavity->size()) + " cavity labels for " +
-                  std::to_string(cloud.size()) + " points");
+    throw IoError(path + ": " + std::to_string(layout.cavity->size()) +
+                  " cavity labels for " + std::to_string(cloud.size()) + " points");
   // Binary data go out in host order, which the format line then names (little
   // endian on every host crass supports).
-  const char* encoding = !layout.binary ? "ascii"
+  const char* encoding = !layout.binary                  ? "ascii"
                          : detail::host_is_little_endian ? "binary_little_endian"
                                                          : "binary_big_endian";
   std::ostringstream header;
-  header << "ply\nformat " << encoding << " 1.0\ncomment written by crass\nelement vertex "
-         << cloud.size() << "\nproperty float x\nproperty float y\nproperty float z\n";
+  header << "ply\nformat " << encoding
+         << " 1.0\ncomment written by crass\nelement vertex " << cloud.size()
+         << "\nproperty float x\nproperty float y\nproperty float z\n";
   if (layout.normals)
     header << "property float nx\nproperty float ny\nproperty float nz\n";
   if (layout.colour)
@@ -145,21 +152,37 @@ writePlyFile(const std::string& path, const pcl::PointCloud<PointT>& cloud, PlyL
 
 template <typename PointT>
 void
-writePly(const std::string& path, const pcl::PointCloud<PointT>& cloud, const std::vector<int>* cavity_labels)
-{
-  detail::guarded(path, [&] { writePlyFile(path, cloud, {true, true, cavity_labels, true}); });
-}
-
-void
-savePly(const std::string& path, const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud, const SaveOptions& options)
+writePly(const std::string& path,
+         const pcl::PointCloud<PointT>& cloud,
+         const std::vector<int>* cavity_labels)
 {
   detail::guarded(path, [&] {
-    writePlyFile(path, cloud, {options.normals, options.colour, options.cavity, options.binary});
+    writePlyFile(path, cloud, {true, true, cavity_labels, true});
   });
 }
 
-template void writePly(const std::string&, const pcl::PointCloud<pcl::PointXYZ>&, const std::vector<int>*);
-template void writePly(const std::string&, const pcl::PointCloud<pcl::PointNormal>&, const std::vector<int>*);
-template void writePly(const std::string&, const pcl::PointCloud<pcl::PointXYZRGBNormal>&, const std::vector<int>*);
+void
+savePly(const std::string& path,
+        const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
+        const SaveOptions& options)
+{
+  detail::guarded(path, [&] {
+    writePlyFile(
+        path, cloud, {options.normals, options.colour, options.cavity, options.binary});
+  });
+}
+
+template void
+writePly(const std::string&,
+         const pcl::PointCloud<pcl::PointXYZ>&,
+         const std::vector<int>*);
+template void
+writePly(const std::string&,
+         const pcl::PointCloud<pcl::PointNormal>&,
+         const std::vector<int>*);
+template void
+writePly(const std::string&,
+         const pcl::PointCloud<pcl::PointXYZRGBNormal>&,
+         const std::vector<int>*);
 
 } // namespace crass

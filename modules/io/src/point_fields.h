@@ -16,6 +16,7 @@
 #include <new>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace crass::detail {
 
@@ -91,7 +92,8 @@ struct BinarySlot {
 /// Decodes one field of a binary record into `p` (or `cavity`); false only when a
 /// cavity value is not an integer that fits an int.
 inline bool
-decodeBinary(const char* record, const BinarySlot& slot, bool swap, Point& p, int& cavity)
+decodeBinary(
+    const char* record, const BinarySlot& slot, bool swap, Point& p, int& cavity)
 {
   const char* at = record + slot.offset;
   switch (slot.field) {
@@ -151,6 +153,92 @@ decodeBinary(const char* record, const BinarySlot& slot, bool swap, Point& p, in
   return true;
 }
 
+/// Decodes whole fixed-layout records. Fields stored exactly as the point holds them
+/// (float32 coordinates and normals, uchar colour, host byte order) are copied with
+/// fixed-size memcpy; only the others go through decodeBinary's conversions.
+class RecordDecoder {
+public:
+  RecordDecoder(const std::vector<BinarySlot>& slots, bool swap) : swap_(swap)
+  {
+    Point probe;
+    const char* base = reinterpret_cast<const char*>(&probe);
+    const auto at = [&](const void* member) {
+      return static_cast<std::size_t>(static_cast<const char*>(member) - base);
+    };
+    for (const BinarySlot& slot : slots) {
+      const void* member = nullptr;
+      bool is_float = true;
+      switch (slot.field) {
+      case Field::X:
+        member = &probe.x;
+        break;
+      case Field::Y:
+        member = &probe.y;
+        break;
+      case Field::Z:
+        member = &probe.z;
+        break;
+      case Field::NormalX:
+        member = &probe.normal_x;
+        break;
+      case Field::NormalY:
+        member = &probe.normal_y;
+        break;
+      case Field::NormalZ:
+        member = &probe.normal_z;
+        break;
+      case Field::Curvature:
+        member = &probe.curvature;
+        break;
+      case Field::Red:
+        member = &probe.r, is_float = false;
+        break;
+      case Field::Green:
+        member = &probe.g, is_float = false;
+        break;
+      case Field::Blue:
+        member = &probe.b, is_float = false;
+        break;
+      case Field::Alpha:
+        member = &probe.a, is_float = false;
+        break;
+      default:
+        break;
+      }
+      if (member && is_float && slot.type == ScalarType::Float32 && !swap)
+        floats_.push_back({slot.offset, at(member)});
+      else if (member && !is_float && slot.type == ScalarType::UInt8)
+        bytes_.push_back({slot.offset, at(member)});
+      else
+        general_.push_back(slot);
+    }
+  }
+
+  /// False only when a cavity value is not an integer that fits an int.
+  bool
+  decode(const char* record, Point& p, int& cavity) const
+  {
+    char* out = reinterpret_cast<char*>(&p);
+    for (const Copy& copy : floats_)
+      std::memcpy(out + copy.to, record + copy.from, 4);
+    for (const Copy& copy : bytes_)
+      out[copy.to] = record[copy.from];
+    for (const BinarySlot& slot : general_)
+      if (!decodeBinary(record, slot, swap_, p, cavity))
+        return false;
+    return true;
+  }
+
+private:
+  struct Copy {
+    std::size_t from; // in the record
+    std::size_t to;   // in the point
+  };
+  std::vector<Copy> floats_, bytes_;
+  std::vector<BinarySlot> general_;
+  bool swap_;
+};
+
 /// Decodes one text token into `p` (or `cavity`); false when it is not a number of
 /// the right kind.
 inline bool
@@ -179,8 +267,10 @@ decodeText(std::string_view token, Field field, ScalarType type, Point& p, int& 
     if (!parseNumber(token, value))
       return false;
     const std::uint8_t channel = colourChannel(value, isFloating(type));
-    (field == Field::Red ? p.r : field == Field::Green ? p.g : field == Field::Blue ? p.b : p.a) =
-        channel;
+    (field == Field::Red     ? p.r
+     : field == Field::Green ? p.g
+     : field == Field::Blue  ? p.b
+                             : p.a) = channel;
     return true;
   }
   case Field::PackedRgb:
@@ -193,7 +283,8 @@ decodeText(std::string_view token, Field field, ScalarType type, Point& p, int& 
       return true;
     }
     long long negative = 0;
-    if (!isFloating(type) && parseNumber(token, negative) && negative >= INT32_MIN && negative < 0) {
+    if (!isFloating(type) && parseNumber(token, negative) && negative >= INT32_MIN &&
+        negative < 0) {
       setPacked(p, static_cast<std::uint32_t>(negative), field == Field::PackedRgba);
       return true;
     }

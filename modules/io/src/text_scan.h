@@ -65,7 +65,9 @@ isBlank(char c)
 /// Splits one line into tokens at blanks (and at commas when `commas` is set).
 class Tokens {
 public:
-  explicit Tokens(std::string_view line, bool commas = false) : line_(line), commas_(commas) {}
+  explicit Tokens(std::string_view line, bool commas = false)
+  : line_(line), commas_(commas)
+  {}
 
   bool
   next(std::string_view& token)
@@ -129,7 +131,8 @@ inline bool
 parseNumber(std::string_view token, double& value)
 {
   token = withoutPlus(token);
-  const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), value);
+  const auto [end, error] =
+      std::from_chars(token.data(), token.data() + token.size(), value);
   return error == std::errc() && end == token.data() + token.size();
 }
 
@@ -140,7 +143,8 @@ inline bool
 parseNumber(std::string_view token, float& value)
 {
   token = withoutPlus(token);
-  const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), value);
+  const auto [end, error] =
+      std::from_chars(token.data(), token.data() + token.size(), value);
   if (end != token.data() + token.size())
     return false;
   if (error == std::errc())
@@ -160,7 +164,8 @@ inline bool
 parseNumber(std::string_view token, long long& value)
 {
   token = withoutPlus(token);
-  const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), value);
+  const auto [end, error] =
+      std::from_chars(token.data(), token.data() + token.size(), value);
   if (error == std::errc() && end == token.data() + token.size())
     return true;
   double wide = 0.0;
@@ -175,7 +180,8 @@ parseNumber(std::string_view token, long long& value)
 inline bool
 parseCount(std::string_view token, std::uint64_t& value)
 {
-  const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), value);
+  const auto [end, error] =
+      std::from_chars(token.data(), token.data() + token.size(), value);
   return error == std::errc() && end == token.data() + token.size();
 }
 

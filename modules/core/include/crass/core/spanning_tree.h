@@ -44,11 +44,13 @@ struct SpanningForest {
   std::size_t components = 0;
 };
 
-/// Minimum spanning forest by Prim's algorithm with a binary heap, O(E log E). The
-/// root of each component is its lowest-index vertex. Edges are compared by weight,
-/// then by their lower, then their higher end vertex, a strict total order: the forest
-/// is unique, and so does not depend on the roots or on the order of the adjacency
-/// lists. NaN weights count as +infinity.
+/// Minimum spanning forest by Kruskal's algorithm: the edges sorted by weight, then
+/// by their lower, then their higher end vertex (a strict total order, so the forest
+/// is unique), with a radix sort, joined by union-find; each tree is then walked
+/// breadth first from its root, its lowest-index vertex. O(E log V) at worst, in
+/// practice linear in E. NaN weights count as +infinity. Each vertex's neighbours
+/// should be in ascending order (as `symmetricGraph` gives them) for the tie order
+/// to hold; the forest is a minimum one either way.
 ///
 /// \code
 /// crass::WeightedGraph g = crass::symmetricGraph(n, knn_table, 8);

@@ -51,9 +51,11 @@ struct CavityFillingParameters {
   /// angle of the cavity plane's normal (only for point types with normals). Radians;
   /// default 80 degrees.
   double max_boundary_normal_angle = 80.0 / 180.0 * EIGEN_PI;
-  /// Emptiness gate: at least this fraction of the patch samples must have no input
-  /// point within 1 AMD, or the outline encloses measured surface (the rim of a
-  /// partial scan, two rims merged) and is not filled. Default 0.1.
+  /// Emptiness gate: at least this fraction of the patch samples must lie in a gap of
+  /// the scan (no input point within 1 AMD, nor within the nearest point's own
+  /// nearest-neighbour distance, so sparsely sampled regions are no gaps), or the
+  /// outline encloses measured surface (the rim of a partial scan, two rims merged, a
+  /// sparse patch of a mesh) and is not filled. Default 0.1.
   double min_empty_fraction = 0.1;
 };
 

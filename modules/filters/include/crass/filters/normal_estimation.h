@@ -43,7 +43,8 @@ struct NormalEstimationParameters {
   int min_neighbours = 5;
   /// k of the orientation graph: each point is linked to the nearest `k` of the
   /// neighbours its normal was fitted to (fewer when it has fewer), both ways.
-  /// Default 8 (Hoppe et al. 1992 use a k-NN graph of this order).
+  /// Default 8 (Hoppe et al. 1992 use a k-NN graph of this order); values below 1
+  /// act as 1.
   int graph_neighbours = 8;
   /// Orient the normals consistently (minimum spanning tree propagation, then the
   /// `orientation` rule per connected component). When false, the rule is applied to
@@ -66,13 +67,15 @@ struct NormalEstimationParameters {
 /// eigenvalue over the sum of the three (0 on a plane, at most 1/3).
 ///
 /// Orientation (Hoppe et al. 1992): the graph linking each point to its
-/// `graph_neighbours` nearest, weighted 1 - |n_i . n_j|, gets a minimum spanning
-/// forest (Prim, ties broken by vertex index, so it is unique); from each component's
-/// root (its first queried point) every child is flipped when n_child . n_parent < 0,
-/// so the normals turn along smooth paths first. The relative orientation therefore
-/// depends only on the forest, not on the root; the `orientation` rule then fixes each
-/// component's sign. Cost O(n log n): a radius search per point (parallel) and the
-/// forest over about k n edges (serial).
+/// `graph_neighbours` nearest, weighted 1 - |n_i . n_j| (evaluated as the equally
+/// ordered |n_i x n_j|^2, which keeps float precision for nearly parallel normals),
+/// gets a minimum spanning forest (`crass::minimumSpanningForest`: Kruskal, ties
+/// broken by point order, so the forest is unique). Walking each tree from its root
+/// (the component's first queried point), every child is flipped when
+/// n_child . n_parent < 0, so the sign travels along the smoothest paths. The relative
+/// orientation depends only on the forest, not on the root; the `orientation` rule then
+/// fixes each component's sign. Cost O(n log n): a radius search per point (parallel),
+/// the forest over about k n edges (serial, radix-sorted).
 ///
 /// The output is the input cloud, every point in place and bit-identical except for
 /// normal_x/y/z and curvature of the queried points (`*indices_`, all by default).
@@ -181,6 +184,10 @@ protected:
   applyFilter(PointCloud& output) override;
 
 private:
+  /// The work of applyFilter, which turns what it throws into a PCL_ERROR.
+  void
+  estimate(PointCloud& output);
+
   Parameters parameters_;
   AmdParameters amd_parameters_;
   double amd_ = 0.0;

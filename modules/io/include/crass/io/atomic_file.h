@@ -17,6 +17,7 @@ public:
 /// renamed onto `path` only when everything was written. On any failure the temporary
 /// file is removed, `path` is left as it was, and an IoError naming the file is thrown.
 void
-writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write);
+writeFileAtomically(const std::string& path,
+                    const std::function<void(std::ostream&)>& write);
 
 } // namespace crass

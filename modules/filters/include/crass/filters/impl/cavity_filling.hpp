@@ -231,7 +231,16 @@ CavityFilling<PointT>::fillCavity(const Cavity& cavity,
     s.normal = n.cast<float>();
     PointT query;
     query.getVector3fMap() = s.position;
-    if (search.nearestKSearch(query, 1, nn, d2) < 1 || double(d2[0]) > amd2)
+    if (search.nearestKSearch(query, 1, nn, d2) < 1) {
+      ++empty;
+      continue;
+    }
+    if (double(d2[0]) <= amd2)
+      continue;
+    // Farther than 1 AMD from the scan; but in a region sampled more sparsely than
+    // the AMD that is no hole: compare with the nearest point's own spacing.
+    const double gap2 = double(d2[0]);
+    if (search.nearestKSearch(cloud[static_cast<std::size_t>(nn[0])], 2, nn, d2) < 2 || gap2 > double(d2[1]))
       ++empty;
   }
   const double empty_fraction = double(empty) / double(fill.samples.size());

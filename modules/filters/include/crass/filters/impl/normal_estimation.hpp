@@ -11,8 +11,11 @@
 #include <pcl/common/point_tests.h>
 #include <pcl/console/print.h>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cstdint>
+#include <exception>
 #include <limits>
 #include <utility>
 
@@ -78,6 +81,22 @@ flipWhere(std::vector<Eigen::Vector3f>& normals, const std::vector<unsigned char
 template <typename PointT>
 void
 NormalEstimation<PointT>::applyFilter(PointCloud& output)
+{
+  try {
+    estimate(output);
+  }
+  catch (const std::exception& e) { // std::bad_alloc on a huge cloud, say
+    PCL_ERROR("[crass::%s::applyFilter] %s; output left unchanged.\n",
+              this->getClassName().c_str(), e.what());
+    output = *this->input_;
+    component_labels_.assign(this->input_->size(), -1);
+    component_count_ = 0;
+  }
+}
+
+template <typename PointT>
+void
+NormalEstimation<PointT>::estimate(PointCloud& output)
 {
   const auto& cloud = *this->input_;
   output = cloud;
@@ -207,7 +226,10 @@ NormalEstimation<PointT>::applyFilter(PointCloud& output)
     }
   }
   else {
-    // The graph over vertices with a normal, weighted 1 - |n_i . n_j|.
+    // The graph over vertices with a normal. Hoppe's weight 1 - |n_i . n_j| loses its
+    // float precision between nearly parallel normals (most edges tie); the tree
+    // depends only on the order of the weights, so use |n_i x n_j|^2 =
+    // (1 - |c|)(1 + |c|), which orders the edges the same way with full precision.
     for (std::size_t e = 0; e < table.size(); ++e)
       if (!valid(e / k) || (table[e] >= 0 && !valid(static_cast<std::size_t>(table[e]))))
         table[e] = -1;
@@ -217,9 +239,9 @@ NormalEstimation<PointT>::applyFilter(PointCloud& output)
     for (std::ptrdiff_t v = 0; v < static_cast<std::ptrdiff_t>(n); ++v)
       for (std::size_t a = graph.offsets[static_cast<std::size_t>(v)];
            a < graph.offsets[static_cast<std::size_t>(v) + 1]; ++a) {
-        const float c = normals[static_cast<std::size_t>(v)].dot(
-            normals[static_cast<std::size_t>(graph.targets[a])]);
-        graph.weights[a] = std::max(0.0f, 1.0f - std::abs(c));
+        graph.weights[a] = normals[static_cast<std::size_t>(v)]
+                               .cross(normals[static_cast<std::size_t>(graph.targets[a])])
+                               .squaredNorm();
       }
     const SpanningForest forest = minimumSpanningForest(graph);
 
