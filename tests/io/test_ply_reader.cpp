@@ -160,6 +160,26 @@ TEST_CASE("PLY tristrips, range_grid and other elements around the vertices",
   CHECK(loaded.cloud->at(1).normal_x == 1.0f);
 }
 
+TEST_CASE("PLY elements without properties take no data, whatever their count",
+          "[ply_reader]")
+{
+  const std::string elements = "element nothing 1000000000000\n"
+                               "element vertex 1\nproperty float x\nproperty float y\n"
+                               "property float z\n";
+  Bytes body;
+  body.put(1.0f).put(2.0f).put(3.0f);
+  TempDir dir;
+  writeBytes(dir.file("b.ply"),
+             plyHeader("binary_little_endian", elements) + body.str());
+  writeBytes(dir.file("a.ply"), plyHeader("ascii", elements) + "1 2 3\n");
+  for (const char* name : {"b.ply", "a.ply"}) {
+    INFO(name);
+    const crass::LoadedCloud loaded = crass::loadPly(dir.file(name));
+    REQUIRE(loaded.cloud->size() == 1);
+    CHECK(loaded.cloud->at(0).z == 3.0f);
+  }
+}
+
 TEST_CASE("PLY vertex element with a list property in the middle", "[ply_reader]")
 {
   const std::string elements =

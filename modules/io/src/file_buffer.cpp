@@ -27,7 +27,8 @@ struct Descriptor {
 
 FileBuffer::FileBuffer(const std::string& path)
 {
-  Descriptor file{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
+  // O_NONBLOCK: opening a FIFO must not wait for a writer; regular files ignore it.
+  Descriptor file{::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK)};
   if (file.fd < 0)
     throw IoError(path + ": cannot open: " + std::strerror(errno));
   struct stat info {};

@@ -324,6 +324,8 @@ public:
   std::size_t
   skip(const PlyElement& element, std::size_t pos) const
   {
+    if (element.properties.empty())
+      return pos; // instances of nothing take no bytes
     if (const std::size_t fixed = fixedSize(element)) {
       if (element.count > left(pos) / fixed)
         truncated(element, left(pos) / fixed);
@@ -558,8 +560,9 @@ readPly(const std::string& path)
     out.format = "ply ascii";
     AsciiData text(data.substr(header.data_offset), header.data_line, path);
     for (std::size_t e = 0; e < vertex_index; ++e)
-      for (std::uint64_t i = 0; i < header.elements[e].count; ++i)
-        text.next(header.elements[e], i);
+      if (!header.elements[e].properties.empty()) // else its instances have no line
+        for (std::uint64_t i = 0; i < header.elements[e].count; ++i)
+          text.next(header.elements[e], i);
     readAsciiVertices(
         text, vertex, layout, out, data.size() - header.data_offset, path);
     if (vertex_index + 1 == header.elements.size())
