@@ -1,6 +1,19 @@
+#include <crass/filters/point_access.h>
+#include <crass/filters/search_factory.h>
 #include <crass/pipeline/run_state.h>
 
 namespace crass {
+
+pcl::search::Search<PipelinePoint>::Ptr
+RunState::search()
+{
+  // Keyed on the cloud object: every stage that changes points installs a new cloud.
+  if (!search_ || search_cloud_ != cloud) {
+    search_ = makeSearch<PipelinePoint>(cloud, finiteIndices(*cloud));
+    search_cloud_ = cloud;
+  }
+  return search_;
+}
 
 void
 RunState::keepPoints(const pcl::Indices& kept)

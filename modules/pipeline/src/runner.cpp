@@ -147,8 +147,7 @@ runScan(const PipelineConfig& config, const std::string& input, const RunOptions
       AmdParameters p;
       p.sample_size = config.amd.sample_size;
       p.seed = config.amd.seed;
-      const pcl::Indices all = finiteIndices(*state.cloud);
-      state.amd = estimateAmd(*state.cloud, all, *makeSearch<PipelinePoint>(state.cloud, all), p);
+      state.amd = estimateAmd(*state.cloud, finiteIndices(*state.cloud), *state.search(), p);
     }
     record("amd", t0);
     if (!(state.amd > 0.0))

@@ -1,7 +1,5 @@
 #include "stages/stages.h"
 
-#include <crass/filters/point_access.h>
-#include <crass/filters/search_factory.h>
 #include <crass/pipeline/stage_registry.h>
 
 namespace crass {
@@ -27,12 +25,6 @@ findStage(const std::string& name)
 }
 
 namespace stages {
-
-pcl::search::Search<PipelinePoint>::Ptr
-searchFor(const RunState& state)
-{
-  return makeSearch<PipelinePoint>(state.cloud, finiteIndices(*state.cloud));
-}
 
 void
 reportProgress(const RunState& state, const std::string& stage, double fraction)

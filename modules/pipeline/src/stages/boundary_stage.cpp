@@ -31,6 +31,7 @@ public:
     select.setAmd(state.amd);
     select.setNumberOfThreads(state.threads);
     select.setInputCloud(state.cloud);
+    select.setSearchMethod(state.search());
     select.filter(state.boundary);
     state.wedge_angles = select.getWedgeAngles();
     state.centroid_offsets = select.getCentroidOffsets();

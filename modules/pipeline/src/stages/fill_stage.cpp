@@ -52,6 +52,7 @@ public:
     fill.setAmd(state.amd);
     fill.setNumberOfThreads(state.threads);
     fill.setInputCloud(state.cloud);
+    fill.setSearchMethod(state.search());
     fill.setProgressCallback([&state](std::size_t done, std::size_t total) {
       reportProgress(state, "fill", total ? double(done) / double(total) : 1.0);
     });

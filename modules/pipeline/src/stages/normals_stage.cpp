@@ -40,6 +40,7 @@ public:
     estimation.setAmd(state.amd);
     estimation.setNumberOfThreads(state.threads);
     estimation.setInputCloud(state.cloud);
+    estimation.setSearchMethod(state.search());
     auto out = std::make_shared<PipelineCloud>();
     estimation.filter(*out);
     if (out->size() != state.cloud->size())

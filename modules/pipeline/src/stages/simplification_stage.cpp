@@ -24,6 +24,7 @@ public:
     simplify.setAmd(state.amd);
     simplify.setNumberOfThreads(state.threads);
     simplify.setInputCloud(state.cloud);
+    simplify.setSearchMethod(state.search());
     pcl::Indices kept;
     simplify.filter(kept);
     if (patches_only_) {

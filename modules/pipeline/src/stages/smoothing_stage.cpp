@@ -28,6 +28,7 @@ public:
     smooth.setAmd(state.amd);
     smooth.setNumberOfThreads(state.threads);
     smooth.setInputCloud(state.cloud);
+    smooth.setSearchMethod(state.search());
     const double band = near_patches_.resolve(state.amd);
     if (band > 0.0)
       smooth.setIndices(bandAroundPatches(state, band));

@@ -27,10 +27,6 @@ fill();
 std::vector<KeySpec>
 patchKeys();
 
-/// Builds a pcl search over the finite points of the state's cloud.
-pcl::search::Search<PipelinePoint>::Ptr
-searchFor(const RunState& state);
-
 /// Reports progress of `stage` when the state has a callback.
 void
 reportProgress(const RunState& state, const std::string& stage, double fraction);

@@ -1,7 +1,7 @@
 #pragma once
 
 #include <pcl/point_cloud.h>
-#include <pcl/type_traits.h>
+#include <pcl/point_types.h> // pcl::traits::has_normal_v
 #include <pcl/types.h>
 
 #include <Eigen/Core>

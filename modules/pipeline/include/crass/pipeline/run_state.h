@@ -6,6 +6,7 @@
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
+#include <pcl/search/search.h>
 
 #include <functional>
 #include <string>
@@ -53,10 +54,19 @@ struct RunState {
   std::vector<std::pair<std::string, double>> timings;
   std::vector<std::string> notes;
 
+  /// A search structure over the finite points of `cloud`, built on first use and
+  /// shared by every stage until the cloud changes.
+  pcl::search::Search<PipelinePoint>::Ptr
+  search();
+
   /// Keeps the points `kept` (in that order) and their labels. The maps keep
   /// referring to `maps_cloud`; the boundary is no longer current.
   void
   keepPoints(const pcl::Indices& kept);
+
+private:
+  pcl::search::Search<PipelinePoint>::Ptr search_;
+  PipelineCloud::ConstPtr search_cloud_;
 };
 
 } // namespace crass
