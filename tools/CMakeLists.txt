@@ -5,7 +5,7 @@ target_link_libraries(crass-demo PRIVATE crass::filters crass::assess crass::io)
 crass_set_warnings(crass-demo)
 
 add_executable(crass-bench crass_bench.cpp demo_scene.cpp)
-target_link_libraries(crass-bench PRIVATE crass::filters crass::assess pcl_features)
+target_link_libraries(crass-bench PRIVATE crass::pipeline crass::assess pcl_features)
 crass_set_warnings(crass-bench)
 
 install(TARGETS crass-demo crass-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -10,6 +10,8 @@
 #include <crass/filters/cavity_filling.h>
 #include <crass/filters/point_access.h>
 #include <crass/filters/search_factory.h>
+#include <crass/io/ply_writer.h>
+#include <crass/pipeline/runner.h>
 
 #include <pcl/features/boundary.h>
 #include <pcl/features/normal_3d_omp.h>
@@ -18,6 +20,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -60,9 +65,41 @@ usage(const char* error)
     std::fprintf(stderr, "crass-bench: %s\n", error);
   std::fprintf(error ? stderr : stdout,
                "usage: crass-bench [--points N] [--cavities K] [--runs R] [--threads T] "
-               "[--seed S] [--no-baseline]\n"
-               "Defaults: 1250000 points before cutting (about 1M after), 250 cavities of radius 3-30 AMD, 3 runs, 2 threads.\n");
+               "[--seed S] [--no-baseline] [--scaling] [--markdown FILE]\n"
+               "Defaults: 1250000 points before cutting (about 1M after), 250 cavities of radius\n"
+               "3-30 AMD, 3 runs, 2 threads. --scaling adds whole `crass fill` runs at 250k-2M points\n"
+               "and 50-1000 cavities; --markdown also writes the tables to FILE.\n");
   return error ? 2 : 0;
+}
+
+/// The whole `crass fill` with the built-in configuration (load, AMD, normals if
+/// needed, boundary selection, extraction, fits, sampling, save), median of `runs`.
+struct WholeRun {
+  double median_s = 0.0;
+  crass::ScanSummary last;
+};
+
+WholeRun
+wholeFill(const crass::tools::Scene& scene, unsigned threads, int runs, const std::filesystem::path& dir)
+{
+  const std::string scan = (dir / "bench_scan.ply").string();
+  crass::writePly(scan, *scene.cut);
+  crass::PipelineConfig config = crass::parseConfig(crass::defaultConfigText(), "built-in default");
+  config.outputs.cloud = (dir / "bench_filled.ply").string();
+  config.outputs.report = (dir / "bench_report.json").string();
+  crass::RunOptions options;
+  options.threads = threads;
+  WholeRun out;
+  std::vector<double> t;
+  for (int r = 0; r < runs; ++r) {
+    t.push_back(seconds([&] { out.last = crass::runScan(config, scan, options); }));
+    if (!out.last.ok) {
+      std::fprintf(stderr, "crass-bench: %s\n", out.last.error.c_str());
+      std::exit(1);
+    }
+  }
+  out.median_s = median(t);
+  return out;
 }
 
 } // namespace
@@ -76,12 +113,22 @@ main(int argc, char** argv)
   int runs = 3;
   unsigned threads = 2;
   bool baseline = true;
+  bool scaling = false;
+  std::string markdown;
   for (int k = 1; k < argc; ++k) {
     const std::string arg = argv[k];
     if (arg == "-h" || arg == "--help")
       return usage(nullptr);
     if (arg == "--no-baseline") {
       baseline = false;
+      continue;
+    }
+    if (arg == "--scaling") {
+      scaling = true;
+      continue;
+    }
+    if (arg == "--markdown" && k + 1 < argc) {
+      markdown = argv[++k];
       continue;
     }
     if (k + 1 >= argc)
@@ -107,6 +154,8 @@ main(int argc, char** argv)
   const crass::tools::Scene scene = crass::tools::makeScene(options);
   const auto cloud = scene.cut;
   std::fprintf(stderr, "scene: %zu points, %zu cavities cut\n", cloud->size(), scene.cavities.size());
+  char tmp_pattern[] = "/tmp/crass_bench_XXXXXX";
+  const std::filesystem::path dir = ::mkdtemp(tmp_pattern);
 
   std::map<std::string, std::vector<double>> times;
   std::size_t found = 0, filled = 0, added = 0;
@@ -132,6 +181,7 @@ main(int argc, char** argv)
       extraction.setInputCloud(cloud);
       extraction.setIndices(std::make_shared<const pcl::Indices>(boundary));
       extraction.setAmd(amd);
+      extraction.setNumberOfThreads(threads);
       extraction.extract(cavities);
     }));
     times["5 patch fit + sampling"].push_back(seconds([&] {
@@ -145,7 +195,7 @@ main(int argc, char** argv)
       fill.filter(out);
     }));
     // The whole filter as a user calls it.
-    times["6 CavityFilling (all)"].push_back(seconds([&] {
+    times["6 CavityFilling (library, all)"].push_back(seconds([&] {
       crass::CavityFilling<pcl::PointNormal> fill;
       fill.setInputCloud(cloud);
       fill.setNumberOfThreads(threads);
@@ -158,7 +208,7 @@ main(int argc, char** argv)
       added = fill.getAddedIndices().size();
     }));
     if (baseline)
-      times["7 PCL normals + boundary (baseline)"].push_back(seconds([&] {
+      times["8 PCL normals + boundary (baseline)"].push_back(seconds([&] {
         pcl::NormalEstimationOMP<pcl::PointNormal, pcl::Normal> normals(static_cast<int>(threads));
         auto tree = std::make_shared<pcl::search::KdTree<pcl::PointNormal>>();
         normals.setInputCloud(cloud);
@@ -176,21 +226,62 @@ main(int argc, char** argv)
       }));
     std::fprintf(stderr, "run %d of %d done\n", run + 1, runs);
   }
+  const WholeRun whole = wholeFill(scene, threads, runs, dir);
+  times["7 crass fill (load ... save)"].push_back(whole.median_s);
+  const double peak = peakMemoryMiB(); // before the scaling runs grow the process
 
-  std::printf("| stage | median s | min s | max s | points/s |\n|---|---|---|---|---|\n");
+  std::ostringstream md;
+  char line[256];
+  md << "| stage | median s | min s | max s | points/s |\n|---|---|---|---|---|\n";
   for (const auto& [stage, v] : times) {
     const double m = median(v);
-    std::printf("| %s | %.3f | %.3f | %.3f | %.3g |\n", stage.c_str(), m,
-                *std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end()),
-                double(cloud->size()) / m);
+    std::snprintf(line, sizeof line, "| %s | %.3f | %.3f | %.3f | %.3g |\n", stage.c_str(), m,
+                  *std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end()),
+                  double(cloud->size()) / m);
+    md << line;
   }
-  const double total = median(times["6 CavityFilling (all)"]);
-  std::printf("\npoints %zu, cavities cut %zu, found %zu, filled %zu, points added %zu\n",
-              cloud->size(), scene.cavities.size(), found, filled, added);
-  std::printf("threads %u, runs %d, peak memory %.0f MiB, %.2f ms per filled cavity\n", threads,
-              runs, peakMemoryMiB(), filled ? 1000.0 * total / double(filled) : 0.0);
-  if (baseline)
-    std::printf("ratio CavityFilling / PCL baseline: %.2f\n",
-                total / median(times["7 PCL normals + boundary (baseline)"]));
+  std::snprintf(line, sizeof line,
+                "\npoints %zu, cavities cut %zu, found %zu, filled %zu, points added %zu\n", cloud->size(),
+                scene.cavities.size(), found, filled, added);
+  md << line;
+  std::snprintf(line, sizeof line, "threads %u, runs %d (row 7: median of %d), peak memory %.0f MiB\n", threads,
+                runs, runs, peak);
+  md << line;
+  if (baseline) {
+    const double base = median(times["8 PCL normals + boundary (baseline)"]);
+    std::snprintf(line, sizeof line,
+                  "ratio CavityFilling / PCL baseline: %.2f; whole crass fill / PCL baseline: %.2f\n",
+                  median(times["6 CavityFilling (library, all)"]) / base, whole.median_s / base);
+    md << line;
+  }
+
+  if (scaling) {
+    md << "\n| points | cavities cut | filled | crass fill s | us per point | ms per cavity |\n"
+          "|---|---|---|---|---|---|\n";
+    const auto row = [&](std::size_t points, std::size_t count) {
+      crass::tools::SceneOptions o = options;
+      o.points = points;
+      o.cavities = count;
+      if (count > 400) // 1000 cavities of up to 30 AMD do not fit on the surface
+        o.max_radius = 12.0;
+      const crass::tools::Scene sc = crass::tools::makeScene(o);
+      const WholeRun w = wholeFill(sc, threads, runs, dir);
+      std::snprintf(line, sizeof line, "| %zu | %zu | %zu | %.3f | %.3f | %.2f |\n", sc.cut->size(),
+                    sc.cavities.size(), w.last.filled, w.median_s, 1e6 * w.median_s / double(sc.cut->size()),
+                    w.last.filled ? 1e3 * w.median_s / double(w.last.filled) : 0.0);
+      md << line;
+      std::fprintf(stderr, "scaling: %zu points, %zu cavities done\n", sc.cut->size(), sc.cavities.size());
+    };
+    for (std::size_t points : {312500u, 625000u, 1250000u, 2500000u})
+      row(points, options.cavities);
+    for (std::size_t count : {50u, 1000u})
+      row(options.points, count);
+  }
+  std::error_code ignored;
+  std::filesystem::remove_all(dir, ignored);
+
+  std::fputs(md.str().c_str(), stdout);
+  if (!markdown.empty())
+    std::ofstream(markdown) << md.str();
   return 0;
 }
