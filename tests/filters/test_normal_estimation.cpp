@@ -45,7 +45,8 @@ makeTorus(std::size_t points, double big_r, double small_r, std::uint64_t seed)
     // The area element grows with the distance from the axis.
     if (random.uniform() * (big_r + small_r) > big_r + small_r * std::cos(v))
       continue;
-    const Eigen::Vector3d n(std::cos(v) * std::cos(u), std::cos(v) * std::sin(u), std::sin(v));
+    const Eigen::Vector3d n(
+        std::cos(v) * std::cos(u), std::cos(v) * std::sin(u), std::sin(v));
     const Eigen::Vector3d c(big_r * std::cos(u), big_r * std::sin(u), 0.0);
     const Eigen::Vector3d p = c + small_r * n;
     pcl::PointNormal q;
@@ -58,7 +59,8 @@ makeTorus(std::size_t points, double big_r, double small_r, std::uint64_t seed)
 }
 
 Cloud
-estimate(const Cloud::Ptr& cloud, const crass::NormalEstimationParameters& parameters = {},
+estimate(const Cloud::Ptr& cloud,
+         const crass::NormalEstimationParameters& parameters = {},
          unsigned int threads = 2)
 {
   crass::NormalEstimation<pcl::PointNormal> ne;
@@ -125,7 +127,7 @@ TEST_CASE("normals of a sphere are accurate and point outward", "[normal_estimat
     REQUIRE(ne.getComponentLabels()[i] == 0);
   }
   CHECK(bad_curvature == 0);
-  CHECK(moved == 0);         // xyz bit-identical
+  CHECK(moved == 0);              // xyz bit-identical
   CHECK(sameBits(*cloud, input)); // the input untouched
 }
 
@@ -146,7 +148,8 @@ TEST_CASE("normals of a torus all point outward", "[normal_estimation]")
   CHECK(agreement(estimate(cloud, naive), truth, 10.0).against > 1000);
 }
 
-TEST_CASE("a noisy plane seen from above gets normals pointing up", "[normal_estimation]")
+TEST_CASE("a noisy plane seen from above gets normals pointing up",
+          "[normal_estimation]")
 {
   auto cloud = crass::makeHexPlane(80.0, 60.0, 1.0).makeShared();
   crass::SplitMix64 random(3);
@@ -199,7 +202,8 @@ TEST_CASE("two disconnected spheres are each oriented outward", "[normal_estimat
   CHECK(a.within >= 0.99);
 }
 
-TEST_CASE("normal estimation does not depend on the thread count", "[normal_estimation]")
+TEST_CASE("normal estimation does not depend on the thread count",
+          "[normal_estimation]")
 {
   const auto cloud = withoutNormals(makeTorus(30000, 3.0, 1.0, 5));
   const Cloud one = estimate(cloud, {}, 1);
@@ -234,7 +238,8 @@ TEST_CASE("Keep follows the input's signs and spreads them", "[normal_estimation
 
   // With no input normal at all, Keep falls back to Outward.
   keep.orient = true;
-  const Agreement fallback = agreement(estimate(withoutNormals(*cloud), keep), truth, 5.0);
+  const Agreement fallback =
+      agreement(estimate(withoutNormals(*cloud), keep), truth, 5.0);
   CHECK(fallback.against == cloud->size());
 }
 
@@ -262,6 +267,81 @@ TEST_CASE("non-finite points survive normal estimation", "[normal_estimation]")
   CHECK(against == 0);
 }
 
+TEST_CASE("sparse points fall back to their nearest neighbours", "[normal_estimation]")
+{
+  // A plane and, above it, a small square of four points with only three neighbours
+  // each within the radius: they use their min_neighbours nearest, which reach the
+  // plane, and so join its component.
+  auto cloud = withoutNormals(crass::makeHexPlane(30.0, 30.0, 1.0));
+  for (int i = 0; i < 4; ++i) {
+    pcl::PointNormal p = cloud->front();
+    p.x = 15.0f + 0.4f * float(i % 2);
+    p.y = 15.0f + 0.4f * float(i / 2);
+    p.z = 4.0f;
+    cloud->push_back(p);
+  }
+  crass::NormalEstimation<pcl::PointNormal> ne;
+  ne.setInputCloud(cloud);
+  crass::NormalEstimationParameters parameters;
+  parameters.orientation = Orientation::Viewpoint;
+  parameters.viewpoint = Eigen::Vector3d(15.0, 15.0, 50.0);
+  ne.setParameters(parameters);
+  Cloud out;
+  ne.filter(out);
+  REQUIRE(out.size() == cloud->size());
+  CHECK(ne.getComponentCount() == 1);
+  for (std::size_t i = out.size() - 4; i < out.size(); ++i) {
+    CHECK(std::isfinite(out[i].normal_x));
+    CHECK(out[i].getNormalVector3fMap().norm() == Approx(1.0f).margin(1e-5));
+    CHECK(out[i].curvature >= 0.0f);
+    CHECK(out[i].curvature <= 1.0f / 3.0f + 1e-6f);
+  }
+  std::size_t up = 0;
+  for (std::size_t i = 0; i + 4 < out.size(); ++i)
+    up += out[i].normal_z > 0.99f;
+  CHECK(up == out.size() - 4);
+}
+
+TEST_CASE("the orientation graph bridges gaps wider than the radius",
+          "[normal_estimation]")
+{
+  // A hexagonal plane (AMD 1, so the radius is 2.5) with an annulus removed around a
+  // grid point: its seven-point patch is 2.6 from the rest, beyond the radius but not
+  // beyond its 8 nearest neighbours. Keep with input normals on the outer part only:
+  // the patch must be reached by propagation.
+  const auto grid = crass::makeHexPlane(40.0, 40.0, 1.0);
+  Eigen::Vector2f centre(20.0f, 20.0f);
+  float best = 1e30f;
+  for (const auto& p : grid)
+    if ((Eigen::Vector2f(p.x, p.y) - Eigen::Vector2f(20.0f, 20.0f)).norm() < best) {
+      best = (Eigen::Vector2f(p.x, p.y) - Eigen::Vector2f(20.0f, 20.0f)).norm();
+      centre = Eigen::Vector2f(p.x, p.y);
+    }
+  auto cloud = std::make_shared<Cloud>();
+  std::vector<bool> patch;
+  for (auto p : grid) {
+    const float d = (Eigen::Vector2f(p.x, p.y) - centre).norm();
+    if (d > 1.05f && d < 3.6f)
+      continue;
+    patch.push_back(d <= 1.05f);
+    if (patch.back())
+      p.normal_x = p.normal_y = p.normal_z = kNaN;
+    cloud->push_back(p);
+  }
+  REQUIRE(std::count(patch.begin(), patch.end(), true) == 7);
+  crass::NormalEstimation<pcl::PointNormal> ne;
+  ne.setInputCloud(cloud);
+  ne.setAmd(1.0);
+  crass::NormalEstimationParameters keep;
+  keep.orientation = Orientation::Keep;
+  ne.setParameters(keep);
+  Cloud out;
+  ne.filter(out);
+  CHECK(ne.getComponentCount() == 1);
+  for (std::size_t i = 0; i < out.size(); ++i)
+    REQUIRE(out[i].normal_z > 0.99f);
+}
+
 TEST_CASE("only the queried points get normals", "[normal_estimation]")
 {
   std::vector<Eigen::Vector3f> truth;
@@ -286,7 +366,8 @@ TEST_CASE("only the queried points get normals", "[normal_estimation]")
   CHECK(outward == half->size());
 }
 
-TEST_CASE("normal estimation keeps the colour of PointXYZRGBNormal", "[normal_estimation]")
+TEST_CASE("normal estimation keeps the colour of PointXYZRGBNormal",
+          "[normal_estimation]")
 {
   using ColourCloud = pcl::PointCloud<pcl::PointXYZRGBNormal>;
   auto cloud = std::make_shared<ColourCloud>();
@@ -311,7 +392,8 @@ TEST_CASE("normal estimation keeps the colour of PointXYZRGBNormal", "[normal_es
   CHECK(good == out.size());
 }
 
-TEST_CASE("normal estimation on bad input reports and leaves the cloud as it was", "[normal_estimation]")
+TEST_CASE("normal estimation on bad input reports and leaves the cloud as it was",
+          "[normal_estimation]")
 {
   crass::NormalEstimation<pcl::PointNormal> ne;
   Cloud out;

@@ -4,16 +4,20 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <utility>
 
 namespace crass {
 
 WeightedGraph
-symmetricGraph(std::size_t vertices, const std::vector<std::int32_t>& neighbours, std::size_t k)
+symmetricGraph(std::size_t vertices,
+               const std::vector<std::int32_t>& neighbours,
+               std::size_t k)
 {
   WeightedGraph graph;
   graph.offsets.assign(vertices + 1, 0);
   const auto usable = [&](std::size_t v, std::int32_t u) {
-    return u >= 0 && static_cast<std::size_t>(u) < vertices && static_cast<std::size_t>(u) != v;
+    return u >= 0 && static_cast<std::size_t>(u) < vertices &&
+           static_cast<std::size_t>(u) != v;
   };
   // Count both directions, place them, then sort and merge each row in place.
   std::vector<std::size_t> degree(vertices, 0);
@@ -67,25 +71,30 @@ sortableBits(float w)
   return (bits & 0x80000000u) ? ~bits : (bits | 0x80000000u);
 }
 
-/// Sorts 64-bit keys in place, least significant 11-bit digit first, skipping digits
-/// that are the same in every key. Linear in the number of keys.
+/// Sorts keys of `bits` significant bits in place, least significant 11-bit digit
+/// first (all digit histograms from one read), skipping digits that are the same in
+/// every key. Linear in the number of keys.
 void
-radixSort(std::vector<std::uint64_t>& keys)
+radixSort(std::vector<std::uint64_t>& keys, int bits)
 {
-  constexpr int bits = 11;
-  constexpr std::size_t buckets = std::size_t(1) << bits;
+  constexpr int digit = 11;
+  constexpr std::size_t buckets = std::size_t(1) << digit;
+  const int passes = (bits + digit - 1) / digit;
+  std::vector<std::size_t> count(std::size_t(passes) * buckets, 0);
+  for (std::uint64_t key : keys)
+    for (int d = 0; d < passes; ++d)
+      ++count[std::size_t(d) * buckets + ((key >> (d * digit)) & (buckets - 1))];
   std::vector<std::uint64_t> scratch(keys.size());
-  std::vector<std::size_t> count(buckets + 1);
-  for (int shift = 0; shift < 64; shift += bits) {
-    std::fill(count.begin(), count.end(), 0);
-    for (std::uint64_t key : keys)
-      ++count[((key >> shift) & (buckets - 1)) + 1];
-    if (std::any_of(count.begin() + 1, count.end(), [&](std::size_t c) { return c == keys.size(); }))
+  for (int d = 0; d < passes; ++d) {
+    std::size_t* c = count.data() + std::size_t(d) * buckets;
+    if (std::any_of(c, c + buckets, [&](std::size_t n) { return n == keys.size(); }))
       continue;
-    for (std::size_t b = 1; b <= buckets; ++b)
-      count[b] += count[b - 1];
+    std::size_t start = 0;
+    for (std::size_t b = 0; b < buckets; ++b)
+      start += std::exchange(c[b], start);
+    const int shift = d * digit;
     for (std::uint64_t key : keys)
-      scratch[count[(key >> shift) & (buckets - 1)]++] = key;
+      scratch[c[(key >> shift) & (buckets - 1)]++] = key;
     keys.swap(scratch);
   }
 }
@@ -100,20 +109,27 @@ minimumSpanningForest(const WeightedGraph& graph)
   // Each undirected edge once, numbered in (lower end, higher end) order as the rows
   // are walked in order and sorted: the key (weight, number) is the total order.
   std::vector<std::int32_t> lower, higher;
-  std::vector<std::uint64_t> keys;
   lower.reserve(graph.targets.size() / 2);
   higher.reserve(graph.targets.size() / 2);
-  keys.reserve(graph.targets.size() / 2);
   for (std::size_t v = 0; v < n; ++v)
-    for (std::size_t a = graph.offsets[v]; a < graph.offsets[v + 1]; ++a) {
-      const std::int32_t u = graph.targets[a];
-      if (u < 0 || static_cast<std::size_t>(u) <= v)
-        continue;
-      keys.push_back((std::uint64_t(sortableBits(graph.weights[a])) << 32) | lower.size());
-      lower.push_back(static_cast<std::int32_t>(v));
-      higher.push_back(u);
-    }
-  radixSort(keys);
+    for (std::size_t a = graph.offsets[v]; a < graph.offsets[v + 1]; ++a)
+      if (graph.targets[a] >= 0 && static_cast<std::size_t>(graph.targets[a]) > v) {
+        lower.push_back(static_cast<std::int32_t>(v));
+        higher.push_back(graph.targets[a]);
+      }
+  int number_bits = 1;
+  while (number_bits < 32 && (std::size_t(1) << number_bits) < lower.size())
+    ++number_bits;
+  std::vector<std::uint64_t> keys;
+  keys.reserve(lower.size());
+  std::size_t e = 0;
+  for (std::size_t v = 0; v < n; ++v)
+    for (std::size_t a = graph.offsets[v]; a < graph.offsets[v + 1]; ++a)
+      if (graph.targets[a] >= 0 && static_cast<std::size_t>(graph.targets[a]) > v)
+        keys.push_back((std::uint64_t(sortableBits(graph.weights[a])) << number_bits) |
+                       e++);
+  radixSort(keys, 32 + number_bits);
+  const std::uint64_t number_mask = (std::uint64_t(1) << number_bits) - 1;
 
   // Kruskal: take the edges in order when they join two trees (union-find with path
   // halving; which root survives does not change the edges taken).
@@ -122,7 +138,8 @@ minimumSpanningForest(const WeightedGraph& graph)
     root[v] = static_cast<std::int32_t>(v);
   const auto find = [&](std::int32_t v) {
     while (root[static_cast<std::size_t>(v)] != v) {
-      const std::int32_t up = root[static_cast<std::size_t>(root[static_cast<std::size_t>(v)])];
+      const std::int32_t up =
+          root[static_cast<std::size_t>(root[static_cast<std::size_t>(v)])];
       root[static_cast<std::size_t>(v)] = up;
       v = up;
     }
@@ -133,7 +150,7 @@ minimumSpanningForest(const WeightedGraph& graph)
   for (std::uint64_t key : keys) {
     if (taken.size() + 1 >= n)
       break; // a spanning tree already
-    const auto e = static_cast<std::uint32_t>(key & 0xffffffffu);
+    const auto e = static_cast<std::uint32_t>(key & number_mask);
     std::int32_t a = find(lower[e]);
     std::int32_t b = find(higher[e]);
     if (a == b)

@@ -43,8 +43,9 @@ public:
     estimation.setSearchMethod(state.search());
     auto out = std::make_shared<PipelineCloud>();
     estimation.filter(*out);
-    if (out->size() != state.cloud->size())
-      throw RunError("normal estimation failed");
+    // On bad input the filter returns its input unchanged and finds no component.
+    if (out->size() != state.cloud->size() || estimation.getComponentCount() == 0)
+      throw RunError("normal estimation failed (too few points with neighbours?)");
     state.cloud = out;
     state.has_normals = true;
     state.boundary_current = false;

@@ -29,13 +29,15 @@ struct WeightedGraph {
 /// v and v by u) are merged, self loops and -1 entries dropped. Each vertex's
 /// neighbours come in ascending order. Weights are set to 0, for the caller to fill.
 WeightedGraph
-symmetricGraph(std::size_t vertices, const std::vector<std::int32_t>& neighbours, std::size_t k);
+symmetricGraph(std::size_t vertices,
+               const std::vector<std::int32_t>& neighbours,
+               std::size_t k);
 
 /// A spanning forest: one tree per connected component.
 struct SpanningForest {
   /// Per vertex, its parent in the tree, -1 for the roots.
   std::vector<std::int32_t> parent;
-  /// Every vertex once, each after its parent (the order the trees grew in), the
+  /// Every vertex once, each after its parent (breadth first from each root), the
   /// components one after the other.
   std::vector<std::int32_t> order;
   /// Per vertex, its component: 0, 1, ... in the order of the components' roots.

@@ -35,15 +35,17 @@ struct NormalEstimationParameters {
   using Orientation = NormalOrientation;
 
   /// Radius of the PCA neighbourhood of each point. Cloud units or AMD; default
-  /// 2.5 AMD (a few tens of neighbours on an evenly sampled surface).
+  /// 2.5 AMD: about 20 neighbours on an evenly sampled surface, about 5 on a randomly
+  /// sampled one (where the AMD is about half the spacing).
   Length radius = Length::amd(2.5);
   /// A point with fewer than this many neighbours within `radius` (itself not
   /// counted) uses its `min_neighbours` nearest instead, wherever they are. Default 5;
   /// values below 2 act as 2.
   int min_neighbours = 5;
-  /// k of the orientation graph: each point is linked to the nearest `k` of the
-  /// neighbours its normal was fitted to (fewer when it has fewer), both ways.
-  /// Default 8 (Hoppe et al. 1992 use a k-NN graph of this order); values below 1
+  /// k of the orientation graph: each point is linked, both ways, to its
+  /// `graph_neighbours` nearest queried points (taken from the radius neighbourhood
+  /// when it holds that many, from a k-NN search otherwise, so gaps wider than
+  /// `radius` are bridged as in Hoppe et al.'s k-NN graph). Default 8; values below 1
   /// act as 1.
   int graph_neighbours = 8;
   /// Orient the normals consistently (minimum spanning tree propagation, then the
@@ -66,16 +68,17 @@ struct NormalEstimationParameters {
 /// the normal is the direction of least variance, the curvature the smallest
 /// eigenvalue over the sum of the three (0 on a plane, at most 1/3).
 ///
-/// Orientation (Hoppe et al. 1992): the graph linking each point to its
+/// Orientation (Hoppe et al. 1992): the k-NN graph linking each point to its
 /// `graph_neighbours` nearest, weighted 1 - |n_i . n_j| (evaluated as the equally
 /// ordered |n_i x n_j|^2, which keeps float precision for nearly parallel normals),
 /// gets a minimum spanning forest (`crass::minimumSpanningForest`: Kruskal, ties
-/// broken by point order, so the forest is unique). Walking each tree from its root
-/// (the component's first queried point), every child is flipped when
-/// n_child . n_parent < 0, so the sign travels along the smoothest paths. The relative
-/// orientation depends only on the forest, not on the root; the `orientation` rule then
-/// fixes each component's sign. Cost O(n log n): a radius search per point (parallel),
-/// the forest over about k n edges (serial, radix-sorted).
+/// broken by the points' order in `*indices_`, so the forest is unique). Walking each
+/// tree from its root (the component's first queried point), every child is flipped
+/// when n_child . n_parent < 0, so the sign travels along the smoothest paths. The
+/// relative orientation depends only on the forest, not on the root; the `orientation`
+/// rule then fixes each component's sign. Cost O(n log n): a radius search per point,
+/// plus a k-NN search where the radius holds fewer than max(min_neighbours, k) points
+/// (parallel), then the forest over at most k n edges (serial, radix-sorted).
 ///
 /// The output is the input cloud, every point in place and bit-identical except for
 /// normal_x/y/z and curvature of the queried points (`*indices_`, all by default).
@@ -111,7 +114,10 @@ public:
   using PointCloud = pcl::PointCloud<PointT>;
   using SearchPtr = typename pcl::search::Search<PointT>::Ptr;
 
-  NormalEstimation() : pcl::Filter<PointT>(false) { this->filter_name_ = "NormalEstimation"; }
+  NormalEstimation() : pcl::Filter<PointT>(false)
+  {
+    this->filter_name_ = "NormalEstimation";
+  }
 
   void
   setParameters(const Parameters& parameters)

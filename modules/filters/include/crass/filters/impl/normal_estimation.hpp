@@ -35,7 +35,9 @@ struct LocalNormal {
 /// origin.
 template <typename PointT>
 LocalNormal
-pcaNormalOf(const pcl::PointCloud<PointT>& cloud, pcl::index_t self, const pcl::Indices& nn)
+pcaNormalOf(const pcl::PointCloud<PointT>& cloud,
+            pcl::index_t self,
+            const pcl::Indices& nn)
 {
   const Eigen::Vector3d p = positionOf(cloud[static_cast<std::size_t>(self)]);
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
@@ -66,9 +68,10 @@ pcaNormalOf(const pcl::PointCloud<PointT>& cloud, pcl::index_t self, const pcl::
   return out;
 }
 
-/// Flips the normals of the vertices for which `flip` is set.
+/// Flips the normals of the vertices whose component is marked in `flip`.
 inline void
-flipWhere(std::vector<Eigen::Vector3f>& normals, const std::vector<unsigned char>& flip,
+flipWhere(std::vector<Eigen::Vector3f>& normals,
+          const std::vector<unsigned char>& flip,
           const std::vector<std::int32_t>& component)
 {
   for (std::size_t v = 0; v < normals.size(); ++v)
@@ -87,7 +90,8 @@ NormalEstimation<PointT>::applyFilter(PointCloud& output)
   }
   catch (const std::exception& e) { // std::bad_alloc on a huge cloud, say
     PCL_ERROR("[crass::%s::applyFilter] %s; output left unchanged.\n",
-              this->getClassName().c_str(), e.what());
+              this->getClassName().c_str(),
+              e.what());
     output = *this->input_;
     component_labels_.assign(this->input_->size(), -1);
     component_count_ = 0;
@@ -116,7 +120,8 @@ NormalEstimation<PointT>::estimate(PointCloud& output)
     return;
   }
   SearchPtr search = search_ ? search_ : makeSearch<PointT>(this->input_, finite);
-  resolved_amd_ = amd_ > 0.0 ? amd_ : estimateAmd(cloud, finite, *search, amd_parameters_);
+  resolved_amd_ =
+      amd_ > 0.0 ? amd_ : estimateAmd(cloud, finite, *search, amd_parameters_);
   if (!(resolved_amd_ > 0.0) && parameters_.radius.isAmd()) {
     PCL_ERROR("[crass::%s::applyFilter] Cannot estimate the average minimum distance "
               "(all points duplicated?); output left unchanged.\n",
@@ -125,7 +130,8 @@ NormalEstimation<PointT>::estimate(PointCloud& output)
   }
   const double radius = parameters_.radius.resolve(resolved_amd_);
   const int min_neighbours = std::max(2, parameters_.min_neighbours);
-  const std::size_t k = static_cast<std::size_t>(std::max(1, parameters_.graph_neighbours));
+  const std::size_t k =
+      static_cast<std::size_t>(std::max(1, parameters_.graph_neighbours));
 
   // Vertices: the finite queried points, each once, in the order of *indices_.
   std::vector<std::int32_t> vertex_of(cloud.size(), -1);
@@ -137,34 +143,60 @@ NormalEstimation<PointT>::estimate(PointCloud& output)
     out.normal_x = out.normal_y = out.normal_z = out.curvature = nan;
     if (pcl::isXYZFinite(cloud[static_cast<std::size_t>(i)]) &&
         vertex_of[static_cast<std::size_t>(i)] < 0) {
-      vertex_of[static_cast<std::size_t>(i)] = static_cast<std::int32_t>(vertices.size());
+      vertex_of[static_cast<std::size_t>(i)] =
+          static_cast<std::int32_t>(vertices.size());
       vertices.push_back(i);
     }
   }
   const std::size_t n = vertices.size();
 
-  // Directions, in parallel; each vertex's nearest k graph neighbours alongside.
+  // Directions, in parallel, and each vertex's k nearest queried neighbours for the
+  // orientation graph. One radius search serves both where the radius holds enough
+  // points (evenly sampled scans); elsewhere a k-NN search supplies the PCA fallback
+  // and the graph edges, so the graph is a true k-NN graph (Hoppe's) and bridges gaps
+  // wider than the radius that would otherwise split off small patches.
+  const std::size_t wanted =
+      std::max(static_cast<std::size_t>(min_neighbours), parameters_.orient ? k : 0);
   std::vector<detail::LocalNormal> local(n);
   std::vector<std::int32_t> table(parameters_.orient ? n * k : 0, -1);
 #pragma omp parallel num_threads(resolveThreads(threads_))
   {
-    pcl::Indices nn;
+    pcl::Indices nn, nearest;
     std::vector<float> d2;
+    std::vector<std::pair<float, pcl::index_t>> by_distance;
     std::vector<std::pair<float, std::int32_t>> near;
 #pragma omp for schedule(dynamic, 512)
     for (std::ptrdiff_t v = 0; v < static_cast<std::ptrdiff_t>(n); ++v) {
       const pcl::index_t idx = vertices[static_cast<std::size_t>(v)];
       const PointT& pt = cloud[static_cast<std::size_t>(idx)];
       search->radiusSearch(pt, radius, nn, d2);
-      const auto others = nn.size() - static_cast<std::size_t>(
-                                          std::count(nn.begin(), nn.end(), idx));
-      if (others < static_cast<std::size_t>(min_neighbours))
-        search->nearestKSearch(pt, min_neighbours + 1, nn, d2);
-      local[static_cast<std::size_t>(v)] = detail::pcaNormalOf(cloud, idx, nn);
+      const auto others =
+          nn.size() - static_cast<std::size_t>(std::count(nn.begin(), nn.end(), idx));
+      const bool radius_pca = others >= static_cast<std::size_t>(min_neighbours);
+      if (radius_pca)
+        local[static_cast<std::size_t>(v)] = detail::pcaNormalOf(cloud, idx, nn);
+      if (others < wanted) {
+        search->nearestKSearch(pt, static_cast<int>(wanted) + 1, nn, d2);
+        if (!radius_pca) {
+          // The min_neighbours nearest, by (distance, index): searches need not sort.
+          by_distance.clear();
+          for (std::size_t j = 0; j < nn.size(); ++j)
+            if (nn[j] != idx)
+              by_distance.emplace_back(d2[j], nn[j]);
+          const std::size_t take =
+              std::min(static_cast<std::size_t>(min_neighbours), by_distance.size());
+          std::partial_sort(by_distance.begin(),
+                            by_distance.begin() + static_cast<std::ptrdiff_t>(take),
+                            by_distance.end());
+          nearest.clear();
+          for (std::size_t j = 0; j < take; ++j)
+            nearest.push_back(by_distance[j].second);
+          local[static_cast<std::size_t>(v)] = detail::pcaNormalOf(cloud, idx, nearest);
+        }
+      }
       if (table.empty())
         continue;
-      // The k nearest queried neighbours, by (distance, vertex): independent of the
-      // order the search returns them in.
+      // The k nearest queried neighbours, by (distance, vertex).
       near.clear();
       for (std::size_t j = 0; j < nn.size(); ++j) {
         const std::int32_t u = vertex_of[static_cast<std::size_t>(nn[j])];
@@ -172,8 +204,8 @@ NormalEstimation<PointT>::estimate(PointCloud& output)
           near.emplace_back(d2[j], u);
       }
       const std::size_t take = std::min(k, near.size());
-      std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(take),
-                        near.end());
+      std::partial_sort(
+          near.begin(), near.begin() + static_cast<std::ptrdiff_t>(take), near.end());
       for (std::size_t j = 0; j < take; ++j)
         table[static_cast<std::size_t>(v) * k + j] = near[j].second;
     }
@@ -190,7 +222,9 @@ NormalEstimation<PointT>::estimate(PointCloud& output)
     return hasUsableNormal(cloud[static_cast<std::size_t>(vertices[v])]);
   };
   const auto input_normal = [&](std::size_t v) {
-    return normalOf(cloud[static_cast<std::size_t>(vertices[v])]).template cast<float>().eval();
+    return normalOf(cloud[static_cast<std::size_t>(vertices[v])])
+        .template cast<float>()
+        .eval();
   };
 
   // component[v]: -1 for vertices without a normal.
@@ -231,17 +265,20 @@ NormalEstimation<PointT>::estimate(PointCloud& output)
     // depends only on the order of the weights, so use |n_i x n_j|^2 =
     // (1 - |c|)(1 + |c|), which orders the edges the same way with full precision.
     for (std::size_t e = 0; e < table.size(); ++e)
-      if (!valid(e / k) || (table[e] >= 0 && !valid(static_cast<std::size_t>(table[e]))))
+      if (!valid(e / k) ||
+          (table[e] >= 0 && !valid(static_cast<std::size_t>(table[e]))))
         table[e] = -1;
     WeightedGraph graph = symmetricGraph(n, table, k);
     std::vector<std::int32_t>().swap(table);
 #pragma omp parallel for num_threads(resolveThreads(threads_)) schedule(static, 4096)
     for (std::ptrdiff_t v = 0; v < static_cast<std::ptrdiff_t>(n); ++v)
       for (std::size_t a = graph.offsets[static_cast<std::size_t>(v)];
-           a < graph.offsets[static_cast<std::size_t>(v) + 1]; ++a) {
-        graph.weights[a] = normals[static_cast<std::size_t>(v)]
-                               .cross(normals[static_cast<std::size_t>(graph.targets[a])])
-                               .squaredNorm();
+           a < graph.offsets[static_cast<std::size_t>(v) + 1];
+           ++a) {
+        graph.weights[a] =
+            normals[static_cast<std::size_t>(v)]
+                .cross(normals[static_cast<std::size_t>(graph.targets[a])])
+                .squaredNorm();
       }
     const SpanningForest forest = minimumSpanningForest(graph);
 
@@ -335,7 +372,8 @@ NormalEstimation<PointT>::estimate(PointCloud& output)
       if (settled[c])
         continue;
       const Eigen::Vector3d towards =
-          outward ? Eigen::Vector3d(position(v) - centroid[c]) : Eigen::Vector3d(parameters_.viewpoint - position(v));
+          outward ? Eigen::Vector3d(position(v) - centroid[c])
+                  : Eigen::Vector3d(parameters_.viewpoint - position(v));
       const double s = normals[v].template cast<double>().dot(towards);
       votes[c] += s > 0.0 ? 1 : (s < 0.0 ? -1 : 0);
     }
