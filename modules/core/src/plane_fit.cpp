@@ -10,7 +10,10 @@ fitPlane(const Eigen::Vector3d& centroid, const Eigen::Matrix3d& covariance)
 {
   Plane plane;
   plane.centroid = centroid;
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+  // The closed-form 3x3 solver is several times faster than the iterative one and,
+  // in double precision on centred moments, accurate enough for normals.
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+  solver.computeDirect(covariance);
   // Eigenvalues come ascending: column 0 is the normal, column 2 the main axis.
   const Eigen::Matrix3d& v = solver.eigenvectors();
   plane.axes.col(0) = v.col(2);
