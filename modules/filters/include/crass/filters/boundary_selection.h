@@ -2,6 +2,7 @@
 
 #include <crass/core/length.h>
 #include <crass/filters/amd_estimation.h>
+#include <crass/filters/filter_settings.h>
 
 #include <pcl/filters/filter_indices.h>
 #include <pcl/search/search.h>
@@ -55,7 +56,8 @@ struct BoundarySelectionParameters {
 /// const auto& alpha = select.getWedgeAngles();
 /// \endcode
 template <typename PointT>
-class BoundarySelection : public pcl::FilterIndices<PointT> {
+class BoundarySelection : public pcl::FilterIndices<PointT>,
+                 public FilterSettings<PointT, BoundarySelectionParameters> {
 public:
   using Ptr = std::shared_ptr<BoundarySelection<PointT>>;
   using ConstPtr = std::shared_ptr<const BoundarySelection<PointT>>;
@@ -66,54 +68,6 @@ public:
   : pcl::FilterIndices<PointT>(extract_removed_indices)
   {
     this->filter_name_ = "BoundarySelection";
-  }
-
-  void
-  setParameters(const Parameters& parameters)
-  {
-    parameters_ = parameters;
-  }
-
-  const Parameters&
-  getParameters() const
-  {
-    return parameters_;
-  }
-
-  /// The AMD that AMD-relative lengths resolve against; 0 (default) estimates it from
-  /// the input with `setAmdParameters`.
-  void
-  setAmd(double amd)
-  {
-    amd_ = amd;
-  }
-
-  /// The AMD used by the last `filter` call (given or estimated), 0 before.
-  double
-  getResolvedAmd() const
-  {
-    return resolved_amd_;
-  }
-
-  void
-  setAmdParameters(const AmdParameters& parameters)
-  {
-    amd_parameters_ = parameters;
-  }
-
-  /// A search structure already holding the input cloud (built when not given).
-  void
-  setSearchMethod(const SearchPtr& search)
-  {
-    search_ = search;
-  }
-
-  /// Threads for the per-point tests; 0 uses all cores. The result does not depend
-  /// on it.
-  void
-  setNumberOfThreads(unsigned int threads)
-  {
-    threads_ = threads;
   }
 
   /// alpha_max per input point, radians (NaN where not computed).
@@ -136,12 +90,6 @@ protected:
   applyFilter(pcl::Indices& indices) override;
 
 private:
-  Parameters parameters_;
-  AmdParameters amd_parameters_;
-  double amd_ = 0.0;
-  double resolved_amd_ = 0.0;
-  SearchPtr search_;
-  unsigned int threads_ = 0;
   std::vector<float> wedge_angles_;
   std::vector<float> centroid_offsets_;
 };

@@ -2,6 +2,7 @@
 
 #include <crass/core/length.h>
 #include <crass/filters/amd_estimation.h>
+#include <crass/filters/filter_settings.h>
 #include <crass/filters/cavity.h>
 
 #include <pcl/pcl_base.h>
@@ -36,7 +37,9 @@ struct CavityExtractionParameters {
 /// grows by the nearest free boundary point within d_maxExtnd whose turn angle is
 /// above phi_forbidDir, until neither end can grow or the ends meet (the other end
 /// is nearer than any free candidate: the loop is closed). Free points within
-/// `absorb_distance` of the finished polyline join the cavity.
+/// `absorb_distance` of the finished polyline join the cavity. The neighbour searches
+/// run in parallel (`setNumberOfThreads`); the growth is sequential, since each
+/// polyline depends on the points taken before it.
 ///
 /// \code
 /// crass::CavityExtraction<pcl::PointNormal> extraction;
@@ -47,53 +50,14 @@ struct CavityExtractionParameters {
 /// extraction.extract(cavities);
 /// \endcode
 template <typename PointT>
-class CavityExtraction : public pcl::PCLBase<PointT> {
+class CavityExtraction : public pcl::PCLBase<PointT>,
+                 public FilterSettings<PointT, CavityExtractionParameters> {
 public:
   using Ptr = std::shared_ptr<CavityExtraction<PointT>>;
   using ConstPtr = std::shared_ptr<const CavityExtraction<PointT>>;
   using Parameters = CavityExtractionParameters;
 
   CavityExtraction() = default;
-
-  void
-  setParameters(const Parameters& parameters)
-  {
-    parameters_ = parameters;
-  }
-
-  const Parameters&
-  getParameters() const
-  {
-    return parameters_;
-  }
-
-  /// AMD for the AMD-relative lengths; 0 (default) estimates it from the input.
-  void
-  setAmd(double amd)
-  {
-    amd_ = amd;
-  }
-
-  double
-  getResolvedAmd() const
-  {
-    return resolved_amd_;
-  }
-
-  void
-  setAmdParameters(const AmdParameters& parameters)
-  {
-    amd_parameters_ = parameters;
-  }
-
-  /// Threads for the neighbour searches (the growth itself is sequential: each
-  /// polyline depends on the points taken before it); 0 uses all cores. The result
-  /// does not depend on it.
-  void
-  setNumberOfThreads(unsigned int threads)
-  {
-    threads_ = threads;
-  }
 
   /// Extracts the cavities; an empty list (and a PCL_ERROR) on invalid input.
   void
@@ -104,11 +68,6 @@ public:
   extract(std::vector<pcl::PointIndices>& cavities);
 
 private:
-  Parameters parameters_;
-  AmdParameters amd_parameters_;
-  double amd_ = 0.0;
-  double resolved_amd_ = 0.0;
-  unsigned int threads_ = 0;
 };
 
 } // namespace crass

@@ -3,6 +3,7 @@
 #include <crass/core/bezier_patch.h>
 #include <crass/core/length.h>
 #include <crass/filters/amd_estimation.h>
+#include <crass/filters/filter_settings.h>
 #include <crass/filters/boundary_selection.h>
 #include <crass/filters/cavity.h>
 #include <crass/filters/cavity_extraction.h>
@@ -43,7 +44,6 @@ struct CavityFillingParameters {
   BoundarySelectionParameters boundary;
   CavityExtractionParameters extraction;
   PatchParameters patch;
-  AmdParameters amd;
   /// Cavities whose boundary is wider than this are not filled (the outer rim of a
   /// 2.5D scan is one). Default 150 AMD.
   Length max_cavity_diameter = Length::amd(150.0);
@@ -83,7 +83,8 @@ struct CavityFillingParameters {
 /// for (const auto& row : f.getReport()) ...
 /// \endcode
 template <typename PointT>
-class CavityFilling : public pcl::Filter<PointT> {
+class CavityFilling : public pcl::Filter<PointT>,
+                 public FilterSettings<PointT, CavityFillingParameters> {
 public:
   using Ptr = std::shared_ptr<CavityFilling<PointT>>;
   using ConstPtr = std::shared_ptr<const CavityFilling<PointT>>;
@@ -96,32 +97,6 @@ public:
       std::function<void(const Cavity& cavity, const Eigen::Vector3d& centroid, PatchParameters& patch)>;
 
   CavityFilling() : pcl::Filter<PointT>(false) { this->filter_name_ = "CavityFilling"; }
-
-  void
-  setParameters(const Parameters& parameters)
-  {
-    parameters_ = parameters;
-  }
-
-  const Parameters&
-  getParameters() const
-  {
-    return parameters_;
-  }
-
-  /// AMD for the AMD-relative lengths; 0 (default) estimates it from the input.
-  void
-  setAmd(double amd)
-  {
-    amd_ = amd;
-  }
-
-  /// The AMD used by the last `filter` call.
-  double
-  getResolvedAmd() const
-  {
-    return resolved_amd_;
-  }
 
   /// Use these cavities instead of running boundary selection and extraction.
   void
@@ -143,27 +118,12 @@ public:
     patch_override_ = std::move(override_function);
   }
 
-  /// A search structure already holding the input cloud (built when not given).
-  void
-  setSearchMethod(const SearchPtr& search)
-  {
-    search_ = search;
-  }
-
   /// Called after each cavity is fitted, with the number done and the total (from
   /// one thread at a time, in no particular cavity order).
   void
   setProgressCallback(std::function<void(std::size_t done, std::size_t total)> callback)
   {
     progress_ = std::move(callback);
-  }
-
-  /// Threads for selection and fitting; 0 uses all cores. The output does not depend
-  /// on it.
-  void
-  setNumberOfThreads(unsigned int threads)
-  {
-    threads_ = threads;
   }
 
   /// Per cavity of the last run: counts, gate result, degree, residual, points added.
@@ -234,14 +194,9 @@ private:
   Fill
   fillCavity(const Cavity& cavity, const pcl::search::Search<PointT>& search, double amd) const;
 
-  Parameters parameters_;
-  double amd_ = 0.0;
-  double resolved_amd_ = 0.0;
   std::optional<std::vector<Cavity>> given_cavities_;
   PatchOverride patch_override_;
   std::function<void(std::size_t, std::size_t)> progress_;
-  SearchPtr search_;
-  unsigned int threads_ = 0;
 
   std::vector<CavityReport> report_;
   std::vector<Cavity> cavities_;

@@ -2,6 +2,7 @@
 
 #include <crass/core/length.h>
 #include <crass/filters/amd_estimation.h>
+#include <crass/filters/filter_settings.h>
 
 #include <pcl/filters/filter_indices.h>
 #include <pcl/search/search.h>
@@ -19,7 +20,8 @@ struct MinDistanceSimplificationParameters {
 /// Greedy, deterministic simplification: the queried points are visited in the order
 /// of `*indices_`; a point is kept unless a point kept before it lies closer than
 /// `min_distance`. Put the points to protect first (e.g. the measured points before
-/// the patch points) and they win every conflict.
+/// the patch points) and they win every conflict. The neighbour searches run in
+/// parallel; the greedy pass is sequential.
 ///
 /// \code
 /// crass::MinDistanceSimplification<pcl::PointNormal> simplify;
@@ -28,7 +30,8 @@ struct MinDistanceSimplificationParameters {
 /// simplify.filter(kept);
 /// \endcode
 template <typename PointT>
-class MinDistanceSimplification : public pcl::FilterIndices<PointT> {
+class MinDistanceSimplification : public pcl::FilterIndices<PointT>,
+                 public FilterSettings<PointT, MinDistanceSimplificationParameters> {
 public:
   using Ptr = std::shared_ptr<MinDistanceSimplification<PointT>>;
   using ConstPtr = std::shared_ptr<const MinDistanceSimplification<PointT>>;
@@ -41,56 +44,12 @@ public:
     this->filter_name_ = "MinDistanceSimplification";
   }
 
-  void
-  setParameters(const Parameters& parameters)
-  {
-    parameters_ = parameters;
-  }
-
-  const Parameters&
-  getParameters() const
-  {
-    return parameters_;
-  }
-
-  /// AMD for AMD-relative lengths; 0 (default) estimates it from the input.
-  void
-  setAmd(double amd)
-  {
-    amd_ = amd;
-  }
-
-  double
-  getResolvedAmd() const
-  {
-    return resolved_amd_;
-  }
-
-  void
-  setSearchMethod(const SearchPtr& search)
-  {
-    search_ = search;
-  }
-
-  /// Threads for the neighbour searches (the greedy pass is sequential); 0 uses all
-  /// cores. The result does not depend on it.
-  void
-  setNumberOfThreads(unsigned int threads)
-  {
-    threads_ = threads;
-  }
-
 protected:
   using pcl::FilterIndices<PointT>::applyFilter;
   void
   applyFilter(pcl::Indices& indices) override;
 
 private:
-  Parameters parameters_;
-  double amd_ = 0.0;
-  double resolved_amd_ = 0.0;
-  SearchPtr search_;
-  unsigned int threads_ = 0;
 };
 
 } // namespace crass

@@ -2,6 +2,7 @@
 
 #include <crass/core/length.h>
 #include <crass/filters/amd_estimation.h>
+#include <crass/filters/filter_settings.h>
 
 #include <pcl/filters/filter.h>
 #include <pcl/search/search.h>
@@ -102,7 +103,8 @@ struct NormalEstimationParameters {
 /// ne.filter(*with_normals);            // same points, same order, normals set
 /// \endcode
 template <typename PointT>
-class NormalEstimation : public pcl::Filter<PointT> {
+class NormalEstimation : public pcl::Filter<PointT>,
+                 public FilterSettings<PointT, NormalEstimationParameters> {
   static_assert(pcl::traits::has_normal_v<PointT>,
                 "crass::NormalEstimation needs a point type with normals");
 
@@ -117,54 +119,6 @@ public:
   NormalEstimation() : pcl::Filter<PointT>(false)
   {
     this->filter_name_ = "NormalEstimation";
-  }
-
-  void
-  setParameters(const Parameters& parameters)
-  {
-    parameters_ = parameters;
-  }
-
-  const Parameters&
-  getParameters() const
-  {
-    return parameters_;
-  }
-
-  /// The AMD that AMD-relative lengths resolve against; 0 (default) estimates it from
-  /// the input with `setAmdParameters`.
-  void
-  setAmd(double amd)
-  {
-    amd_ = amd;
-  }
-
-  /// The AMD used by the last `filter` call (given or estimated), 0 before.
-  double
-  getResolvedAmd() const
-  {
-    return resolved_amd_;
-  }
-
-  void
-  setAmdParameters(const AmdParameters& parameters)
-  {
-    amd_parameters_ = parameters;
-  }
-
-  /// A search structure already holding the input cloud (built when not given).
-  void
-  setSearchMethod(const SearchPtr& search)
-  {
-    search_ = search;
-  }
-
-  /// Threads for the per-point PCA; 0 uses all cores. The result does not depend on
-  /// it (the orientation is serial).
-  void
-  setNumberOfThreads(unsigned int threads)
-  {
-    threads_ = threads;
   }
 
   /// Per input point, the connected component of the orientation graph it belongs to
@@ -194,12 +148,6 @@ private:
   void
   estimate(PointCloud& output);
 
-  Parameters parameters_;
-  AmdParameters amd_parameters_;
-  double amd_ = 0.0;
-  double resolved_amd_ = 0.0;
-  SearchPtr search_;
-  unsigned int threads_ = 0;
   std::vector<int> component_labels_;
   std::size_t component_count_ = 0;
 };

@@ -2,6 +2,7 @@
 
 #include <crass/core/length.h>
 #include <crass/filters/amd_estimation.h>
+#include <crass/filters/filter_settings.h>
 
 #include <pcl/filters/filter.h>
 #include <pcl/search/search.h>
@@ -33,7 +34,8 @@ struct PlaneFitSmoothingParameters {
 /// smooth.filter(smoothed);
 /// \endcode
 template <typename PointT>
-class PlaneFitSmoothing : public pcl::Filter<PointT> {
+class PlaneFitSmoothing : public pcl::Filter<PointT>,
+                 public FilterSettings<PointT, PlaneFitSmoothingParameters> {
 public:
   using Ptr = std::shared_ptr<PlaneFitSmoothing<PointT>>;
   using ConstPtr = std::shared_ptr<const PlaneFitSmoothing<PointT>>;
@@ -43,54 +45,12 @@ public:
 
   PlaneFitSmoothing() : pcl::Filter<PointT>(false) { this->filter_name_ = "PlaneFitSmoothing"; }
 
-  void
-  setParameters(const Parameters& parameters)
-  {
-    parameters_ = parameters;
-  }
-
-  const Parameters&
-  getParameters() const
-  {
-    return parameters_;
-  }
-
-  /// AMD for AMD-relative lengths; 0 (default) estimates it from the input.
-  void
-  setAmd(double amd)
-  {
-    amd_ = amd;
-  }
-
-  double
-  getResolvedAmd() const
-  {
-    return resolved_amd_;
-  }
-
-  void
-  setSearchMethod(const SearchPtr& search)
-  {
-    search_ = search;
-  }
-
-  void
-  setNumberOfThreads(unsigned int threads)
-  {
-    threads_ = threads;
-  }
-
 protected:
   using pcl::Filter<PointT>::applyFilter;
   void
   applyFilter(PointCloud& output) override;
 
 private:
-  Parameters parameters_;
-  double amd_ = 0.0;
-  double resolved_amd_ = 0.0;
-  SearchPtr search_;
-  unsigned int threads_ = 0;
 };
 
 } // namespace crass

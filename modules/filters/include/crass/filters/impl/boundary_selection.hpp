@@ -69,7 +69,7 @@ BoundarySelection<PointT>::applyFilter(pcl::Indices& indices)
 {
   indices.clear();
   this->removed_indices_->clear();
-  resolved_amd_ = 0.0;
+  this->resolved_amd_ = 0.0;
   const auto& cloud = *this->input_;
   const float nan = std::numeric_limits<float>::quiet_NaN();
   wedge_angles_.assign(cloud.size(), nan);
@@ -81,12 +81,12 @@ BoundarySelection<PointT>::applyFilter(pcl::Indices& indices)
   }
 
   const pcl::Indices finite = finiteIndices(cloud);
-  SearchPtr search = search_;
+  SearchPtr search = this->search_;
   if (!search)
     search = makeSearch<PointT>(this->input_, finite);
 
-  resolved_amd_ = amd_ > 0.0 ? amd_ : estimateAmd(cloud, finite, *search, amd_parameters_);
-  if (!(resolved_amd_ > 0.0)) {
+  this->resolved_amd_ = this->amd_ > 0.0 ? this->amd_ : estimateAmd(cloud, finite, *search, this->amd_parameters_);
+  if (!(this->resolved_amd_ > 0.0)) {
     PCL_ERROR("[crass::%s::applyFilter] Cannot estimate the average minimum distance: "
               "fewer than two distinct finite points.\n",
               this->getClassName().c_str());
@@ -96,11 +96,11 @@ BoundarySelection<PointT>::applyFilter(pcl::Indices& indices)
     return;
   }
 
-  const double r_dist = parameters_.distance_radius.resolve(resolved_amd_);
-  const double eps_dist = parameters_.distance_threshold.resolve(resolved_amd_);
-  const double r_ang = parameters_.angle_radius.resolve(resolved_amd_);
-  const double eps_angle = parameters_.wedge_angle_threshold;
-  const bool all_angles = parameters_.compute_all_wedge_angles;
+  const double r_dist = this->parameters_.distance_radius.resolve(this->resolved_amd_);
+  const double eps_dist = this->parameters_.distance_threshold.resolve(this->resolved_amd_);
+  const double r_ang = this->parameters_.angle_radius.resolve(this->resolved_amd_);
+  const double eps_angle = this->parameters_.wedge_angle_threshold;
+  const bool all_angles = this->parameters_.compute_all_wedge_angles;
   const double r_big = std::max(r_dist, r_ang);
   const float r_dist2 = static_cast<float>(r_dist * r_dist);
   const float r_ang2 = static_cast<float>(r_ang * r_ang);
@@ -109,7 +109,7 @@ BoundarySelection<PointT>::applyFilter(pcl::Indices& indices)
   std::vector<unsigned char> boundary(query.size(), 0);
   const int n = static_cast<int>(query.size());
 
-#pragma omp parallel num_threads(resolveThreads(threads_))
+#pragma omp parallel num_threads(resolveThreads(this->threads_))
   {
     pcl::Indices nn, nn_angle;
     std::vector<float> d2, d2_angle;

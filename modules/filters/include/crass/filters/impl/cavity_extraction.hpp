@@ -34,7 +34,7 @@ void
 CavityExtraction<PointT>::extract(std::vector<Cavity>& cavities)
 {
   cavities.clear();
-  resolved_amd_ = 0.0;
+  this->resolved_amd_ = 0.0;
   if (!this->initCompute())
     return;
   const auto& cloud = *this->input_;
@@ -44,20 +44,21 @@ CavityExtraction<PointT>::extract(std::vector<Cavity>& cavities)
     return;
   }
 
-  resolved_amd_ = amd_;
-  if (!(resolved_amd_ > 0.0)) {
+  this->resolved_amd_ = this->amd_;
+  if (!(this->resolved_amd_ > 0.0)) {
     const pcl::Indices all = finiteIndices(cloud);
-    resolved_amd_ = estimateAmd(cloud, all, *makeSearch<PointT>(this->input_, all), amd_parameters_);
+    const auto full = this->search_ ? this->search_ : makeSearch<PointT>(this->input_, all);
+    this->resolved_amd_ = estimateAmd(cloud, all, *full, this->amd_parameters_);
   }
-  if (!(resolved_amd_ > 0.0)) {
+  if (!(this->resolved_amd_ > 0.0)) {
     PCL_ERROR("[crass::CavityExtraction::extract] Cannot estimate the average minimum "
               "distance of the input cloud.\n");
     this->deinitCompute();
     return;
   }
-  const double d_max = parameters_.max_extension_distance.resolve(resolved_amd_);
-  const double phi = parameters_.forbidden_direction_angle;
-  const double absorb = parameters_.absorb_distance.resolve(resolved_amd_);
+  const double d_max = this->parameters_.max_extension_distance.resolve(this->resolved_amd_);
+  const double phi = this->parameters_.forbidden_direction_angle;
+  const double absorb = this->parameters_.absorb_distance.resolve(this->resolved_amd_);
 
   // Neighbour lists among the boundary points, searched once and in parallel (the
   // growth below is sequential and only reads them). Sorted by distance.
@@ -71,7 +72,7 @@ CavityExtraction<PointT>::extract(std::vector<Cavity>& cavities)
   std::vector<pcl::Indices> near_ids(boundary.size());
   std::vector<std::vector<float>> near_d2(boundary.size());
   const int count = static_cast<int>(boundary.size());
-#pragma omp parallel for schedule(dynamic, 256) num_threads(resolveThreads(threads_))
+#pragma omp parallel for schedule(dynamic, 256) num_threads(resolveThreads(this->threads_))
   for (int k = 0; k < count; ++k)
     search->radiusSearch(cloud[static_cast<std::size_t>(boundary[static_cast<std::size_t>(k)])], reach,
                          near_ids[static_cast<std::size_t>(k)], near_d2[static_cast<std::size_t>(k)]);
@@ -161,7 +162,7 @@ CavityExtraction<PointT>::extract(std::vector<Cavity>& cavities)
           cavity.boundary.push_back(j);
         }
     }
-    if (cavity.boundary.size() < parameters_.min_cavity_points)
+    if (cavity.boundary.size() < this->parameters_.min_cavity_points)
       continue;
     cavity.id = next_id++;
     cavities.push_back(std::move(cavity));

@@ -89,7 +89,7 @@ CavityFilling<PointT>::fillCavity(const Cavity& cavity,
     for (std::size_t b = a + 1; b < hull_ids.size(); ++b)
       r.diameter = std::max(r.diameter, (g.world.col(hull_ids[a]) - g.world.col(hull_ids[b])).norm());
 
-  PatchParameters patch = parameters_.patch;
+  PatchParameters patch = this->parameters_.patch;
   if (patch_override_)
     patch_override_(cavity, r.centroid, patch);
   r.degree_u = patch.degree_u;
@@ -106,7 +106,7 @@ CavityFilling<PointT>::fillCavity(const Cavity& cavity,
     r.detail = "boundary polyline is not closed";
     return fill;
   }
-  const double max_diameter = parameters_.max_cavity_diameter.resolve(amd);
+  const double max_diameter = this->parameters_.max_cavity_diameter.resolve(amd);
   if (r.diameter > max_diameter) {
     r.status = CavityStatus::TooLarge;
     r.detail = "diameter " + std::to_string(r.diameter / amd) + " AMD above " +
@@ -114,7 +114,7 @@ CavityFilling<PointT>::fillCavity(const Cavity& cavity,
     return fill;
   }
   if (g.normals > 0) {
-    const double cos_max = std::cos(parameters_.max_boundary_normal_angle);
+    const double cos_max = std::cos(this->parameters_.max_boundary_normal_angle);
     const Eigen::Vector3d z = g.frame.axes.col(2);
     std::size_t aligned = 0;
     for (pcl::index_t i : boundary) {
@@ -244,7 +244,7 @@ CavityFilling<PointT>::fillCavity(const Cavity& cavity,
       ++empty;
   }
   const double empty_fraction = double(empty) / double(fill.samples.size());
-  if (empty_fraction < parameters_.min_empty_fraction) {
+  if (empty_fraction < this->parameters_.min_empty_fraction) {
     fill.samples.clear();
     r.status = CavityStatus::Covered;
     r.detail = "only " + std::to_string(100.0 * empty_fraction) +
@@ -273,7 +273,7 @@ CavityFilling<PointT>::applyFilter(PointCloud& output)
   labels_.clear();
   wedge_angles_.clear();
   centroid_offsets_.clear();
-  resolved_amd_ = 0.0;
+  this->resolved_amd_ = 0.0;
 
   const auto& cloud = *this->input_;
   // Whatever happens below, the output starts as the unchanged input.
@@ -294,11 +294,11 @@ CavityFilling<PointT>::applyFilter(PointCloud& output)
     PCL_WARN("[crass::%s::applyFilter] Ignoring %zu non-finite points (kept in the output).\n",
              this->getClassName().c_str(), cloud.size() - finite.size());
 
-  SearchPtr search = search_;
+  SearchPtr search = this->search_;
   if (!search)
     search = makeSearch<PointT>(this->input_, finite);
-  resolved_amd_ = amd_ > 0.0 ? amd_ : estimateAmd(cloud, finite, *search, parameters_.amd);
-  if (!(resolved_amd_ > 0.0)) {
+  this->resolved_amd_ = this->amd_ > 0.0 ? this->amd_ : estimateAmd(cloud, finite, *search, this->amd_parameters_);
+  if (!(this->resolved_amd_ > 0.0)) {
     PCL_ERROR("[crass::%s::applyFilter] Cannot estimate the average minimum distance (all "
               "points duplicated?). Output left unchanged.\n",
               this->getClassName().c_str());
@@ -312,10 +312,10 @@ CavityFilling<PointT>::applyFilter(PointCloud& output)
     BoundarySelection<PointT> selection;
     selection.setInputCloud(this->input_);
     selection.setIndices(this->indices_);
-    selection.setParameters(parameters_.boundary);
-    selection.setAmd(resolved_amd_);
+    selection.setParameters(this->parameters_.boundary);
+    selection.setAmd(this->resolved_amd_);
     selection.setSearchMethod(search);
-    selection.setNumberOfThreads(threads_);
+    selection.setNumberOfThreads(this->threads_);
     selection.filter(boundary_indices_);
     wedge_angles_ = selection.getWedgeAngles();
     centroid_offsets_ = selection.getCentroidOffsets();
@@ -323,9 +323,9 @@ CavityFilling<PointT>::applyFilter(PointCloud& output)
     CavityExtraction<PointT> extraction;
     extraction.setInputCloud(this->input_);
     extraction.setIndices(std::make_shared<const pcl::Indices>(boundary_indices_));
-    extraction.setParameters(parameters_.extraction);
-    extraction.setAmd(resolved_amd_);
-    extraction.setNumberOfThreads(threads_);
+    extraction.setParameters(this->parameters_.extraction);
+    extraction.setAmd(this->resolved_amd_);
+    extraction.setNumberOfThreads(this->threads_);
     extraction.extract(cavities_);
   }
   if (cavities_.empty()) {
@@ -339,9 +339,9 @@ CavityFilling<PointT>::applyFilter(PointCloud& output)
   // Each cavity is independent; results land in their own slot, so the output does
   // not depend on the thread count.
   std::size_t done = 0;
-#pragma omp parallel for schedule(dynamic, 1) num_threads(resolveThreads(threads_))
+#pragma omp parallel for schedule(dynamic, 1) num_threads(resolveThreads(this->threads_))
   for (int c = 0; c < count; ++c) {
-    fills[static_cast<std::size_t>(c)] = fillCavity(cavities_[static_cast<std::size_t>(c)], *search, resolved_amd_);
+    fills[static_cast<std::size_t>(c)] = fillCavity(cavities_[static_cast<std::size_t>(c)], *search, this->resolved_amd_);
     if (progress_) {
 #pragma omp critical(crass_cavity_filling_progress)
       progress_(++done, cavities_.size());

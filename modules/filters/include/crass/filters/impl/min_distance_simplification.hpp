@@ -17,7 +17,7 @@ MinDistanceSimplification<PointT>::applyFilter(pcl::Indices& indices)
 {
   indices.clear();
   this->removed_indices_->clear();
-  resolved_amd_ = 0.0;
+  this->resolved_amd_ = 0.0;
   const auto& cloud = *this->input_;
   const pcl::Indices& query = *this->indices_;
   const pcl::Indices finite = finiteIndices(cloud);
@@ -25,15 +25,15 @@ MinDistanceSimplification<PointT>::applyFilter(pcl::Indices& indices)
 
   double distance = 0.0;
   if (finite.size() >= 2) {
-    SearchPtr search = search_ ? search_ : makeSearch<PointT>(this->input_, finite);
-    resolved_amd_ = amd_ > 0.0 ? amd_ : estimateAmd(cloud, finite, *search);
-    distance = parameters_.min_distance.resolve(resolved_amd_);
+    SearchPtr search = this->search_ ? this->search_ : makeSearch<PointT>(this->input_, finite);
+    this->resolved_amd_ = this->amd_ > 0.0 ? this->amd_ : estimateAmd(cloud, finite, *search, this->amd_parameters_);
+    distance = this->parameters_.min_distance.resolve(this->resolved_amd_);
     const float limit2 = static_cast<float>(distance * distance);
     // Neighbour lists in parallel; the greedy pass that reads them is sequential.
     const int n = static_cast<int>(query.size());
     std::vector<pcl::Indices> near(query.size());
     if (distance > 0.0) {
-#pragma omp parallel num_threads(resolveThreads(threads_))
+#pragma omp parallel num_threads(resolveThreads(this->threads_))
       {
         std::vector<float> d2;
 #pragma omp for schedule(dynamic, 1024)

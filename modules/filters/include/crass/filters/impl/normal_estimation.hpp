@@ -104,7 +104,7 @@ NormalEstimation<PointT>::estimate(PointCloud& output)
 {
   const auto& cloud = *this->input_;
   output = cloud;
-  resolved_amd_ = 0.0;
+  this->resolved_amd_ = 0.0;
   component_labels_.assign(cloud.size(), -1);
   component_count_ = 0;
   if (cloud.empty()) {
@@ -119,19 +119,19 @@ NormalEstimation<PointT>::estimate(PointCloud& output)
               this->getClassName().c_str());
     return;
   }
-  SearchPtr search = search_ ? search_ : makeSearch<PointT>(this->input_, finite);
-  resolved_amd_ =
-      amd_ > 0.0 ? amd_ : estimateAmd(cloud, finite, *search, amd_parameters_);
-  if (!(resolved_amd_ > 0.0) && parameters_.radius.isAmd()) {
+  SearchPtr search = this->search_ ? this->search_ : makeSearch<PointT>(this->input_, finite);
+  this->resolved_amd_ =
+      this->amd_ > 0.0 ? this->amd_ : estimateAmd(cloud, finite, *search, this->amd_parameters_);
+  if (!(this->resolved_amd_ > 0.0) && this->parameters_.radius.isAmd()) {
     PCL_ERROR("[crass::%s::applyFilter] Cannot estimate the average minimum distance "
               "(all points duplicated?); output left unchanged.\n",
               this->getClassName().c_str());
     return;
   }
-  const double radius = parameters_.radius.resolve(resolved_amd_);
-  const int min_neighbours = std::max(2, parameters_.min_neighbours);
+  const double radius = this->parameters_.radius.resolve(this->resolved_amd_);
+  const int min_neighbours = std::max(2, this->parameters_.min_neighbours);
   const std::size_t k =
-      static_cast<std::size_t>(std::max(1, parameters_.graph_neighbours));
+      static_cast<std::size_t>(std::max(1, this->parameters_.graph_neighbours));
 
   // Vertices: the finite queried points, each once, in the order of *indices_.
   std::vector<std::int32_t> vertex_of(cloud.size(), -1);
@@ -156,10 +156,10 @@ NormalEstimation<PointT>::estimate(PointCloud& output)
   // and the graph edges, so the graph is a true k-NN graph (Hoppe's) and bridges gaps
   // wider than the radius that would otherwise split off small patches.
   const std::size_t wanted =
-      std::max(static_cast<std::size_t>(min_neighbours), parameters_.orient ? k : 0);
+      std::max(static_cast<std::size_t>(min_neighbours), this->parameters_.orient ? k : 0);
   std::vector<detail::LocalNormal> local(n);
-  std::vector<std::int32_t> table(parameters_.orient ? n * k : 0, -1);
-#pragma omp parallel num_threads(resolveThreads(threads_))
+  std::vector<std::int32_t> table(this->parameters_.orient ? n * k : 0, -1);
+#pragma omp parallel num_threads(resolveThreads(this->threads_))
   {
     pcl::Indices nn, nearest;
     std::vector<float> d2;
@@ -229,14 +229,14 @@ NormalEstimation<PointT>::estimate(PointCloud& output)
 
   // component[v]: -1 for vertices without a normal.
   std::vector<std::int32_t> component(n, -1);
-  if (!parameters_.orient) {
+  if (!this->parameters_.orient) {
     for (std::size_t v = 0; v < n; ++v)
       if (valid(v))
         component[v] = 0;
     component_count_ = std::count(component.begin(), component.end(), 0) > 0 ? 1 : 0;
     Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
     std::size_t count = 0;
-    if (parameters_.orientation == Orientation::Outward) {
+    if (this->parameters_.orientation == Orientation::Outward) {
       for (std::size_t v = 0; v < n; ++v)
         if (valid(v)) {
           centroid += position(v);
@@ -249,10 +249,10 @@ NormalEstimation<PointT>::estimate(PointCloud& output)
         continue;
       const Eigen::Vector3d nv = normals[v].template cast<double>();
       bool flip = false;
-      if (parameters_.orientation == Orientation::Outward)
+      if (this->parameters_.orientation == Orientation::Outward)
         flip = nv.dot(position(v) - centroid) < 0.0;
-      else if (parameters_.orientation == Orientation::Viewpoint)
-        flip = nv.dot(parameters_.viewpoint - position(v)) < 0.0;
+      else if (this->parameters_.orientation == Orientation::Viewpoint)
+        flip = nv.dot(this->parameters_.viewpoint - position(v)) < 0.0;
       else if (keyed(v))
         flip = normals[v].dot(input_normal(v)) < 0.0f;
       if (flip)
@@ -270,7 +270,7 @@ NormalEstimation<PointT>::estimate(PointCloud& output)
         table[e] = -1;
     WeightedGraph graph = symmetricGraph(n, table, k);
     std::vector<std::int32_t>().swap(table);
-#pragma omp parallel for num_threads(resolveThreads(threads_)) schedule(static, 4096)
+#pragma omp parallel for num_threads(resolveThreads(this->threads_)) schedule(static, 4096)
     for (std::ptrdiff_t v = 0; v < static_cast<std::ptrdiff_t>(n); ++v)
       for (std::size_t a = graph.offsets[static_cast<std::size_t>(v)];
            a < graph.offsets[static_cast<std::size_t>(v) + 1];
@@ -308,7 +308,7 @@ NormalEstimation<PointT>::estimate(PointCloud& output)
     // Keep: the input's sign where it has a normal, spread along the tree from there
     // (breadth first over the tree edges, sources in vertex order).
     std::vector<unsigned char> settled(nc, 0);
-    if (parameters_.orientation == Orientation::Keep) {
+    if (this->parameters_.orientation == Orientation::Keep) {
       std::vector<std::size_t> first(n + 1, 0);
       for (std::size_t v = 0; v < n; ++v)
         if (forest.parent[v] >= 0) {
@@ -354,7 +354,7 @@ NormalEstimation<PointT>::estimate(PointCloud& output)
     // components by majority.
     std::vector<Eigen::Vector3d> centroid(nc, Eigen::Vector3d::Zero());
     std::vector<std::size_t> members(nc, 0);
-    const bool outward = parameters_.orientation != Orientation::Viewpoint;
+    const bool outward = this->parameters_.orientation != Orientation::Viewpoint;
     if (outward) {
       for (std::size_t v = 0; v < n; ++v)
         if (component[v] >= 0) {
@@ -373,7 +373,7 @@ NormalEstimation<PointT>::estimate(PointCloud& output)
         continue;
       const Eigen::Vector3d towards =
           outward ? Eigen::Vector3d(position(v) - centroid[c])
-                  : Eigen::Vector3d(parameters_.viewpoint - position(v));
+                  : Eigen::Vector3d(this->parameters_.viewpoint - position(v));
       const double s = normals[v].template cast<double>().dot(towards);
       votes[c] += s > 0.0 ? 1 : (s < 0.0 ? -1 : 0);
     }

@@ -18,7 +18,7 @@ PlaneFitSmoothing<PointT>::applyFilter(PointCloud& output)
 {
   const auto& cloud = *this->input_;
   output = cloud;
-  resolved_amd_ = 0.0;
+  this->resolved_amd_ = 0.0;
   const pcl::Indices finite = finiteIndices(cloud);
   if (finite.size() < 2) {
     PCL_ERROR("[crass::%s::applyFilter] Fewer than two finite points; output left "
@@ -26,19 +26,19 @@ PlaneFitSmoothing<PointT>::applyFilter(PointCloud& output)
               this->getClassName().c_str());
     return;
   }
-  SearchPtr search = search_ ? search_ : makeSearch<PointT>(this->input_, finite);
-  resolved_amd_ = amd_ > 0.0 ? amd_ : estimateAmd(cloud, finite, *search);
-  if (!(resolved_amd_ > 0.0) && parameters_.radius.isAmd()) {
+  SearchPtr search = this->search_ ? this->search_ : makeSearch<PointT>(this->input_, finite);
+  this->resolved_amd_ = this->amd_ > 0.0 ? this->amd_ : estimateAmd(cloud, finite, *search, this->amd_parameters_);
+  if (!(this->resolved_amd_ > 0.0) && this->parameters_.radius.isAmd()) {
     PCL_ERROR("[crass::%s::applyFilter] Cannot estimate the average minimum distance; "
               "output left unchanged.\n",
               this->getClassName().c_str());
     return;
   }
-  const double radius = parameters_.radius.resolve(resolved_amd_);
+  const double radius = this->parameters_.radius.resolve(this->resolved_amd_);
   const pcl::Indices& query = *this->indices_;
   const int n = static_cast<int>(query.size());
 
-#pragma omp parallel num_threads(resolveThreads(threads_))
+#pragma omp parallel num_threads(resolveThreads(this->threads_))
   {
     pcl::Indices nn;
     std::vector<float> d2;
@@ -62,7 +62,7 @@ PlaneFitSmoothing<PointT>::applyFilter(PointCloud& output)
       const Eigen::Vector3d moved = p - normal * normal.dot(-mean); // (p - (p + mean)) . n
       output[idx].getVector3fMap() = moved.cast<float>();
       if constexpr (pcl::traits::has_normal_v<PointT>) {
-        if (parameters_.update_normals) {
+        if (this->parameters_.update_normals) {
           const Eigen::Vector3d old = normalOf(pt);
           const Eigen::Vector3d oriented = old.dot(normal) < 0.0 ? Eigen::Vector3d(-normal) : normal;
           output[idx].normal_x = static_cast<float>(oriented.x());
