@@ -24,6 +24,7 @@ pipeline:
     forbidden_direction_angle: 0.048 pi  # phi_forbidDir
     absorb_distance: 2 amd
     min_cavity_points: 10
+    max_closure_gap: 0.25 pi           # a rim band around its centre is closed
     max_cavity_diameter: 150 amd       # gate: the rim of a partial scan is wider
     max_boundary_normal_angle: 80 deg  # gate: height field over the cavity plane
     min_empty_fraction: 0.1            # gate: the outline must enclose a hole

@@ -24,6 +24,7 @@ pipeline:
     forbidden_direction_angle: 0.048 pi  # phi_forbidDir (Table 6: 0.048 pi; reference 0-0.17 pi)
     absorb_distance: 2 amd             # crass: rim strip points joining their cavity
     min_cavity_points: 10              # crass: smaller boundary groups are noise
+    max_closure_gap: 0.25 pi           # crass: a rim band around its centre is closed
     max_cavity_diameter: 150 amd       # crass gate: 15 cm at 1 mm, larger than any armpit
     max_boundary_normal_angle: 80 deg  # crass gate: the rim must be a height field
     min_empty_fraction: 0.1            # crass gate: the outline must enclose a hole

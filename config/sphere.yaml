@@ -20,6 +20,7 @@ pipeline:
     forbidden_direction_angle: 0.7 # phi_forbidDir = 0.7 rad (Sec. 4.4)
     absorb_distance: 2 amd
     min_cavity_points: 10
+    max_closure_gap: 0.25 pi           # a rim band around its centre is closed
     max_cavity_diameter: 150 amd
     max_boundary_normal_angle: 80 deg
     min_empty_fraction: 0.1

@@ -65,7 +65,7 @@ usage(const char* error)
     std::fprintf(stderr, "crass-bench: %s\n", error);
   std::fprintf(error ? stderr : stdout,
                "usage: crass-bench [--points N] [--cavities K] [--runs R] [--threads T] "
-               "[--seed S] [--no-baseline] [--scaling] [--markdown FILE]\n"
+               "[--seed S] [--shape sphere|body] [--no-baseline] [--scaling] [--markdown FILE]\n"
                "Defaults: 1250000 points before cutting (about 1M after), 250 cavities of radius\n"
                "3-30 AMD, 3 runs, 2 threads. --scaling adds whole `crass fill` runs at 250k-2M points\n"
                "and 50-1000 cavities; --markdown also writes the tables to FILE.\n");
@@ -129,6 +129,10 @@ main(int argc, char** argv)
     }
     if (arg == "--markdown" && k + 1 < argc) {
       markdown = argv[++k];
+      continue;
+    }
+    if (arg == "--shape" && k + 1 < argc) {
+      options.shape = argv[++k];
       continue;
     }
     if (k + 1 >= argc)

@@ -22,8 +22,8 @@ usage(const char* error)
   if (error)
     std::fprintf(stderr, "crass-demo: %s\n", error);
   std::fprintf(error ? stderr : stdout,
-               "usage: crass-demo [-o OUT.ply] [--scan SCAN.ply] [--points N] [--cavities K] "
-               "[--seed S] [--threads T]\n"
+               "usage: crass-demo [-o OUT.ply] [--scan SCAN.ply] [--shape sphere|body] [--points N]\n"
+               "                  [--cavities K] [--seed S] [--threads T]\n"
                "Generates a sphere of N points (default 200000) at unit spacing with K disc\n"
                "cavities (default 12), fills them and writes OUT (default crass_demo_filled.ply);\n"
                "--scan also writes the generated scan before filling (an input for `crass fill`).\n");
@@ -59,6 +59,8 @@ main(int argc, char** argv)
       output = value;
     else if (arg == "--scan")
       scan_path = value;
+    else if (arg == "--shape")
+      options.shape = value;
     else if (!parseCount(value, n))
       return usage(("not a non-negative integer for " + arg + ": " + value).c_str());
     else if (arg == "--points")
@@ -76,9 +78,15 @@ main(int argc, char** argv)
     return usage("--points must be at least 1000");
 
   const auto t0 = std::chrono::steady_clock::now();
-  const crass::tools::Scene scene = crass::tools::makeScene(options);
-  std::printf("scene: sphere of %zu points (radius %.1f), %zu cavities cut, %zu points removed\n",
-              scene.cut->size(), scene.radius, scene.cavities.size(), scene.removed.size());
+  crass::tools::Scene scene;
+  try {
+    scene = crass::tools::makeScene(options);
+  }
+  catch (const std::exception& e) {
+    return usage(e.what());
+  }
+  std::printf("scene: %s of %zu points, %zu cavities cut, %zu points removed\n", options.shape.c_str(),
+              scene.cut->size(), scene.cavities.size(), scene.removed.size());
 
   if (!scan_path.empty()) {
     try {

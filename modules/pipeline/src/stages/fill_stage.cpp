@@ -26,6 +26,7 @@ fillParameters(const StageConfig& c)
   p.extraction.forbidden_direction_angle = c.number("forbidden_direction_angle");
   p.extraction.absorb_distance = c.length("absorb_distance");
   p.extraction.min_cavity_points = static_cast<std::size_t>(c.number("min_cavity_points"));
+  p.extraction.max_closure_gap = c.number("max_closure_gap");
   p.patch.degree_u = c.get("degree").degree[0];
   p.patch.degree_v = c.get("degree").degree[1];
   p.patch.boundary_weight = c.number("boundary_weight");
@@ -108,6 +109,8 @@ fill()
       {"forbidden_direction_angle", KeyType::Angle, "0.048 pi", "phi_forbidDir; reference 0-0.17 pi"},
       {"absorb_distance", KeyType::Length, "2 amd", "boundary strip points this close join the cavity"},
       {"min_cavity_points", KeyType::Integer, "10", "smaller cavities are dropped as noise"},
+      {"max_closure_gap", KeyType::Angle, "0.25 pi",
+       "a rim band leaving no wider angular gap around its centroid is closed"},
       {"max_cavity_diameter", KeyType::Length, "150 amd", "gate: wider rims (a partial scan's edge) are not filled"},
       {"max_boundary_normal_angle", KeyType::Angle, "80 deg", "gate: 90 % of rim normals within this of the plane normal"},
       {"min_empty_fraction", KeyType::Number, "0.1", "gate: share of patch samples with no measured point within 1 amd"}};

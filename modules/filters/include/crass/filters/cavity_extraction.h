@@ -27,6 +27,11 @@ struct CavityExtractionParameters {
   Length absorb_distance = Length::amd(2.0);
   /// Cavities with fewer boundary points (after absorption) are dropped as noise.
   std::size_t min_cavity_points = 10;
+  /// A cavity whose polyline ends did not meet is still closed when its boundary
+  /// band, seen from its centroid in its plane, leaves no angular gap wider than
+  /// this (a rim that the growth left in pieces). Radians; default 0.25 pi. An open
+  /// rim (the edge of a partial scan) leaves a gap of about pi or more.
+  double max_closure_gap = 0.25 * EIGEN_PI;
 };
 
 /// Groups boundary points into cavities by the paper's polyline growth (Sec. 3.6).
@@ -36,10 +41,11 @@ struct CavityExtractionParameters {
 /// nearest free boundary neighbour within d_maxExtnd start a polyline; each end then
 /// grows by the nearest free boundary point within d_maxExtnd whose turn angle is
 /// above phi_forbidDir, until neither end can grow or the ends meet (the other end
-/// is nearer than any free candidate: the loop is closed). Free points within
-/// `absorb_distance` of the finished polyline join the cavity. The neighbour searches
-/// run in parallel (`setNumberOfThreads`); the growth is sequential, since each
-/// polyline depends on the points taken before it.
+/// is nearer than any free candidate: the loop is closed). Free boundary points
+/// within `absorb_distance` of the cavity join it, transitively (the strip), and a
+/// band that surrounds its centroid counts as closed (`max_closure_gap`). The
+/// neighbour searches run in parallel (`setNumberOfThreads`); the growth is
+/// sequential, since each polyline depends on the points taken before it.
 ///
 /// \code
 /// crass::CavityExtraction<pcl::PointNormal> extraction;

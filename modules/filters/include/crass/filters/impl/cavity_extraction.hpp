@@ -1,5 +1,7 @@
 #pragma once
 
+#include <crass/core/plane_fit.h>
+#include <crass/core/wedge_angle.h>
 #include <crass/filters/cavity_extraction.h>
 #include <crass/filters/impl/amd_estimation.hpp>
 #include <crass/filters/point_access.h>
@@ -25,6 +27,24 @@ turnAngle(const Eigen::Vector3d& previous, const Eigen::Vector3d& end, const Eig
   if (denom <= 0.0)
     return 0.0;
   return std::acos(std::clamp(a.dot(b) / denom, -1.0, 1.0));
+}
+
+/// True when the points, seen from their centroid in their best-fit plane, leave no
+/// angular gap wider than `max_gap`: the band goes all the way round a hole even if
+/// the polyline growth stopped before its ends met.
+template <typename PointT>
+bool
+surroundsCentroid(const pcl::PointCloud<PointT>& cloud, const pcl::Indices& points, double max_gap)
+{
+  if (points.size() < 3)
+    return false;
+  Eigen::Matrix3Xd xyz(3, static_cast<Eigen::Index>(points.size()));
+  for (std::size_t k = 0; k < points.size(); ++k)
+    xyz.col(static_cast<Eigen::Index>(k)) = positionOf(cloud[static_cast<std::size_t>(points[k])]);
+  const Plane plane = fitPlane(xyz);
+  const Eigen::Matrix2Xd offsets =
+      plane.axes.leftCols<2>().transpose() * (xyz.colwise() - plane.centroid);
+  return maxWedgeAngle(offsets) <= max_gap;
 }
 
 } // namespace detail
@@ -154,8 +174,11 @@ CavityExtraction<PointT>::extract(std::vector<Cavity>& cavities)
     cavity.polyline.assign(line.begin(), line.end());
     cavity.boundary = cavity.polyline;
     cavity.closed = closed;
-    for (pcl::index_t i : cavity.polyline) {
-      const std::size_t ki = neighbours(i);
+    // The strip: free boundary points within absorb_distance of the cavity, grown
+    // from the polyline through the points already absorbed (a rim is a band several
+    // points wide, and a rim the growth left in pieces is one band all the same).
+    for (std::size_t next = 0; next < cavity.boundary.size(); ++next) {
+      const std::size_t ki = neighbours(cavity.boundary[next]);
       for (std::size_t k = 0; k < near_ids[ki].size() && near_d2[ki][k] <= absorb2; ++k)
         if (const pcl::index_t j = near_ids[ki][k]; free[static_cast<std::size_t>(j)]) {
           free[static_cast<std::size_t>(j)] = 0;
@@ -164,6 +187,8 @@ CavityExtraction<PointT>::extract(std::vector<Cavity>& cavities)
     }
     if (cavity.boundary.size() < this->parameters_.min_cavity_points)
       continue;
+    if (!cavity.closed)
+      cavity.closed = detail::surroundsCentroid(cloud, cavity.boundary, this->parameters_.max_closure_gap);
     cavity.id = next_id++;
     cavities.push_back(std::move(cavity));
   }
