@@ -32,6 +32,22 @@ add_subdirectory(modules)
 if(CRASS_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()
+# The viewer crass-view (viewer/README.md): optional, built only when VTK 9 and X11 are
+# there, so the rest builds without them.
+option(CRASS_BUILD_VIEWER "Build the VTK viewer crass-view" ON)
+if(CRASS_BUILD_VIEWER)
+  find_package(VTK 9 QUIET COMPONENTS CommonCore CommonDataModel CommonExecutionModel
+               FiltersCore FiltersSources RenderingCore RenderingOpenGL2 RenderingAnnotation
+               RenderingFreeType InteractionStyle IOImage)
+  find_package(X11 QUIET)
+  if(TARGET VTK::RenderingOpenGL2 AND TARGET VTK::RenderingAnnotation AND TARGET VTK::InteractionStyle
+     AND TARGET VTK::IOImage AND TARGET X11::X11 AND TARGET crass::pipeline)
+    add_subdirectory(viewer)
+  else()
+    message(STATUS "crass-view not built: VTK 9 (RenderingOpenGL2, RenderingAnnotation, "
+                   "InteractionStyle, IOImage) or X11 not found")
+  endif()
+endif()
 if(CRASS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -10,7 +10,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build=${CRASS_BUILD_DIR:-$root/build}
 
 packages=(g++ cmake ninja-build pkg-config libpcl-dev libeigen3-dev libflann-dev libboost-dev
-          libyaml-cpp-dev catch2)
+          libyaml-cpp-dev catch2 xvfb xauth libgl1-mesa-dri)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -17,8 +17,18 @@ add_executable(crass
   crass/summary.cpp
   crass/fill_command.cpp
   crass/run_command.cpp
-  crass/info_commands.cpp)
-target_link_libraries(crass PRIVATE crass::pipeline)
+  crass/info_commands.cpp
+  crass/synth_command.cpp
+  crass/cut_command.cpp
+  crass/assess_command.cpp
+  crass/assess_io.cpp)
+target_link_libraries(crass PRIVATE crass::pipeline crass::assess)
+if(TARGET crass::assess_plots)
+  target_link_libraries(crass PRIVATE crass::assess_plots)
+  target_compile_definitions(crass PRIVATE CRASS_HAVE_PLOTS=1)
+else()
+  target_compile_definitions(crass PRIVATE CRASS_HAVE_PLOTS=0)
+endif()
 target_compile_definitions(crass PRIVATE CRASS_VERSION_STRING="${PROJECT_VERSION}")
 crass_set_warnings(crass)
 install(TARGETS crass RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

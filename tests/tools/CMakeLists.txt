@@ -1,6 +1,7 @@
 # End-to-end tests of the `crass` command: they run the built binary on generated
 # clouds in a temporary directory.
-add_executable(test_tools main.cpp test_crass_fill.cpp test_crass_run.cpp test_crass_config.cpp)
+add_executable(test_tools main.cpp test_crass_fill.cpp test_crass_run.cpp test_crass_config.cpp
+  test_crass_assess.cpp)
 target_link_libraries(test_tools PRIVATE crass::io crass::assess yaml-cpp Catch2::Catch2)
 target_compile_definitions(test_tools PRIVATE
   CRASS_BINARY="$<TARGET_FILE:crass>"

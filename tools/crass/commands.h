@@ -13,5 +13,11 @@ int
 stagesCommand(const std::vector<std::string>& args);
 int
 amdCommand(const std::vector<std::string>& args);
+int
+synthCommand(const std::vector<std::string>& args);
+int
+cutCommand(const std::vector<std::string>& args);
+int
+assessCommand(const std::vector<std::string>& args);
 
 } // namespace crass::cli

@@ -24,6 +24,9 @@ printHelp()
       "  run CONFIG [INPUTS ...] [--jobs N] [--threads N] [--set ...]          fill a batch\n"
       "  stages                                                               list the stages and keys\n"
       "  amd IN [-c CONFIG]                                                   AMD and resolved parameters\n"
+      "  synth sphere|body|plane -o OUT [--points N] [--noise SIGMA] [--seed S] a synthetic scan\n"
+      "  cut IN -o CUT --truth T.ply --cavities C.json (--at ... | --random K)  cut artificial cavities\n"
+      "  assess --cut CUT --truth T.ply --filled OUT [--json R] [--plots DIR]   measure a fill\n"
       "  --version                                                            print the version\n\n"
       "`crass COMMAND --help` shows the options of a command. Formats: .ply (ascii, binary),\n"
       ".pcd, .obj (v, vn), .xyz / .txt (3, 6 or 7 columns); the output format follows the\n"
@@ -57,6 +60,12 @@ main(int argc, char** argv)
       return stagesCommand(rest);
     if (all[0] == "amd")
       return amdCommand(rest);
+    if (all[0] == "synth")
+      return synthCommand(rest);
+    if (all[0] == "cut")
+      return cutCommand(rest);
+    if (all[0] == "assess")
+      return assessCommand(rest);
     std::fprintf(stderr, "crass: unknown command '%s' (try crass --help)\n", all[0].c_str());
     return kUsage;
   }

@@ -1,6 +1,12 @@
 #include <crass/assess/synthetic.h>
+#include <crass/core/average_minimum_distance.h>
+#include <crass/core/random.h>
 
+#include <pcl/kdtree/kdtree_flann.h>
+
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace crass {
 
@@ -57,6 +63,64 @@ makeHexPlane(double width, double height, double spacing)
     }
   }
   return cloud;
+}
+
+void
+addNormalNoise(pcl::PointCloud<pcl::PointNormal>& cloud, double sigma, std::uint64_t seed)
+{
+  if (!(sigma > 0.0))
+    return;
+  SplitMix64 random(seed);
+  for (pcl::PointNormal& p : cloud) {
+    // Box-Muller on the platform-independent generator.
+    const double u1 = 1.0 - random.uniform(); // (0, 1]
+    const double u2 = random.uniform();
+    const double g = std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * EIGEN_PI * u2);
+    const Eigen::Vector3d n = p.getNormalVector3fMap().cast<double>();
+    if (n.allFinite())
+      p.getVector3fMap() = (p.getVector3fMap().cast<double>() + sigma * g * n).cast<float>();
+  }
+}
+
+SpacingStatistics
+spacingStatistics(const pcl::PointCloud<pcl::PointNormal>& cloud, std::size_t sample)
+{
+  SpacingStatistics s;
+  if (cloud.size() < 2)
+    return s;
+  pcl::KdTreeFLANN<pcl::PointNormal> tree;
+  tree.setInputCloud(cloud.makeShared());
+  const std::vector<std::size_t> picked =
+      sampleIndices(cloud.size(), sample == 0 ? cloud.size() : sample, 7);
+  std::vector<double> d;
+  d.reserve(picked.size());
+  pcl::Indices nn;
+  std::vector<float> d2;
+  for (std::size_t i : picked) {
+    if (tree.nearestKSearch(cloud[i], 8, nn, d2) <= 0)
+      continue;
+    for (float x : d2)
+      if (x > 0.0f) {
+        d.push_back(std::sqrt(double(x)));
+        break;
+      }
+  }
+  if (d.empty())
+    return s;
+  s.points = d.size();
+  double sum = 0.0;
+  double sum2 = 0.0;
+  for (double x : d) {
+    sum += x;
+    sum2 += x * x;
+  }
+  s.mean = sum / double(d.size());
+  s.variation = std::sqrt(std::max(0.0, sum2 / double(d.size()) - s.mean * s.mean)) / s.mean;
+  s.min = *std::min_element(d.begin(), d.end());
+  s.max = *std::max_element(d.begin(), d.end());
+  std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2), d.end());
+  s.median = d[d.size() / 2];
+  return s;
 }
 
 } // namespace crass

@@ -4,6 +4,7 @@
 #include <pcl/point_types.h>
 
 #include <cstddef>
+#include <cstdint>
 
 namespace crass {
 
@@ -20,5 +21,28 @@ sphereRadiusForSpacing(std::size_t points, double spacing);
 /// neighbours exactly `spacing` apart, normals +z (its AMD is `spacing`).
 pcl::PointCloud<pcl::PointNormal>
 makeHexPlane(double width, double height, double spacing);
+
+/// Moves every point of `cloud` along its normal by a Gaussian offset of standard
+/// deviation `sigma` (cloud units), normals unchanged (they stay those of the true
+/// surface). Deterministic for a seed; `sigma` <= 0 leaves the cloud as it is.
+void
+addNormalNoise(pcl::PointCloud<pcl::PointNormal>& cloud, double sigma, std::uint64_t seed);
+
+/// Nearest-neighbour spacing of a cloud: every point's distance to its nearest other
+/// point (duplicates skipped), summarised.
+struct SpacingStatistics {
+  double min = 0.0;
+  double max = 0.0;
+  double mean = 0.0;
+  double median = 0.0;
+  /// Standard deviation over mean.
+  double variation = 0.0;
+  std::size_t points = 0;
+};
+
+/// The spacing statistics of `cloud`, from `sample` points chosen with a fixed seed
+/// (every point when 0 or when the cloud is smaller).
+SpacingStatistics
+spacingStatistics(const pcl::PointCloud<pcl::PointNormal>& cloud, std::size_t sample = 0);
 
 } // namespace crass

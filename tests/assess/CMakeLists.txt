@@ -1,0 +1,12 @@
+add_executable(test_assess
+  main.cpp
+  test_assessment.cpp
+  test_artificial_cavities.cpp
+  test_synthetic_body.cpp)
+target_link_libraries(test_assess PRIVATE crass::assess Catch2::Catch2)
+if(TARGET crass::assess_plots)
+  target_sources(test_assess PRIVATE test_assessment_plots.cpp)
+  target_link_libraries(test_assess PRIVATE crass::assess_plots)
+endif()
+crass_set_warnings(test_assess)
+catch_discover_tests(test_assess)

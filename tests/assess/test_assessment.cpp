@@ -1,0 +1,238 @@
+#include "fixtures.h"
+
+#include <crass/assess/assessment.h>
+
+#include <catch2/catch.hpp>
+
+using namespace crass;
+using crass::test::Cloud;
+
+namespace {
+
+AssessmentParameters
+analyticSphere(double radius)
+{
+  AssessmentParameters p;
+  p.analytic = parseAnalyticSurface("sphere:" + std::to_string(radius));
+  return p;
+}
+
+/// A flat hexagonal disc closing each cavity: the plane of its rim (the chord plane at
+/// height h = sqrt(R^2 - a^2)), points one spacing apart out to the rim radius a.
+Cloud
+flatDiscs(const test::CutSphere& s, std::vector<double>& rim_radius)
+{
+  Cloud out;
+  for (const ArtificialCavity& c : s.cut.cavities) {
+    // The rim: the removed points farthest from the cavity axis.
+    double a = 0.0;
+    for (std::size_t i = 0; i < s.cut.removed.size(); ++i)
+      if (s.cut.removed_cavity[i] == c.id) {
+        const Eigen::Vector3d p = s.cut.removed[i].getVector3fMap().cast<double>();
+        a = std::max(a, (p - p.dot(c.normal) * c.normal).norm());
+      }
+    rim_radius.push_back(a);
+    const double h = std::sqrt(s.radius * s.radius - a * a);
+    const Eigen::Vector3d x = c.axis;
+    const Eigen::Vector3d y = c.normal.cross(x);
+    const Cloud grid = makeHexPlane(2.0 * a, 2.0 * a, s.spacing);
+    for (const pcl::PointNormal& g : grid) {
+      const double u = g.x - a;
+      const double v = g.y - a;
+      if (u * u + v * v > a * a)
+        continue;
+      pcl::PointNormal p;
+      p.getVector3fMap() = (h * c.normal + u * x + v * y).cast<float>();
+      p.getNormalVector3fMap() = c.normal.cast<float>();
+      out.push_back(p);
+    }
+  }
+  return out;
+}
+
+} // namespace
+
+TEST_CASE("summarize: min, max, mean, median", "[assessment]")
+{
+  const Statistics s = summarize({3.0, 1.0, 2.0, 10.0});
+  CHECK(s.count == 4);
+  CHECK(s.min == 1.0);
+  CHECK(s.max == 10.0);
+  CHECK(s.mean == Approx(4.0));
+  CHECK(s.median == Approx(2.5));
+  CHECK(summarize({5.0, 1.0, 3.0}).median == 3.0);
+  CHECK(std::isnan(summarize({}).mean));
+}
+
+TEST_CASE("parseAnalyticSurface", "[assessment]")
+{
+  const AnalyticSurface s = parseAnalyticSurface("sphere:50@1,2,3");
+  CHECK(s.kind == AnalyticSurface::Kind::Sphere);
+  CHECK(s.signedDistance(Eigen::Vector3d(1, 2, 63)) == Approx(10.0));
+  const AnalyticSurface p = parseAnalyticSurface("plane:z=2");
+  CHECK(p.signedDistance(Eigen::Vector3d(5, 5, 1)) == Approx(-1.0));
+  const AnalyticSurface q = parseAnalyticSurface("plane:0,0,2,4");
+  CHECK(q.signedDistance(Eigen::Vector3d(0, 0, 3)) == Approx(1.0));
+  CHECK_THROWS_AS(parseAnalyticSurface("cube:3"), std::invalid_argument);
+  CHECK_THROWS_AS(parseAnalyticSurface("sphere:-1"), std::invalid_argument);
+  CHECK_THROWS_AS(parseAnalyticSurface("plane:1,2"), std::invalid_argument);
+}
+
+TEST_CASE("oracle fill: no shape error, full coverage, the paper metric's sampling floor", "[assessment]")
+{
+  const test::CutSphere s = test::cutSphere();
+  REQUIRE(s.cut.removed.size() > 500);
+  const Cloud oracle = test::oracleFill(s);
+  const Cloud filled = test::filledWith(s, oracle);
+  const Assessment a = test::assess(s, filled, analyticSphere(s.radius));
+
+  CHECK(a.points.size() == oracle.size());
+  CHECK(a.new_points_from == "order");
+  REQUIRE(a.cavities.size() == 3);
+  CHECK(a.overall.shape_error.max < 0.01);
+  CHECK(a.overall.coverage == 1.0);
+  CHECK(a.overall.paper_error.mean > 0.25);
+  CHECK(a.overall.paper_error.mean < 0.45);
+  CHECK(a.overall.originals_changed == 0);
+  CHECK(a.overall.spill == 0);
+  CHECK(a.overall.density_ratio == Approx(1.0).margin(0.25));
+  for (const CavityAssessment& c : a.cavities) {
+    INFO("cavity " << c.id);
+    CHECK(c.coverage == 1.0);
+    CHECK(c.shape == "disc");
+    CHECK(c.new_points > 0);
+    CHECK(c.paper_error.mean > 0.2);
+    CHECK(c.paper_error.mean < 0.5);
+  }
+  // AMD from the cut cloud, as crass fill estimates it (the lattice's nearest
+  // neighbours are a little closer than its mean spacing).
+  CHECK(a.amd > 0.8 * s.spacing);
+  CHECK(a.amd < 1.05 * s.spacing);
+
+  // Without the analytic sphere the PCA plane of the nearest removed originals stands
+  // in for it; on this curvature it is off by about the sagitta of a neighbourhood.
+  const Assessment pca = test::assess(s, filled);
+  CHECK(pca.overall.shape_error.mean < 0.03);
+  CHECK(pca.overall.paper_error.mean == Approx(a.overall.paper_error.mean).margin(1e-9));
+}
+
+TEST_CASE("flat disc fill on the sphere: the shape error is the sagitta", "[assessment]")
+{
+  const test::CutSphere s = test::cutSphere();
+  std::vector<double> rim;
+  const Cloud discs = flatDiscs(s, rim);
+  const Cloud filled = test::filledWith(s, discs);
+  const Assessment a = test::assess(s, filled, analyticSphere(s.radius));
+  const Assessment pca = test::assess(s, filled);
+  REQUIRE(a.cavities.size() == 3);
+  for (std::size_t k = 0; k < 3; ++k) {
+    const double R = s.radius;
+    const double h = std::sqrt(R * R - rim[k] * rim[k]);
+    const double sagitta = (R - h) / a.amd;
+    // Mean of R - sqrt(h^2 + rho^2) over the disc, area-uniform.
+    const double mean = (R - 2.0 / (3.0 * rim[k] * rim[k]) * (R * R * R - h * h * h)) / a.amd;
+    const CavityAssessment& c = a.cavities[k];
+    INFO("cavity " << c.id << ": sagitta " << sagitta << " AMD, analytic mean " << mean);
+    CHECK(c.shape_error.max == Approx(sagitta).epsilon(0.02));
+    CHECK(c.shape_error.mean == Approx(mean).epsilon(0.05));
+    CHECK(c.shape_bias == Approx(-mean).epsilon(0.05)); // inside the sphere
+    CHECK(pca.cavities[k].shape_error.max == Approx(sagitta).margin(0.05));
+  }
+}
+
+TEST_CASE("an empty fill covers nothing", "[assessment]")
+{
+  const test::CutSphere s = test::cutSphere();
+  const Assessment a = test::assess(s, s.cut.kept);
+  CHECK(a.points.empty());
+  CHECK(a.overall.coverage == 0.0);
+  CHECK(a.overall.covered == 0);
+  CHECK(a.overall.density_ratio == 0.0);
+  CHECK(a.overall.paper_error.count == 0);
+  CHECK(a.overall.originals_changed == 0);
+  for (const CavityAssessment& c : a.cavities)
+    CHECK(c.coverage == 0.0);
+}
+
+TEST_CASE("a moved or lost original is reported", "[assessment]")
+{
+  const test::CutSphere s = test::cutSphere();
+  const Cloud oracle = test::oracleFill(s);
+  Cloud filled = test::filledWith(s, oracle);
+  const std::size_t victim = 1234;
+  const Eigen::Vector3f n = filled[victim].getNormalVector3fMap();
+  const double amd = test::assess(s, filled).amd;
+  filled[victim].getVector3fMap() += float(0.5 * amd) * n;
+  Assessment a = test::assess(s, filled);
+  CHECK(a.overall.originals_changed == 1);
+  CHECK(a.overall.originals_moved == 1);
+  CHECK(a.overall.originals_missing == 0);
+  CHECK(a.overall.displacement.max == Approx(0.5).epsilon(1e-3));
+  std::size_t per_cavity = 0;
+  for (const CavityAssessment& c : a.cavities)
+    per_cavity += c.originals_changed;
+  CHECK(per_cavity == 1);
+
+  // With labels, an original slot that holds a new point is missing.
+  std::vector<int> labels(filled.size(), -1);
+  for (std::size_t i = s.cut.kept.size(); i < filled.size(); ++i)
+    labels[i] = 0;
+  labels[10] = 3;
+  AssessmentInput in;
+  in.cut = &s.cut.kept;
+  in.filled = &filled;
+  in.filled_labels = &labels;
+  in.truth = &s.cut.removed;
+  in.truth_cavity = &s.cut.removed_cavity;
+  a = assessFill(in);
+  CHECK(a.new_points_from == "cavity labels");
+  CHECK(a.overall.originals_missing == 1);
+  CHECK(a.overall.originals_moved == 1);
+  CHECK(a.points.size() == oracle.size() + 1);
+}
+
+TEST_CASE("new points away from every cavity are spill", "[assessment]")
+{
+  const test::CutSphere s = test::cutSphere();
+  Cloud extra = test::oracleFill(s);
+  pcl::PointNormal far;
+  far.getVector3fMap() = Eigen::Vector3f(0.0f, 100.0f, 0.0f);
+  far.getNormalVector3fMap() = Eigen::Vector3f(0.0f, 1.0f, 0.0f);
+  extra.push_back(far);
+  const Assessment a = test::assess(s, test::filledWith(s, extra));
+  CHECK(a.overall.spill == 1);
+  CHECK(a.overall.spill_share == Approx(1.0 / double(extra.size())));
+  CHECK(a.overall.spill_distance.max > 10.0);
+}
+
+TEST_CASE("assessFill without a cavity list groups the truth by id", "[assessment]")
+{
+  const test::CutSphere s = test::cutSphere();
+  const Cloud filled = test::filledWith(s, test::oracleFill(s));
+  AssessmentInput in;
+  in.cut = &s.cut.kept;
+  in.filled = &filled;
+  in.truth = &s.cut.removed;
+  in.truth_cavity = &s.cut.removed_cavity;
+  const Assessment a = assessFill(in);
+  REQUIRE(a.cavities.size() == 3);
+  for (std::size_t k = 0; k < 3; ++k) {
+    CHECK(a.cavities[k].id == int(k));
+    CHECK(a.cavities[k].removed == s.cut.cavities[k].points);
+    // The PCA frame's normal agrees with the cavity's.
+    CHECK(a.cavities[k].frame.axes.col(2).dot(s.cut.cavities[k].normal) > 0.99);
+  }
+  std::vector<int> short_ids(3, 0);
+  in.truth_cavity = &short_ids;
+  CHECK_THROWS_AS(assessFill(in), std::invalid_argument);
+}
+
+TEST_CASE("the table has a row per cavity and an overall row", "[assessment]")
+{
+  const test::CutSphere s = test::cutSphere();
+  const Assessment a = test::assess(s, test::filledWith(s, test::oracleFill(s)));
+  const std::string t = formatAssessmentTable(a);
+  CHECK(t.find("median") != std::string::npos);
+  CHECK(t.find("\nall ") != std::string::npos);
+  CHECK(std::count(t.begin(), t.end(), '\n') == 2 + 3 + 1);
+}

@@ -1,0 +1,146 @@
+#include "assess_io.h"
+#include "cli.h"
+#include "commands.h"
+
+#include <crass/assess/assessment.h>
+#include <crass/io/atomic_file.h>
+#include <crass/io/cloud_io.h>
+
+#if CRASS_HAVE_PLOTS
+#include <crass/assess/assessment_plots.h>
+#endif
+
+#include <cstdio>
+#include <stdexcept>
+
+namespace crass::cli {
+
+int
+assessCommand(const std::vector<std::string>& args)
+{
+  const Arguments a(args, {"--cut", "--truth", "--cavities", "--filled", "--json", "--plots", "--analytic", "--amd",
+                           "--threads"},
+                    {"--quiet", "-q", "--help", "-h"});
+  if (a.has("--help") || a.has("-h")) {
+    std::printf(
+        "usage: crass assess --cut CUT --truth TRUTH.ply [--cavities CAVITIES.json] --filled OUT\n"
+        "                    [--json REPORT.json] [--plots DIR] [--analytic sphere:R|plane:z=H|...]\n"
+        "                    [--amd A] [--threads T] [--quiet]\n\n"
+        "Measures a fill of artificial cavities against the removed points (TRUTH: x y z\n"
+        "nx ny nz and the int field cavity; without --cavities the cavities are its groups).\n"
+        "OUT must start with CUT's points in order; its new points are those with cavity >= 0,\n"
+        "or those beyond CUT's count when it has no labels. Lengths are in AMD of CUT.\n"
+        "  paper_error  the paper's relative error (Sec. 4.1): the original nearest in the new\n"
+        "               point's tangent frame with the sqrt(5) xy privilege, distance / AMD\n"
+        "  shape_error  distance to the true surface: --analytic (sphere:R, sphere:R@x,y,z,\n"
+        "               plane:z=H, plane:nx,ny,nz,d), else the PCA plane of the 10 nearest\n"
+        "               removed originals\n"
+        "  coverage     removed originals with a new point within 1 AMD\n"
+        "  density_ratio new points per removed original\n"
+        "  spill        new points farther than 2 AMD from every removed original\n"
+        "  originals_changed  points of CUT missing or moved in OUT\n"
+        "Prints a table like the paper's Table 2; --json writes every measure (min, max,\n"
+        "mean, median) overall and per cavity; --plots writes the error histograms and maps\n"
+        "(PNG, VTK offscreen; without $DISPLAY a private Xvfb is started).\n");
+    return kOk;
+  }
+  if (!a.positional().empty())
+    throw UsageError("assess takes options only (got '" + a.positional()[0] + "')");
+  for (const char* need : {"--cut", "--truth", "--filled"})
+    if (!a.has(need))
+      throw UsageError(std::string("assess needs ") + need);
+#if !CRASS_HAVE_PLOTS
+  if (a.has("--plots"))
+    throw UsageError("--plots is not available: this crass was built without VTK (install libvtk9-dev and "
+                     "rebuild)");
+#endif
+  AssessmentParameters p;
+  if (a.has("--analytic")) {
+    try {
+      p.analytic = parseAnalyticSurface(a.value("--analytic"));
+    }
+    catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--analytic: ") + e.what());
+    }
+  }
+  if (a.has("--amd")) {
+    p.amd = parseNumber(a.value("--amd"), "--amd");
+    if (!(p.amd > 0.0))
+      throw UsageError("--amd needs a positive length");
+  }
+  p.threads = a.count("--threads", 0);
+
+  const LoadedCloud cut_file = loadCloud(a.value("--cut"));
+  const LoadedCloud truth_file = loadCloud(a.value("--truth"));
+  const LoadedCloud filled_file = loadCloud(a.value("--filled"));
+  if (truth_file.cavity.size() != truth_file.cloud->size())
+    throw UsageError(a.value("--truth") + " has no int field 'cavity' (the id of each removed point's cavity)");
+  std::vector<ArtificialCavity> listed;
+  if (a.has("--cavities"))
+    listed = readCavityList(a.value("--cavities"));
+  const pcl::PointCloud<pcl::PointNormal> cut = toPointNormal(*cut_file.cloud);
+  const pcl::PointCloud<pcl::PointNormal> truth = toPointNormal(*truth_file.cloud);
+  const pcl::PointCloud<pcl::PointNormal> filled = toPointNormal(*filled_file.cloud);
+
+  AssessmentInput in;
+  in.cut = &cut;
+  in.filled = &filled;
+  in.filled_labels = filled_file.cavity.empty() ? nullptr : &filled_file.cavity;
+  in.truth = &truth;
+  in.truth_cavity = &truth_file.cavity;
+  in.cavities = a.has("--cavities") ? &listed : nullptr;
+  Assessment result;
+  try {
+    result = assessFill(in, p);
+  }
+  catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+
+  const bool quiet = a.has("--quiet") || a.has("-q");
+  if (!quiet) {
+    std::printf("%s: %zu new points (%s) against %zu removed originals in %zu cavities; AMD %.4g; shape error "
+                "from the %s\n\n",
+                a.value("--filled").c_str(), result.points.size(), result.new_points_from.c_str(),
+                result.truth_points, result.cavities.size(), result.amd, result.shape_reference.c_str());
+    std::fputs(formatAssessmentTable(result).c_str(), stdout);
+    std::printf("\ncoverage %.1f %%, density ratio %.3f, spill %zu (%.2f %%), originals changed %zu (moved %zu, "
+                "missing %zu)\n",
+                100.0 * result.overall.coverage, result.overall.density_ratio, result.overall.spill,
+                100.0 * result.overall.spill_share, result.overall.originals_changed,
+                result.overall.originals_moved, result.overall.originals_missing);
+  }
+  Json report = assessmentJson(result);
+  report.set("cut", Json::string(a.value("--cut")));
+  report.set("truth", Json::string(a.value("--truth")));
+  report.set("filled", Json::string(a.value("--filled")));
+  // The report is written even when the plots fail (no display, say).
+  std::string plot_error;
+#if CRASS_HAVE_PLOTS
+  if (a.has("--plots")) {
+    try {
+      const std::vector<std::string> pngs = writeAssessmentPlots(result, a.value("--plots"));
+      Json list = Json::array();
+      for (const std::string& png : pngs)
+        list.push(Json::string(png));
+      report.set("plots", list);
+      if (!quiet)
+        std::printf("plots: %zu PNG files in %s\n", pngs.size(), a.value("--plots").c_str());
+    }
+    catch (const std::exception& e) {
+      plot_error = e.what();
+    }
+  }
+#endif
+  if (a.has("--json")) {
+    const std::string text = report.dump() + "\n";
+    writeFileAtomically(a.value("--json"), [&](std::ostream& out) { out << text; });
+    if (!quiet)
+      std::printf("report: %s\n", a.value("--json").c_str());
+  }
+  if (!plot_error.empty())
+    throw std::runtime_error(plot_error);
+  return kOk;
+}
+
+} // namespace crass::cli

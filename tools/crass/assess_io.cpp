@@ -1,0 +1,270 @@
+#include "assess_io.h"
+
+#include "cli.h"
+
+#include <crass/io/atomic_file.h>
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdlib>
+
+namespace crass::cli {
+
+double
+parseNumber(const std::string& text, const std::string& what)
+{
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || !end || *end != '\0' || !std::isfinite(v))
+    throw UsageError(what + " needs a number, got '" + text + "'");
+  return v;
+}
+
+std::size_t
+parseSize(const std::string& text, const std::string& what)
+{
+  char* end = nullptr;
+  const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
+  if (text.empty() || text[0] == '-' || !end || *end != '\0')
+    throw UsageError(what + " needs a whole number, got '" + text + "'");
+  return static_cast<std::size_t>(v);
+}
+
+double
+parseLength(const std::string& text, double amd, const std::string& what)
+{
+  std::string t = text;
+  while (!t.empty() && t.back() == ' ')
+    t.pop_back();
+  if (t.size() > 3 && t.compare(t.size() - 3, 3, "amd") == 0) {
+    t.erase(t.size() - 3);
+    while (!t.empty() && t.back() == ' ')
+      t.pop_back();
+    return parseNumber(t, what) * amd;
+  }
+  return parseNumber(t, what);
+}
+
+pcl::PointCloud<pcl::PointNormal>
+toPointNormal(const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud)
+{
+  pcl::PointCloud<pcl::PointNormal> out;
+  out.resize(cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    out[i].getVector3fMap() = cloud[i].getVector3fMap();
+    out[i].getNormalVector3fMap() = cloud[i].getNormalVector3fMap();
+    out[i].curvature = cloud[i].curvature;
+  }
+  out.is_dense = cloud.is_dense;
+  return out;
+}
+
+pcl::PointCloud<pcl::PointXYZRGBNormal>
+toRgbNormal(const pcl::PointCloud<pcl::PointNormal>& cloud)
+{
+  pcl::PointCloud<pcl::PointXYZRGBNormal> out;
+  out.resize(cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    out[i].getVector3fMap() = cloud[i].getVector3fMap();
+    out[i].getNormalVector3fMap() = cloud[i].getNormalVector3fMap();
+    out[i].curvature = cloud[i].curvature;
+    out[i].r = out[i].g = out[i].b = out[i].a = 255;
+  }
+  out.is_dense = cloud.is_dense;
+  return out;
+}
+
+namespace {
+
+Json
+vec(const Eigen::Vector3d& v)
+{
+  Json a = Json::array();
+  for (int k = 0; k < 3; ++k)
+    a.push(Json::number(v(k)));
+  return a;
+}
+
+Json
+list(const std::vector<double>& v)
+{
+  Json a = Json::array();
+  for (double x : v)
+    a.push(Json::number(x));
+  return a;
+}
+
+Eigen::Vector3d
+readVec(const YAML::Node& n, const std::string& key, const std::string& path)
+{
+  if (!n[key] || !n[key].IsSequence() || n[key].size() != 3)
+    throw UsageError(path + ": a cavity needs \"" + key + "\": [x, y, z]");
+  return Eigen::Vector3d(n[key][0].as<double>(), n[key][1].as<double>(), n[key][2].as<double>());
+}
+
+} // namespace
+
+void
+writeCavityList(const std::string& path,
+                const std::vector<ArtificialCavity>& cavities,
+                const std::string& source,
+                double amd)
+{
+  Json root = Json::object();
+  root.set("source", Json::string(source));
+  root.set("amd", Json::number(amd));
+  Json all = Json::array();
+  for (const ArtificialCavity& c : cavities) {
+    Json o = Json::object();
+    o.set("id", Json::number(c.id));
+    o.set("shape", Json::string(toString(c.shape)));
+    o.set("centre", vec(c.centre));
+    o.set("normal", vec(c.normal));
+    o.set("axis", vec(c.axis));
+    o.set("radii", list({c.radius, c.radius2}));
+    if (c.shape == CavityShape::Blob) {
+      o.set("harmonics", list(c.harmonics));
+      o.set("phases", list(c.phases));
+    }
+    o.set("points", Json::number(double(c.points)));
+    all.push(o);
+  }
+  root.set("cavities", all);
+  const std::string text = root.dump() + "\n";
+  writeFileAtomically(path, [&](std::ostream& out) { out << text; });
+}
+
+std::vector<ArtificialCavity>
+readCavityList(const std::string& path)
+{
+  std::vector<ArtificialCavity> out;
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  }
+  catch (const YAML::Exception& e) {
+    throw UsageError(path + ": cannot read the cavity list: " + e.what());
+  }
+  const YAML::Node cavities = root["cavities"];
+  if (!cavities || !cavities.IsSequence())
+    throw UsageError(path + ": no \"cavities\" array");
+  try {
+    for (const YAML::Node& n : cavities) {
+      ArtificialCavity c;
+      if (!n["id"])
+        throw UsageError(path + ": a cavity has no \"id\"");
+      c.id = n["id"].as<int>();
+      c.shape = cavityShapeFromString(n["shape"] ? n["shape"].as<std::string>() : "disc");
+      c.centre = readVec(n, "centre", path);
+      c.normal = readVec(n, "normal", path);
+      c.axis = n["axis"] ? readVec(n, "axis", path) : c.normal.unitOrthogonal();
+      if (n["radii"] && n["radii"].IsSequence() && n["radii"].size() >= 1) {
+        c.radius = n["radii"][0].as<double>();
+        c.radius2 = n["radii"].size() > 1 ? n["radii"][1].as<double>() : c.radius;
+      }
+      if (n["harmonics"])
+        c.harmonics = n["harmonics"].as<std::vector<double>>();
+      if (n["phases"])
+        c.phases = n["phases"].as<std::vector<double>>();
+      if (n["points"])
+        c.points = n["points"].as<std::size_t>();
+      out.push_back(c);
+    }
+  }
+  catch (const YAML::Exception& e) {
+    throw UsageError(path + ": bad cavity list: " + e.what());
+  }
+  catch (const std::invalid_argument& e) {
+    throw UsageError(path + ": " + e.what());
+  }
+  return out;
+}
+
+namespace {
+
+void
+setStats(Json& o, const Statistics& s, bool zero_when_empty = false)
+{
+  const double z = zero_when_empty && s.count == 0 ? 0.0 : std::nan("");
+  o.set("min", Json::number(s.count ? s.min : z));
+  o.set("max", Json::number(s.count ? s.max : z));
+  o.set("mean", Json::number(s.count ? s.mean : z));
+  o.set("median", Json::number(s.count ? s.median : z));
+}
+
+void
+setMeasures(Json& o, const CavityAssessment& c)
+{
+  Json coverage = Json::object();
+  coverage.set("value", Json::number(c.coverage));
+  coverage.set("covered", Json::number(double(c.covered)));
+  coverage.set("removed", Json::number(double(c.removed)));
+  coverage.set("of", Json::string("distance of each removed original to the nearest new point (AMD)"));
+  setStats(coverage, c.gap);
+  o.set("coverage", coverage);
+
+  Json density = Json::object();
+  density.set("value", Json::number(c.density_ratio));
+  density.set("new_points", Json::number(double(c.new_points)));
+  density.set("removed", Json::number(double(c.removed)));
+  density.set("of", Json::string("new points over removed originals within 2 AMD of each removed original"));
+  setStats(density, c.local_density);
+  o.set("density_ratio", density);
+
+  Json spill = Json::object();
+  spill.set("count", Json::number(double(c.spill)));
+  spill.set("value", Json::number(c.spill_share));
+  spill.set("of", Json::string("distance of each new point to the nearest removed original (AMD)"));
+  setStats(spill, c.spill_distance);
+  o.set("spill", spill);
+
+  Json changed = Json::object();
+  changed.set("count", Json::number(double(c.originals_changed)));
+  changed.set("moved", Json::number(double(c.originals_moved)));
+  changed.set("missing", Json::number(double(c.originals_missing)));
+  changed.set("of", Json::string("displacement of each moved original (AMD)"));
+  setStats(changed, c.displacement, true);
+  o.set("originals_changed", changed);
+
+  Json paper = Json::object();
+  paper.set("count", Json::number(double(c.paper_error.count)));
+  setStats(paper, c.paper_error);
+  o.set("paper_error", paper);
+
+  Json shape = Json::object();
+  shape.set("count", Json::number(double(c.shape_error.count)));
+  setStats(shape, c.shape_error);
+  shape.set("bias", Json::number(c.shape_bias));
+  o.set("shape_error", shape);
+}
+
+} // namespace
+
+Json
+assessmentJson(const Assessment& a)
+{
+  Json root = Json::object();
+  root.set("amd", Json::number(a.amd));
+  root.set("cut_points", Json::number(double(a.cut_points)));
+  root.set("filled_points", Json::number(double(a.filled_points)));
+  root.set("truth_points", Json::number(double(a.truth_points)));
+  root.set("new_points", Json::number(double(a.points.size())));
+  root.set("new_points_from", Json::string(a.new_points_from));
+  root.set("shape_reference", Json::string(a.shape_reference));
+  setMeasures(root, a.overall);
+  Json cavities = Json::array();
+  for (const CavityAssessment& c : a.cavities) {
+    Json o = Json::object();
+    o.set("id", Json::number(c.id));
+    o.set("shape", Json::string(c.shape));
+    o.set("centre", vec(c.frame.origin));
+    o.set("normal", vec(c.frame.axes.col(2)));
+    setMeasures(o, c);
+    cavities.push(o);
+  }
+  root.set("cavities", cavities);
+  return root;
+}
+
+} // namespace crass::cli

@@ -1,0 +1,52 @@
+#pragma once
+
+// Helpers shared by `crass synth`, `crass cut` and `crass assess`: number parsing,
+// cloud conversion, the cavity list and the assessment report as JSON.
+
+#include <crass/assess/artificial_cavities.h>
+#include <crass/assess/assessment.h>
+#include <crass/io/loaded_cloud.h>
+#include <crass/pipeline/json.h>
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <string>
+#include <vector>
+
+namespace crass::cli {
+
+/// A finite number; throws UsageError naming `what` otherwise.
+double
+parseNumber(const std::string& text, const std::string& what);
+/// A whole number >= 0 (no upper limit beyond size_t); throws UsageError otherwise.
+std::size_t
+parseSize(const std::string& text, const std::string& what);
+/// A length: a number in cloud units, or "<x>amd" / "<x> amd" (times `amd`).
+double
+parseLength(const std::string& text, double amd, const std::string& what);
+
+/// The points and normals of a loaded cloud.
+pcl::PointCloud<pcl::PointNormal>
+toPointNormal(const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud);
+/// The other way, colour white.
+pcl::PointCloud<pcl::PointXYZRGBNormal>
+toRgbNormal(const pcl::PointCloud<pcl::PointNormal>& cloud);
+
+/// Writes the cavity list of `crass cut` atomically: {"source", "amd", "cavities": [{id,
+/// shape, centre, normal, axis, radii, harmonics, phases, points}]}.
+void
+writeCavityList(const std::string& path,
+                const std::vector<ArtificialCavity>& cavities,
+                const std::string& source,
+                double amd);
+/// Reads it back (any JSON with a "cavities" array of such objects; `radii`, `axis`,
+/// `harmonics`, `phases` and `points` are optional). Throws UsageError naming the file.
+std::vector<ArtificialCavity>
+readCavityList(const std::string& path);
+
+/// The assessment as the JSON report of `crass assess`.
+Json
+assessmentJson(const Assessment& a);
+
+} // namespace crass::cli
