@@ -8,6 +8,7 @@
 #include <crass/filters/search_factory.h>
 #include <crass/io/cloud_io.h>
 #include <crass/pipeline/errors.h>
+#include <crass/pipeline/runner.h>
 #include <crass/pipeline/stage_registry.h>
 
 #include <algorithm>
@@ -287,15 +288,6 @@ runViewerPipeline(const std::string& cloud_path,
                   unsigned threads,
                   const StageCallback& stage_finished)
 {
-  using Clock = std::chrono::steady_clock;
-  const auto since = [](Clock::time_point t0) {
-    return std::chrono::duration<double>(Clock::now() - t0).count();
-  };
-  const auto finished = [&](const std::string& stage, Clock::time_point t0) {
-    if (stage_finished)
-      stage_finished(stage, since(t0));
-  };
-
   // The configured stages, with the whole alpha_max map and a selection and a fill.
   std::vector<StageConfig> stages;
   bool selection_before_fill = false, have_fill = false;
@@ -322,60 +314,17 @@ runViewerPipeline(const std::string& cloud_path,
     stages.push_back(stageWith(nullptr, "fill", {}));
   }
 
-  auto t0 = Clock::now();
-  const LoadedCloud loaded = loadCloud(cloud_path);
-  RunState state;
-  state.has_normals = loaded.has_normals;
-  state.has_colour = loaded.has_colour;
-  state.cloud = loaded.cloud;
-  state.labels.assign(loaded.cloud->size(), -1);
-  const pcl::Indices finite = finiteIndices(*loaded.cloud);
-  if (finite.size() < loaded.cloud->size())
-    state.keepPoints(finite);
-  state.cloud->width = static_cast<std::uint32_t>(state.cloud->size());
-  state.cloud->height = 1;
-  state.cloud->is_dense = true;
-  if (state.has_normals)
-    for (const auto& p : *state.cloud)
-      if (!hasUsableNormal(p)) {
-        state.has_normals = false;
-        break;
-      }
-  state.threads = threads;
-  state.overrides = config.cavities;
-  finished("load", t0);
-  if (state.cloud->size() < 10)
-    throw RunError(cloud_path + ": " + std::to_string(state.cloud->size()) +
-                   " finite points; at least 10 are needed");
-
-  t0 = Clock::now();
-  if (config.amd.value)
-    state.amd = *config.amd.value;
-  else {
-    AmdParameters p;
-    p.sample_size = config.amd.sample_size;
-    p.seed = config.amd.seed;
-    state.amd =
-        estimateAmd(*state.cloud, finiteIndices(*state.cloud), *state.search(), p);
-  }
-  finished("amd", t0);
-  if (!(state.amd > 0.0))
-    throw RunError(
-        cloud_path +
-        ": cannot estimate the average minimum distance (all points duplicated?)");
-
+  // The runner's own loading, AMD, automatic normals and stages, writing nothing.
+  PipelineConfig run_config = config;
+  run_config.stages = stages;
+  RunOptions options;
+  options.threads = threads;
+  options.stage_finished = stage_finished;
+  LoadInfo info;
+  RunState state = runStages(run_config, cloud_path, options, info);
   ViewerData data;
-  if (!state.has_normals && (stages.empty() || stages.front().stage() != "normals")) {
-    t0 = Clock::now();
-    findStage("normals")->make(stageWith(nullptr, "normals", {}))->run(state);
-    finished("normals (automatic)", t0);
+  if (!info.file_normals)
     data.notes.push_back(cloud_path + " has no normals: estimated as crass fill does");
-  }
-  for (std::size_t k = 0; k < stages.size(); ++k) {
-    t0 = Clock::now();
-    findStage(stages[k].stage())->make(stages[k])->run(state);
-    finished(std::to_string(k + 1) + " " + stages[k].stage(), t0);
-  }
   if (!state.maps_cloud)
     throw RunError(cloud_path + ": the pipeline ran no boundary selection");
 

@@ -101,7 +101,67 @@ loadState(const std::string& input, ScanSummary& summary, std::string& format)
   return state;
 }
 
+/// Keeps a stage's time for the report and tells the caller.
+void
+recordStage(RunState& state, const RunOptions& options, const std::string& stage, Clock::time_point start)
+{
+  state.timings.emplace_back(stage, since(start));
+  if (options.stage_finished)
+    options.stage_finished(stage, state.timings.back().second);
+}
+
 } // namespace
+
+RunState
+runStages(const PipelineConfig& config, const std::string& input, const RunOptions& options, LoadInfo& info)
+{
+  ScanSummary counts;
+  auto t0 = Clock::now();
+  RunState state = loadState(input, counts, info.format);
+  info.input_points = counts.input_points;
+  info.non_finite = counts.non_finite;
+  const auto record = [&](const std::string& stage, Clock::time_point start) {
+    recordStage(state, options, stage, start);
+  };
+  record("load", t0);
+  state.threads = options.threads;
+  state.progress = options.progress;
+  state.overrides = config.cavities;
+  if (state.cloud->size() < 10)
+    throw RunError(input + ": " + std::to_string(state.cloud->size()) +
+                   " finite points; at least 10 are needed");
+
+  t0 = Clock::now();
+  if (config.amd.value)
+    state.amd = *config.amd.value;
+  else {
+    AmdParameters p;
+    p.sample_size = config.amd.sample_size;
+    p.seed = config.amd.seed;
+    state.amd = estimateAmd(*state.cloud, finiteIndices(*state.cloud), *state.search(), p);
+  }
+  record("amd", t0);
+  if (!(state.amd > 0.0))
+    throw RunError(input + ": cannot estimate the average minimum distance (all points duplicated?)");
+
+  // Normals: the file's, or estimated before the first stage unless that is a
+  // normals stage of the config.
+  info.file_normals = state.has_normals;
+  if (!state.has_normals && (config.stages.empty() || config.stages.front().stage() != "normals")) {
+    const StageInfo* normals = findStage("normals");
+    t0 = Clock::now();
+    normals->make(parseStageConfig(*normals, YAML::Node(YAML::NodeType::Map), "built-in default"))->run(state);
+    record("normals (automatic)", t0);
+  }
+
+  for (std::size_t k = 0; k < config.stages.size(); ++k) {
+    const StageConfig& sc = config.stages[k];
+    t0 = Clock::now();
+    findStage(sc.stage())->make(sc)->run(state);
+    record(std::to_string(k + 1) + " " + sc.stage(), t0);
+  }
+  return state;
+}
 
 ScanSummary
 runScan(const PipelineConfig& config, const std::string& input, const RunOptions& options)
@@ -124,52 +184,17 @@ runScan(const PipelineConfig& config, const std::string& input, const RunOptions
       throw RunError(input + ": the cloud and the report would be written to the same file " +
                      summary.cloud_path);
 
-    std::string format;
-    auto t0 = Clock::now();
-    RunState state = loadState(input, summary, format);
-    const auto record = [&](const std::string& stage, Clock::time_point start) {
-      state.timings.emplace_back(stage, since(start));
-      if (options.stage_finished)
-        options.stage_finished(stage, state.timings.back().second);
-    };
-    record("load", t0);
-    state.threads = options.threads;
-    state.progress = options.progress;
-    state.overrides = config.cavities;
-    if (state.cloud->size() < 10)
-      throw RunError(input + ": " + std::to_string(state.cloud->size()) +
-                     " finite points; at least 10 are needed");
-
-    t0 = Clock::now();
-    if (config.amd.value)
-      state.amd = *config.amd.value;
-    else {
-      AmdParameters p;
-      p.sample_size = config.amd.sample_size;
-      p.seed = config.amd.seed;
-      state.amd = estimateAmd(*state.cloud, finiteIndices(*state.cloud), *state.search(), p);
-    }
-    record("amd", t0);
-    if (!(state.amd > 0.0))
-      throw RunError(input + ": cannot estimate the average minimum distance (all points duplicated?)");
+    LoadInfo info;
+    RunState state = runStages(config, input, options, info);
+    const std::string& format = info.format;
+    const bool file_normals = info.file_normals;
+    summary.input_points = info.input_points;
+    summary.non_finite = info.non_finite;
     summary.amd = state.amd;
-
-    // Normals: the file's, or estimated before the first stage that is not a
-    // normals stage of the config.
-    const bool file_normals = state.has_normals;
-    if (!state.has_normals && (config.stages.empty() || config.stages.front().stage() != "normals")) {
-      const StageInfo* info = findStage("normals");
-      t0 = Clock::now();
-      info->make(parseStageConfig(*info, YAML::Node(YAML::NodeType::Map), "built-in default"))->run(state);
-      record("normals (automatic)", t0);
-    }
-
-    for (std::size_t k = 0; k < config.stages.size(); ++k) {
-      const StageConfig& sc = config.stages[k];
-      t0 = Clock::now();
-      findStage(sc.stage())->make(sc)->run(state);
-      record(std::to_string(k + 1) + " " + sc.stage(), t0);
-    }
+    const auto record = [&](const std::string& stage, Clock::time_point start) {
+      recordStage(state, options, stage, start);
+    };
+    auto t0 = Clock::now();
     summary.normals_estimated = !file_normals && state.has_normals;
 
     summary.output_points = state.cloud->size();

@@ -36,6 +36,22 @@ struct ScanSummary {
   bool normals_estimated = false;
 };
 
+/// What loading a scan found.
+struct LoadInfo {
+  std::string format;
+  std::size_t input_points = 0;
+  std::size_t non_finite = 0;
+  /// The file had a normal for every point.
+  bool file_normals = false;
+};
+
+/// Loads `input` (non-finite points dropped), estimates the AMD and the normals when
+/// the file has none, and runs `config.stages`, writing nothing: the state `runScan`
+/// saves, for programs that use it themselves (the viewer). Throws RunError or
+/// IoError.
+RunState
+runStages(const PipelineConfig& config, const std::string& input, const RunOptions& options, LoadInfo& info);
+
 /// Loads `input`, runs the configured stages and writes the filled cloud, the run
 /// report and (when configured) the maps. Never throws: failures are in the
 /// summary, and a failed run leaves no output file behind (outputs are written
