@@ -7,15 +7,15 @@ crass_add_module(assess
   PUBLIC_DEPS crass::core pcl_common pcl_kdtree pcl_search
   PRIVATE_DEPS crass::filters)
 
-# The PNG plots of an assessment, drawn with VTK offscreen. A separate, shared library
-# so that crass::assess has no VTK dependency and VTK's targets do not leak into the
-# targets that link it; not installed (the exported package does not find VTK).
+# The PNG plots of an assessment, drawn with VTK offscreen. A separate library so that
+# crass::assess has no VTK dependency; static and not installed, since only the crass
+# binary links it (the exported package does not find VTK).
 find_package(VTK QUIET COMPONENTS
   ChartsCore CommonColor CommonCore CommonDataModel IOImage InteractionStyle
   RenderingContext2D RenderingContextOpenGL2 RenderingCore RenderingFreeType
   RenderingOpenGL2 ViewsContext2D)
 if(VTK_FOUND)
-  add_library(crass_assess_plots SHARED src/assessment_plots.cpp src/x_display.cpp)
+  add_library(crass_assess_plots STATIC src/assessment_plots.cpp src/x_display.cpp)
   add_library(crass::assess_plots ALIAS crass_assess_plots)
   target_include_directories(crass_assess_plots PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
