@@ -19,6 +19,7 @@ namespace {
 
 using detail::BinarySlot;
 using detail::Field;
+using detail::FieldLayout;
 using detail::LineCursor;
 using detail::Point;
 using detail::ScalarType;
@@ -236,46 +237,22 @@ parseHeader(std::string_view data, const std::string& path)
   return header;
 }
 
-struct FieldLayout {
-  std::vector<std::optional<Field>> field_of; // per PCD field
-  bool has_normals = false;
-  bool has_colour = false;
-  bool has_cavity = false;
-};
-
 FieldLayout
 fieldLayout(const PcdHeader& header, const std::string& path)
 {
   FieldLayout layout;
   layout.field_of.resize(header.fields.size());
-  bool seen[static_cast<int>(Field::Cavity) + 1] = {};
+  std::vector<bool> seen(static_cast<std::size_t>(Field::Cavity) + 1, false);
   for (std::size_t i = 0; i < header.fields.size(); ++i) {
     const auto field = pcdField(header.fields[i].name);
     if (!field)
       continue;
-    bool& colour_seen = seen[static_cast<int>(Field::PackedRgb)];
     const bool packed = *field == Field::PackedRgb || *field == Field::PackedRgba;
     if (packed && detail::scalarSize(header.fields[i].type) != 4)
       fail(path, "field '" + header.fields[i].name + "' must have SIZE 4");
-    if (packed ? colour_seen : seen[static_cast<int>(*field)])
-      continue; // the first of two spellings wins
-    (packed ? colour_seen : seen[static_cast<int>(*field)]) = true;
-    layout.field_of[i] = field;
+    detail::takeField(layout, seen, i, *field);
   }
-  const auto has = [&](Field f) { return seen[static_cast<int>(f)]; };
-  for (const auto& [field, name] :
-       {std::pair{Field::X, "x"}, {Field::Y, "y"}, {Field::Z, "z"}})
-    if (!has(field))
-      fail(path, std::string("the PCD file has no '") + name + "' field");
-  layout.has_normals =
-      has(Field::NormalX) && has(Field::NormalY) && has(Field::NormalZ);
-  layout.has_colour = has(Field::PackedRgb);
-  layout.has_cavity = has(Field::Cavity);
-  for (auto& field : layout.field_of)
-    if (field && !layout.has_normals &&
-        (*field == Field::NormalX || *field == Field::NormalY ||
-         *field == Field::NormalZ))
-      field.reset();
+  detail::completeLayout(layout, seen, path, "PCD file", "field");
   return layout;
 }
 

@@ -18,6 +18,7 @@ namespace {
 
 using detail::BinarySlot;
 using detail::Field;
+using detail::FieldLayout;
 using detail::LineCursor;
 using detail::Point;
 using detail::ScalarType;
@@ -209,19 +210,12 @@ parseHeader(std::string_view data, const std::string& path)
 }
 
 /// Which vertex properties feed which point fields, and what the file therefore has.
-struct VertexLayout {
-  std::vector<std::optional<Field>> field_of; // per vertex property
-  bool has_normals = false;
-  bool has_colour = false;
-  bool has_cavity = false;
-};
-
-VertexLayout
+FieldLayout
 vertexLayout(const PlyElement& vertex, const std::string& path)
 {
-  VertexLayout layout;
+  FieldLayout layout;
   layout.field_of.resize(vertex.properties.size());
-  bool seen[static_cast<int>(Field::Cavity) + 1] = {};
+  std::vector<bool> seen(static_cast<std::size_t>(Field::Cavity) + 1, false);
   for (std::size_t i = 0; i < vertex.properties.size(); ++i) {
     const PlyProperty& property = vertex.properties[i];
     const auto field = plyField(property.name);
@@ -229,31 +223,9 @@ vertexLayout(const PlyElement& vertex, const std::string& path)
       continue;
     if (property.is_list)
       fail(path, "vertex property '" + property.name + "' is a list, not a scalar");
-    if (seen[static_cast<int>(*field)])
-      continue; // the first of two spellings (nx, normal_x) wins
-    seen[static_cast<int>(*field)] = true;
-    layout.field_of[i] = field;
+    detail::takeField(layout, seen, i, *field);
   }
-  const auto has = [&](Field f) { return seen[static_cast<int>(f)]; };
-  for (const auto& [field, name] :
-       {std::pair{Field::X, "x"}, {Field::Y, "y"}, {Field::Z, "z"}})
-    if (!has(field))
-      fail(path, std::string("the vertex element has no '") + name + "' property");
-  layout.has_normals =
-      has(Field::NormalX) && has(Field::NormalY) && has(Field::NormalZ);
-  layout.has_colour = has(Field::Red) && has(Field::Green) && has(Field::Blue);
-  layout.has_cavity = has(Field::Cavity);
-  // A lone nx or red would leave half a normal or colour: drop partial sets.
-  for (auto& field : layout.field_of) {
-    if (!field)
-      continue;
-    const bool normal = *field == Field::NormalX || *field == Field::NormalY ||
-                        *field == Field::NormalZ;
-    const bool colour =
-        *field == Field::Red || *field == Field::Green || *field == Field::Blue;
-    if ((normal && !layout.has_normals) || (colour && !layout.has_colour))
-      field.reset();
-  }
+  detail::completeLayout(layout, seen, path, "vertex element", "property");
   return layout;
 }
 
@@ -368,7 +340,7 @@ void
 readBinaryVertices(const BinaryData& data,
                    std::size_t pos,
                    const PlyElement& vertex,
-                   const VertexLayout& layout,
+                   const FieldLayout& layout,
                    LoadedCloud& out,
                    const std::string& path)
 {
@@ -479,7 +451,7 @@ private:
 void
 readAsciiVertices(AsciiData& text,
                   const PlyElement& vertex,
-                  const VertexLayout& layout,
+                  const FieldLayout& layout,
                   LoadedCloud& out,
                   std::size_t bytes_left,
                   const std::string& path)
@@ -549,7 +521,7 @@ readPly(const std::string& path)
   const std::size_t vertex_index =
       static_cast<std::size_t>(vertex_it - header.elements.begin());
   const PlyElement& vertex = *vertex_it;
-  const VertexLayout layout = vertexLayout(vertex, path);
+  const FieldLayout layout = vertexLayout(vertex, path);
 
   LoadedCloud out;
   out.cloud.reset(new pcl::PointCloud<Point>);

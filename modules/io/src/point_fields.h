@@ -14,8 +14,10 @@
 #include <cstring>
 #include <limits>
 #include <new>
+#include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace crass::detail {
@@ -39,6 +41,53 @@ enum class Field : std::uint8_t {
   PackedRgba, // PCD `rgba`: 0xAARRGGBB
   Cavity
 };
+
+/// Which fields of a file (PLY vertex properties, PCD fields) feed which point
+/// fields, and what the file therefore has.
+struct FieldLayout {
+  std::vector<std::optional<Field>> field_of; // per file field
+  bool has_normals = false;
+  bool has_colour = false;
+  bool has_cavity = false;
+};
+
+/// Records `field` for file field `i` unless an earlier spelling of it (nx and
+/// normal_x, rgb and rgba) was already taken; `seen` is indexed by Field.
+inline void
+takeField(FieldLayout& layout, std::vector<bool>& seen, std::size_t i, Field field)
+{
+  const Field key = field == Field::PackedRgba ? Field::PackedRgb : field;
+  if (seen[static_cast<std::size_t>(key)])
+    return; // the first of two spellings wins
+  seen[static_cast<std::size_t>(key)] = true;
+  layout.field_of[i] = field;
+}
+
+/// Completes a layout filled by `takeField`: x, y and z must be there (else an
+/// IoError "PATH: the WHAT has no 'x' UNIT"), and a partial normal or colour set (a
+/// lone nx or red) is dropped rather than read as half a normal.
+inline void
+completeLayout(FieldLayout& layout, const std::vector<bool>& seen, const std::string& path,
+               const std::string& what, const std::string& unit)
+{
+  const auto has = [&](Field f) { return bool(seen[static_cast<std::size_t>(f)]); };
+  for (const auto& [field, name] : {std::pair{Field::X, "x"}, {Field::Y, "y"}, {Field::Z, "z"}})
+    if (!has(field))
+      throw IoError(path + ": the " + what + " has no '" + name + "' " + unit);
+  layout.has_normals = has(Field::NormalX) && has(Field::NormalY) && has(Field::NormalZ);
+  const bool rgb = has(Field::Red) && has(Field::Green) && has(Field::Blue);
+  layout.has_colour = rgb || has(Field::PackedRgb);
+  layout.has_cavity = has(Field::Cavity);
+  for (auto& field : layout.field_of) {
+    if (!field)
+      continue;
+    const bool normal =
+        *field == Field::NormalX || *field == Field::NormalY || *field == Field::NormalZ;
+    const bool colour = *field == Field::Red || *field == Field::Green || *field == Field::Blue;
+    if ((normal && !layout.has_normals) || (colour && !rgb))
+      field.reset();
+  }
+}
 
 /// The point a reader starts from: the values of the fields a file does not have.
 inline Point
