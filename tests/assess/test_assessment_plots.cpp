@@ -1,3 +1,4 @@
+#include "../support/temp_dir.h"
 #include "fixtures.h"
 
 #include <crass/assess/assessment_plots.h>
@@ -19,19 +20,7 @@ slurp(const std::string& path)
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
-struct TempDir {
-  std::filesystem::path path;
-  TempDir()
-  {
-    char pattern[] = "/tmp/crass_plots_XXXXXX";
-    path = ::mkdtemp(pattern);
-  }
-  ~TempDir()
-  {
-    std::error_code ignored;
-    std::filesystem::remove_all(path, ignored);
-  }
-};
+using crass::test::TempDir;
 
 } // namespace
 
@@ -48,8 +37,8 @@ TEST_CASE("writeAssessmentPlots writes a histogram and a map per cavity and over
   TempDir a, b;
   std::vector<std::string> first, second;
   try {
-    first = writeAssessmentPlots(oracle, (a.path / "plots").string());
-    second = writeAssessmentPlots(worse, (b.path / "plots").string());
+    first = writeAssessmentPlots(oracle, (a.path() / "plots").string());
+    second = writeAssessmentPlots(worse, (b.path() / "plots").string());
   }
   catch (const std::runtime_error& e) {
     if (std::string(e.what()).find("X display") != std::string::npos) {

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "../support/temp_dir.h"
+
 #include <crass/io/cloud_io.h>
 
 #include <catch2/catch.hpp>
@@ -115,52 +117,7 @@ checkSameCloud(const Cloud& expected, const Cloud& loaded, bool normals, bool co
   }
 }
 
-/// A fresh directory for one test, removed with everything in it afterwards.
-class TempDir {
-public:
-  TempDir()
-  {
-    static std::atomic<int> serial{0};
-    path_ = std::filesystem::temp_directory_path() /
-            ("crass_test_io_" + std::to_string(::getpid()) + "_" +
-             std::to_string(serial++));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir()
-  {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir&
-  operator=(const TempDir&) = delete;
-
-  std::string
-  file(const std::string& name) const
-  {
-    return (path_ / name).string();
-  }
-
-  const std::filesystem::path&
-  path() const
-  {
-    return path_;
-  }
-
-  /// Names of the entries in the directory.
-  std::vector<std::string>
-  entries() const
-  {
-    std::vector<std::string> names;
-    for (const auto& entry : std::filesystem::directory_iterator(path_))
-      names.push_back(entry.path().filename().string());
-    return names;
-  }
-
-private:
-  std::filesystem::path path_;
-};
+using TempDir = crass::test::TempDir;
 
 inline void
 writeBytes(const std::string& path, const std::string& bytes)

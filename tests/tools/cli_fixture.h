@@ -3,6 +3,8 @@
 // Runs the built `crass` binary in a fresh temporary directory and writes generated
 // scans for it.
 
+#include "../support/temp_dir.h"
+
 #include <crass/assess/artificial_cavities.h>
 #include <crass/assess/synthetic.h>
 #include <crass/io/cloud_io.h>
@@ -27,19 +29,7 @@ struct CommandResult {
 
 class Sandbox {
 public:
-  Sandbox()
-  {
-    char pattern[] = "/tmp/crass_cli_XXXXXX";
-    dir_ = ::mkdtemp(pattern);
-  }
-  ~Sandbox()
-  {
-    std::error_code ignored;
-    std::filesystem::remove_all(dir_, ignored);
-  }
-  Sandbox(const Sandbox&) = delete;
-  Sandbox&
-  operator=(const Sandbox&) = delete;
+  Sandbox() : temp_("crass_cli"), dir_(temp_.path()) {}
 
   std::string
   path(const std::string& name) const
@@ -78,6 +68,7 @@ public:
   }
 
 private:
+  TempDir temp_;
   std::filesystem::path dir_;
 };
 

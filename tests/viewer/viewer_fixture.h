@@ -4,6 +4,8 @@
 // `crass fill` writes for it (filled cloud, report, maps), made once per test run in
 // a temporary directory.
 
+#include "../support/temp_dir.h"
+
 #include <crass/assess/artificial_cavities.h>
 #include <crass/assess/synthetic.h>
 #include <crass/io/cloud_io.h>
@@ -25,40 +27,6 @@ struct DemoFiles {
   std::size_t cavities_cut = 0;
 };
 
-class TempDir {
-public:
-  TempDir()
-  {
-    char pattern[] = "/tmp/crass_viewer_XXXXXX";
-    const char* made = ::mkdtemp(pattern);
-    if (!made)
-      throw std::runtime_error("mkdtemp failed");
-    path_ = made;
-  }
-  ~TempDir()
-  {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir&
-  operator=(const TempDir&) = delete;
-
-  std::string
-  file(const std::string& name) const
-  {
-    return (path_ / name).string();
-  }
-
-  const std::filesystem::path&
-  path() const
-  {
-    return path_;
-  }
-
-private:
-  std::filesystem::path path_;
-};
 
 /// The demo scan and what `crass fill --set outputs.maps=...` (the library's runScan,
 /// with the whole alpha_max map) writes for it.
