@@ -3,6 +3,7 @@
 // Runs the built `crass` binary in a fresh temporary directory and writes generated
 // scans for it.
 
+#include "../support/run_command.h"
 #include "../support/temp_dir.h"
 
 #include <crass/assess/artificial_cavities.h>
@@ -22,10 +23,6 @@
 
 namespace crass::test {
 
-struct CommandResult {
-  int status = -1;
-  std::string output; // stdout and stderr
-};
 
 class Sandbox {
 public:
@@ -47,18 +44,7 @@ public:
   CommandResult
   crass(const std::string& args) const
   {
-    const std::string command = "cd '" + dir_.string() + "' && '" CRASS_BINARY "' " + args + " 2>&1";
-    CommandResult r;
-    FILE* pipe = ::popen(command.c_str(), "r");
-    if (!pipe)
-      return r;
-    std::array<char, 4096> buffer{};
-    std::size_t n;
-    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-      r.output.append(buffer.data(), n);
-    const int raw = ::pclose(pipe);
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    return r;
+    return runCommand("cd '" + dir_.string() + "' && '" CRASS_BINARY "' " + args);
   }
 
   void

@@ -1,6 +1,7 @@
 // The crass-view binary: bad input gives one line naming the file and a non-zero exit
 // (no display needed, the inputs are checked first); a screenshot run (needs one).
 
+#include "../support/run_command.h"
 #include "viewer_fixture.h"
 
 #include <crass/viewer/viewer_scene.h>
@@ -20,26 +21,12 @@
 
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string output;
-};
+using Result = crass::test::CommandResult;
 
 Result
 crassView(const std::string& args)
 {
-  const std::string command = "'" CRASS_VIEW_BINARY "' " + args + " 2>&1";
-  Result r;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe)
-    return r;
-  std::array<char, 4096> buffer{};
-  std::size_t n;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-    r.output.append(buffer.data(), n);
-  const int raw = ::pclose(pipe);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1; // -1: killed by a signal (a crash)
-  return r;
+  return crass::test::runCommand("'" CRASS_VIEW_BINARY "' " + args);
 }
 
 std::string

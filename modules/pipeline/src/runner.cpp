@@ -74,19 +74,19 @@ samePath(const std::string& a, const std::string& b)
 
 /// Loads the scan into a fresh run state (non-finite points dropped).
 RunState
-loadState(const std::string& input, ScanSummary& summary, std::string& format)
+loadState(const std::string& input, LoadInfo& info)
 {
   LoadedCloud loaded = loadCloud(input); // throws IoError naming the file
-  format = loaded.format;
-  summary.input_points = loaded.cloud->size();
+  info.format = loaded.format;
+  info.input_points = loaded.cloud->size();
   RunState state;
   state.has_normals = loaded.has_normals;
   state.has_colour = loaded.has_colour;
   const pcl::Indices finite = finiteIndices(*loaded.cloud);
-  summary.non_finite = loaded.cloud->size() - finite.size();
+  info.non_finite = loaded.cloud->size() - finite.size();
   state.cloud = loaded.cloud;
   state.labels.assign(loaded.cloud->size(), -1);
-  if (summary.non_finite > 0)
+  if (info.non_finite > 0)
     state.keepPoints(finite);
   state.cloud->width = static_cast<std::uint32_t>(state.cloud->size());
   state.cloud->height = 1;
@@ -115,11 +115,8 @@ recordStage(RunState& state, const RunOptions& options, const std::string& stage
 RunState
 runStages(const PipelineConfig& config, const std::string& input, const RunOptions& options, LoadInfo& info)
 {
-  ScanSummary counts;
   auto t0 = Clock::now();
-  RunState state = loadState(input, counts, info.format);
-  info.input_points = counts.input_points;
-  info.non_finite = counts.non_finite;
+  RunState state = loadState(input, info);
   const auto record = [&](const std::string& stage, Clock::time_point start) {
     recordStage(state, options, stage, start);
   };

@@ -80,12 +80,17 @@ BoundarySelection<PointT>::applyFilter(pcl::Indices& indices)
     return;
   }
 
-  const pcl::Indices finite = finiteIndices(cloud);
+  // The finite points are only needed to build a search or estimate the AMD; a caller
+  // that hands in both (CavityFilling, the pipeline) skips that pass over the cloud.
   SearchPtr search = this->search_;
-  if (!search)
-    search = makeSearch<PointT>(this->input_, finite);
-
-  this->resolved_amd_ = this->amd_ > 0.0 ? this->amd_ : estimateAmd(cloud, finite, *search, this->amd_parameters_);
+  this->resolved_amd_ = this->amd_;
+  if (!search || !(this->resolved_amd_ > 0.0)) {
+    const pcl::Indices finite = finiteIndices(cloud);
+    if (!search)
+      search = makeSearch<PointT>(this->input_, finite);
+    if (!(this->resolved_amd_ > 0.0))
+      this->resolved_amd_ = estimateAmd(cloud, finite, *search, this->amd_parameters_);
+  }
   if (!(this->resolved_amd_ > 0.0)) {
     PCL_ERROR("[crass::%s::applyFilter] Cannot estimate the average minimum distance: "
               "fewer than two distinct finite points.\n",
