@@ -13,13 +13,32 @@ pipeline:
     radius: 2.5 amd
     orientation: outward # closed scans; use viewpoint for a single 2.5D view
 
-  - stage: boundary_selection   # paper Sec. 3.5, Table 6
+  - stage: boundary_selection   # robust test; method: paper for Sec. 3.5 as published
+    method: robust
+    neighbours: 24              # k nearest neighbours in the tangent plane
+    spacing_neighbours: 6       # averaged into the local spacing h
+    strong_gap_angle: 0.5 pi    # strong: gap angle and empty circle (in h) both large
+    strong_empty_circle: 1.25
+    weak_gap_angle: 0.4 pi     # weak: kept when linked to a strong point (hysteresis)
+    weak_empty_circle: 0.9
+    hysteresis_radius: 2.0      # in h
+    # the paper's test (method: paper), Table 6:
     distance_radius: 1.5 amd    # r_dist
     distance_threshold: 0.3 amd # eps_dist
     angle_radius: 1.5 amd       # r_ang
     wedge_angle_threshold: 0.48 pi  # eps_bangle
 
   - stage: fill                 # paper Sec. 3.6-3.7, Table 6
+    method: robust              # loops as classified components (paper: polyline growth)
+    link_radius: 2.5            # in h: boundary points this close join one loop
+    max_void_turn: 0.6 pi       # ... when their void directions agree
+    min_loop_points: 6
+    max_centroid_gap: 0.35 pi   # a loop around its centre is closed even if the walk broke
+    max_void_gap: 0.5 pi
+    sampling_gap_diameter: 4    # in h: smaller holes are reported as sampling gaps
+    fill_openings: false        # openings (mouths) are reported, not filled
+    min_sample_clearance: 0.8   # in spacings: samples on measured surface are dropped
+    # the paper's polyline growth (method: paper):
     max_extension_distance: 10 amd     # d_maxExtnd
     forbidden_direction_angle: 0.048 pi  # phi_forbidDir
     absorb_distance: 2 amd

@@ -1,5 +1,8 @@
-# Paper Table 6: the values used for the model of a human body (an 8-directional SLI
-# scan at about 1 mm spacing). Lengths in AMD, so the file also fits scans in metres.
+# Human body scans: the robust boundary test and loops (real scans are sampled
+# irregularly, so the paper's test fires everywhere), with the paper's Table 6 patch
+# values and post-processing (an 8-directional SLI scan at about 1 mm spacing).
+# Set method: paper in both stages to reproduce Table 6 exactly. Lengths in AMD or
+# local spacings, so the file also fits scans in metres.
 # Run: crass run config/human_body.yaml scans/*.ply
 
 amd:
@@ -13,6 +16,13 @@ pipeline:
     orientation: outward       # full body scans are closed surfaces
 
   - stage: boundary_selection
+    method: robust             # k = 24 neighbours in the tangent plane, local spacing h
+    neighbours: 24
+    strong_gap_angle: 0.5 pi   # reference 0.45-0.6 pi
+    strong_empty_circle: 1.25   # in h; reference 1.1-1.6
+    weak_gap_angle: 0.4 pi
+    weak_empty_circle: 0.9
+    hysteresis_radius: 2.0     # in h: closes the breaks of ragged rims
     distance_radius: 1.5 amd   # r_dist (Table 6: 1.5 AMD; reference 1.25-1.75)
     distance_threshold: 0.3 amd  # eps_dist (Table 6 leaves it blank; reference 0.2-0.6;
                                  # 0.3 keeps rims complete, see docs/parameters.md)
@@ -20,6 +30,9 @@ pipeline:
     wedge_angle_threshold: 0.48 pi  # eps_bangle (Table 6: 0.48 pi; reference 0.4-0.9 pi)
 
   - stage: fill
+    method: robust                     # loops as classified components
+    link_radius: 2.5                   # in h
+    fill_openings: false               # mouths and similar openings are reported only
     max_extension_distance: 10 amd     # d_maxExtnd (Table 6: 10 AMD; reference > 2.95)
     forbidden_direction_angle: 0.048 pi  # phi_forbidDir (Table 6: 0.048 pi; reference 0-0.17 pi)
     absorb_distance: 2 amd             # crass: rim strip points joining their cavity

@@ -10,12 +10,14 @@ amd:
 
 pipeline:
   - stage: boundary_selection
+    method: paper                  # the paper's test, as in its Sec. 4.4
     distance_radius: 1.5 amd       # r_dist (Table 6)
     distance_threshold: 0.5 amd    # eps_dist = 0.5 x AMD (Sec. 4.4)
     angle_radius: 1.5 amd          # r_ang (Table 6)
     wedge_angle_threshold: 1.5     # eps_bangle = 1.5 rad (Sec. 4.4)
 
   - stage: fill
+    method: paper                  # the paper's polyline growth
     max_extension_distance: 20     # d_maxExtend = 20 (sphere units, Sec. 4.4)
     forbidden_direction_angle: 0.7 # phi_forbidDir = 0.7 rad (Sec. 4.4)
     absorb_distance: 2 amd

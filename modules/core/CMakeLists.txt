@@ -2,6 +2,7 @@ crass_add_module(core
   SOURCES
     src/plane_fit.cpp
     src/wedge_angle.cpp
+    src/tangent_gap.cpp
     src/bernstein.cpp
     src/bezier_patch.cpp
     src/patch_fit.cpp

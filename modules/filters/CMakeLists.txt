@@ -2,6 +2,9 @@ crass_add_module(filters
   SOURCES
     src/amd_estimation.cpp
     src/boundary_selection.cpp
+    src/robust_boundary_selection.cpp
+    src/rim_maps.cpp
+    src/loop_extraction.cpp
     src/cavity.cpp
     src/cavity_extraction.cpp
     src/cavity_filling.cpp

@@ -2,6 +2,7 @@ add_executable(test_core
   main.cpp
   test_bernstein.cpp
   test_wedge_angle.cpp
+  test_tangent_gap.cpp
   test_plane_fit.cpp
   test_bezier_patch.cpp
   test_patch_fit.cpp

@@ -1,6 +1,8 @@
 add_executable(test_filters
   main.cpp
   test_boundary_selection.cpp
+  test_robust_boundary_selection.cpp
+  test_loop_extraction.cpp
   test_cavity_extraction.cpp
   test_cavity_filling.cpp
   test_bad_input.cpp

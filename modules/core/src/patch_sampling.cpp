@@ -11,7 +11,8 @@ PatchSamples
 samplePatchInPolygon(const BezierPatch& patch,
                      const UvDomain& domain,
                      const Eigen::Ref<const Eigen::Matrix2Xd>& polygon,
-                     double step)
+                     double step,
+                     double border_tolerance)
 {
   PatchSamples out;
   const Eigen::Vector2d size = domain.max - domain.min;
@@ -29,7 +30,7 @@ samplePatchInPolygon(const BezierPatch& patch,
     for (int iy = 0; iy < ny; ++iy) {
       const double v = (iy + 0.5) / ny;
       const PatchPoint p = patch.evaluateLocal(u, v);
-      if (pointInPolygon(polygon, p.position.head<2>()))
+      if (pointInPolygon(polygon, p.position.head<2>(), std::max(border_tolerance, 1e-12)))
         kept.push_back(p);
     }
   }

@@ -8,6 +8,8 @@ toString(CavityStatus status)
   switch (status) {
   case CavityStatus::Filled: return "filled";
   case CavityStatus::Open: return "open";
+  case CavityStatus::OuterRim: return "outer_rim";
+  case CavityStatus::Opening: return "opening";
   case CavityStatus::TooLarge: return "too_large";
   case CavityStatus::NotHeightField: return "not_height_field";
   case CavityStatus::Covered: return "covered";
@@ -15,6 +17,19 @@ toString(CavityStatus status)
   case CavityStatus::FitFailed: return "fit_failed";
   case CavityStatus::NoSamples: return "no_samples";
   case CavityStatus::Skipped: return "skipped";
+  }
+  return "unknown";
+}
+
+const char*
+toString(CavityKind kind)
+{
+  switch (kind) {
+  case CavityKind::Hole: return "hole";
+  case CavityKind::SamplingGap: return "sampling_gap";
+  case CavityKind::OuterRim: return "outer_rim";
+  case CavityKind::Opening: return "opening";
+  case CavityKind::OpenFragment: return "open_fragment";
   }
   return "unknown";
 }

@@ -2,6 +2,12 @@
 
 #include <pcl/point_types.h>
 
+const char*
+crass::toString(BoundaryMethod method)
+{
+  return method == BoundaryMethod::Paper ? "paper" : "robust";
+}
+
 template class crass::CavityFilling<pcl::PointXYZ>;
 template class crass::CavityFilling<pcl::PointNormal>;
 template class crass::CavityFilling<pcl::PointXYZRGBNormal>;

@@ -78,6 +78,9 @@ buildReport(const ReportInput& in)
     row.set("status", Json::string(toString(c.status)));
     if (!c.detail.empty())
       row.set("detail", Json::string(c.detail));
+    row.set("kind", Json::string(toString(c.kind)));
+    if (!c.kind_reason.empty())
+      row.set("kind_reason", Json::string(c.kind_reason));
     row.set("boundary_points", Json::number(double(c.boundary_points)));
     row.set("closed", Json::boolean(c.closed));
     row.set("diameter", Json::number(c.diameter));

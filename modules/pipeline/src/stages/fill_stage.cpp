@@ -22,6 +22,15 @@ CavityFillingParameters
 fillParameters(const StageConfig& c)
 {
   CavityFillingParameters p;
+  p.method = boundaryMethod(c);
+  p.loops.link_radius = positive(c, "link_radius");
+  p.loops.max_void_turn = positive(c, "max_void_turn");
+  p.loops.min_loop_points = count(c, "min_loop_points", 3);
+  p.loops.max_centroid_gap = positive(c, "max_centroid_gap");
+  p.loops.max_void_gap = positive(c, "max_void_gap");
+  p.loops.sampling_gap_diameter = positive(c, "sampling_gap_diameter");
+  p.fill_openings = c.boolean("fill_openings");
+  p.min_sample_clearance = c.number("min_sample_clearance");
   p.extraction.max_extension_distance = c.length("max_extension_distance");
   p.extraction.forbidden_direction_angle = c.number("forbidden_direction_angle");
   p.extraction.absorb_distance = c.length("absorb_distance");
@@ -35,12 +44,14 @@ fillParameters(const StageConfig& c)
   p.patch.sampling_step = c.length("sampling_step");
   p.max_cavity_diameter = c.length("max_cavity_diameter");
   p.max_boundary_normal_angle = c.number("max_boundary_normal_angle");
+  p.loops.max_normal_angle = p.max_boundary_normal_angle;
   p.min_empty_fraction = c.number("min_empty_fraction");
   return p;
 }
 
-/// Cavity extraction and filling (paper Sec. 3.6, 3.7). Uses the boundary of a
-/// preceding boundary_selection stage, or runs the selection at its defaults.
+/// Cavity extraction and filling (paper Sec. 3.6, 3.7). Uses the boundary (and the
+/// method) of a preceding boundary_selection stage, or runs the selection of its own
+/// `method` at its defaults.
 class FillStage : public Stage {
 public:
   explicit FillStage(const StageConfig& config) : parameters_(fillParameters(config)) {}
@@ -58,15 +69,10 @@ public:
       reportProgress(state, "fill", total ? double(done) / double(total) : 1.0);
     });
     if (state.boundary_current) {
-      CavityExtraction<PipelinePoint> extraction;
-      extraction.setParameters(parameters_.extraction);
-      extraction.setAmd(state.amd);
-      extraction.setNumberOfThreads(state.threads);
-      extraction.setInputCloud(state.cloud);
-      extraction.setIndices(std::make_shared<const pcl::Indices>(state.boundary));
-      std::vector<Cavity> cavities;
-      extraction.extract(cavities);
-      fill.setCavities(cavities);
+      CavityFillingParameters p = parameters_;
+      p.method = state.boundary_method;
+      fill.setParameters(p);
+      fill.setBoundaryIndices(state.boundary, state.rim_maps);
     }
     const std::vector<CavityOverride>* overrides = &state.overrides;
     const double amd = state.amd;
@@ -83,6 +89,8 @@ public:
     if (!state.boundary_current) {
       state.wedge_angles = fill.getWedgeAngles();
       state.centroid_offsets = fill.getCentroidOffsets();
+      state.rim_maps = fill.getRimMaps();
+      state.boundary_method = parameters_.method;
       state.boundary = fill.getBoundaryIndices();
       state.maps_cloud = state.cloud;
     }
@@ -105,12 +113,25 @@ StageInfo
 fill()
 {
   std::vector<KeySpec> keys{
-      {"max_extension_distance", KeyType::Length, "10 amd", "d_maxExtnd; reference > 2.95 amd"},
-      {"forbidden_direction_angle", KeyType::Angle, "0.048 pi", "phi_forbidDir; reference 0-0.17 pi"},
-      {"absorb_distance", KeyType::Length, "2 amd", "boundary strip points this close join the cavity"},
-      {"min_cavity_points", KeyType::Integer, "10", "smaller cavities are dropped as noise"},
+      {"method", KeyType::Text, "robust",
+       "robust (loops as classified components) or paper (polyline growth); a preceding "
+       "boundary_selection's method wins"},
+      {"link_radius", KeyType::Number, "2.5", "robust: boundary points this many h apart join one loop; reference 2-4"},
+      {"max_void_turn", KeyType::Angle, "0.6 pi", "robust: linked points' void directions differ by less"},
+      {"min_loop_points", KeyType::Integer, "6", "robust: smaller loops are dropped as noise"},
+      {"max_centroid_gap", KeyType::Angle, "0.35 pi",
+       "robust: a loop leaving no wider gap around its centre (and void directions covering the circle) is closed"},
+      {"max_void_gap", KeyType::Angle, "0.5 pi", "robust: see max_centroid_gap"},
+      {"sampling_gap_diameter", KeyType::Number, "4", "robust: holes at most this many h across are sampling gaps"},
+      {"fill_openings", KeyType::Boolean, "false", "robust: fill openings (the surface curls inward: mouths) too"},
+      {"min_sample_clearance", KeyType::Number, "0.8",
+       "robust: patch samples closer than this many spacings to a measured point are dropped"},
+      {"max_extension_distance", KeyType::Length, "10 amd", "paper: d_maxExtnd; reference > 2.95 amd"},
+      {"forbidden_direction_angle", KeyType::Angle, "0.048 pi", "paper: phi_forbidDir; reference 0-0.17 pi"},
+      {"absorb_distance", KeyType::Length, "2 amd", "paper: boundary strip points this close join the cavity"},
+      {"min_cavity_points", KeyType::Integer, "10", "paper: smaller cavities are dropped as noise"},
       {"max_closure_gap", KeyType::Angle, "0.25 pi",
-       "a rim band leaving no wider angular gap around its centroid is closed"},
+       "paper: a rim band leaving no wider angular gap around its centroid is closed"},
       {"max_cavity_diameter", KeyType::Length, "150 amd", "gate: wider rims (a partial scan's edge) are not filled"},
       {"max_boundary_normal_angle", KeyType::Angle, "80 deg", "gate: 90 % of rim normals within this of the plane normal"},
       {"min_empty_fraction", KeyType::Number, "0.1", "gate: share of patch samples with no measured point within 1 amd"}};

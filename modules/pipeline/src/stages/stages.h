@@ -2,6 +2,7 @@
 
 // The built-in stages, one source file each. Only the registry includes this.
 
+#include <crass/filters/cavity_filling.h>
 #include <crass/pipeline/stage.h>
 
 namespace crass::stages {
@@ -22,6 +23,18 @@ StageInfo
 boundarySelection();
 StageInfo
 fill();
+
+/// The `method` key of the boundary and fill stages; ConfigError otherwise.
+BoundaryMethod
+boundaryMethod(const StageConfig& config);
+
+/// A whole-number key of at least `min`; ConfigError otherwise.
+std::size_t
+count(const StageConfig& config, const std::string& key, double min);
+
+/// A positive finite number key; ConfigError otherwise.
+double
+positive(const StageConfig& config, const std::string& key);
 
 /// The patch keys shared by the fill stage and the `cavities:` overrides.
 std::vector<KeySpec>

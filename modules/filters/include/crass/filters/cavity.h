@@ -8,7 +8,20 @@
 
 namespace crass {
 
-/// One cavity found by `CavityExtraction`: its ordered boundary polyline and the
+/// What a loop of boundary points is, as `LoopExtraction` classifies it.
+enum class CavityKind {
+  Hole,         ///< a closed rim around a void inside the surface: filled
+  SamplingGap,  ///< a hole only a few local spacings wide (e.g. a large mesh triangle)
+  OuterRim,     ///< the void lies outside the loop: the edge of a partial scan
+  Opening,      ///< closed, void inside, but the surface curls away (a mouth, a tube)
+  OpenFragment, ///< the rim does not close (an open scan edge, a piece of a rim)
+};
+
+/// Stable lower-case name of a kind, as written in reports ("hole", "outer_rim", ...).
+const char*
+toString(CavityKind kind);
+
+/// One cavity found by `CavityExtraction` or `LoopExtraction`: its ordered boundary polyline and the
 /// boundary points used to fit its patch.
 struct Cavity {
   /// Sequential id, in the order the cavities were extracted (deterministic).
@@ -20,12 +33,21 @@ struct Cavity {
   pcl::Indices boundary;
   /// True when the polyline's ends met, i.e. the rim is a loop.
   bool closed = false;
+  /// What the loop is (the paper's extraction only tells Hole from OpenFragment).
+  CavityKind kind = CavityKind::Hole;
+  /// Why it was classified so, for the report (empty for a plain hole).
+  std::string reason;
+  /// True when `polyline` is an ordered outline that may clip the patch (a closed rim
+  /// walk); otherwise the patch is clipped to the convex hull of the boundary.
+  bool ordered_outline = false;
 };
 
 /// What happened to a cavity in `CavityFilling`.
 enum class CavityStatus {
   Filled,         ///< a patch was fitted and sampled
   Open,           ///< the boundary polyline is not closed
+  OuterRim,       ///< the loop is the outer edge of a partial scan (void outside)
+  Opening,        ///< an opening where the surface curls inward (filled only on request)
   TooLarge,       ///< diameter above max_cavity_diameter (e.g. the rim of a partial scan)
   NotHeightField, ///< boundary normals too far from the cavity plane's normal
   Covered,        ///< the outline's interior is already sampled: not a hole
@@ -44,6 +66,9 @@ struct CavityReport {
   int id = 0;
   std::size_t boundary_points = 0;
   bool closed = false;
+  CavityKind kind = CavityKind::Hole;
+  /// Why the loop is of its kind (empty for a plain hole).
+  std::string kind_reason;
   /// Largest distance between two boundary points, cloud units.
   double diameter = 0.0;
   /// Centroid of the boundary points (the origin of the cavity frame).

@@ -7,6 +7,9 @@
 #include <crass/filters/boundary_selection.h>
 #include <crass/filters/cavity.h>
 #include <crass/filters/cavity_extraction.h>
+#include <crass/filters/loop_extraction.h>
+#include <crass/filters/rim_maps.h>
+#include <crass/filters/robust_boundary_selection.h>
 
 #include <pcl/filters/filter.h>
 #include <pcl/point_types.h>
@@ -38,12 +41,40 @@ struct PatchParameters {
   bool skip = false;
 };
 
+/// How boundary points are found and grouped into cavities.
+enum class BoundaryMethod {
+  /// `RobustBoundarySelection` + `LoopExtraction`: k nearest neighbours in the
+  /// tangent plane, lengths in local spacing, hysteresis, loops as classified
+  /// components. The default: it works on irregular, adaptive, anisotropic and noisy
+  /// samplings.
+  Robust,
+  /// The paper's tests and polyline growth (`BoundarySelection` +
+  /// `CavityExtraction`), for reproducing its tables on near-uniform samplings.
+  Paper,
+};
+
+/// "robust" or "paper".
+const char*
+toString(BoundaryMethod method);
+
 /// Parameters of `CavityFilling`: the stages it runs and the gate that decides
 /// which cavities are filled.
 struct CavityFillingParameters {
+  BoundaryMethod method = BoundaryMethod::Robust;
+  /// The paper method's selection and extraction.
   BoundarySelectionParameters boundary;
   CavityExtractionParameters extraction;
+  /// The robust method's selection and loops.
+  RobustBoundaryParameters robust;
+  LoopExtractionParameters loops;
   PatchParameters patch;
+  /// Fill loops classified as openings (the surface curls inward: a mouth) too.
+  /// Default false: they are reported, not filled. Robust method only.
+  bool fill_openings = false;
+  /// Robust method: a patch sample closer to a measured point than this many local
+  /// spacings of that point lies on the scanned surface and is dropped, so patches
+  /// do not spill over the rim. Default 0.8.
+  double min_sample_clearance = 0.8;
   /// Cavities whose boundary is wider than this are not filled (the outer rim of a
   /// 2.5D scan is one). Default 150 AMD.
   Length max_cavity_diameter = Length::amd(150.0);
@@ -61,8 +92,11 @@ struct CavityFillingParameters {
 
 /// Fills the cavities of a point cloud with Bezier patches (the CRASS method).
 ///
-/// Unless given cavities (`setCavities`), it runs `BoundarySelection` and
-/// `CavityExtraction` itself, on the queried points (`*indices_`, all by default).
+/// Unless given cavities (`setCavities`) or boundary points (`setBoundaryIndices`),
+/// it finds them itself on the queried points (`*indices_`, all by default): by
+/// default with `RobustBoundarySelection` and `LoopExtraction` (only loops of kind
+/// hole or sampling gap are filled), with `method = Paper` by the paper's
+/// `BoundarySelection` and `CavityExtraction`.
 /// For each cavity that passes the gate (closed, diameter at most
 /// max_cavity_diameter, height field over its plane, interior empty) it
 /// builds the cavity frame (PCA plane of the boundary, origin at its centroid, z along
@@ -105,11 +139,23 @@ public:
     given_cavities_ = cavities;
   }
 
+  /// Use these boundary points (of the configured method's selection over the same
+  /// cloud) instead of running the selection; the robust method also needs the maps
+  /// of that selection.
+  void
+  setBoundaryIndices(const pcl::Indices& boundary, std::shared_ptr<const RimMaps> maps = nullptr)
+  {
+    given_boundary_ = boundary;
+    given_maps_ = std::move(maps);
+  }
+
   /// Back to running selection and extraction.
   void
   clearCavities()
   {
     given_cavities_.reset();
+    given_boundary_.reset();
+    given_maps_.reset();
   }
 
   void
@@ -161,6 +207,14 @@ public:
     return labels_;
   }
 
+  /// The robust selection's maps of the last run (null for the paper method or when
+  /// cavities were given).
+  std::shared_ptr<const RimMaps>
+  getRimMaps() const
+  {
+    return rim_maps_;
+  }
+
   /// alpha_max per input point from the selection (NaN where not computed).
   const std::vector<float>&
   getWedgeAngles() const
@@ -194,7 +248,14 @@ private:
   Fill
   fillCavity(const Cavity& cavity, const pcl::search::Search<PointT>& search, double amd) const;
 
+  /// Runs the configured selection (unless boundary points were given) and extraction.
+  void
+  findCavities(const SearchPtr& search);
+
   std::optional<std::vector<Cavity>> given_cavities_;
+  std::optional<pcl::Indices> given_boundary_;
+  std::shared_ptr<const RimMaps> given_maps_;
+  std::shared_ptr<const RimMaps> rim_maps_;
   PatchOverride patch_override_;
   std::function<void(std::size_t, std::size_t)> progress_;
 

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <crass/filters/cavity.h>
+#include <crass/filters/cavity_filling.h>
+#include <crass/filters/rim_maps.h>
 #include <crass/pipeline/cavity_override.h>
 #include <crass/pipeline/json.h>
 
@@ -38,6 +40,10 @@ struct RunState {
   /// Per-point maps of the last boundary selection (indexed like `maps_cloud`).
   std::vector<float> wedge_angles;
   std::vector<float> centroid_offsets;
+  /// The robust selection's maps (null after the paper's selection).
+  std::shared_ptr<const RimMaps> rim_maps;
+  /// The method of the last boundary selection.
+  BoundaryMethod boundary_method = BoundaryMethod::Robust;
   /// Boundary points of the last boundary selection, and whether one ran since the
   /// cloud last changed.
   pcl::Indices boundary;

@@ -4,11 +4,14 @@
 #include <crass/core/patch_fit.h>
 #include <crass/core/patch_sampling.h>
 #include <crass/core/plane_fit.h>
+#include <crass/core/point_in_polygon.h>
 #include <crass/core/privileged_nearest.h>
 #include <crass/filters/cavity_filling.h>
 #include <crass/filters/impl/amd_estimation.hpp>
 #include <crass/filters/impl/boundary_selection.hpp>
 #include <crass/filters/impl/cavity_extraction.hpp>
+#include <crass/filters/impl/loop_extraction.hpp>
+#include <crass/filters/impl/robust_boundary_selection.hpp>
 #include <crass/filters/point_access.h>
 #include <crass/filters/search_factory.h>
 #include <crass/filters/threads.h>
@@ -73,6 +76,8 @@ CavityFilling<PointT>::fillCavity(const Cavity& cavity,
   CavityReport& r = fill.report;
   r.id = cavity.id;
   r.closed = cavity.closed;
+  r.kind = cavity.kind;
+  r.kind_reason = cavity.reason;
   const pcl::Indices boundary = finiteIndices(cloud, &cavity.boundary);
   r.boundary_points = boundary.size();
   if (boundary.size() < 3) {
@@ -101,9 +106,19 @@ CavityFilling<PointT>::fillCavity(const Cavity& cavity,
     r.detail = "skipped on request";
     return fill;
   }
-  if (!cavity.closed) {
+  if (!cavity.closed || cavity.kind == CavityKind::OpenFragment) {
     r.status = CavityStatus::Open;
-    r.detail = "boundary polyline is not closed";
+    r.detail = cavity.reason.empty() ? "boundary polyline is not closed" : cavity.reason;
+    return fill;
+  }
+  if (cavity.kind == CavityKind::OuterRim) {
+    r.status = CavityStatus::OuterRim;
+    r.detail = cavity.reason;
+    return fill;
+  }
+  if (cavity.kind == CavityKind::Opening && !this->parameters_.fill_openings) {
+    r.status = CavityStatus::Opening;
+    r.detail = cavity.reason + " (set fill_openings to fill it)";
     return fill;
   }
   const double max_diameter = this->parameters_.max_cavity_diameter.resolve(amd);
@@ -205,12 +220,28 @@ CavityFilling<PointT>::fillCavity(const Cavity& cavity,
   }
   r.rms_residual_amd = fit.rms_residual / amd;
 
-  // Sample inside the convex hull of the projected boundary.
-  Eigen::Matrix2Xd hull(2, static_cast<Eigen::Index>(hull_ids.size()));
-  for (std::size_t k = 0; k < hull_ids.size(); ++k)
-    hull.col(static_cast<Eigen::Index>(k)) = xy.col(hull_ids[k]);
-  const PatchSamples samples =
-      samplePatchInPolygon(fit.patch, domain, hull, patch.sampling_step.resolve(amd));
+  // Sample inside the ordered outline when there is one (folds and bent blobs are
+  // not convex), else inside the convex hull of the projected boundary.
+  const bool robust = this->parameters_.method == BoundaryMethod::Robust;
+  Eigen::Matrix2Xd outline;
+  double outline_tolerance = 0.0;
+  if (robust && cavity.ordered_outline && cavity.polyline.size() >= 3) {
+    const pcl::Indices ring = finiteIndices(cloud, &cavity.polyline);
+    outline.resize(2, static_cast<Eigen::Index>(ring.size()));
+    for (std::size_t k = 0; k < ring.size(); ++k)
+      outline.col(static_cast<Eigen::Index>(k)) =
+          g.frame.toLocal(positionOf(cloud[static_cast<std::size_t>(ring[k])])).template head<2>();
+    // The walk follows one line of a rim band a few points wide; the clearance test
+    // below trims what reaches over the band onto measured surface.
+    outline_tolerance = 2.0 * amd;
+  }
+  else {
+    outline.resize(2, static_cast<Eigen::Index>(hull_ids.size()));
+    for (std::size_t k = 0; k < hull_ids.size(); ++k)
+      outline.col(static_cast<Eigen::Index>(k)) = xy.col(hull_ids[k]);
+  }
+  const PatchSamples samples = samplePatchInPolygon(fit.patch, domain, outline,
+                                                    patch.sampling_step.resolve(amd), outline_tolerance);
   if (samples.positions.cols() == 0) {
     r.status = CavityStatus::NoSamples;
     r.detail = "no patch sample inside the cavity outline";
@@ -218,6 +249,8 @@ CavityFilling<PointT>::fillCavity(const Cavity& cavity,
   }
 
   fill.samples.resize(static_cast<std::size_t>(samples.positions.cols()));
+  std::vector<unsigned char> clear(fill.samples.size(), 1);
+  const double clearance = robust ? this->parameters_.min_sample_clearance : 0.0;
   std::size_t empty = 0;
   const double amd2 = amd * amd;
   const Eigen::Vector3d z = g.frame.axes.col(2);
@@ -235,13 +268,18 @@ CavityFilling<PointT>::fillCavity(const Cavity& cavity,
       ++empty;
       continue;
     }
-    if (double(d2[0]) <= amd2)
-      continue;
-    // Farther than 1 AMD from the scan; but in a region sampled more sparsely than
-    // the AMD that is no hole: compare with the nearest point's own spacing.
     const double gap2 = double(d2[0]);
-    if (search.nearestKSearch(cloud[static_cast<std::size_t>(nn[0])], 2, nn, d2) < 2 || gap2 > double(d2[1]))
+    if (gap2 <= amd2 && clearance <= 0.0)
+      continue;
+    // The nearest point's own spacing: in a region sampled more sparsely than the AMD
+    // a sample farther than 1 AMD from the scan is no hole, and a sample closer than
+    // min_sample_clearance spacings lies on measured surface.
+    const bool spaced = search.nearestKSearch(cloud[static_cast<std::size_t>(nn[0])], 2, nn, d2) >= 2;
+    const double spacing2 = spaced ? double(d2[1]) : 0.0;
+    if (gap2 > amd2 && (!spaced || gap2 > spacing2))
       ++empty;
+    if (spaced && gap2 < clearance * clearance * spacing2)
+      clear[static_cast<std::size_t>(k)] = 0;
   }
   const double empty_fraction = double(empty) / double(fill.samples.size());
   if (empty_fraction < this->parameters_.min_empty_fraction) {
@@ -249,6 +287,17 @@ CavityFilling<PointT>::fillCavity(const Cavity& cavity,
     r.status = CavityStatus::Covered;
     r.detail = "only " + std::to_string(100.0 * empty_fraction) +
                " % of the outline is unsampled: not a hole";
+    return fill;
+  }
+
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < fill.samples.size(); ++k)
+    if (clear[k])
+      fill.samples[kept++] = fill.samples[k];
+  fill.samples.resize(kept);
+  if (fill.samples.empty()) {
+    r.status = CavityStatus::NoSamples;
+    r.detail = "every patch sample lies on measured surface";
     return fill;
   }
 
@@ -264,6 +313,66 @@ CavityFilling<PointT>::fillCavity(const Cavity& cavity,
 
 template <typename PointT>
 void
+CavityFilling<PointT>::findCavities(const SearchPtr& search)
+{
+  const auto boundary = std::make_shared<pcl::Indices>();
+  if (this->parameters_.method == BoundaryMethod::Robust) {
+    if (given_boundary_ && given_maps_) {
+      *boundary = *given_boundary_;
+      rim_maps_ = given_maps_;
+    }
+    else {
+      if (given_boundary_)
+        PCL_WARN("[crass::%s::applyFilter] Boundary points were given without their rim maps; "
+                 "running the robust selection.\n",
+                 this->getClassName().c_str());
+      RobustBoundarySelection<PointT> selection;
+      selection.setInputCloud(this->input_);
+      selection.setIndices(this->indices_);
+      selection.setParameters(this->parameters_.robust);
+      selection.setSearchMethod(search);
+      selection.setNumberOfThreads(this->threads_);
+      selection.filter(*boundary);
+      rim_maps_ = selection.getMaps();
+    }
+    wedge_angles_ = rim_maps_->gap_angle;
+    LoopExtraction<PointT> loops;
+    loops.setInputCloud(this->input_);
+    loops.setIndices(boundary);
+    loops.setRimMaps(rim_maps_);
+    loops.setParameters(this->parameters_.loops);
+    loops.setNumberOfThreads(this->threads_);
+    loops.extract(cavities_);
+  }
+  else {
+    if (given_boundary_) {
+      *boundary = *given_boundary_;
+    }
+    else {
+      BoundarySelection<PointT> selection;
+      selection.setInputCloud(this->input_);
+      selection.setIndices(this->indices_);
+      selection.setParameters(this->parameters_.boundary);
+      selection.setAmd(this->resolved_amd_);
+      selection.setSearchMethod(search);
+      selection.setNumberOfThreads(this->threads_);
+      selection.filter(*boundary);
+      wedge_angles_ = selection.getWedgeAngles();
+      centroid_offsets_ = selection.getCentroidOffsets();
+    }
+    CavityExtraction<PointT> extraction;
+    extraction.setInputCloud(this->input_);
+    extraction.setIndices(boundary);
+    extraction.setParameters(this->parameters_.extraction);
+    extraction.setAmd(this->resolved_amd_);
+    extraction.setNumberOfThreads(this->threads_);
+    extraction.extract(cavities_);
+  }
+  boundary_indices_ = *boundary;
+}
+
+template <typename PointT>
+void
 CavityFilling<PointT>::applyFilter(PointCloud& output)
 {
   report_.clear();
@@ -273,6 +382,7 @@ CavityFilling<PointT>::applyFilter(PointCloud& output)
   labels_.clear();
   wedge_angles_.clear();
   centroid_offsets_.clear();
+  rim_maps_.reset();
   this->resolved_amd_ = 0.0;
 
   const auto& cloud = *this->input_;
@@ -305,29 +415,10 @@ CavityFilling<PointT>::applyFilter(PointCloud& output)
     return;
   }
 
-  if (given_cavities_) {
+  if (given_cavities_)
     cavities_ = *given_cavities_;
-  }
-  else {
-    BoundarySelection<PointT> selection;
-    selection.setInputCloud(this->input_);
-    selection.setIndices(this->indices_);
-    selection.setParameters(this->parameters_.boundary);
-    selection.setAmd(this->resolved_amd_);
-    selection.setSearchMethod(search);
-    selection.setNumberOfThreads(this->threads_);
-    selection.filter(boundary_indices_);
-    wedge_angles_ = selection.getWedgeAngles();
-    centroid_offsets_ = selection.getCentroidOffsets();
-
-    CavityExtraction<PointT> extraction;
-    extraction.setInputCloud(this->input_);
-    extraction.setIndices(std::make_shared<const pcl::Indices>(boundary_indices_));
-    extraction.setParameters(this->parameters_.extraction);
-    extraction.setAmd(this->resolved_amd_);
-    extraction.setNumberOfThreads(this->threads_);
-    extraction.extract(cavities_);
-  }
+  else
+    findCavities(search);
   if (cavities_.empty()) {
     PCL_WARN("[crass::%s::applyFilter] No cavities found; output equals input.\n",
              this->getClassName().c_str());

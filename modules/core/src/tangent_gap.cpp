@@ -1,0 +1,63 @@
+#include <crass/core/tangent_gap.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace crass {
+
+namespace {
+constexpr double kTwoPi = 2.0 * EIGEN_PI;
+}
+
+TangentGap
+largestTangentGap(const Eigen::Ref<const Eigen::Matrix2Xd>& offsets, std::vector<double>& scratch)
+{
+  TangentGap gap;
+  scratch.clear();
+  for (Eigen::Index k = 0; k < offsets.cols(); ++k) {
+    const double x = offsets(0, k);
+    const double y = offsets(1, k);
+    if (x != 0.0 || y != 0.0) {
+      double a = std::atan2(y, x); // (-pi, pi]
+      if (a < 0.0)
+        a += kTwoPi;
+      if (a >= kTwoPi)
+        a -= kTwoPi;
+      scratch.push_back(a);
+    }
+  }
+  if (scratch.empty())
+    return gap;
+  std::sort(scratch.begin(), scratch.end());
+  // Start with the wrap-around gap, which opens at the last direction.
+  double start = scratch.back();
+  gap.angle = scratch.front() + kTwoPi - scratch.back();
+  for (std::size_t k = 1; k < scratch.size(); ++k) {
+    const double width = scratch[k] - scratch[k - 1];
+    if (width > gap.angle) {
+      gap.angle = width;
+      start = scratch[k - 1];
+    }
+  }
+  const double middle = start + 0.5 * gap.angle;
+  gap.bisector = Eigen::Vector2d(std::cos(middle), std::sin(middle));
+  return gap;
+}
+
+double
+emptyCircleRadius(const Eigen::Ref<const Eigen::Matrix2Xd>& offsets,
+                  const Eigen::Vector2d& direction,
+                  double limit)
+{
+  // The circle of radius r centred at r d contains q when |q|^2 < 2 r (q . d).
+  double radius = limit;
+  for (Eigen::Index k = 0; k < offsets.cols(); ++k) {
+    const Eigen::Vector2d q = offsets.col(k);
+    const double along = q.dot(direction);
+    if (along > 0.0)
+      radius = std::min(radius, q.squaredNorm() / (2.0 * along));
+  }
+  return radius;
+}
+
+} // namespace crass

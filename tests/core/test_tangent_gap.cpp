@@ -1,0 +1,80 @@
+#include <crass/core/tangent_gap.h>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+namespace {
+
+Eigen::Matrix2Xd
+ring(int count, double radius, double start = 0.0, double span = 2.0 * EIGEN_PI)
+{
+  Eigen::Matrix2Xd out(2, count);
+  for (int k = 0; k < count; ++k) {
+    const double a = start + span * k / (span >= 2.0 * EIGEN_PI - 1e-12 ? count : count - 1);
+    out.col(k) = radius * Eigen::Vector2d(std::cos(a), std::sin(a));
+  }
+  return out;
+}
+
+} // namespace
+
+TEST_CASE("largest tangent gap of a full hexagon is a sixth of the circle", "[tangent_gap]")
+{
+  std::vector<double> scratch;
+  const crass::TangentGap gap = crass::largestTangentGap(ring(6, 1.0), scratch);
+  CHECK(gap.angle == Approx(EIGEN_PI / 3.0));
+  CHECK(gap.bisector.norm() == Approx(1.0));
+}
+
+TEST_CASE("the bisector of a half disc points into the empty half", "[tangent_gap]")
+{
+  std::vector<double> scratch;
+  // Neighbours on the lower half (angles pi .. 2 pi): the void is up (+y).
+  const crass::TangentGap gap = crass::largestTangentGap(ring(9, 1.0, EIGEN_PI, EIGEN_PI), scratch);
+  CHECK(gap.angle == Approx(EIGEN_PI));
+  CHECK(gap.bisector.y() == Approx(1.0).margin(1e-9));
+  CHECK(gap.bisector.x() == Approx(0.0).margin(1e-9));
+}
+
+TEST_CASE("the wrap-around gap gives its bisector too", "[tangent_gap]")
+{
+  std::vector<double> scratch;
+  // Directions from -60 to +240 degrees... i.e. the gap straddles -90 degrees.
+  const double deg = EIGEN_PI / 180.0;
+  const crass::TangentGap gap = crass::largestTangentGap(ring(11, 2.0, -30.0 * deg, 240.0 * deg), scratch);
+  CHECK(gap.angle == Approx(120.0 * deg));
+  CHECK(gap.bisector.x() == Approx(std::cos(-90.0 * deg)).margin(1e-9));
+  CHECK(gap.bisector.y() == Approx(std::sin(-90.0 * deg)).margin(1e-9));
+}
+
+TEST_CASE("no direction gives the full circle and a zero bisector", "[tangent_gap]")
+{
+  std::vector<double> scratch;
+  const Eigen::Matrix2Xd zeros = Eigen::Matrix2Xd::Zero(2, 3);
+  const crass::TangentGap gap = crass::largestTangentGap(zeros, scratch);
+  CHECK(gap.angle == Approx(2.0 * EIGEN_PI));
+  CHECK(gap.bisector.norm() == 0.0);
+}
+
+TEST_CASE("empty circle through the apex of a hexagon has radius 1/sqrt(3)", "[tangent_gap]")
+{
+  std::vector<double> scratch;
+  const Eigen::Matrix2Xd hex = ring(6, 1.0);
+  const crass::TangentGap gap = crass::largestTangentGap(hex, scratch);
+  CHECK(crass::emptyCircleRadius(hex, gap.bisector) == Approx(1.0 / std::sqrt(3.0)));
+}
+
+TEST_CASE("empty circle is bounded by the far side of a hole and unbounded at a straight edge",
+          "[tangent_gap]")
+{
+  // A rim point of a circular hole of radius 5 centred at (0, 5): the point across
+  // the hole, at (0, 10), bounds the circle at radius 5.
+  Eigen::Matrix2Xd offsets(2, 4);
+  offsets << -1.0, 1.0, 0.0, 0.0,
+             -0.2, -0.2, -1.0, 10.0;
+  CHECK(crass::emptyCircleRadius(offsets, Eigen::Vector2d(0.0, 1.0)) == Approx(5.0));
+  // Without it, nothing lies in front: the limit comes back.
+  CHECK(crass::emptyCircleRadius(offsets.leftCols(3), Eigen::Vector2d(0.0, 1.0), 7.5) == 7.5);
+  CHECK(std::isinf(crass::emptyCircleRadius(offsets.leftCols(3), Eigen::Vector2d(0.0, 1.0))));
+}
