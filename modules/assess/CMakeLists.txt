@@ -2,6 +2,8 @@ crass_add_module(assess
   SOURCES
     src/synthetic.cpp
     src/synthetic_body.cpp
+    src/body_sampling.cpp
+    src/body_scanlines.cpp
     src/artificial_cavities.cpp
     src/assessment.cpp
   PUBLIC_DEPS crass::core pcl_common pcl_kdtree pcl_search

@@ -1,7 +1,6 @@
-#include "spatial_hash.h"
+#include "body_sampling.h"
 
 #include <crass/assess/synthetic_body.h>
-#include <crass/core/random.h>
 #include <crass/filters/threads.h>
 
 #include <Eigen/Dense>
@@ -9,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
 
 namespace crass {
 
@@ -216,6 +216,35 @@ BodySurface::landmarks() const
           {"neck", point(neck_t, kFront)}};
 }
 
+const char*
+toString(BodySampling sampling)
+{
+  switch (sampling) {
+  case BodySampling::Relaxed:
+    return "relaxed";
+  case BodySampling::Poisson:
+    return "poisson";
+  case BodySampling::Random:
+    return "random";
+  case BodySampling::Scanlines:
+    return "scanlines";
+  case BodySampling::Adaptive:
+    return "adaptive";
+  }
+  return "relaxed";
+}
+
+BodySampling
+bodySamplingFromString(const std::string& name)
+{
+  for (BodySampling s : {BodySampling::Relaxed, BodySampling::Poisson, BodySampling::Random,
+                         BodySampling::Scanlines, BodySampling::Adaptive})
+    if (name == toString(s))
+      return s;
+  throw std::invalid_argument("unknown body sampling '" + name +
+                              "' (relaxed, poisson, random, scanlines or adaptive)");
+}
+
 pcl::PointCloud<pcl::PointNormal>
 makeBody(const BodyParameters& parameters)
 {
@@ -224,144 +253,45 @@ makeBody(const BodyParameters& parameters)
   pcl::PointCloud<pcl::PointNormal> cloud;
   if (wanted == 0)
     return cloud;
-
-  // Area of each cell of a parameter grid, for area-weighted candidates.
-  const int nt = 1024;
-  const int nv = 1024;
-  const double dt = 1.0 / nt;
-  const double dv = 2.0 * kPi / nv;
-  std::vector<double> cumulative(static_cast<std::size_t>(nt) * nv);
   const int threads = resolveThreads(parameters.threads);
-#pragma omp parallel for num_threads(threads) schedule(static)
-  for (int i = 0; i < nt; ++i)
-    for (int k = 0; k < nv; ++k) {
-      const Eigen::Matrix<double, 3, 2> j = body.jacobian((i + 0.5) * dt, (k + 0.5) * dv);
-      cumulative[static_cast<std::size_t>(i) * nv + static_cast<std::size_t>(k)] =
-          j.col(0).cross(j.col(1)).norm() * dt * dv;
-    }
-  for (std::size_t c = 1; c < cumulative.size(); ++c)
-    cumulative[c] += cumulative[c - 1];
-  const double area = cumulative.back();
 
-  // Target spacing: the hexagonal lattice of `wanted` points on this area.
-  const double spacing = std::sqrt(2.0 * area / (std::sqrt(3.0) * double(wanted)));
-  const double min_distance = 0.7 * spacing;
-
-  // Dart throwing: accept a candidate when no accepted point is within min_distance.
-  std::vector<Eigen::Vector2d> param;
-  std::vector<Eigen::Vector3d> pos;
-  param.reserve(wanted);
-  pos.reserve(wanted);
-  {
-    detail::SpatialHash hash(min_distance, wanted);
-    SplitMix64 random(parameters.seed);
-    const double r2 = min_distance * min_distance;
-    const std::size_t max_candidates = 12 * wanted;
-    for (std::size_t c = 0; c < max_candidates && pos.size() < wanted; ++c) {
-      const double pick = random.uniform() * area;
-      const std::size_t cell = static_cast<std::size_t>(
-          std::lower_bound(cumulative.begin(), cumulative.end(), pick) - cumulative.begin());
-      const std::size_t ci = std::min(cell, cumulative.size() - 1);
-      const double t = (double(ci / nv) + random.uniform()) * dt;
-      const double v = (double(ci % nv) + random.uniform()) * dv;
-      const Eigen::Vector3d p = body.point(t, v);
-      bool free = true;
-      hash.forNear(p, [&](int id) {
-        if ((pos[static_cast<std::size_t>(id)] - p).squaredNorm() < r2) {
-          free = false;
-          return false;
-        }
-        return true;
-      });
-      if (free) {
-        hash.insert(static_cast<int>(pos.size()), p);
-        param.emplace_back(t, v);
-        pos.push_back(p);
-      }
-    }
+  detail::BodySamples samples;
+  switch (parameters.sampling) {
+  case BodySampling::Relaxed:
+  case BodySampling::Poisson: {
+    const detail::ParameterTable table(body, threads);
+    const double spacing = detail::hexSpacing(table.area(), double(wanted));
+    const double min_distance = 0.7 * spacing;
+    samples = detail::throwDarts(body, table, wanted, parameters.seed, min_distance,
+                                 [min_distance](const Eigen::Vector3d&) { return min_distance; });
+    detail::sortForLocality(samples, spacing);
+    if (parameters.sampling == BodySampling::Relaxed)
+      detail::relax(body, samples, spacing, parameters.relaxation_iterations, threads);
+    break;
+  }
+  case BodySampling::Random: {
+    const detail::ParameterTable table(body, threads);
+    samples = detail::drawIndependent(body, table, wanted, parameters.seed);
+    detail::sortForLocality(samples, detail::hexSpacing(table.area(), double(wanted)));
+    break;
+  }
+  case BodySampling::Scanlines:
+    samples = detail::traceScanlines(body, detail::ParameterTable(body, threads).area(), wanted,
+                                     parameters.scanline_spacing, parameters.seed, threads);
+    break;
+  case BodySampling::Adaptive:
+    samples = detail::throwAdaptiveDarts(body, wanted, parameters.density_contrast, parameters.seed, threads);
+    break;
   }
 
-  // Sort the points along a coarse grid (z, then angle) so that neighbours are near
-  // in memory during the relaxation.
-  {
-    std::vector<std::size_t> order(pos.size());
-    for (std::size_t i = 0; i < order.size(); ++i)
-      order[i] = i;
-    std::vector<std::pair<long, double>> key(pos.size());
-    for (std::size_t i = 0; i < pos.size(); ++i)
-      key[i] = {static_cast<long>(std::floor(pos[i].z() / (4.0 * spacing))), std::atan2(pos[i].y(), pos[i].x())};
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
-    std::vector<Eigen::Vector2d> sorted_param(pos.size());
-    std::vector<Eigen::Vector3d> sorted_pos(pos.size());
-    for (std::size_t i = 0; i < order.size(); ++i) {
-      sorted_param[i] = param[order[i]];
-      sorted_pos[i] = pos[order[i]];
-    }
-    param.swap(sorted_param);
-    pos.swap(sorted_pos);
-  }
-
-  // Tangential repulsion; every point moves in (t, v), so it stays
-  // on the surface. Displacements are computed for all points, then applied, so the
-  // result does not depend on the thread count.
-  // A soft kernel reaching 2.5 spacings: its pressure closes the gaps that dart
-  // throwing leaves, which a kernel within the first ring of neighbours cannot (that
-  // leaves a jammed glass whose gaps crass rightly takes for small holes).
-  const double reach = 2.5 * spacing;
-  const double step_size = 0.75;
-  const int n = static_cast<int>(pos.size());
-  std::vector<Eigen::Vector2d> step(pos.size());
-  for (int iteration = 0; iteration < parameters.relaxation_iterations; ++iteration) {
-    detail::SpatialHash hash(reach, pos.size());
-    hash.build(pos);
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1024)
-    for (int i = 0; i < n; ++i) {
-      const std::size_t u = static_cast<std::size_t>(i);
-      const Eigen::Vector3d& p = pos[u];
-      Eigen::Vector3d push = Eigen::Vector3d::Zero();
-      hash.forNearBuilt(p, [&](int id, const Eigen::Vector3d& q) {
-        if (id != i) {
-          const Eigen::Vector3d d = p - q;
-          const double r2 = d.squaredNorm();
-          if (r2 < reach * reach && r2 > 1e-24) {
-            const double r = std::sqrt(r2);
-            const double w = 1.0 - r / reach;
-            push += w * w * w * d / r;
-          }
-        }
-      });
-      Eigen::Vector3d move = step_size * spacing * push;
-      const double limit = 0.3 * spacing;
-      if (move.norm() > limit)
-        move *= limit / move.norm();
-      const Eigen::Matrix<double, 3, 2> j = body.jacobian(param[u].x(), param[u].y());
-      const Eigen::Matrix2d g = j.transpose() * j;
-      Eigen::Vector2d delta = Eigen::Vector2d::Zero();
-      if (std::abs(g.determinant()) > 1e-12 * g.squaredNorm())
-        delta = g.ldlt().solve(j.transpose() * move);
-      delta.y() = std::clamp(delta.y(), -0.5, 0.5); // near a pole a small move is a big turn
-      step[u] = delta;
-    }
-#pragma omp parallel for num_threads(threads) schedule(static)
-    for (int i = 0; i < n; ++i) {
-      const std::size_t u = static_cast<std::size_t>(i);
-      Eigen::Vector2d& q = param[u];
-      q += step[u];
-      q.x() = std::clamp(q.x(), 1e-9, 1.0 - 1e-9);
-      q.y() = std::fmod(q.y(), 2.0 * kPi);
-      if (q.y() < 0.0)
-        q.y() += 2.0 * kPi;
-      pos[u] = body.point(q.x(), q.y());
-    }
-  }
-
-  cloud.resize(pos.size());
+  const int n = static_cast<int>(samples.pos.size());
+  cloud.resize(samples.pos.size());
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (int i = 0; i < n; ++i) {
     const std::size_t u = static_cast<std::size_t>(i);
     pcl::PointNormal& p = cloud[u];
-    p.getVector3fMap() = pos[u].cast<float>();
-    p.getNormalVector3fMap() = body.normal(param[u].x(), param[u].y()).cast<float>();
+    p.getVector3fMap() = samples.pos[u].cast<float>();
+    p.getNormalVector3fMap() = body.normal(samples.param[u].x(), samples.param[u].y()).cast<float>();
     p.curvature = 0.0f;
   }
   return cloud;

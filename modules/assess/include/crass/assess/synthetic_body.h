@@ -57,26 +57,91 @@ public:
   landmarks() const;
 };
 
+/// How `makeBody` places its points on `BodySurface`. Every mode puts each point
+/// exactly on the analytic surface (it is evaluated at a parameter (t, v)) with the
+/// exact outward normal there, and is deterministic for a seed whatever the thread
+/// count. The figures are nearest-neighbour distances in AMD (their mean) on 1M points,
+/// seed 1: their std / mean and their 1 % and 99 % quantiles (test_assess
+/// "[.body_sampling_stats]" measures them).
+enum class BodySampling {
+  /// Dart throwing, then `relaxation_iterations` tangential repulsion steps: locally
+  /// near-hexagonal, like a structured-light scanner's regular grid or a remeshed
+  /// scan. std/mean 3.9 %, 0.91-1.09 AMD; AMD 0.755 mm. The default, and the only
+  /// sampling before the modes existed (its output is unchanged).
+  Relaxed,
+  /// Area-weighted Poisson-disk dart throwing (no two points closer than 0.7 target
+  /// spacings), not relaxed: blue noise, like a multi-view scan merged by a Poisson
+  /// disk resampler (MeshLab, CloudCompare). std/mean 8.7 %, 0.90-1.29 AMD; AMD
+  /// 0.656 mm. The same cloud as `Relaxed` with `relaxation_iterations` = 0.
+  Poisson,
+  /// Independent, uniformly area-weighted points: a cloud resampled at random or an
+  /// unstructured photogrammetry cloud. The Rayleigh law of a Poisson process:
+  /// std/mean 52 %, 0.11-2.42 AMD; AMD 0.394 mm.
+  Random,
+  /// Points on closed scan lines running around the body (rings at a fixed fraction of
+  /// each meridian's arc length, so they are evenly spaced over the domes and
+  /// shoulders too), `scanline_spacing` times farther apart across the lines than
+  /// along them, with a little jitter (10 % of the spacing along a line, 4 % of the
+  /// gap across): a laser-line body scanner, a line-stripe or LiDAR sweep. The
+  /// nearest neighbour is on the same line: std/mean 6 %, 0.87-1.13 AMD; AMD 0.477 mm;
+  /// the next line is 2.5 AMD away at the default.
+  Scanlines,
+  /// Poisson-disk dart throwing whose spacing varies smoothly over the body, the point
+  /// density `density_contrast` times higher in the densest region (the front of the
+  /// chest and the neck) than in the sparsest (the lower back and the hips): like a
+  /// mesh decimated adaptively or an SMPL-X-style template whose vertices crowd where
+  /// there is detail. Blue noise locally (the nearest distance over the local spacing
+  /// spreads as in `Poisson`); over the body, at the default contrast 4, std/mean
+  /// 20 %, 0.69-1.55 AMD; AMD 0.646 mm (contrast 16: std/mean 36 %).
+  Adaptive
+};
+
+/// "relaxed", "poisson", "random", "scanlines", "adaptive".
+const char*
+toString(BodySampling sampling);
+/// The sampling named `name`; throws std::invalid_argument for any other name.
+BodySampling
+bodySamplingFromString(const std::string& name);
+
 /// How `makeBody` samples the surface.
 struct BodyParameters {
   /// Points wanted; the result has this many unless dart throwing runs out of room.
-  /// 1M points give an AMD of about 0.74 mm (the surface is about 0.5 m^2).
+  /// The surface is about 0.62 m^2; 1M relaxed points have an AMD of 0.755 mm.
   std::size_t points = 1000000;
-  /// Seed of the dart throwing; the same seed gives the same cloud.
+  /// Seed of the sampling; the same seed gives the same cloud.
   std::uint64_t seed = 1;
-  /// Repulsion steps after the dart throwing, which turn the blue-noise sample into a
-  /// locally near-hexagonal one like a structured-light scan (0 leaves it as thrown).
+  /// Where the points go (default `Relaxed`).
+  BodySampling sampling = BodySampling::Relaxed;
+  /// `Relaxed` only: repulsion steps after the dart throwing, which turn the
+  /// blue-noise sample into a locally near-hexagonal one like a structured-light scan
+  /// (0 leaves it as thrown, as `Poisson` does). Default 16.
   int relaxation_iterations = 16;
-  /// Threads for the relaxation (0: every core); the output does not depend on it.
+  /// `Scanlines` only: the distance between neighbouring scan lines over the spacing
+  /// of the points along a line (about the AMD of the result), so the anisotropy of
+  /// the sampling. Default 2.5, reference range 1-4 (1: as close across as along).
+  double scanline_spacing = 2.5;
+  /// `Adaptive` only: the highest point density over the lowest (the local spacing
+  /// varies by its square root). Default 4, reference range 1-16 (1: uniform, as
+  /// `Poisson`).
+  double density_contrast = 4.0;
+  /// Threads (0: every core); the output does not depend on it.
   unsigned threads = 0;
 };
 
-/// Near-uniform points on `BodySurface` with exact outward normals: area-weighted dart
-/// throwing (no two points closer than 0.7 x the target spacing) followed by tangential
+/// Points on `BodySurface` with exact outward normals, sampled as
+/// `parameters.sampling` says (see `BodySampling`). The relaxed default is area-weighted
+/// dart throwing (no two points closer than 0.7 x the target spacing, the spacing of a
+/// hexagonal lattice of `points` points on the surface) followed by tangential
 /// repulsion (a soft kernel over 2.5 spacings), each point staying exactly on the
-/// surface (it moves in (t, v)). Nearest-neighbour distances then vary by about 4 %
-/// (std / mean), and `crass fill` finds no closed cavity in the complete body.
-/// Deterministic for a seed.
+/// surface (it moves in (t, v)); `crass fill` finds no closed cavity in that complete
+/// body. Deterministic for a seed.
+///
+/// \code
+/// crass::BodyParameters p;
+/// p.points = 200000;
+/// p.sampling = crass::BodySampling::Scanlines;
+/// pcl::PointCloud<pcl::PointNormal> scan = crass::makeBody(p);
+/// \endcode
 pcl::PointCloud<pcl::PointNormal>
 makeBody(const BodyParameters& parameters = BodyParameters());
 
