@@ -12,27 +12,47 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
+#include <string>
 
 namespace crass::cli {
 
 int
 synthCommand(const std::vector<std::string>& args)
 {
-  const Arguments a(args, {"-o", "--points", "--noise", "--seed", "--radius", "--relax", "--threads"},
+  const Arguments a(args,
+                    {"-o", "--points", "--noise", "--seed", "--radius", "--sampling", "--relax", "--line-spacing",
+                     "--contrast", "--threads"},
                     {"--quiet", "-q", "--help", "-h"});
   if (a.has("--help") || a.has("-h")) {
     std::printf(
         "usage: crass synth sphere|body|plane -o OUT [--points N] [--noise SIGMA] [--seed S]\n"
-        "                   [--radius R] [--relax ITERATIONS] [--threads T] [--quiet]\n\n"
+        "                   [--radius R] [--sampling MODE] [--relax ITERATIONS]\n"
+        "                   [--line-spacing R] [--contrast C] [--threads T] [--quiet]\n\n"
         "Writes a synthetic scan with exact normals (the format follows OUT's extension):\n"
         "  sphere  the paper's test sphere: a Fibonacci lattice, radius 100 (--radius),\n"
         "          500000 points (AMD about 0.5)\n"
         "  body    a closed torso in millimetres with a navel-like dent, muscle-like bumps\n"
-        "          and a neck, 1000000 points, AMD about 0.74 mm (about 0.5 m^2): area-weighted\n"
-        "          dart throwing, then --relax repulsion steps (default 16)\n"
+        "          and a neck, 1000000 points on about 0.62 m^2, sampled by --sampling\n"
+        "          (nearest-neighbour distances on 1M points: std/mean, 1-99 %% range):\n"
+        "    relaxed    (default) dart throwing, then --relax repulsion steps (default\n"
+        "               16): near-hexagonal like a structured-light scan. 4 %%, 0.91-1.09\n"
+        "               AMD; AMD 0.755 mm\n"
+        "    poisson    the dart throwing alone (Poisson-disk blue noise; = --relax 0).\n"
+        "               9 %%, 0.90-1.29 AMD\n"
+        "    random     independent uniform points (a Poisson process). 52 %%, 0.11-2.42 AMD\n"
+        "    scanlines  closed scan lines around the body, --line-spacing R times farther\n"
+        "               apart than the points along them (default 2.5; 0.5 to 20), with\n"
+        "               a little jitter: a laser-line body scanner. Along a line 6 %%,\n"
+        "               0.87-1.13 AMD; the next line R AMD away\n"
+        "    adaptive   Poisson-disk at a spacing varying smoothly over the body, the\n"
+        "               density --contrast C times higher at the chest and neck than at\n"
+        "               the lower back and hips (default 4; 1 to 100): an adaptively\n"
+        "               decimated mesh. 20 %%, 0.69-1.55 AMD (C = 16: 36 %%)\n"
         "  plane   a hexagonal grid at spacing 1 in z = 0, normals +z, 200000 points\n"
         "--noise moves each point along its normal by a Gaussian of SIGMA AMD (normals\n"
-        "stay exact); --seed seeds the body's sampling and the noise (default 1).\n");
+        "stay exact); --seed seeds the body's sampling and the noise (default 1). The\n"
+        "output does not depend on --threads.\n");
     return kOk;
   }
   if (a.positional().size() != 1)
@@ -46,10 +66,15 @@ synthCommand(const std::vector<std::string>& args)
   if (noise < 0.0)
     throw UsageError("--noise needs a standard deviation >= 0 (in AMD)");
   formatFromPath(output); // fail on a bad extension before the work
+  if (shape != "body")
+    for (const char* option : {"--sampling", "--relax", "--line-spacing", "--contrast"})
+      if (a.has(option))
+        throw UsageError(std::string(option) + " goes with synth body");
 
   const auto start = std::chrono::steady_clock::now();
   pcl::PointCloud<pcl::PointNormal> cloud;
   std::vector<std::pair<std::string, Eigen::Vector3d>> landmarks;
+  std::string sampling_name;
   if (shape == "sphere") {
     const std::size_t n = parseSize(a.value("--points", "500000"), "--points");
     const double radius = parseNumber(a.value("--radius", "100"), "--radius");
@@ -61,11 +86,31 @@ synthCommand(const std::vector<std::string>& args)
     BodyParameters p;
     p.points = parseSize(a.value("--points", "1000000"), "--points");
     p.seed = seed;
+    try {
+      p.sampling = bodySamplingFromString(a.value("--sampling", "relaxed"));
+    }
+    catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--sampling: ") + e.what());
+    }
+    const auto only_with = [&](const char* option, BodySampling sampling) {
+      if (a.has(option) && p.sampling != sampling)
+        throw UsageError(std::string(option) + " goes with --sampling " + toString(sampling));
+    };
+    only_with("--relax", BodySampling::Relaxed);
+    only_with("--line-spacing", BodySampling::Scanlines);
+    only_with("--contrast", BodySampling::Adaptive);
     p.relaxation_iterations = static_cast<int>(parseSize(a.value("--relax", "16"), "--relax"));
+    p.scanline_spacing = parseNumber(a.value("--line-spacing", "2.5"), "--line-spacing");
+    p.density_contrast = parseNumber(a.value("--contrast", "4"), "--contrast");
     p.threads = a.count("--threads", 0);
     if (p.points < 100)
       throw UsageError("body needs --points >= 100");
+    if (!(p.scanline_spacing >= 0.5 && p.scanline_spacing <= 20.0))
+      throw UsageError("--line-spacing needs a ratio in [0.5, 20]");
+    if (!(p.density_contrast >= 1.0 && p.density_contrast <= 100.0))
+      throw UsageError("--contrast needs a density ratio in [1, 100]");
     cloud = makeBody(p);
+    sampling_name = toString(p.sampling);
     landmarks = BodySurface().landmarks();
   }
   else if (shape == "plane") {
@@ -98,6 +143,8 @@ synthCommand(const std::vector<std::string>& args)
     std::printf("spacing before noise (nearest neighbour, 20000 points): min %.4g  median %.4g  mean %.4g  max %.4g  "
                 "std/mean %.3f\n",
                 s.min, s.median, s.mean, s.max, s.variation);
+    if (!sampling_name.empty())
+      std::printf("sampling %s\n", sampling_name.c_str());
     for (const auto& [name, p] : landmarks)
       std::printf("landmark %-8s %.2f,%.2f,%.2f\n", name.c_str(), p.x(), p.y(), p.z());
   }
