@@ -13,7 +13,8 @@ parseCamera(const std::string& text)
       {"back", CameraPreset::Back},
       {"left", CameraPreset::Left},
       {"right", CameraPreset::Right},
-      {"top", CameraPreset::Top}};
+      {"top", CameraPreset::Top},
+      {"bottom", CameraPreset::Bottom}};
   for (const auto& [name, preset] : names)
     if (text == name)
       return {preset, -1};
@@ -31,8 +32,9 @@ parseCamera(const std::string& text)
     if (!id.empty() && used == id.size() && value >= 0 && value <= 1000000000)
       return {CameraPreset::Cavity, static_cast<int>(value)};
   }
-  throw std::invalid_argument("bad camera '" + text +
-                              "': expected front, back, left, right, top or cavity:ID");
+  throw std::invalid_argument(
+      "bad camera '" + text +
+      "': expected front, back, left, right, top, bottom or cavity:ID");
 }
 
 const char*
@@ -44,6 +46,7 @@ toString(CameraPreset preset)
   case CameraPreset::Left: return "left";
   case CameraPreset::Right: return "right";
   case CameraPreset::Top: return "top";
+  case CameraPreset::Bottom: return "bottom";
   case CameraPreset::Cavity: return "cavity";
   }
   return "front";
@@ -85,6 +88,10 @@ presetPose(CameraPreset preset,
   case CameraPreset::Top:
     side = up;
     view_up = -front;
+    break;
+  case CameraPreset::Bottom:
+    side = -up;
+    view_up = front;
     break;
   default: break;
   }

@@ -11,9 +11,11 @@ namespace crass {
 /// F is the axis after U (y -> +z, z -> +x, x -> +y) and R = U x F is the screen's
 /// right in the front view (+x for the default): `front` looks from +F, `back` from
 /// -F, `right` from +R, `left` from -R, all with U up; `top` looks down from +U with
-/// the front at the bottom of the image. `cavity` frames one cavity from outside,
-/// along the mean normal of its boundary points.
-enum class CameraPreset { Front, Back, Left, Right, Top, Cavity };
+/// the front at the bottom of the image; `bottom` looks up from -U (along +U) with the
+/// front at the top of the image, so +R stays on the right as in the front view (the
+/// image is the top view turned upside down and mirrored). `cavity` frames one cavity
+/// from outside, along the mean normal of its boundary points.
+enum class CameraPreset { Front, Back, Left, Right, Top, Bottom, Cavity };
 
 /// A parsed `--camera` value.
 struct CameraChoice {
@@ -22,8 +24,8 @@ struct CameraChoice {
   int cavity = -1;
 };
 
-/// Parses "front", "back", "left", "right", "top" or "cavity:ID" (ID >= 0). Throws
-/// std::invalid_argument with a one-line message otherwise.
+/// Parses "front", "back", "left", "right", "top", "bottom" or "cavity:ID" (ID >= 0).
+/// Throws std::invalid_argument with a one-line message otherwise.
 CameraChoice
 parseCamera(const std::string& text);
 
