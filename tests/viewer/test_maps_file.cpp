@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 
 TEST_CASE("loadMaps reads the maps PLY that crass writes", "[maps_file]")
 {
@@ -31,6 +32,10 @@ TEST_CASE("loadMaps reads the maps PLY that crass writes", "[maps_file]")
     CHECK(std::abs(maps.points[i].getNormalVector3fMap().norm() - 1.0f) < 1e-4f);
   }
   CHECK(finite_alpha == maps.size()); // all_wedge_angles was set
+  // The robust test's maps: absent, or one entry per point once crass writes them.
+  for (std::size_t size :
+       {maps.empty_circle.size(), maps.local_spacing.size(), maps.strength.size()})
+    CHECK((size == 0 || size == maps.size()));
   CHECK(boundary > 0);
   CHECK(in_cavity > 0);
   CHECK(in_cavity <= boundary);
@@ -138,4 +143,82 @@ TEST_CASE("loadMaps refuses bad files with one line naming the file", "[maps_fil
           "ply\nformat ascii 1.0\nelement vertex 0\nproperty list uchar int "
           "x\nend_header\n",
           "list property");
+}
+
+TEST_CASE("loadMaps reads the robust test's maps where the file has them",
+          "[maps_file]")
+{
+  crass::test::TempDir dir;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  crass::PointMaps written;
+  written.points.resize(4);
+  for (std::size_t i = 0; i < 4; ++i) {
+    pcl::PointNormal& p = written.points[i];
+    p.x = float(i);
+    p.y = 2.0f * float(i);
+    p.z = -1.0f;
+    p.normal_x = p.normal_y = 0.0f;
+    p.normal_z = 1.0f;
+  }
+  written.alpha_max = {0.5f, 4.5f, nan, 1.0f};
+  written.centroid_offset = {0.1f, 0.2f, 0.3f, nan};
+  written.boundary = {0, 1, 1, 0};
+  written.cavity = {-1, 3, -1, -1};
+  written.empty_circle = {0.75f, 3.25f, nan, 1.5f};
+  written.local_spacing = {0.9f, nan, 1.125f, 2.0f};
+  written.strength = {0, 2, 1, 0};
+
+  for (const bool ascii : {false, true}) {
+    INFO((ascii ? "ascii" : "binary"));
+    const std::string path = dir.file(ascii ? "robust_a.ply" : "robust_b.ply");
+    crass::test::writeMapsPly(path, written, ascii);
+    const crass::PointMaps m = crass::loadMaps(path);
+    REQUIRE(m.size() == 4);
+    REQUIRE(m.empty_circle.size() == 4);
+    REQUIRE(m.local_spacing.size() == 4);
+    REQUIRE(m.strength.size() == 4);
+    for (std::size_t i = 0; i < 4; ++i) {
+      INFO("point " << i);
+      // Values round-trip exactly, NaN stays NaN.
+      CHECK(std::isnan(m.empty_circle[i]) == std::isnan(written.empty_circle[i]));
+      if (!std::isnan(written.empty_circle[i]))
+        CHECK(m.empty_circle[i] == written.empty_circle[i]);
+      CHECK(std::isnan(m.local_spacing[i]) == std::isnan(written.local_spacing[i]));
+      if (!std::isnan(written.local_spacing[i]))
+        CHECK(m.local_spacing[i] == written.local_spacing[i]);
+      CHECK(m.strength[i] == written.strength[i]);
+      // The fields before them are still read from their own columns.
+      CHECK(m.points[i].y == written.points[i].y);
+      CHECK(m.boundary[i] == written.boundary[i]);
+      CHECK(m.cavity[i] == written.cavity[i]);
+    }
+    CHECK(std::isnan(m.alpha_max[2]));
+    CHECK(m.alpha_max[1] == 4.5f);
+  }
+
+  // The same maps without the new properties (what crass wrote before): loaded, and
+  // the new maps are absent.
+  crass::PointMaps old = written;
+  old.empty_circle.clear();
+  old.local_spacing.clear();
+  old.strength.clear();
+  crass::test::writeMapsPly(dir.file("old.ply"), old);
+  const crass::PointMaps o = crass::loadMaps(dir.file("old.ply"));
+  REQUIRE(o.size() == 4);
+  CHECK(o.empty_circle.empty());
+  CHECK(o.local_spacing.empty());
+  CHECK(o.strength.empty());
+  CHECK(o.cavity == written.cavity);
+
+  // Any one of them alone, in any type; a strength outside 0-255 reads as unknown.
+  writeText(dir.file("some.ply"),
+            "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty "
+            "float y\nproperty float z\nproperty float alpha_max\nproperty float "
+            "centroid_offset\nproperty uchar boundary\nproperty int cavity\nproperty "
+            "int strength\nend_header\n0 0 0 1 0 0 -1 2\n1 0 0 1 0 0 -1 300\n"
+            "2 0 0 1 0 0 -1 -1\n");
+  const crass::PointMaps some = crass::loadMaps(dir.file("some.ply"));
+  CHECK(some.empty_circle.empty());
+  CHECK(some.local_spacing.empty());
+  CHECK(some.strength == std::vector<std::uint8_t>{2, 255, 255});
 }

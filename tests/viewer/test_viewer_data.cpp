@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <set>
 
@@ -200,4 +201,75 @@ TEST_CASE("mismatched or unreadable inputs are refused naming the file",
                       dir.file("tiny.xyz"),
                       crass::parseConfig(crass::defaultConfigText(), "default")),
                   crass::RunError);
+}
+
+namespace {
+
+/// The demo report with `"kind": KIND` next to every cavity's status, as the report
+/// of the robust test will have it.
+std::string
+reportWithKinds(const crass::test::TempDir& dir, const std::string& kind)
+{
+  std::ifstream in(crass::test::demoFiles().report);
+  std::string text((std::istreambuf_iterator<char>(in)),
+                   std::istreambuf_iterator<char>());
+  const std::string status = "\"status\":";
+  for (std::size_t at = text.find(status); at != std::string::npos;
+       at = text.find(status, at + status.size() + kind.size() + 12))
+    text.insert(at, "\"kind\": \"" + kind + "\", ");
+  const std::string path = dir.file("report_with_kinds.json");
+  std::ofstream(path) << text;
+  return path;
+}
+
+} // namespace
+
+TEST_CASE("the maps mode carries the robust test's maps and the cavities' kinds",
+          "[viewer_data]")
+{
+  const crass::test::RobustMaps& robust = crass::test::demoRobustMaps();
+  crass::test::TempDir dir;
+  crass::ViewerInputs in = demoInputs();
+  in.maps = robust.path;
+  in.report = reportWithKinds(dir, "hole");
+  const crass::ViewerData data = crass::loadViewerData(in);
+  REQUIRE(data.empty_circle.size() == data.cloud->size());
+  REQUIRE(data.local_spacing.size() == data.cloud->size());
+  REQUIRE(data.strength.size() == data.cloud->size());
+  CHECK(data.empty_circle == robust.maps.empty_circle);
+  CHECK(data.local_spacing == robust.maps.local_spacing);
+  CHECK(data.strength == robust.maps.strength);
+  CHECK(data.alpha_max == robust.maps.alpha_max);
+  REQUIRE(!data.cavities.empty());
+  for (const crass::ViewerCavity& c : data.cavities)
+    CHECK(c.kind == "hole");
+
+  // The maps and the report crass writes today: no new maps, no kinds.
+  const crass::ViewerData old = crass::loadViewerData(demoInputs());
+  CHECK(old.hasMaps());
+  if (crass::loadMaps(demoInputs().maps).strength.empty()) {
+    CHECK(old.empty_circle.empty());
+    CHECK(old.local_spacing.empty());
+    CHECK(old.strength.empty());
+  }
+  for (const crass::ViewerCavity& c : old.cavities)
+    CHECK(c.kind.empty());
+
+  // Values that were not computed are counted in a note, as for alpha_max.
+  crass::PointMaps partial = robust.maps;
+  for (std::size_t i = 0; i < partial.size(); i += 10)
+    partial.local_spacing[i] = std::numeric_limits<float>::quiet_NaN();
+  in.maps = dir.file("partial_maps.ply");
+  crass::test::writeMapsPly(in.maps, partial);
+  const crass::ViewerData some = crass::loadViewerData(in);
+  CHECK(std::isnan(some.local_spacing[0]));
+  CHECK(some.local_spacing[1] == robust.maps.local_spacing[1]);
+  const std::size_t computed = partial.size() - (partial.size() + 9) / 10;
+  const std::string expected = "local_spacing computed for " +
+                               std::to_string(computed) + " of " +
+                               std::to_string(partial.size());
+  bool noted = false;
+  for (const std::string& note : some.notes)
+    noted = noted || note.find(expected) == 0;
+  CHECK(noted);
 }

@@ -8,6 +8,7 @@
 #include <iterator>
 #include <limits>
 #include <map>
+#include <optional>
 #include <sstream>
 
 namespace crass {
@@ -230,6 +231,15 @@ loadMaps(const std::string& path)
   maps.centroid_offset.resize(n);
   maps.boundary.resize(n);
   maps.cavity.resize(n);
+  const auto optional = [&](const char* name) -> std::optional<std::size_t> {
+    const auto it = column.find(name);
+    return it == column.end() ? std::nullopt : std::optional<std::size_t>(it->second);
+  };
+  const auto iempty = optional("empty_circle"), ispacing = optional("local_spacing"),
+             istrength = optional("strength");
+  maps.empty_circle.resize(iempty ? n : 0);
+  maps.local_spacing.resize(ispacing ? n : 0);
+  maps.strength.resize(istrength ? n : 0);
   const std::size_t columns = vertex.properties.size();
   std::vector<double> row(columns);
   const float nan = std::numeric_limits<float>::quiet_NaN();
@@ -257,6 +267,16 @@ loadMaps(const std::string& path)
     const double cavity = row[icavity];
     maps.cavity[i] =
         std::isfinite(cavity) && cavity >= 0.0 ? static_cast<int>(cavity) : -1;
+    if (iempty)
+      maps.empty_circle[i] = float(row[*iempty]);
+    if (ispacing)
+      maps.local_spacing[i] = float(row[*ispacing]);
+    if (istrength) {
+      const double strength = row[*istrength];
+      maps.strength[i] = strength >= 0.0 && strength <= 255.0
+                             ? static_cast<std::uint8_t>(strength)
+                             : std::uint8_t(255);
+    }
   };
 
   if (encoding == Encoding::Ascii) {

@@ -75,8 +75,9 @@ loadRunReport(const std::string& path)
         break; // the first one, as `--set boundary_selection.key=...` does
       }
     for (const YAML::Node& row : root["cavities"]) {
-      CavityReport c;
+      ReportedCavity c;
       c.id = row["id"].as<int>();
+      c.kind = text(row["kind"]);
       const std::string status = text(row["status"]);
       if (const auto s = cavityStatusFromString(status))
         c.status = *s;

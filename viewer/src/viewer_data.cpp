@@ -83,6 +83,22 @@ stageWith(const StageConfig* base,
   return StageConfig(name, base ? base->where() : std::string("crass-view"), values);
 }
 
+/// A note when a map (not empty) has values that were not computed.
+void
+noteNotComputed(ViewerData& data,
+                const std::string& name,
+                const std::vector<float>& values,
+                const std::string& hint)
+{
+  const auto finite = [](float v) { return std::isfinite(v); };
+  const auto computed =
+      static_cast<std::size_t>(std::count_if(values.begin(), values.end(), finite));
+  if (computed < values.size())
+    data.notes.push_back(name + " computed for " + std::to_string(computed) + " of " +
+                         std::to_string(values.size()) + " points (grey: not computed" +
+                         hint + ")");
+}
+
 } // namespace
 
 void
@@ -208,21 +224,22 @@ loadViewerData(const ViewerInputs& inputs)
   data.centroid_offset = maps.centroid_offset;
   data.boundary = maps.boundary;
   data.cavity = maps.cavity;
-  std::size_t computed = 0;
-  for (float a : data.alpha_max)
-    computed += std::isfinite(a);
-  if (computed < data.alpha_max.size())
-    data.notes.push_back("alpha_max computed for " + std::to_string(computed) + " of " +
-                         std::to_string(data.alpha_max.size()) +
-                         " points (grey: not computed; fill with --set "
-                         "boundary_selection.all_wedge_angles=true for the whole map)");
+  data.empty_circle = maps.empty_circle;
+  data.local_spacing = maps.local_spacing;
+  data.strength = maps.strength;
+  noteNotComputed(data, "alpha_max", data.alpha_max,
+                  "; fill with --set boundary_selection.all_wedge_angles=true for the "
+                  "whole map");
+  noteNotComputed(data, "empty_circle", data.empty_circle, "");
+  noteNotComputed(data, "local_spacing", data.local_spacing, "");
 
   if (!inputs.report.empty()) {
     const RunReport report = loadRunReport(inputs.report);
     std::set<int> ids;
-    for (const CavityReport& c : report.cavities) {
+    for (const ReportedCavity& c : report.cavities) {
       ViewerCavity v;
       v.report = c;
+      v.kind = c.kind;
       data.cavities.push_back(v);
       ids.insert(c.id);
     }

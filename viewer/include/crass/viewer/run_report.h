@@ -8,6 +8,15 @@
 
 namespace crass {
 
+/// One row of the report's cavity table: what the library reports per cavity, and
+/// what newer reports add.
+struct ReportedCavity : CavityReport {
+  /// What the loop is (`kind`, next to `status`): "hole", "outer_rim", "opening",
+  /// "sampling_gap" or "open_fragment", kept as written so that a newer kind shows
+  /// too; empty in reports written before crass classified its loops.
+  std::string kind;
+};
+
 /// What the viewer takes from a run report (the JSON `crass fill` / `crass run` write,
 /// see modules/pipeline/src/report.cpp).
 struct RunReport {
@@ -23,7 +32,7 @@ struct RunReport {
   std::optional<double> wedge_angle_threshold;
   std::optional<double> distance_threshold;
   /// The per-cavity table, in report order.
-  std::vector<CavityReport> cavities;
+  std::vector<ReportedCavity> cavities;
 };
 
 /// Parses the status names of toString(CavityStatus) ("filled", "open", ...).

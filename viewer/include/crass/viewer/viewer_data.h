@@ -22,6 +22,10 @@ struct ViewerCavity {
   /// the status is unknown (maps without a report) it is Filled and `has_status` of
   /// the data is false.
   CavityReport report;
+  /// What the loop is ("hole", "outer_rim", "opening", "sampling_gap",
+  /// "open_fragment"), from the report; empty when the report does not say (older
+  /// reports, the pipeline mode).
+  std::string kind;
   /// Its boundary points (indices into ViewerData::cloud).
   pcl::Indices points;
   /// Where its label goes and how the camera frames it: the centroid of the
@@ -50,6 +54,14 @@ struct ViewerData {
   std::vector<float> centroid_offset;
   std::vector<std::uint8_t> boundary;
   std::vector<int> cavity;
+  /// The maps of the robust boundary test, per point of `cloud`, each empty when the
+  /// maps file does not have it (maps written before that test; the pipeline mode):
+  /// the empty-circle radius in local spacings and the local spacing h in cloud units
+  /// (NaN where not computed), the boundary strength (0 none, 1 weak, 2 strong; see
+  /// palette.h).
+  std::vector<float> empty_circle;
+  std::vector<float> local_spacing;
+  std::vector<std::uint8_t> strength;
   /// Cavities by increasing id.
   std::vector<ViewerCavity> cavities;
   /// The cavities' statuses are known (a report was read, or the pipeline ran fill).
