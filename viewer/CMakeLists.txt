@@ -14,6 +14,7 @@ add_library(crass_viewer STATIC
   src/camera.cpp
   src/maps_file.cpp
   src/run_report.cpp
+  src/cavity_labels.cpp
   src/viewer_data.cpp
   src/viewer_options.cpp
   src/point_picking.cpp

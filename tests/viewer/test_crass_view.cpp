@@ -144,8 +144,24 @@ TEST_CASE("crass-view --screenshot writes the PNG and exits", "[display][screens
     files += entry.is_regular_file();
   CHECK(files == 1); // no temporary file left
 
+  // The robust test's maps, every label mode, from below.
+  for (const char* layer : {"strength", "circle", "spacing"}) {
+    const Result m = crassView(
+        quote(demo.scan) + " --maps " + quote(crass::test::demoRobustMaps().path) +
+        " --report " + quote(demo.report) + " --screenshot " + quote(out) +
+        " --size 200x150 --camera bottom --labels all --layer cavities skipped " +
+        layer);
+    INFO(m.output);
+    CHECK(m.status == 0);
+    CHECK(m.output.find(std::string("layers ") + layer + ",cavities,skipped") !=
+          std::string::npos);
+  }
+  CHECK(crassView(quote(demo.scan) + " --maps " + quote(demo.maps) + " --screenshot " +
+                  quote(out) + " --labels some")
+            .status == 2);
+
   // The pipeline mode, every camera preset.
-  for (const char* camera : {"front", "back", "left", "right", "top"}) {
+  for (const char* camera : {"front", "back", "left", "right", "top", "bottom"}) {
     const Result p = crassView(quote(demo.scan) + " --screenshot " + quote(out) +
                                " --size 200x150 --camera " + camera + " --threads 1");
     INFO(p.output);

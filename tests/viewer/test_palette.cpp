@@ -57,3 +57,37 @@ TEST_CASE("cavity colours are saturated and stay off the wedge-angle map", "[pal
   }
   CHECK(crass::cavityColour(-1) == crass::kSkippedColour);
 }
+
+TEST_CASE("the strength layer's categorical colours", "[palette]")
+{
+  const crass::Rgb none = crass::strengthColour(0), weak = crass::strengthColour(1),
+                   strong = crass::strengthColour(2);
+  CHECK(none == crass::kStrengthNoneColour);
+  CHECK(weak == crass::kStrengthWeakColour);
+  CHECK(strong == crass::kStrengthStrongColour);
+  const crass::Rgb background{82, 87, 110}; // the scene's
+  const crass::Rgb all[3] = {none, weak, strong};
+  for (int a = 0; a < 3; ++a) {
+    CHECK(distance(all[a], crass::kNanColour) > 60.0);
+    CHECK(distance(all[a], background) > 60.0);
+    for (int b = a + 1; b < 3; ++b) {
+      CHECK(distance(all[a], all[b]) > 120.0);
+      // Told apart without hue too (grey-scale prints, colour blindness).
+      CHECK(std::abs(crass::luminance(all[a]) - crass::luminance(all[b])) > 0.1);
+    }
+  }
+  CHECK(saturation(none) < 0.25); // the surface recedes
+  CHECK(saturation(weak) > 0.5);
+  CHECK(saturation(strong) > 0.5);
+  // The strong rim is not a cavity colour (the palette has no reds).
+  for (int id = 0; id < 300; ++id)
+    CHECK(distance(crass::cavityColour(id), strong) > 40.0);
+  // Anything else is the NaN grey: not on the legend.
+  for (int value : {3, 7, 255})
+    CHECK(crass::strengthColour(std::uint8_t(value)) == crass::kNanColour);
+
+  CHECK(std::string(crass::strengthName(0)) == "none");
+  CHECK(std::string(crass::strengthName(1)) == "weak");
+  CHECK(std::string(crass::strengthName(2)) == "strong");
+  CHECK(crass::strengthName(3) == nullptr);
+}

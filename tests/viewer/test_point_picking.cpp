@@ -4,6 +4,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <cstdio>
+#include <limits>
+
 TEST_CASE("the nearest point of a picked location, and what picking prints",
           "[picking]")
 {
@@ -34,8 +37,9 @@ TEST_CASE("the nearest point of a picked location, and what picking prints",
   CHECK(text.find("centroid offset ") != std::string::npos);
   CHECK(text.find(" amd)") != std::string::npos);
   CHECK(text.find(", boundary") != std::string::npos);
+  // "(status" then ")" or ", kind)" once reports carry kinds.
   CHECK(text.find("cavity " + std::to_string(c.report.id) + " (" +
-                  crass::toString(c.report.status) + ")") != std::string::npos);
+                  crass::toString(c.report.status)) != std::string::npos);
 
   // At the centre of a filled cavity the nearest point is a patch point, when patches
   // count.
@@ -51,4 +55,50 @@ TEST_CASE("the nearest point of a picked location, and what picking prints",
   CHECK(crass::describePick(patch, data).find("patch point ") == 0);
   CHECK(!locator.nearest(filled->centre, false).patch);
   CHECK(crass::describePick(crass::PickResult(), data) == "nothing picked");
+}
+
+TEST_CASE("picking prints the robust test's maps and the cavity's kind", "[picking]")
+{
+  crass::ViewerInputs in;
+  const crass::test::DemoFiles& demo = crass::test::demoFiles();
+  in.cloud = demo.scan;
+  in.maps = crass::test::demoRobustMaps().path;
+  in.report = demo.report;
+  crass::ViewerData data = crass::loadViewerData(in);
+  REQUIRE(!data.strength.empty());
+  const crass::PointLocator locator(data);
+
+  // A strong point of a cavity, whose report says it is a hole.
+  crass::ViewerCavity& c = data.cavities.front();
+  c.kind = "hole";
+  const std::size_t i = static_cast<std::size_t>(c.points.front());
+  REQUIRE(data.strength[i] == 2);
+  const crass::PickResult hit =
+      locator.nearest(data.cloud->at(i).getVector3fMap().cast<double>(), false);
+  REQUIRE(hit.index == i);
+  std::string text = crass::describePick(hit, data);
+  INFO(text);
+  char expected[64];
+  std::snprintf(expected, sizeof expected, ", empty circle %.3g h",
+                data.empty_circle[i]);
+  CHECK(text.find(expected) != std::string::npos);
+  CHECK(text.find(", local spacing ") != std::string::npos);
+  CHECK(text.find(" amd), boundary, strength strong") != std::string::npos);
+  CHECK(text.find("cavity " + std::to_string(c.report.id) + " (" +
+                  crass::toString(c.report.status) + ", hole)") != std::string::npos);
+
+  // Not computed, an unknown strength, and maps without them.
+  data.empty_circle[i] = std::numeric_limits<float>::quiet_NaN();
+  data.strength[i] = 9;
+  text = crass::describePick(hit, data);
+  CHECK(text.find("empty circle not computed") != std::string::npos);
+  CHECK(text.find("strength 9 (unknown)") != std::string::npos);
+  data.empty_circle.clear();
+  data.local_spacing.clear();
+  data.strength.clear();
+  text = crass::describePick(hit, data);
+  CHECK(text.find("empty circle") == std::string::npos);
+  CHECK(text.find("spacing") == std::string::npos);
+  CHECK(text.find("strength") == std::string::npos);
+  CHECK(text.find(", boundary") != std::string::npos);
 }

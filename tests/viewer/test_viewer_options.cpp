@@ -37,6 +37,26 @@ TEST_CASE("crass-view options: modes and values", "[options]")
   REQUIRE(o.alpha_range);
   CHECK(o.alpha_range->min == Approx(0.25 * EIGEN_PI));
   CHECK(o.alpha_range->max == Approx(1.5 * EIGEN_PI));
+  CHECK(o.labels == crass::LabelMode::Filled); // the default
+  CHECK(!o.circle_range);
+
+  const auto r = parse({"scan.ply", "--maps", "m.ply", "--layer", "strength",
+                        "empty_circle", "spacing", "--labels", "all", "--camera",
+                        "bottom", "--circle-range", "0.5:4", "--spacing-range",
+                        "0.25:2"});
+  CHECK(r.layers == std::vector<crass::Layer>{crass::Layer::Strength,
+                                              crass::Layer::Circle,
+                                              crass::Layer::Spacing});
+  CHECK(r.labels == crass::LabelMode::All);
+  REQUIRE(r.camera);
+  CHECK(r.camera->preset == crass::CameraPreset::Bottom);
+  REQUIRE(r.circle_range);
+  CHECK(r.circle_range->min == 0.5);
+  CHECK(r.circle_range->max == 4.0);
+  REQUIRE(r.spacing_range);
+  CHECK(r.spacing_range->max == 2.0);
+  CHECK(parse({"a.ply", "--labels", "none"}).labels == crass::LabelMode::None);
+  CHECK(crass::viewerUsage().find("--labels filled|all|none") != std::string::npos);
 
   // --layer stops at the first word that is not a layer: here the CLOUD.
   const auto p = parse({"--layer", "alpha", "scan.ply", "--config", "c.yaml", "--set",
@@ -65,6 +85,8 @@ TEST_CASE("crass-view options: mistakes are usage errors", "[options]")
         Args{"a.ply", "--layer", "nope"}, Args{"a.ply", "--layer", "alpha,"},
         Args{"a.ply", "--up", "w"}, Args{"a.ply", "--point-size", "0"},
         Args{"a.ply", "--alpha-range", "2:1"}, Args{"a.ply", "--alpha-range", "x:1"},
-        Args{"a.ply", "--threads", "-1"}})
+        Args{"a.ply", "--threads", "-1"}, Args{"a.ply", "--labels", "some"},
+        Args{"a.ply", "--labels"}, Args{"a.ply", "--circle-range", "3:1"},
+        Args{"a.ply", "--spacing-range", "1pi:2pi"}})
     CHECK_THROWS_AS(crass::parseViewerOptions(bad), crass::UsageError);
 }

@@ -75,6 +75,9 @@ run(const crass::ViewerOptions& o)
   scene_options.point_size = o.point_size;
   scene_options.alpha_range = o.alpha_range;
   scene_options.offset_range = o.offset_range;
+  scene_options.circle_range = o.circle_range;
+  scene_options.spacing_range = o.spacing_range;
+  scene_options.labels = o.labels;
   scene_options.offscreen = screenshot;
   crass::ViewerScene scene(data, scene_options);
   if (!o.layers.empty()) {

@@ -9,6 +9,10 @@ layerTable()
       {Layer::Cloud, "cloud", 'n', "cloud shaded by its normals"},
       {Layer::Alpha, "alpha", 'a', "wedge angle alpha_max (black-red-white)"},
       {Layer::Offset, "offset", 'o', "centroid offset |p - a| (black-red-white)"},
+      {Layer::Circle, "circle", 'i',
+       "empty-circle radius in local spacings (black-red-white)"},
+      {Layer::Spacing, "spacing", 'd', "local spacing h (black-red-white)"},
+      {Layer::Strength, "strength", 'g', "boundary strength: none / weak / strong"},
       {Layer::Boundary, "boundary", 'b', "boundary points"},
       {Layer::Cavities, "cavities", 'c', "cavity loops and ids"},
       {Layer::Skipped, "skipped", 's', "skipped cavities (grey) and reasons"},
@@ -35,6 +39,10 @@ layerFromName(const std::string& name)
     return Layer::Alpha;
   if (name == "centroid_offset")
     return Layer::Offset;
+  if (name == "empty_circle")
+    return Layer::Circle;
+  if (name == "local_spacing")
+    return Layer::Spacing;
   if (name == "loops")
     return Layer::Cavities;
   if (name == "patch")
@@ -54,15 +62,24 @@ layerFromKey(char key)
 bool
 isColouringLayer(Layer layer)
 {
-  return layer == Layer::Cloud || layer == Layer::Alpha || layer == Layer::Offset;
+  switch (layer) {
+  case Layer::Cloud:
+  case Layer::Alpha:
+  case Layer::Offset:
+  case Layer::Circle:
+  case Layer::Spacing:
+  case Layer::Strength: return true;
+  default: return false;
+  }
 }
 
 void
 LayerSet::set(Layer layer, bool visible)
 {
   if (visible && isColouringLayer(layer))
-    for (Layer other : {Layer::Cloud, Layer::Alpha, Layer::Offset})
-      visible_[static_cast<std::size_t>(other)] = false;
+    for (const LayerInfo& other : layerTable())
+      if (isColouringLayer(other.layer))
+        visible_[static_cast<std::size_t>(other.layer)] = false;
   visible_[static_cast<std::size_t>(layer)] = visible;
 }
 
@@ -76,8 +93,39 @@ LayerSet::describe() const
   return out;
 }
 
+std::optional<LabelMode>
+labelModeFromName(const std::string& name)
+{
+  for (LabelMode mode : {LabelMode::Filled, LabelMode::All, LabelMode::None})
+    if (name == toString(mode))
+      return mode;
+  return std::nullopt;
+}
+
+const char*
+toString(LabelMode mode)
+{
+  switch (mode) {
+  case LabelMode::Filled: return "filled";
+  case LabelMode::All: return "all";
+  case LabelMode::None: return "none";
+  }
+  return "filled";
+}
+
+LabelMode
+nextLabelMode(LabelMode mode)
+{
+  switch (mode) {
+  case LabelMode::Filled: return LabelMode::All;
+  case LabelMode::All: return LabelMode::None;
+  case LabelMode::None: return LabelMode::Filled;
+  }
+  return LabelMode::Filled;
+}
+
 std::string
-helpText(const LayerSet& visible)
+helpText(const LayerSet& visible, LabelMode labels)
 {
   std::string out = "crass-view\n";
   for (const LayerInfo& info : layerTable()) {
@@ -85,7 +133,9 @@ helpText(const LayerSet& visible)
     out += info.key;
     out += std::string("  ") + info.doc + "\n";
   }
-  out += "v  next view (front right back left top)\n"
+  out += std::string("l  labels: ") + toString(labels) +
+         " (cycles filled+selected / all / none)\n"
+         "v  next view (front right back left top bottom)\n"
          "[ and ]  previous / next cavity    r  reset view\n"
          "+ -  point size\n"
          "shift+click  pick a point    q  quit";

@@ -1,5 +1,7 @@
 #include <crass/viewer/palette.h>
 
+#include <crass/viewer/scalar_colours.h>
+
 #include <cmath>
 
 namespace crass {
@@ -39,6 +41,28 @@ cavityColour(int id)
   static constexpr double saturation[5] = {0.9, 0.6, 0.75, 1.0, 0.55};
   static constexpr double value[3] = {1.0, 0.85, 0.7};
   return fromHsv(hue, saturation[id % 5], value[id % 3]);
+}
+
+Rgb
+strengthColour(std::uint8_t strength)
+{
+  switch (static_cast<BoundaryStrength>(strength)) {
+  case BoundaryStrength::None: return kStrengthNoneColour;
+  case BoundaryStrength::Weak: return kStrengthWeakColour;
+  case BoundaryStrength::Strong: return kStrengthStrongColour;
+  }
+  return kNanColour;
+}
+
+const char*
+strengthName(std::uint8_t strength)
+{
+  switch (static_cast<BoundaryStrength>(strength)) {
+  case BoundaryStrength::None: return "none";
+  case BoundaryStrength::Weak: return "weak";
+  case BoundaryStrength::Strong: return "strong";
+  }
+  return nullptr;
 }
 
 } // namespace crass

@@ -1,5 +1,8 @@
 #include <crass/viewer/point_picking.h>
 
+#include <crass/viewer/cavity_labels.h>
+#include <crass/viewer/palette.h>
+
 #include <crass/filters/point_access.h>
 
 #include <cmath>
@@ -74,9 +77,30 @@ std::string
 cavityText(const ViewerData& data, int id)
 {
   std::string out = "cavity " + std::to_string(id);
-  if (const ViewerCavity* c = data.findCavity(id); c && data.has_status)
-    out += std::string(" (") + toString(c->report.status) + ")";
+  if (const ViewerCavity* c = data.findCavity(id)) {
+    const std::string status = cavityStatusText(*c, data.has_status);
+    if (!status.empty())
+      out += " (" + status + ")";
+  }
   return out;
+}
+
+/// ", NAME VALUE UNIT" of an optional map, ", NAME not computed" for NaN, nothing
+/// when the map is absent.
+std::string
+optionalMapText(const std::vector<float>& values,
+                std::size_t index,
+                const char* name,
+                const char* pattern,
+                double amd)
+{
+  if (index >= values.size())
+    return {};
+  const float value = values[index];
+  if (!std::isfinite(value))
+    return std::string(", ") + name + " not computed";
+  return std::string(", ") + name + " " +
+         format(pattern, value, amd > 0.0 ? value / amd : 0.0);
 }
 
 } // namespace
@@ -108,7 +132,16 @@ describePick(const PickResult& pick, const ViewerData& data)
     out += format(", centroid offset %.4g (%.3f amd)", offset, offset / data.amd);
   else
     out += format(", centroid offset %.4g", offset);
+  out += optionalMapText(data.empty_circle, pick.index, "empty circle", "%.3g h", 0.0);
+  out += optionalMapText(data.local_spacing, pick.index, "local spacing",
+                         data.amd > 0.0 ? "%.4g (%.3f amd)" : "%.4g", data.amd);
   out += data.boundary[pick.index] ? ", boundary" : ", not boundary";
+  if (pick.index < data.strength.size()) {
+    const std::uint8_t s = data.strength[pick.index];
+    const char* name = strengthName(s);
+    out += name ? std::string(", strength ") + name
+                : ", strength " + std::to_string(int(s)) + " (unknown)";
+  }
   const int id = data.cavity[pick.index];
   out += id >= 0 ? ", " + cavityText(data, id) : std::string(", cavity -1");
   return out;

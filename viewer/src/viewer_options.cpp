@@ -155,6 +155,16 @@ parseViewerOptions(const std::vector<std::string>& args)
       o.alpha_range = parseRange(value, arg, true);
     else if (arg == "--offset-range")
       o.offset_range = parseRange(value, arg, false);
+    else if (arg == "--circle-range")
+      o.circle_range = parseRange(value, arg, false);
+    else if (arg == "--spacing-range")
+      o.spacing_range = parseRange(value, arg, false);
+    else if (arg == "--labels") {
+      const auto mode = labelModeFromName(value);
+      if (!mode)
+        throw UsageError("--labels: expected filled, all or none, got '" + value + "'");
+      o.labels = *mode;
+    }
     else
       throw UsageError("unknown option " + arg + " (crass-view --help lists them)");
   }
@@ -187,10 +197,14 @@ viewerUsage()
          [--filled FILLED.ply] [--truth TRUTH.ply]
          [--config CONFIG.yaml] [--set stage.key=value ...] [--threads N]
          [--screenshot OUT.png] [--size WxH] [--layer NAME ...]
-         [--camera front|back|left|right|top|cavity:ID] [--up x|y|z]
+         [--camera front|back|left|right|top|bottom|cavity:ID] [--up x|y|z]
          [--point-size PX] [--alpha-range MIN:MAX] [--offset-range MIN:MAX]
+         [--circle-range MIN:MAX] [--spacing-range MIN:MAX] [--labels filled|all|none]
 Shows where crass finds boundaries and why: the wedge-angle map alpha_max, the
-centroid offset, boundary points, cavities with their gate status, patch points.
+centroid offset, the empty-circle radius, the local spacing and the boundary
+strength (maps that have them), boundary points, cavities with their gate status
+and kind, patch points. Labels go on the filled cavities and the selected one
+(framed or picked) unless --labels says otherwise.
 With --maps it reads the maps (and report) that
 `crass fill --set outputs.maps=FILE` wrote; otherwise it runs the pipeline of
 --config (default: the built-in one) on CLOUD, writing nothing, with the whole
@@ -198,9 +212,9 @@ alpha_max map. --screenshot renders offscreen, writes the PNG and exits (an X
 display is still needed: without one, run under `xvfb-run -a`).
 Layers (--layer NAME, or the key in the window):
 )" + layers +
-         R"(Keys: v next view, [ ] previous / next cavity, r reset the view,
-+ - point size, shift+click prints the point under the cursor (index, position,
-alpha_max, centroid offset, cavity), q quits.
+         R"(Keys: l labels (filled / all / none), v next view, [ ] previous / next
+cavity, r reset the view, + - point size, shift+click prints the point under the
+cursor (index, position, the maps, cavity), q quits.
 Exit status: 0 ok, 1 bad input or no display, 2 usage or configuration error.
 )";
 }

@@ -1,5 +1,6 @@
 #include <crass/viewer/viewer_scene.h>
 
+#include <crass/viewer/cavity_labels.h>
 #include <crass/viewer/colour_map.h>
 #include <crass/viewer/palette.h>
 
@@ -35,6 +36,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
+#include <limits>
 #include <stdexcept>
 
 namespace crass {
@@ -178,6 +181,23 @@ blackRedWhiteTable(const ScalarRange& range)
   return table;
 }
 
+/// The strength legend: one swatch per strength value, named.
+vtkSmartPointer<vtkLookupTable>
+strengthTable()
+{
+  auto table = vtkSmartPointer<vtkLookupTable>::New();
+  table->IndexedLookupOn();
+  table->SetNumberOfTableValues(3);
+  for (std::uint8_t k = 0; k < 3; ++k) {
+    const Rgb c = strengthColour(k);
+    table->SetTableValue(k, c.r / 255.0, c.g / 255.0, c.b / 255.0, 1.0);
+    table->SetAnnotation(vtkVariant(int(k)), strengthName(k));
+  }
+  table->SetNanColor(kNanColour.r / 255.0, kNanColour.g / 255.0, kNanColour.b / 255.0,
+                     1.0);
+  return table;
+}
+
 void
 styleText(vtkTextProperty* text, int size)
 {
@@ -188,6 +208,31 @@ styleText(vtkTextProperty* text, int size)
   text->SetShadowOffset(1, -1);
 }
 
+/// A scalar bar at the right edge, titled, in the scene's text style.
+vtkSmartPointer<vtkScalarBarActor>
+makeBar(const vtkSmartPointer<vtkLookupTable>& table, const std::string& title)
+{
+  auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
+  bar->SetLookupTable(table);
+  bar->SetTitle(title.c_str());
+  bar->SetDrawAnnotations(1);
+  bar->SetAnnotationLeaderPadding(4);
+  bar->SetPosition(0.86, 0.08);
+  bar->SetWidth(0.13);
+  bar->SetHeight(0.84);
+  bar->SetMaximumWidthInPixels(110);
+  bar->SetUnconstrainedFontSize(true);
+  for (vtkTextProperty* t : {bar->GetTitleTextProperty(), bar->GetLabelTextProperty(),
+                             bar->GetAnnotationTextProperty()}) {
+    styleText(t, 13);
+    t->ItalicOff();
+    t->BoldOff();
+  }
+  bar->GetTitleTextProperty()->BoldOn();
+  bar->GetTitleTextProperty()->SetFontSize(14);
+  return bar;
+}
+
 std::string
 formatNumber(const char* pattern, double value)
 {
@@ -196,22 +241,56 @@ formatNumber(const char* pattern, double value)
   return buffer;
 }
 
+/// A scalar map layer: its values, and how its bar and the status line read it.
+struct ScalarMapSpec {
+  Layer layer;
+  const std::vector<float>* values;
+  std::optional<ScalarRange> fixed_range;
+  /// The bar: title, label format, a second title line with the range divided by
+  /// `title_scale` and followed by `title_unit` (none when the scale is 0), and a
+  /// marked threshold (NaN: none).
+  std::string title;
+  const char* label_format;
+  double title_scale;
+  const char* title_unit;
+  double threshold;
+  const char* threshold_name;
+  /// The status line: "NAME MIN-MAX UNIT", the range divided by `status_scale`.
+  const char* status_name;
+  const char* status_format;
+  double status_scale;
+  const char* status_unit;
+};
+
 } // namespace
 
 struct ViewerScene::Impl {
   Impl(const ViewerData& d, const SceneOptions& o) : data(d), options(o), locator(d) {}
 
+  /// A cavity's id label.
+  struct Label {
+    vtkSmartPointer<vtkBillboardTextActor3D> actor;
+    const ViewerCavity* cavity = nullptr;
+    bool skipped = false;
+  };
+
   const ViewerData& data;
   SceneOptions options;
   LayerSet layers;
-  ScalarRange alpha_range, offset_range;
+  LabelMode label_mode = LabelMode::Filled;
   PointLocator locator;
 
   vtkNew<vtkRenderer> renderer;
   vtkNew<vtkRenderWindow> window;
   vtkSmartPointer<vtkActor> actors[kLayerCount];
-  std::vector<vtkSmartPointer<vtkBillboardTextActor3D>> cavity_labels, skipped_labels;
-  vtkNew<vtkScalarBarActor> alpha_bar, offset_bar;
+  /// Per layer (the scalar maps and the strength): its range (invalid for the other
+  /// layers), whether the data has values for it, its scalar bar or legend.
+  ScalarRange ranges[kLayerCount];
+  bool has_values[kLayerCount] = {};
+  vtkSmartPointer<vtkScalarBarActor> bars[kLayerCount];
+  std::vector<ScalarMapSpec> scalar_maps;
+  std::size_t strength_counts[3] = {0, 0, 0};
+  std::vector<Label> labels;
   vtkNew<vtkTextActor> help_text, status_text;
   vtkSmartPointer<vtkActor> pick_actor;
   vtkNew<vtkCallbackCommand> size_callback;
@@ -221,12 +300,22 @@ struct ViewerScene::Impl {
   std::size_t preset_step = 0;
   int cavity_step = -1;
   std::string picked;
-  bool has_alpha = false, has_offset = false;
+  /// The cavity of the picked point (-1: none), labelled like the framed one.
+  int picked_cavity = -1;
 
   void
   build();
   void
+  buildMaps(const vtkSmartPointer<vtkPolyData>& base,
+            const std::vector<std::size_t>& shown);
+  void
+  buildCavities();
+  void
   applyLayers();
+  void
+  applyLabels();
+  std::vector<int>
+  selectedCavities() const;
   void
   updatePointSizes();
   void
@@ -304,76 +393,12 @@ ViewerScene::Impl::build()
   const pcl::PointCloud<pcl::PointNormal>& cloud = *data.cloud;
   const std::vector<std::size_t> shown = finitePoints(cloud);
 
-  // The three colourings of the cloud share its points.
+  // The colourings of the cloud share its points.
   auto base = makePolyData(cloud, shown, true);
   actors[int(Layer::Cloud)] = makeActor(base, nullptr, Lighting::Full, false);
   actors[int(Layer::Cloud)]->GetProperty()->SetColor(kCloudColour[0], kCloudColour[1],
                                                      kCloudColour[2]);
-
-  alpha_range =
-      options.alpha_range ? *options.alpha_range : finiteRange(data.alpha_max);
-  offset_range =
-      options.offset_range ? *options.offset_range : finiteRange(data.centroid_offset);
-  has_alpha = data.hasMaps() && finiteRange(data.alpha_max).valid();
-  has_offset = data.hasMaps() && finiteRange(data.centroid_offset).valid();
-  const auto mapLayer = [&](Layer layer, const std::vector<float>& values,
-                            const ScalarRange& range) {
-    std::vector<Rgb> colours;
-    colours.reserve(shown.size());
-    for (std::size_t i : shown)
-      colours.push_back(i < values.size() ? scalarColour(values[i], range)
-                                          : kNanColour);
-    auto poly = vtkSmartPointer<vtkPolyData>::New();
-    poly->SetPoints(base->GetPoints());
-    poly->SetVerts(base->GetVerts());
-    poly->GetPointData()->SetNormals(base->GetPointData()->GetNormals());
-    actors[int(layer)] = makeActor(poly, &colours, Lighting::Light, false);
-  };
-  mapLayer(Layer::Alpha, data.alpha_max, alpha_range);
-  mapLayer(Layer::Offset, data.centroid_offset, offset_range);
-
-  const auto configureBar = [&](vtkScalarBarActor* bar, const ScalarRange& range,
-                                const std::string& title, const char* format,
-                                double threshold, const char* threshold_name) {
-    auto table = blackRedWhiteTable(range);
-    if (std::isfinite(threshold) && range.valid() && threshold >= range.min &&
-        threshold <= range.max)
-      table->SetAnnotation(vtkVariant(threshold), threshold_name);
-    bar->SetLookupTable(table);
-    bar->SetTitle(title.c_str());
-    bar->SetLabelFormat(format);
-    bar->SetNumberOfLabels(5);
-    bar->SetDrawAnnotations(1);
-    bar->SetDrawNanAnnotation(1);
-    bar->SetNanAnnotation("not computed");
-    bar->SetAnnotationLeaderPadding(4);
-    bar->SetPosition(0.86, 0.08);
-    bar->SetWidth(0.13);
-    bar->SetHeight(0.84);
-    bar->SetMaximumWidthInPixels(110);
-    bar->SetUnconstrainedFontSize(true);
-    for (vtkTextProperty* t : {bar->GetTitleTextProperty(), bar->GetLabelTextProperty(),
-                               bar->GetAnnotationTextProperty()}) {
-      styleText(t, 13);
-      t->ItalicOff();
-      t->BoldOff();
-    }
-    bar->GetTitleTextProperty()->BoldOn();
-    bar->GetTitleTextProperty()->SetFontSize(14);
-    renderer->AddViewProp(bar);
-  };
-  std::string alpha_title = "alpha_max (rad)";
-  if (alpha_range.valid())
-    alpha_title += "\n" + formatNumber("%.2f", alpha_range.min / EIGEN_PI) + " - " +
-                   formatNumber("%.2f pi", alpha_range.max / EIGEN_PI);
-  configureBar(alpha_bar, alpha_range, alpha_title, "%.2f", data.wedge_angle_threshold,
-               "eps_bangle");
-  std::string offset_title = "centroid offset";
-  if (data.amd > 0.0 && offset_range.valid())
-    offset_title += "\n" + formatNumber("%.2f", offset_range.min / data.amd) + " - " +
-                    formatNumber("%.2f amd", offset_range.max / data.amd);
-  configureBar(offset_bar, offset_range, offset_title, "%.3g", data.distance_threshold,
-               "eps_dist");
+  buildMaps(base, shown);
 
   // Boundary points.
   std::vector<std::size_t> boundary;
@@ -384,48 +409,7 @@ ViewerScene::Impl::build()
   std::vector<Rgb> boundary_colours(boundary.size(), kBoundaryColour);
   actors[int(Layer::Boundary)] = makeActor(makePolyData(cloud, boundary, false),
                                            &boundary_colours, Lighting::Flat, true);
-
-  // Cavity loops (filled or unknown status) and skipped cavities, with labels.
-  std::vector<std::size_t> loop_points, skipped_points;
-  std::vector<Rgb> loop_colours, skipped_colours;
-  for (const ViewerCavity& c : data.cavities) {
-    const bool skipped = data.has_status && !c.filled();
-    std::vector<std::size_t> members(c.points.begin(), c.points.end());
-    members = finitePoints(cloud, &members);
-    auto& points = skipped ? skipped_points : loop_points;
-    auto& colours = skipped ? skipped_colours : loop_colours;
-    points.insert(points.end(), members.begin(), members.end());
-    colours.insert(colours.end(), members.size(),
-                   skipped ? kSkippedColour : cavityColour(c.report.id));
-
-    auto label = vtkSmartPointer<vtkBillboardTextActor3D>::New();
-    std::string text = std::to_string(c.report.id);
-    if (skipped) {
-      text += std::string(" ") + toString(c.report.status);
-      if (c.report.status == CavityStatus::Skipped && !c.report.detail.empty())
-        text += ": " + c.report.detail;
-    }
-    label->SetInput(text.c_str());
-    const double lift = 0.15 * c.radius + 3.0 * data.amd;
-    const Eigen::Vector3d at = c.centre + lift * c.normal;
-    label->SetPosition(at.x(), at.y(), at.z());
-    vtkTextProperty* t = label->GetTextProperty();
-    styleText(t, skipped ? 12 : 15);
-    t->SetBold(!skipped);
-    const Rgb colour = skipped ? kSkippedColour : cavityColour(c.report.id);
-    t->SetColor(colour.r / 255.0, colour.g / 255.0, colour.b / 255.0);
-    t->SetBackgroundColor(0.0, 0.0, 0.0);
-    t->SetBackgroundOpacity(0.55);
-    t->SetJustificationToCentered();
-    t->SetVerticalJustificationToCentered();
-    (skipped ? skipped_labels : cavity_labels).push_back(label);
-    renderer->AddViewProp(label);
-  }
-  // The loops' points index the cloud: build their poly data directly.
-  actors[int(Layer::Cavities)] = makeActor(makePolyData(cloud, loop_points, false),
-                                           &loop_colours, Lighting::Flat, true);
-  actors[int(Layer::Skipped)] = makeActor(makePolyData(cloud, skipped_points, false),
-                                          &skipped_colours, Lighting::Flat, true);
+  buildCavities();
 
   // Patch points in their cavity's colour, lit by their normals; the truth likewise.
   {
@@ -442,9 +426,9 @@ ViewerScene::Impl::build()
     actors[int(Layer::Truth)] = makeActor(makePolyData(*data.truth, shown_truth, false),
                                           &truth_colours, Lighting::Flat, true);
   }
-  for (Layer layer : {Layer::Cloud, Layer::Alpha, Layer::Offset, Layer::Boundary,
-                      Layer::Cavities, Layer::Skipped, Layer::Patches, Layer::Truth})
-    renderer->AddActor(actors[int(layer)]);
+  for (const LayerInfo& info : layerTable())
+    if (actors[int(info.layer)])
+      renderer->AddActor(actors[int(info.layer)]);
 
   // The picked point.
   {
@@ -479,7 +463,130 @@ ViewerScene::Impl::build()
   renderer->AddObserver(vtkCommand::StartEvent, size_callback);
 
   layers = ViewerScene::defaultLayers(data, !options.offscreen);
+  label_mode = options.labels;
   setCamera(CameraChoice());
+}
+
+void
+ViewerScene::Impl::buildMaps(const vtkSmartPointer<vtkPolyData>& base,
+                             const std::vector<std::size_t>& shown)
+{
+  const auto colouringActor = [&](Layer layer, const std::vector<Rgb>& colours) {
+    auto poly = vtkSmartPointer<vtkPolyData>::New();
+    poly->SetPoints(base->GetPoints());
+    poly->SetVerts(base->GetVerts());
+    poly->GetPointData()->SetNormals(base->GetPointData()->GetNormals());
+    actors[int(layer)] = makeActor(poly, &colours, Lighting::Light, false);
+  };
+  for (ScalarRange& r : ranges)
+    r = {std::numeric_limits<double>::quiet_NaN(),
+         std::numeric_limits<double>::quiet_NaN()};
+
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  scalar_maps = {
+      {Layer::Alpha, &data.alpha_max, options.alpha_range, "alpha_max (rad)", "%.2f",
+       EIGEN_PI, "pi", data.wedge_angle_threshold, "eps_bangle", "alpha_max", "%.3f",
+       EIGEN_PI, " pi"},
+      {Layer::Offset, &data.centroid_offset, options.offset_range, "centroid offset",
+       "%.3g", data.amd, "amd", data.distance_threshold, "eps_dist", "centroid offset",
+       "%.4g", 1.0, ""},
+      {Layer::Circle, &data.empty_circle, options.circle_range, "empty circle (h)",
+       "%.2f", 0.0, "", nan, "", "empty circle", "%.3g", 1.0, " h"},
+      {Layer::Spacing, &data.local_spacing, options.spacing_range, "local spacing",
+       "%.3g", data.amd, "amd", nan, "", "local spacing", "%.4g", 1.0, ""},
+  };
+  for (const ScalarMapSpec& map : scalar_maps) {
+    const int layer = int(map.layer);
+    const std::vector<float>& values = *map.values;
+    const ScalarRange range = map.fixed_range ? *map.fixed_range : finiteRange(values);
+    ranges[layer] = range;
+    has_values[layer] = finiteRange(values).valid();
+    std::vector<Rgb> colours;
+    colours.reserve(shown.size());
+    for (std::size_t i : shown)
+      colours.push_back(i < values.size() ? scalarColour(values[i], range)
+                                          : kNanColour);
+    colouringActor(map.layer, colours);
+
+    auto table = blackRedWhiteTable(range);
+    if (std::isfinite(map.threshold) && range.valid() && map.threshold >= range.min &&
+        map.threshold <= range.max)
+      table->SetAnnotation(vtkVariant(map.threshold), map.threshold_name);
+    std::string title = map.title;
+    if (map.title_scale > 0.0 && range.valid())
+      title += "\n" + formatNumber("%.2f", range.min / map.title_scale) + " - " +
+               formatNumber("%.2f ", range.max / map.title_scale) + map.title_unit;
+    bars[layer] = makeBar(table, title);
+    bars[layer]->SetLabelFormat(map.label_format);
+    bars[layer]->SetNumberOfLabels(5);
+    bars[layer]->SetDrawNanAnnotation(1);
+    bars[layer]->SetNanAnnotation("not computed");
+  }
+
+  // The strength is categorical: its own colours and a legend of the three values.
+  {
+    std::vector<Rgb> colours;
+    colours.reserve(shown.size());
+    bool unknown = false;
+    for (std::size_t i : shown) {
+      const bool have = i < data.strength.size();
+      colours.push_back(have ? strengthColour(data.strength[i]) : kNanColour);
+      if (have && data.strength[i] < 3)
+        ++strength_counts[data.strength[i]];
+      unknown = unknown || (have && data.strength[i] >= 3);
+    }
+    colouringActor(Layer::Strength, colours);
+    has_values[int(Layer::Strength)] = !data.strength.empty();
+    auto& bar = bars[int(Layer::Strength)];
+    bar = makeBar(strengthTable(), "strength");
+    bar->SetDrawNanAnnotation(unknown);
+    bar->SetNanAnnotation("unknown");
+    bar->SetHeight(0.3);
+    bar->SetPosition(0.86, 0.62);
+  }
+  for (const auto& bar : bars)
+    if (bar)
+      renderer->AddViewProp(bar);
+}
+
+void
+ViewerScene::Impl::buildCavities()
+{
+  // Cavity loops (filled or unknown status) and skipped cavities, with labels.
+  const pcl::PointCloud<pcl::PointNormal>& cloud = *data.cloud;
+  std::vector<std::size_t> loop_points, skipped_points;
+  std::vector<Rgb> loop_colours, skipped_colours;
+  for (const ViewerCavity& c : data.cavities) {
+    const bool skipped = data.has_status && !c.filled();
+    std::vector<std::size_t> members(c.points.begin(), c.points.end());
+    members = finitePoints(cloud, &members);
+    auto& points = skipped ? skipped_points : loop_points;
+    auto& colours = skipped ? skipped_colours : loop_colours;
+    points.insert(points.end(), members.begin(), members.end());
+    const Rgb colour = skipped ? kSkippedColour : cavityColour(c.report.id);
+    colours.insert(colours.end(), members.size(), colour);
+
+    auto label = vtkSmartPointer<vtkBillboardTextActor3D>::New();
+    label->SetInput(cavityLabel(c, data.has_status).c_str());
+    const double lift = 0.15 * c.radius + 3.0 * data.amd;
+    const Eigen::Vector3d at = c.centre + lift * c.normal;
+    label->SetPosition(at.x(), at.y(), at.z());
+    vtkTextProperty* t = label->GetTextProperty();
+    styleText(t, skipped ? 12 : 15);
+    t->SetBold(!skipped);
+    t->SetColor(colour.r / 255.0, colour.g / 255.0, colour.b / 255.0);
+    t->SetBackgroundColor(0.0, 0.0, 0.0);
+    t->SetBackgroundOpacity(0.55);
+    t->SetJustificationToCentered();
+    t->SetVerticalJustificationToCentered();
+    labels.push_back({label, &c, skipped});
+    renderer->AddViewProp(label);
+  }
+  // The loops' points index the cloud: build their poly data directly.
+  actors[int(Layer::Cavities)] = makeActor(makePolyData(cloud, loop_points, false),
+                                           &loop_colours, Lighting::Flat, true);
+  actors[int(Layer::Skipped)] = makeActor(makePolyData(cloud, skipped_points, false),
+                                          &skipped_colours, Lighting::Flat, true);
 }
 
 void
@@ -488,14 +595,34 @@ ViewerScene::Impl::applyLayers()
   for (const LayerInfo& info : layerTable())
     if (actors[int(info.layer)])
       actors[int(info.layer)]->SetVisibility(layers.has(info.layer));
-  alpha_bar->SetVisibility(layers.has(Layer::Alpha) && has_alpha);
-  offset_bar->SetVisibility(layers.has(Layer::Offset) && has_offset);
-  for (auto& label : cavity_labels)
-    label->SetVisibility(layers.has(Layer::Cavities));
-  for (auto& label : skipped_labels)
-    label->SetVisibility(layers.has(Layer::Skipped));
+  for (const LayerInfo& info : layerTable())
+    if (bars[int(info.layer)])
+      bars[int(info.layer)]->SetVisibility(layers.has(info.layer) &&
+                                           has_values[int(info.layer)]);
   help_text->SetVisibility(layers.has(Layer::Help));
   status_text->SetVisibility(layers.has(Layer::Help));
+  applyLabels();
+}
+
+std::vector<int>
+ViewerScene::Impl::selectedCavities() const
+{
+  std::vector<int> selected;
+  if (camera.preset == CameraPreset::Cavity)
+    selected.push_back(camera.cavity);
+  if (picked_cavity >= 0)
+    selected.push_back(picked_cavity);
+  return selected;
+}
+
+void
+ViewerScene::Impl::applyLabels()
+{
+  const std::vector<int> selected = selectedCavities();
+  for (const Label& label : labels)
+    label.actor->SetVisibility(
+        layers.has(label.skipped ? Layer::Skipped : Layer::Cavities) &&
+        isLabelled(*label.cavity, data.has_status, label_mode, selected));
   updateTexts();
 }
 
@@ -517,8 +644,10 @@ ViewerScene::Impl::updatePointSizes()
   }
   base *= point_scale;
   base = std::clamp(base, 1.0, 64.0);
-  for (Layer layer : {Layer::Cloud, Layer::Alpha, Layer::Offset, Layer::Patches})
-    actors[int(layer)]->GetProperty()->SetPointSize(float(base));
+  for (const LayerInfo& info : layerTable())
+    if (isColouringLayer(info.layer))
+      actors[int(info.layer)]->GetProperty()->SetPointSize(float(base));
+  actors[int(Layer::Patches)]->GetProperty()->SetPointSize(float(base));
   actors[int(Layer::Truth)]->GetProperty()->SetPointSize(float(std::max(3.0, base)));
   actors[int(Layer::Boundary)]->GetProperty()->SetPointSize(
       float(std::max(3.0, 1.5 * base)));
@@ -533,7 +662,7 @@ ViewerScene::Impl::updatePointSizes()
 void
 ViewerScene::Impl::updateTexts()
 {
-  help_text->SetInput(helpText(layers).c_str());
+  help_text->SetInput(helpText(layers, label_mode).c_str());
   std::size_t filled = 0;
   for (const ViewerCavity& c : data.cavities)
     filled += c.filled();
@@ -548,12 +677,21 @@ ViewerScene::Impl::updateTexts()
   status += "\n" + data.source + ", view " + toString(camera.preset);
   if (camera.preset == CameraPreset::Cavity)
     status += " " + std::to_string(camera.cavity);
-  if (layers.has(Layer::Alpha) && alpha_range.valid())
-    status += ", alpha_max " + formatNumber("%.3f", alpha_range.min / EIGEN_PI) + "-" +
-              formatNumber("%.3f pi", alpha_range.max / EIGEN_PI);
-  if (layers.has(Layer::Offset) && offset_range.valid())
-    status += ", centroid offset " + formatNumber("%.4g", offset_range.min) + "-" +
-              formatNumber("%.4g", offset_range.max);
+  status += std::string(", labels ") + toString(label_mode);
+  for (const ScalarMapSpec& map : scalar_maps) {
+    const ScalarRange& range = ranges[int(map.layer)];
+    if (layers.has(map.layer) && range.valid())
+      status += std::string(", ") + map.status_name + " " +
+                formatNumber(map.status_format, range.min / map.status_scale) + "-" +
+                formatNumber(map.status_format, range.max / map.status_scale) +
+                map.status_unit;
+  }
+  if (layers.has(Layer::Strength) && has_values[int(Layer::Strength)])
+    status += ", strength " + std::to_string(strength_counts[2]) + " strong, " +
+              std::to_string(strength_counts[1]) + " weak";
+  if (camera.preset == CameraPreset::Cavity)
+    if (const ViewerCavity* c = data.findCavity(camera.cavity))
+      status += "\n" + describeCavity(*c, data);
   if (!picked.empty())
     status += "\npicked " + picked;
   status_text->SetInput(status.c_str());
@@ -593,7 +731,7 @@ ViewerScene::Impl::setCamera(const CameraChoice& choice)
   cam->SetViewUp(pose.view_up.data());
   cam->OrthogonalizeViewUp();
   renderer->ResetCameraClippingRange();
-  updateTexts();
+  applyLabels(); // the framed cavity is selected
 }
 
 PickResult
@@ -618,6 +756,11 @@ void
 ViewerScene::Impl::showPick(const PickResult& result)
 {
   picked = describePick(result, data);
+  picked_cavity = -1;
+  if (result.found && result.patch && result.index < data.patch_cavity.size())
+    picked_cavity = data.patch_cavity[result.index];
+  else if (result.found && !result.patch && result.index < data.cavity.size())
+    picked_cavity = data.cavity[result.index];
   std::printf("%s\n", picked.c_str());
   std::fflush(stdout);
   if (result.found) {
@@ -627,7 +770,7 @@ ViewerScene::Impl::showPick(const PickResult& result)
   }
   else
     pick_actor->VisibilityOff();
-  updateTexts();
+  applyLabels();
 }
 
 namespace {
@@ -648,6 +791,11 @@ checked(const ViewerData& data)
       (data.alpha_max.size() != n || data.centroid_offset.size() != n ||
        data.boundary.size() != n || data.cavity.size() != n))
     fail("the maps do not have one entry per cloud point");
+  for (std::size_t size :
+       {data.empty_circle.size(), data.local_spacing.size(), data.strength.size()})
+    if (size != 0 && size != n)
+      fail("an optional map (empty_circle, local_spacing, strength) does not have one "
+           "entry per cloud point");
   for (const ViewerCavity& c : data.cavities)
     for (pcl::index_t i : c.points)
       if (i < 0 || static_cast<std::size_t>(i) >= n)
@@ -709,15 +857,20 @@ ViewerScene::handleKey(const std::string& key)
     }
   }
   static const CameraPreset cycle[] = {CameraPreset::Front, CameraPreset::Right,
-                                       CameraPreset::Back, CameraPreset::Left,
-                                       CameraPreset::Top};
+                                       CameraPreset::Back,  CameraPreset::Left,
+                                       CameraPreset::Top,   CameraPreset::Bottom};
   if (key == "v") {
-    s.preset_step = (s.preset_step + 1) % 5;
+    s.preset_step = (s.preset_step + 1) % std::size(cycle);
     s.setCamera({cycle[s.preset_step], -1});
     return true;
   }
   if (key == "r") {
     s.setCamera(s.camera);
+    return true;
+  }
+  if (key == "l") {
+    s.label_mode = nextLabelMode(s.label_mode);
+    s.applyLabels();
     return true;
   }
   if (key == "[" || key == "]" || key == "bracketleft" || key == "bracketright") {
@@ -762,13 +915,42 @@ ViewerScene::camera() const
 const ScalarRange&
 ViewerScene::alphaRange() const
 {
-  return impl_->alpha_range;
+  return mapRange(Layer::Alpha);
 }
 
 const ScalarRange&
 ViewerScene::offsetRange() const
 {
-  return impl_->offset_range;
+  return mapRange(Layer::Offset);
+}
+
+const ScalarRange&
+ViewerScene::mapRange(Layer layer) const
+{
+  return impl_->ranges[int(layer)];
+}
+
+LabelMode
+ViewerScene::labelMode() const
+{
+  return impl_->label_mode;
+}
+
+void
+ViewerScene::setLabelMode(LabelMode mode)
+{
+  impl_->label_mode = mode;
+  impl_->applyLabels();
+}
+
+std::vector<int>
+ViewerScene::labelledCavities() const
+{
+  std::vector<int> ids;
+  for (const Impl::Label& label : impl_->labels)
+    if (label.actor->GetVisibility())
+      ids.push_back(label.cavity->report.id);
+  return ids;
 }
 
 void

@@ -40,9 +40,11 @@ private:
 };
 
 /// What picking prints: for a cloud point its index, coordinates, alpha_max (radians
-/// and multiples of pi, or "not computed"), centroid offset (cloud units and AMD),
-/// whether it is a boundary point and its cavity id with the cavity's status; for a
-/// patch point its index among the patch points, coordinates and cavity. One line.
+/// and multiples of pi, or "not computed"), centroid offset (cloud units and AMD), the
+/// empty-circle radius (local spacings) and local spacing (cloud units and AMD) where
+/// the maps have them, whether it is a boundary point, its strength (where the maps
+/// have it) and its cavity id with the cavity's status and kind; for a patch point its
+/// index among the patch points, coordinates and cavity. One line.
 std::string
 describePick(const PickResult& pick, const ViewerData& data);
 

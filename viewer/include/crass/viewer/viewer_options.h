@@ -38,9 +38,12 @@ struct ViewerOptions {
   int up_axis = 1;
   /// --point-size: base point size in pixels (0: from the AMD and the zoom).
   double point_size = 0.0;
-  /// --alpha-range MIN:MAX (radians, or "<x>pi") and --offset-range MIN:MAX (cloud
+  /// --alpha-range MIN:MAX (radians, or "<x>pi"), --offset-range MIN:MAX (cloud
+  /// units), --circle-range MIN:MAX (local spacings), --spacing-range MIN:MAX (cloud
   /// units): fixed map ranges instead of the finite minimum and maximum.
-  std::optional<ScalarRange> alpha_range, offset_range;
+  std::optional<ScalarRange> alpha_range, offset_range, circle_range, spacing_range;
+  /// --labels filled|all|none: which cavities are labelled at start.
+  LabelMode labels = LabelMode::Filled;
   bool help = false;
 
   bool

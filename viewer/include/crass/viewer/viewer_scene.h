@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace crass {
 
@@ -24,8 +25,11 @@ struct SceneOptions {
   /// Base point size in pixels; 0 sizes the points from the AMD and the zoom so the
   /// surface looks closed.
   double point_size = 0.0;
-  /// Fixed ranges of the maps (default: their finite minimum and maximum).
-  std::optional<ScalarRange> alpha_range, offset_range;
+  /// Fixed ranges of the scalar maps alpha_max, centroid offset, empty circle and
+  /// local spacing (default: their finite minimum and maximum).
+  std::optional<ScalarRange> alpha_range, offset_range, circle_range, spacing_range;
+  /// Which cavities are labelled at start (key `l` cycles).
+  LabelMode labels = LabelMode::Filled;
   /// Render into an offscreen buffer (screenshots, tests); else `interact` opens a
   /// window.
   bool offscreen = true;
@@ -38,8 +42,9 @@ struct SceneOptions {
 bool
 displayAvailable(std::string* reason = nullptr);
 
-/// The VTK scene of crass-view: one actor per layer, the scalar bars, the cavity
-/// labels, the help and status texts, the camera presets, picking and screenshots.
+/// The VTK scene of crass-view: one actor per layer, the scalar bars and the strength
+/// legend, the cavity labels (only those of LabelMode), the help and status texts,
+/// the camera presets, picking and screenshots.
 /// `data` must outlive the scene; data whose maps or cavities do not fit its cloud
 /// throw std::invalid_argument. Call `displayAvailable` before making one.
 ///
@@ -70,7 +75,8 @@ public:
   setLayers(const LayerSet& layers);
 
   /// Acts on a key of the window (VTK key symbol, e.g. "a", "bracketright", "plus"):
-  /// toggles a layer, changes the view or the point size. False for other keys.
+  /// toggles a layer, cycles the label mode, changes the view or the point size.
+  /// False for other keys.
   bool
   handleKey(const std::string& key_sym);
 
@@ -88,6 +94,20 @@ public:
   alphaRange() const;
   const ScalarRange&
   offsetRange() const;
+  /// The range of a scalar map layer (Alpha, Offset, Circle, Spacing); not valid for
+  /// the other layers.
+  const ScalarRange&
+  mapRange(Layer layer) const;
+
+  LabelMode
+  labelMode() const;
+  void
+  setLabelMode(LabelMode mode);
+
+  /// The ids of the cavities whose labels are shown now (their layer is visible and
+  /// the label mode picks them), by increasing id.
+  std::vector<int>
+  labelledCavities() const;
 
   /// Renders once (offscreen scenes: into their buffer).
   void
