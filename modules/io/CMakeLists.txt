@@ -4,6 +4,7 @@ crass_add_module(io
     src/cloud_io.cpp
     src/file_buffer.cpp
     src/lzf.cpp
+    src/mesh_io.cpp
     src/obj_io.cpp
     src/pcd_reader.cpp
     src/pcd_writer.cpp

@@ -3,6 +3,7 @@ add_executable(test_io
   test_atomic_file.cpp
   test_cloud_io.cpp
   test_lzf.cpp
+  test_mesh_io.cpp
   test_obj_io.cpp
   test_pcd_reader.cpp
   test_pcd_writer.cpp

@@ -1,4 +1,5 @@
 #include "file_buffer.h"
+#include "mesh_readers.h"
 #include "point_fields.h"
 #include "text_scan.h"
 
@@ -52,8 +53,12 @@ resolveIndex(std::string_view token, std::size_t count, long long& index)
   return index >= 0;
 }
 
+/// Reads the vertices and, when `triangles` is given, the faces' vertex indices
+/// (0-based, checked at the end since a face may name a vertex defined later).
 LoadedCloud
-readObj(const std::string& path)
+readObj(const std::string& path,
+        std::vector<std::array<long long, 3>>* triangles = nullptr,
+        std::vector<std::size_t>* triangle_lines = nullptr)
 {
   const detail::FileBuffer file(path);
   const std::string_view data = file.view();
@@ -68,6 +73,7 @@ readObj(const std::string& path)
   std::vector<std::array<float, 3>> normals;
   std::vector<long long> normal_of; // per vertex: the face-given normal, or -1
   std::vector<DeferredCorner> deferred;
+  std::vector<long long> corners;
   bool face_normals = false;
   std::size_t coloured = 0;
   const Point start = detail::defaultPoint();
@@ -115,11 +121,13 @@ readObj(const std::string& path)
       normals.push_back(n);
     }
     else if (key == "f") {
+      corners.clear();
       while (tokens.next(token)) {
         const std::size_t slash = token.find('/');
         long long vertex = 0;
         if (!resolveIndex(token.substr(0, slash), points.size(), vertex))
           failAt(path, number, "bad face vertex " + detail::quoted(token));
+        corners.push_back(vertex);
         if (slash == std::string_view::npos)
           continue;
         const std::size_t second = token.find('/', slash + 1);
@@ -138,8 +146,22 @@ readObj(const std::string& path)
           deferred.push_back({vertex, normal, number});
         }
       }
+      if (triangles) {
+        if (corners.size() < 3)
+          failAt(path, number, "a face needs at least 3 corners");
+        detail::appendPolygon(corners, *triangles);
+        triangle_lines->resize(triangles->size(), number);
+      }
     }
   }
+  if (triangles)
+    for (std::size_t t = 0; t < triangles->size(); ++t)
+      for (long long v : (*triangles)[t])
+        if (static_cast<std::size_t>(v) >= points.size())
+          failAt(path,
+                 (*triangle_lines)[t],
+                 "face vertex " + std::to_string(v + 1) + " does not exist (" +
+                     std::to_string(points.size()) + " vertices)");
 
   const std::size_t count = points.size();
   if (face_normals) {
@@ -234,6 +256,21 @@ writeObjFile(const std::string& path,
 }
 
 } // namespace
+
+LoadedMesh
+detail::loadObjMesh(const std::string& path)
+{
+  LoadedMesh mesh;
+  std::vector<std::array<long long, 3>> triangles;
+  std::vector<std::size_t> lines;
+  mesh.vertices = readObj(path, &triangles, &lines);
+  mesh.triangles.reserve(triangles.size());
+  for (const auto& t : triangles)
+    mesh.triangles.push_back({static_cast<std::uint32_t>(t[0]),
+                              static_cast<std::uint32_t>(t[1]),
+                              static_cast<std::uint32_t>(t[2])});
+  return mesh;
+}
 
 LoadedCloud
 loadObj(const std::string& path)

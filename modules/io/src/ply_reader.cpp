@@ -1,4 +1,5 @@
 #include "file_buffer.h"
+#include "mesh_readers.h"
 #include "point_fields.h"
 #include "scalar_type.h"
 #include "text_scan.h"
@@ -44,6 +45,8 @@ struct PlyHeader {
   std::vector<PlyElement> elements;
   std::size_t data_offset = 0; // first byte after the end_header line
   std::size_t data_line = 0;   // number of the first line after end_header
+  /// The text after each `obj_info` keyword (range images give their grid size there).
+  std::vector<std::string> obj_info;
 };
 
 [[noreturn]] void
@@ -133,8 +136,16 @@ parseHeader(std::string_view data, const std::string& path)
     std::string_view key;
     if (!tokens.next(key))
       continue;
-    if (key == "comment" || key == "obj_info")
+    if (key == "comment")
       continue;
+    if (key == "obj_info") {
+      const std::size_t start = line.find("obj_info") + 8;
+      std::string_view info = line.substr(start);
+      while (!info.empty() && detail::isBlank(info.front()))
+        info.remove_prefix(1);
+      header.obj_info.emplace_back(info);
+      continue;
+    }
     if (key == "end_header") {
       ended = true;
       break;
@@ -336,7 +347,8 @@ private:
   const std::string& path_;
 };
 
-void
+/// Returns the position just after the vertex element.
+std::size_t
 readBinaryVertices(const BinaryData& data,
                    std::size_t pos,
                    const PlyElement& vertex,
@@ -381,7 +393,7 @@ readBinaryVertices(const BinaryData& data,
       if (layout.has_cavity)
         out.cavity.push_back(cavity);
     }
-    return;
+    return pos + count * fixed;
   }
   // Vertices with list properties: each record's layout is found by walking it.
   std::vector<std::size_t> property_offsets(vertex.properties.size());
@@ -401,6 +413,7 @@ readBinaryVertices(const BinaryData& data,
     if (layout.has_cavity)
       out.cavity.push_back(cavity);
   }
+  return pos;
 }
 
 // --- ascii -----------------------------------------------------------------------
@@ -505,8 +518,215 @@ readAsciiVertices(AsciiData& text,
   }
 }
 
+// --- faces (loadMesh) -----------------------------------------------------------
+
+/// What an element's index list means to loadMesh.
+enum class ListRole { None, Polygon, Strip, GridCell };
+
+struct ListTarget {
+  ListRole role = ListRole::None;
+  std::size_t property = 0;
+};
+
+/// The index list loadMesh reads from `element`, if any.
+ListTarget
+listTarget(const PlyElement& element)
+{
+  ListTarget target;
+  std::vector<std::string_view> names;
+  if (element.name == "face") {
+    target.role = ListRole::Polygon;
+    names = {"vertex_indices", "vertex_index"};
+  }
+  else if (element.name == "tristrips") {
+    target.role = ListRole::Strip;
+    names = {"vertex_indices", "vertex_index"};
+  }
+  else if (element.name == "range_grid") {
+    target.role = ListRole::GridCell;
+    names = {"vertex_indices", "vertex_ind", "vertex_index"};
+  }
+  for (std::size_t k = 0; k < element.properties.size(); ++k)
+    for (std::string_view name : names)
+      if (element.properties[k].is_list && element.properties[k].name == name) {
+        target.property = k;
+        return target;
+      }
+  target.role = ListRole::None;
+  return target;
+}
+
+/// Collects the index lists of one file and turns them into the mesh at the end,
+/// when the vertex count is known.
+class MeshLists {
+public:
+  explicit MeshLists(const std::string& path) : path_(path) {}
+
+  void
+  add(ListRole role, std::uint64_t instance, const std::vector<long long>& items)
+  {
+    switch (role) {
+    case ListRole::Polygon:
+      if (items.size() < 3)
+        fail(path_,
+             "face " + std::to_string(instance) + " has " +
+                 std::to_string(items.size()) + " corners (at least 3 needed)");
+      detail::appendPolygon(items, triangles_);
+      break;
+    case ListRole::Strip:
+      detail::appendStrips(items, triangles_);
+      break;
+    case ListRole::GridCell:
+      if (items.size() > 1)
+        fail(path_,
+             "range_grid cell " + std::to_string(instance) + " has " +
+                 std::to_string(items.size()) + " vertex indices (0 or 1 expected)");
+      grid_.push_back(items.empty() ? -1 : items[0]);
+      has_grid_ = true;
+      break;
+    case ListRole::None:
+      break;
+    }
+  }
+
+  void
+  finish(const PlyHeader& header, LoadedMesh& mesh) const
+  {
+    const std::size_t count = mesh.vertices.cloud->size();
+    mesh.triangles.reserve(triangles_.size());
+    for (const auto& t : triangles_) {
+      for (long long v : t)
+        if (v < 0 || static_cast<unsigned long long>(v) >= count)
+          fail(path_,
+               "face vertex index " + std::to_string(v) + " out of range (" +
+                   std::to_string(count) + " vertices)");
+      mesh.triangles.push_back({static_cast<std::uint32_t>(t[0]),
+                                static_cast<std::uint32_t>(t[1]),
+                                static_cast<std::uint32_t>(t[2])});
+    }
+    if (!has_grid_)
+      return;
+    std::uint64_t columns = 0, rows = 0;
+    for (const std::string& info : header.obj_info) {
+      Tokens tokens(info);
+      std::string_view key, value;
+      if (!tokens.next(key) || !tokens.next(value))
+        continue;
+      if (key == "num_cols")
+        detail::parseCount(value, columns);
+      else if (key == "num_rows")
+        detail::parseCount(value, rows);
+    }
+    if (columns == 0 || rows == 0)
+      fail(path_, "range_grid without 'obj_info num_cols' and 'obj_info num_rows'");
+    if (columns * rows != grid_.size())
+      fail(path_,
+           "range_grid has " + std::to_string(grid_.size()) + " cells, not num_cols x "
+               "num_rows = " + std::to_string(columns * rows));
+    mesh.grid.reserve(grid_.size());
+    for (long long v : grid_) {
+      if (v >= 0 && static_cast<unsigned long long>(v) >= count)
+        fail(path_,
+             "range_grid vertex index " + std::to_string(v) + " out of range (" +
+                 std::to_string(count) + " vertices)");
+      mesh.grid.push_back(v < 0 ? -1 : static_cast<std::int32_t>(v));
+    }
+    mesh.grid_columns = static_cast<std::size_t>(columns);
+    mesh.grid_rows = static_cast<std::size_t>(rows);
+  }
+
+private:
+  const std::string& path_;
+  std::vector<std::array<long long, 3>> triangles_;
+  std::vector<long long> grid_;
+  bool has_grid_ = false;
+};
+
+/// Reads every instance of a non-vertex ascii element, keeping its index list.
+void
+readAsciiLists(AsciiData& text,
+               const PlyElement& element,
+               MeshLists* lists,
+               const std::string& path)
+{
+  if (element.properties.empty())
+    return; // its instances have no line
+  const ListTarget target = lists ? listTarget(element) : ListTarget();
+  std::vector<long long> items;
+  for (std::uint64_t i = 0; i < element.count; ++i) {
+    const std::string_view line = text.next(element, i);
+    if (target.role == ListRole::None)
+      continue;
+    Tokens tokens(line);
+    std::string_view token;
+    for (std::size_t k = 0; k < element.properties.size(); ++k) {
+      const PlyProperty& property = element.properties[k];
+      if (!tokens.next(token))
+        failAt(path, text.lineNumber(), element.name + " " + std::to_string(i) +
+                                            " has fewer values than its properties");
+      if (!property.is_list)
+        continue;
+      std::uint64_t length = 0;
+      if (!detail::parseCount(token, length))
+        failAt(path, text.lineNumber(),
+               "bad list length " + detail::quoted(token) + " for property '" +
+                   property.name + "'");
+      if (k == target.property)
+        items.clear();
+      for (std::uint64_t j = 0; j < length; ++j) {
+        long long value = 0;
+        if (!tokens.next(token))
+          failAt(path, text.lineNumber(),
+                 "list '" + property.name + "' is shorter than its length");
+        if (k != target.property)
+          continue;
+        if (!detail::parseNumber(token, value))
+          failAt(path, text.lineNumber(),
+                 "bad vertex index " + detail::quoted(token) + " in '" +
+                     property.name + "'");
+        items.push_back(value);
+      }
+    }
+    lists->add(target.role, i, items);
+  }
+}
+
+/// Walks a non-vertex binary element from `pos`, keeping its index list; returns the
+/// position after it.
+std::size_t
+readBinaryLists(const BinaryData& data,
+                std::size_t pos,
+                const PlyElement& element,
+                MeshLists* lists,
+                const std::string& path)
+{
+  const ListTarget target = lists ? listTarget(element) : ListTarget();
+  if (target.role == ListRole::None)
+    return data.skip(element, pos);
+  const PlyProperty& property = element.properties[target.property];
+  std::vector<std::size_t> offsets(element.properties.size());
+  std::vector<long long> items;
+  for (std::uint64_t i = 0; i < element.count; ++i) {
+    const std::size_t size = data.instanceSize(element, pos, i, offsets.data());
+    const char* at = data.at(pos + offsets[target.property]);
+    long long length = 0;
+    detail::loadInteger(at, property.count_type, data.swap(), length);
+    at += detail::scalarSize(property.count_type);
+    items.resize(static_cast<std::size_t>(length));
+    for (long long& item : items) {
+      if (!detail::loadInteger(at, property.type, data.swap(), item))
+        fail(path, element.name + " " + std::to_string(i) + ": a vertex index is not an integer");
+      at += detail::scalarSize(property.type);
+    }
+    lists->add(target.role, i, items);
+    pos += size;
+  }
+  return pos;
+}
+
+/// Reads the vertices and, when `mesh` is given, the faces too.
 LoadedCloud
-readPly(const std::string& path)
+readPly(const std::string& path, LoadedMesh* mesh = nullptr)
 {
   const detail::FileBuffer file(path);
   const std::string_view data = file.view();
@@ -522,6 +742,12 @@ readPly(const std::string& path)
       static_cast<std::size_t>(vertex_it - header.elements.begin());
   const PlyElement& vertex = *vertex_it;
   const FieldLayout layout = vertexLayout(vertex, path);
+  std::optional<MeshLists> lists;
+  if (mesh)
+    lists.emplace(path);
+  MeshLists* sink = lists ? &*lists : nullptr;
+  // Without a mesh wanted, the elements after the vertices are not read at all.
+  const std::size_t last = mesh ? header.elements.size() : vertex_index + 1;
 
   LoadedCloud out;
   out.cloud.reset(new pcl::PointCloud<Point>);
@@ -531,26 +757,33 @@ readPly(const std::string& path)
   if (header.encoding == Encoding::Ascii) {
     out.format = "ply ascii";
     AsciiData text(data.substr(header.data_offset), header.data_line, path);
-    for (std::size_t e = 0; e < vertex_index; ++e)
-      if (!header.elements[e].properties.empty()) // else its instances have no line
-        for (std::uint64_t i = 0; i < header.elements[e].count; ++i)
-          text.next(header.elements[e], i);
-    readAsciiVertices(
-        text, vertex, layout, out, data.size() - header.data_offset, path);
-    if (vertex_index + 1 == header.elements.size())
-      text.expectEnd(vertex);
+    for (std::size_t e = 0; e < last; ++e) {
+      if (e == vertex_index)
+        readAsciiVertices(
+            text, vertex, layout, out, data.size() - header.data_offset, path);
+      else
+        readAsciiLists(text, header.elements[e], sink, path);
+    }
+    if (last == header.elements.size())
+      text.expectEnd(header.elements.back());
   }
   else {
     const bool little = header.encoding == Encoding::BinaryLittle;
     out.format = little ? "ply binary_little_endian" : "ply binary_big_endian";
     const BinaryData binary(data, little != detail::host_is_little_endian, path);
     std::size_t pos = header.data_offset;
-    for (std::size_t e = 0; e < vertex_index; ++e)
-      pos = binary.skip(header.elements[e], pos);
-    // Elements after the vertices are not needed: reading stops here.
-    readBinaryVertices(binary, pos, vertex, layout, out, path);
+    for (std::size_t e = 0; e < last; ++e) {
+      if (e == vertex_index)
+        pos = readBinaryVertices(binary, pos, vertex, layout, out, path);
+      else
+        pos = readBinaryLists(binary, pos, header.elements[e], sink, path);
+    }
   }
   detail::finishCloud(*out.cloud, static_cast<std::uint32_t>(out.cloud->size()), 1);
+  if (mesh) {
+    mesh->vertices = out;
+    lists->finish(header, *mesh);
+  }
   return out;
 }
 
@@ -560,6 +793,14 @@ LoadedCloud
 loadPly(const std::string& path)
 {
   return detail::guarded(path, [&] { return readPly(path); });
+}
+
+LoadedMesh
+detail::loadPlyMesh(const std::string& path)
+{
+  LoadedMesh mesh;
+  readPly(path, &mesh);
+  return mesh;
 }
 
 } // namespace crass
