@@ -4,6 +4,7 @@ crass_add_module(assess
     src/synthetic_body.cpp
     src/artificial_cavities.cpp
     src/assessment.cpp
+    src/assessment_mesh.cpp
   PUBLIC_DEPS crass::core pcl_common pcl_kdtree pcl_search
   PRIVATE_DEPS crass::filters)
 

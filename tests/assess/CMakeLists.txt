@@ -1,6 +1,7 @@
 add_executable(test_assess
   main.cpp
   test_assessment.cpp
+  test_assessment_mesh.cpp
   test_artificial_cavities.cpp
   test_synthetic_body.cpp)
 target_link_libraries(test_assess PRIVATE crass::assess Catch2::Catch2)

@@ -236,3 +236,78 @@ TEST_CASE("the table has a row per cavity and an overall row", "[assessment]")
   CHECK(t.find("\nall ") != std::string::npos);
   CHECK(std::count(t.begin(), t.end(), '\n') == 2 + 3 + 1);
 }
+
+TEST_CASE("bulges count as off the surface, points beyond the scan as past the rim", "[assessment]")
+{
+  const test::CutSphere s = test::cutSphere();
+  const Cloud oracle = test::oracleFill(s);
+  const Assessment clean = test::assess(s, test::filledWith(s, oracle), analyticSphere(s.radius));
+  CHECK(clean.overall.off_surface == 0);
+  CHECK(clean.overall.off_surface_share == 0.0);
+  CHECK(clean.overall.past_rim == 0);
+
+  // Lift the oracle points of cavity 0 by 3 spacings: every one of them is a bulge,
+  // above the surface rather than beside it, so none lies past a rim.
+  Cloud lifted = oracle;
+  std::size_t moved = 0;
+  const Eigen::Vector3d top(0, 0, 100);
+  for (pcl::PointNormal& p : lifted) {
+    const Eigen::Vector3d q = p.getVector3fMap().cast<double>();
+    if ((q - top).norm() < 20.0) {
+      p.getVector3fMap() = (q * (1.0 + 3.0 * s.spacing / s.radius)).cast<float>();
+      ++moved;
+    }
+  }
+  REQUIRE(moved > 50);
+  const Assessment bulged = test::assess(s, test::filledWith(s, lifted), analyticSphere(s.radius));
+  CHECK(bulged.overall.off_surface == moved);
+  CHECK(bulged.overall.off_surface_share == Approx(double(moved) / double(lifted.size())));
+  CHECK(bulged.overall.past_rim == 0);
+  const auto top_cavity = std::find_if(bulged.cavities.begin(), bulged.cavities.end(),
+                                       [](const CavityAssessment& c) { return c.id == 0; });
+  REQUIRE(top_cavity != bulged.cavities.end());
+  CHECK(top_cavity->off_surface == moved);
+
+  // Points straight out along the normal below the south pole: off the surface, and
+  // not past a rim (a closed sphere has none).
+  Cloud beyond = oracle;
+  for (int k = 0; k < 5; ++k) {
+    pcl::PointNormal p;
+    p.getVector3fMap() = Eigen::Vector3f(0.0f, 0.0f, -100.0f - 2.0f * float(k + 1));
+    p.getNormalVector3fMap() = Eigen::Vector3f(0, 0, -1);
+    beyond.push_back(p);
+  }
+  const Assessment out = test::assess(s, test::filledWith(s, beyond), analyticSphere(s.radius));
+  CHECK(out.overall.off_surface == 5);
+  CHECK(out.overall.past_rim == 0);
+}
+
+TEST_CASE("points beside an open plane's edge lie past its rim", "[assessment]")
+{
+  // A square hexagonal plane (a partial scan) with one cut disc; new points in the
+  // plane beyond its edge are past the rim and on the surface plane (not off it).
+  const Cloud plane = makeHexPlane(60.0, 60.0, 1.0);
+  ArtificialCavity disc = cavityAt(plane, Eigen::Vector3d(30, 26, 0), CavityShape::Disc, 6.0, 6.0, 1);
+  disc.id = 0;
+  const ArtificialCut cut = cutArtificialCavities(plane, {disc});
+  REQUIRE(cut.removed.size() > 50);
+  Cloud filled = cut.kept;
+  filled += cut.removed; // a perfect fill
+  std::size_t outside = 0;
+  for (double x = 70.0; x < 75.0; x += 1.0)
+    for (double y = 10.0; y < 20.0; y += 1.0) {
+      pcl::PointNormal p;
+      p.getVector3fMap() = Eigen::Vector3f(float(x), float(y), 0.0f);
+      p.getNormalVector3fMap() = Eigen::Vector3f(0, 0, 1);
+      filled.push_back(p);
+      ++outside;
+    }
+  AssessmentInput in;
+  in.cut = &cut.kept;
+  in.filled = &filled;
+  in.truth = &cut.removed;
+  in.truth_cavity = &cut.removed_cavity;
+  const Assessment a = assessFill(in, AssessmentParameters());
+  CHECK(a.overall.past_rim == outside); // 10 to 14 spacings beyond the edge
+  CHECK(a.overall.off_surface == 0);
+}

@@ -1,3 +1,5 @@
+#include "assessment_common.h"
+
 #include <crass/assess/assessment.h>
 #include <crass/core/plane_fit.h>
 #include <crass/core/privileged_nearest.h>
@@ -380,7 +382,12 @@ assessFill(const AssessmentInput& input, const AssessmentParameters& parameters)
                            : parameters.analytic.normal;
     }
     e.shape_error = std::abs(e.shape_signed);
+    e.off_surface = e.shape_error > parameters.off_surface_distance;
     e.spill = !(e.nearest_removed <= parameters.spill_radius);
+    const detail::FootprintTest footprint =
+        detail::footprintTest(*complete, *complete_search, e.position, k_plane, amd, parameters.rim_distance);
+    e.nearest_original = footprint.nearest;
+    e.past_rim = footprint.past_rim;
     if (e.cavity >= 0)
       e.local = a.cavities[static_cast<std::size_t>(e.cavity)].frame.toLocal(e.position).head<2>();
 
@@ -458,9 +465,13 @@ assessFill(const AssessmentInput& input, const AssessmentParameters& parameters)
     c.removed = removed.size();
     c.new_points = 0;
     c.spill = 0;
+    c.off_surface = 0;
+    c.past_rim = 0;
     for (std::size_t s : news) {
       const NewPointError& e = a.points[s];
       (e.spill ? c.spill : c.new_points) += 1;
+      c.off_surface += e.off_surface;
+      c.past_rim += e.past_rim;
       spill_d.push_back(e.nearest_removed);
       paper.push_back(e.paper_error);
       shape.push_back(e.shape_error);
@@ -469,6 +480,7 @@ assessFill(const AssessmentInput& input, const AssessmentParameters& parameters)
     c.coverage = removed.empty() ? 0.0 : double(c.covered) / double(removed.size());
     c.density_ratio = removed.empty() ? 0.0 : double(c.new_points) / double(removed.size());
     c.spill_share = news.empty() ? 0.0 : double(c.spill) / double(news.size());
+    c.off_surface_share = news.empty() ? 0.0 : double(c.off_surface) / double(news.size());
     c.shape_bias = news.empty() ? 0.0 : bias / double(news.size());
     c.originals_changed = lost.size();
     c.originals_missing = c.originals_moved = 0;
@@ -524,19 +536,21 @@ formatAssessmentTable(const Assessment& a)
   std::string out;
   char line[400];
   std::snprintf(line, sizeof line,
-                "%-8s %-7s %8s %8s %7s %7s %6s %6s |%7s %7s %7s %7s |%7s %7s %7s %7s\n", "cavity", "shape",
-                "removed", "new", "cover%", "density", "spill", "moved", "min", "max", "mean", "median", "min",
-                "max", "mean", "median");
+                "%-8s %-7s %8s %8s %7s %7s %6s %6s %6s %6s |%7s %7s %7s %7s |%7s %7s %7s %7s\n", "cavity",
+                "shape", "removed", "new", "cover%", "density", "spill", "off%", "rim", "moved", "min", "max", "mean",
+                "median", "min", "max", "mean", "median");
   std::string header = line;
-  std::snprintf(line, sizeof line, "%-57s | %-30s | %s\n", "", "relative error, paper Sec. 4.1 (AMD)",
+  std::snprintf(line, sizeof line, "%-78s | %-30s | %s\n", "", "relative error, paper Sec. 4.1 (AMD)",
                 "shape error (AMD)");
   out += line;
   out += header;
   const auto row = [&](const CavityAssessment& c, const std::string& name) {
     std::snprintf(line, sizeof line,
-                  "%-8s %-7s %8zu %8zu %7.1f %7.3f %6zu %6zu |%7.3f %7.3f %7.3f %7.3f |%7.3f %7.3f %7.3f %7.3f\n",
+                  "%-8s %-7s %8zu %8zu %7.1f %7.3f %6zu %6.1f %6zu %6zu |%7.3f %7.3f %7.3f %7.3f |%7.3f %7.3f "
+                  "%7.3f %7.3f\n",
                   name.c_str(), c.shape.c_str(), c.removed, c.new_points, 100.0 * c.coverage, c.density_ratio,
-                  c.spill, c.originals_changed, c.paper_error.min, c.paper_error.max, c.paper_error.mean,
+                  c.spill, 100.0 * c.off_surface_share, c.past_rim, c.originals_changed, c.paper_error.min,
+                  c.paper_error.max, c.paper_error.mean,
                   c.paper_error.median, c.shape_error.min, c.shape_error.max, c.shape_error.mean,
                   c.shape_error.median);
     out += line;

@@ -70,6 +70,13 @@ struct AssessmentParameters {
   double density_radius = 2.0;
   /// An original that moved by more than this counts as changed.
   double moved_tolerance = 1e-6;
+  /// A new point farther than this from the true surface (its shape error) is off the
+  /// surface: a bulge, a dent or a bridge.
+  double off_surface_distance = 1.0;
+  /// A new point farther than this from every original of the complete scan (cut +
+  /// truth), displaced more along the local tangent plane than along its normal, lies
+  /// past an open rim (see NewPointError::past_rim).
+  double rim_distance = 2.0;
   /// Threads (0: every core); the result does not depend on it.
   unsigned threads = 0;
 };
@@ -89,6 +96,16 @@ struct NewPointError {
   /// Distance to the true surface (AMD); `shape_signed` is positive outside.
   double shape_error = 0.0;
   double shape_signed = 0.0;
+  /// shape_error > off_surface_distance.
+  bool off_surface = false;
+  /// Distance to the nearest original of the complete scan, cut + truth (AMD).
+  double nearest_original = 0.0;
+  /// Outside the scan's footprint: nearest_original > rim_distance, and the offset to
+  /// that original lies more in the tangent plane of the complete scan's nearest
+  /// originals (their PCA plane) than along its normal. Such a point extends the
+  /// surface sideways where nothing was scanned (over the open rim of a partial scan,
+  /// or over a real hole, which the truth does not cover), rather than bulging off it.
+  bool past_rim = false;
   /// Coordinates in the cavity's frame (x, y in its tangent plane; AMD-free, cloud
   /// units), as the paper's error maps show them.
   Eigen::Vector2d local = Eigen::Vector2d::Zero();
@@ -133,6 +150,12 @@ struct CavityAssessment {
   std::size_t originals_moved = 0;
   std::size_t originals_missing = 0;
   Statistics displacement;
+
+  /// New points off the true surface (NewPointError::off_surface) and their share of
+  /// the new points (spill included); new points past an open rim.
+  std::size_t off_surface = 0;
+  double off_surface_share = 0.0;
+  std::size_t past_rim = 0;
 
   /// Over the new points (AMD).
   Statistics paper_error;
@@ -190,7 +213,8 @@ Assessment
 assessFill(const AssessmentInput& input, const AssessmentParameters& parameters = AssessmentParameters());
 
 /// The paper's Table 2 for `a`: one row per cavity and an overall row, with points,
-/// coverage, density ratio, spill and the min / max / mean / median of both errors.
+/// coverage, density ratio, spill, off-surface share, points past open rims and the
+/// min / max / mean / median of both errors.
 std::string
 formatAssessmentTable(const Assessment& a);
 

@@ -1,0 +1,176 @@
+#include <crass/assess/assessment_mesh.h>
+
+#include <catch2/catch.hpp>
+
+#include <set>
+
+using namespace crass;
+
+namespace {
+
+using Cloud = pcl::PointCloud<pcl::PointNormal>;
+
+pcl::PointNormal
+at(double x, double y, double z)
+{
+  pcl::PointNormal p;
+  p.getVector3fMap() = Eigen::Vector3f(float(x), float(y), float(z));
+  p.getNormalVector3fMap() = Eigen::Vector3f(0, 0, 1);
+  return p;
+}
+
+/// An n x n vertex grid at spacing 1 in z = 0, triangulated, without the triangles
+/// touching the vertices inside the square hole [lo, hi]^2 (so the hole's rim runs
+/// around the square (lo-1, hi+1)), and with those vertices dropped.
+struct GridMesh {
+  Cloud vertices;
+  std::vector<MeshTriangle> triangles;
+  std::vector<std::int32_t> grid; // the cell -> vertex map, -1 in the hole
+};
+
+GridMesh
+gridWithHole(int n, int lo, int hi)
+{
+  GridMesh m;
+  m.grid.assign(std::size_t(n * n), -1);
+  const auto inHole = [&](int i, int j) { return i >= lo && i <= hi && j >= lo && j <= hi; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      if (!inHole(i, j)) {
+        m.grid[std::size_t(j * n + i)] = std::int32_t(m.vertices.size());
+        m.vertices.push_back(at(i, j, 0));
+      }
+  for (int j = 0; j + 1 < n; ++j)
+    for (int i = 0; i + 1 < n; ++i) {
+      const std::int32_t a = m.grid[std::size_t(j * n + i)], b = m.grid[std::size_t(j * n + i + 1)],
+                         c = m.grid[std::size_t((j + 1) * n + i)], d = m.grid[std::size_t((j + 1) * n + i + 1)];
+      if (a < 0 || b < 0 || c < 0 || d < 0)
+        continue;
+      m.triangles.push_back({std::uint32_t(a), std::uint32_t(b), std::uint32_t(d)});
+      m.triangles.push_back({std::uint32_t(a), std::uint32_t(d), std::uint32_t(c)});
+    }
+  return m;
+}
+
+} // namespace
+
+TEST_CASE("meshBoundaryLoops: the outer rim and a hole of a grid", "[assessment_mesh]")
+{
+  const GridMesh m = gridWithHole(30, 10, 14); // a 5 x 5 vertex hole
+  const std::vector<MeshBoundaryLoop> loops = meshBoundaryLoops(m.triangles, m.vertices.size());
+  REQUIRE(loops.size() == 2);
+  CHECK(loops[0].vertices.size() == 4 * 29); // the outer square, longest first
+  CHECK(loops[1].vertices.size() == 4 * 6);  // around the hole: the square (9..15)
+  for (const MeshBoundaryLoop& l : loops) {
+    CHECK(l.closed);
+    const std::set<std::uint32_t> distinct(l.vertices.begin(), l.vertices.end());
+    CHECK(distinct.size() == l.vertices.size());
+    // Consecutive vertices are grid neighbours.
+    for (std::size_t k = 0; k < l.vertices.size(); ++k) {
+      const auto& a = m.vertices[l.vertices[k]];
+      const auto& b = m.vertices[l.vertices[(k + 1) % l.vertices.size()]];
+      CHECK((a.getVector3fMap() - b.getVector3fMap()).norm() == Approx(1.0f));
+    }
+  }
+  const GridMesh closed_check = gridWithHole(5, 100, 100); // no hole at all
+  CHECK(meshBoundaryLoops(closed_check.triangles, closed_check.vertices.size()).size() == 1);
+  CHECK(meshBoundaryLoops({}, 0).empty());
+}
+
+TEST_CASE("rangeGridTriangles: cells become triangles, depth jumps stay open", "[assessment_mesh]")
+{
+  GridMesh m = gridWithHole(20, 6, 8);
+  const std::vector<MeshTriangle> t = rangeGridTriangles(m.grid, 20, 20, m.vertices);
+  // Every full block gives 2 triangles; blocks with one missing corner give 1.
+  CHECK(t.size() >= m.triangles.size());
+  CHECK(meshBoundaryLoops(t, m.vertices.size()).size() == 2);
+  // Lift the right half far away: the step between the halves is not bridged.
+  for (auto& p : m.vertices)
+    if (p.x > 14.5f)
+      p.z = 50.0f;
+  const std::vector<MeshTriangle> cut = rangeGridTriangles(m.grid, 20, 20, m.vertices);
+  CHECK(cut.size() < t.size());
+  CHECK(meshBoundaryLoops(cut, m.vertices.size()).size() == 3);
+  CHECK_THROWS_AS(rangeGridTriangles(m.grid, 20, 19, m.vertices), std::invalid_argument);
+}
+
+TEST_CASE("assessMeshFill: a filled hole, false fills on the surface and past the rim", "[assessment_mesh]")
+{
+  const GridMesh m = gridWithHole(40, 15, 24); // hole interior about 11 x 11
+  MeshAssessmentInput in;
+  in.vertices = &m.vertices;
+  in.triangles = &m.triangles;
+  MeshAssessmentParameters p;
+  p.amd = 1.0;
+
+  // Nothing added: the hole is found, not filled.
+  Cloud filled = m.vertices;
+  in.filled = &filled;
+  MeshAssessment a = assessMeshFill(in, p);
+  REQUIRE(a.loops.size() == 2);
+  CHECK(a.loops[0].kind == "outer rim");
+  CHECK(a.loops[1].kind == "hole");
+  CHECK(a.holes == 1);
+  CHECK(a.holes_filled == 0);
+  CHECK(a.coverage == 0.0);
+  CHECK(a.loops[1].samples > 300); // 0.5 spacing grid over ~11 x 11
+  CHECK(a.new_points == 0);
+
+  // The hole filled at spacing 1 (slightly curved), plus 10 points on the intact
+  // surface and 6 in the plane beyond the outer rim.
+  for (double y = 14.5; y <= 24.5; y += 1.0)
+    for (double x = 14.5; x <= 24.5; x += 1.0)
+      filled.push_back(at(x, y, 0.3 * std::sin(0.3 * x)));
+  const std::size_t hole_points = filled.size() - m.vertices.size();
+  for (int k = 0; k < 10; ++k)
+    filled.push_back(at(3.5 + k, 3.5, 0.2));
+  for (int k = 0; k < 6; ++k)
+    filled.push_back(at(45.0 + k, 20.0, 0.0));
+  a = assessMeshFill(in, p);
+  CHECK(a.new_points == hole_points + 16);
+  CHECK(a.in_holes == hole_points);
+  CHECK(a.loops[1].new_points == hole_points);
+  CHECK(a.loops[1].filled);
+  CHECK(a.holes_filled == 1);
+  CHECK(a.loops[1].coverage > 0.95);
+  CHECK(a.false_fill == 16);
+  CHECK(a.past_rim == 6);
+  CHECK(a.added_share == Approx(double(hole_points + 16) / double(m.vertices.size())));
+
+  // Half the hole filled: about half covered.
+  Cloud half = m.vertices;
+  for (double y = 14.5; y <= 24.5; y += 1.0)
+    for (double x = 14.5; x <= 19.5; x += 1.0)
+      half.push_back(at(x, y, 0.0));
+  in.filled = &half;
+  a = assessMeshFill(in, p);
+  CHECK(a.loops[1].coverage > 0.4);
+  CHECK(a.loops[1].coverage < 0.75);
+  CHECK(a.false_fill == 0);
+
+  // Labels pick the new points when given; a size mismatch is an error.
+  std::vector<int> labels(half.size(), -1);
+  in.filled_labels = &labels;
+  CHECK(assessMeshFill(in, p).new_points == 0);
+  labels.pop_back();
+  CHECK_THROWS_AS(assessMeshFill(in, p), std::invalid_argument);
+}
+
+TEST_CASE("a mesh with holes only has no outer rim", "[assessment_mesh]")
+{
+  // The outer square holds 44 of the 44 + 28 open edges: the outer rim by default, a
+  // hole when the rim must hold 90 % of them.
+  GridMesh m = gridWithHole(12, 3, 8);
+  MeshAssessmentInput in;
+  in.vertices = &m.vertices;
+  in.triangles = &m.triangles;
+  in.filled = &m.vertices;
+  MeshAssessmentParameters p;
+  p.amd = 1.0;
+  CHECK(assessMeshFill(in, p).loops[0].kind == "outer rim");
+  p.outer_rim_edge_share = 0.9;
+  const MeshAssessment a = assessMeshFill(in, p);
+  REQUIRE(a.loops.size() == 2);
+  CHECK(a.loops[0].kind == "hole");
+  CHECK(a.holes == 2);
+}
