@@ -17,6 +17,43 @@ checkMeasures(const YAML::Node& node)
     for (const char* stat : {"min", "max", "mean", "median"})
       CHECK(node[key][stat]);
   }
+  for (const char* key : {"off_surface", "past_rim"}) {
+    INFO(key);
+    REQUIRE(node[key]);
+    CHECK(node[key]["count"].as<double>() >= 0.0);
+  }
+  CHECK(node["off_surface"]["value"].as<double>() >= 0.0);
+  CHECK(node["off_surface"]["value"].as<double>() <= 1.0);
+}
+
+/// An ascii PLY mesh: an n x n vertex grid at spacing 1 in z = 0 with the vertices of
+/// [lo, hi]^2 (and their triangles) left out, and the cloud of those vertices.
+std::string
+gridMeshWithHole(int n, int lo, int hi, std::size_t& vertices)
+{
+  std::vector<int> index(std::size_t(n * n), -1);
+  std::string v, f;
+  int count = 0, faces = 0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      if (!(i >= lo && i <= hi && j >= lo && j <= hi)) {
+        index[std::size_t(j * n + i)] = count++;
+        v += std::to_string(i) + " " + std::to_string(j) + " 0\n";
+      }
+  for (int j = 0; j + 1 < n; ++j)
+    for (int i = 0; i + 1 < n; ++i) {
+      const int a = index[std::size_t(j * n + i)], b = index[std::size_t(j * n + i + 1)],
+                c = index[std::size_t((j + 1) * n + i)], d = index[std::size_t((j + 1) * n + i + 1)];
+      if (a < 0 || b < 0 || c < 0 || d < 0)
+        continue;
+      f += "4 " + std::to_string(a) + " " + std::to_string(b) + " " + std::to_string(d) + " " + std::to_string(c) +
+           "\n";
+      ++faces;
+    }
+  vertices = std::size_t(count);
+  return "ply\nformat ascii 1.0\nelement vertex " + std::to_string(count) +
+         "\nproperty float x\nproperty float y\nproperty float z\nelement face " + std::to_string(faces) +
+         "\nproperty list uchar int vertex_indices\nend_header\n" + v + f;
 }
 
 } // namespace
@@ -153,4 +190,70 @@ TEST_CASE("crass synth, cut and assess reject bad usage", "[cli][assess]")
   CHECK(r.status == 2);
   CHECK(r.output.find("cavity") != std::string::npos);
   CHECK(box.crass("assess --cut s.ply --truth s.ply --filled s.ply --analytic cone:3").status == 2);
+}
+
+TEST_CASE("crass assess --mesh measures a fill of a mesh's real hole", "[cli][assess]")
+{
+  Sandbox box;
+  std::size_t vertices = 0;
+  const std::string mesh = gridMeshWithHole(40, 15, 24, vertices);
+  box.write("mesh.ply", mesh);
+  // The fill: the vertices in order, then the hole sampled at spacing 1 (XYZ, no labels).
+  std::string filled;
+  for (std::size_t pos = mesh.find("end_header\n") + 11, k = 0; k < vertices; ++k) {
+    const std::size_t end = mesh.find('\n', pos);
+    filled += mesh.substr(pos, end - pos + 1);
+    pos = end + 1;
+  }
+  for (int y = 15; y <= 24; ++y)
+    for (int x = 15; x <= 24; ++x)
+      filled += std::to_string(x) + " " + std::to_string(y) + " 0.1\n";
+  box.write("filled.xyz", filled);
+  auto r = box.crass("assess --mesh mesh.ply --filled filled.xyz --json m.json");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK(r.output.find("outer rim") != std::string::npos);
+  const YAML::Node m = YAML::LoadFile(box.path("m.json"));
+  CHECK(m["holes"].as<int>() == 1);
+  CHECK(m["holes_filled"].as<int>() == 1);
+  CHECK(m["new_points"].as<int>() == 100);
+  CHECK(m["false_fill"].as<int>() == 0);
+  CHECK(m["past_rim"].as<int>() == 0);
+  REQUIRE(m["loops"].size() == 2);
+  CHECK(m["loops"][0]["kind"].as<std::string>() == "outer rim");
+  CHECK(m["loops"][1]["coverage"].as<double>() > 0.9);
+
+  // crass fill's own output on the mesh: whatever it does, the numbers are sane.
+  r = box.crass("fill mesh.ply -o f.ply --quiet");
+  REQUIRE(r.status == 0);
+  r = box.crass("assess --mesh mesh.ply --filled f.ply --json f.json --quiet");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const YAML::Node f = YAML::LoadFile(box.path("f.json"));
+  CHECK(f["new_points_from"].as<std::string>() == "cavity labels");
+  CHECK(f["coverage"].as<double>() >= 0.0);
+  CHECK(f["coverage"].as<double>() <= 1.0);
+  CHECK(f["in_holes"].as<int>() + f["false_fill"].as<int>() == f["new_points"].as<int>());
+  CHECK(f["past_rim"].as<int>() <= f["false_fill"].as<int>());
+}
+
+TEST_CASE("crass assess --mesh rejects bad input with one line naming the file", "[cli][assess]")
+{
+  Sandbox box;
+  REQUIRE(box.crass("synth plane -o plane.ply --points 2000 --quiet").status == 0);
+  auto r = box.crass("assess --mesh plane.ply --filled plane.ply");
+  CHECK(r.status == 2);
+  CHECK(r.output.find("plane.ply has no faces") != std::string::npos);
+  r = box.crass("assess --mesh missing.ply --filled plane.ply");
+  CHECK(r.status == 1);
+  CHECK(r.output.find("missing.ply") != std::string::npos);
+  box.write("bad.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                       "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                       "0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n");
+  r = box.crass("assess --mesh bad.ply --filled plane.ply");
+  CHECK(r.status == 1);
+  CHECK(r.output.find("bad.ply") != std::string::npos);
+  CHECK(r.output.find("out of range") != std::string::npos);
+  CHECK(box.crass("assess --mesh plane.ply --cut plane.ply --filled plane.ply").status == 2);
+  CHECK(box.crass("assess --mesh plane.ply").status == 2);
 }

@@ -3,8 +3,10 @@
 #include "commands.h"
 
 #include <crass/assess/assessment.h>
+#include <crass/assess/assessment_mesh.h>
 #include <crass/io/atomic_file.h>
 #include <crass/io/cloud_io.h>
+#include <crass/io/mesh_io.h>
 
 #if CRASS_HAVE_PLOTS
 #include <crass/assess/assessment_plots.h>
@@ -15,17 +17,85 @@
 
 namespace crass::cli {
 
+namespace {
+
+void
+writeReport(const Arguments& a, const Json& report, bool quiet)
+{
+  if (!a.has("--json"))
+    return;
+  const std::string text = report.dump() + "\n";
+  writeFileAtomically(a.value("--json"), [&](std::ostream& out) { out << text; });
+  if (!quiet)
+    std::printf("report: %s\n", a.value("--json").c_str());
+}
+
+/// `crass assess --mesh SCAN --filled OUT`: real holes against the scan's own mesh.
+int
+assessMesh(const Arguments& a, double amd, unsigned threads)
+{
+  for (const char* other : {"--cut", "--truth", "--cavities", "--plots", "--analytic"})
+    if (a.has(other))
+      throw UsageError(std::string("--mesh measures against the scan's mesh and takes no ") + other);
+  const std::string mesh_path = a.value("--mesh");
+  const LoadedMesh mesh = loadMesh(mesh_path);
+  const pcl::PointCloud<pcl::PointNormal> vertices = toPointNormal(*mesh.vertices.cloud);
+  std::vector<MeshTriangle> triangles = mesh.triangles;
+  std::string faces = "faces";
+  if (!mesh.grid.empty()) {
+    const std::vector<MeshTriangle> grid =
+        rangeGridTriangles(mesh.grid, mesh.grid_columns, mesh.grid_rows, vertices);
+    triangles.insert(triangles.end(), grid.begin(), grid.end());
+    faces = "range grid " + std::to_string(mesh.grid_columns) + " x " + std::to_string(mesh.grid_rows);
+  }
+  if (triangles.empty())
+    throw UsageError(mesh_path + " has no faces and no range grid: nothing to find holes in");
+  const LoadedCloud filled_file = loadCloud(a.value("--filled"));
+  const pcl::PointCloud<pcl::PointNormal> filled = toPointNormal(*filled_file.cloud);
+  MeshAssessmentInput in;
+  in.vertices = &vertices;
+  in.triangles = &triangles;
+  in.filled = &filled;
+  in.filled_labels = filled_file.cavity.empty() ? nullptr : &filled_file.cavity;
+  MeshAssessmentParameters p;
+  p.amd = amd;
+  p.threads = threads;
+  MeshAssessment result;
+  try {
+    result = assessMeshFill(in, p);
+  }
+  catch (const std::invalid_argument& e) {
+    throw UsageError(a.value("--filled") + ": " + e.what());
+  }
+  const bool quiet = a.has("--quiet") || a.has("-q");
+  if (!quiet) {
+    std::printf("%s: %zu triangles (%s), %zu boundary loops; AMD %.4g; %s: %zu new points (%s)\n\n",
+                mesh_path.c_str(), result.triangles, faces.c_str(), result.loops.size(), result.amd,
+                a.value("--filled").c_str(), result.new_points, result.new_points_from.c_str());
+    std::fputs(formatMeshAssessmentTable(result).c_str(), stdout);
+  }
+  Json report = meshAssessmentJson(result);
+  report.set("mesh", Json::string(mesh_path));
+  report.set("faces", Json::string(faces));
+  report.set("filled", Json::string(a.value("--filled")));
+  writeReport(a, report, quiet);
+  return kOk;
+}
+
+} // namespace
+
 int
 assessCommand(const std::vector<std::string>& args)
 {
   const Arguments a(args, {"--cut", "--truth", "--cavities", "--filled", "--json", "--plots", "--analytic", "--amd",
-                           "--threads"},
+                           "--threads", "--mesh"},
                     {"--quiet", "-q", "--help", "-h"});
   if (a.has("--help") || a.has("-h")) {
     std::printf(
         "usage: crass assess --cut CUT --truth TRUTH.ply [--cavities CAVITIES.json] --filled OUT\n"
         "                    [--json REPORT.json] [--plots DIR] [--analytic sphere:R|plane:z=H|...]\n"
-        "                    [--amd A] [--threads T] [--quiet]\n\n"
+        "                    [--amd A] [--threads T] [--quiet]\n"
+        "       crass assess --mesh SCAN --filled OUT [--json REPORT.json] [--amd A] [--threads T]\n\n"
         "Measures a fill of artificial cavities against the removed points (TRUTH: x y z\n"
         "nx ny nz and the int field cavity; without --cavities the cavities are its groups).\n"
         "OUT must start with CUT's points in order; its new points are those with cavity >= 0,\n"
@@ -38,14 +108,37 @@ assessCommand(const std::vector<std::string>& args)
         "  coverage     removed originals with a new point within 1 AMD\n"
         "  density_ratio new points per removed original\n"
         "  spill        new points farther than 2 AMD from every removed original\n"
+        "  off_surface  new points with a shape error above 1 AMD (bulges, dents, bridges)\n"
+        "  past_rim     new points farther than 2 AMD from every point of CUT + TRUTH and\n"
+        "               displaced along its local PCA plane more than along its normal:\n"
+        "               beyond where anything was scanned (an open rim, a real hole)\n"
         "  originals_changed  points of CUT missing or moved in OUT\n"
         "Prints a table like the paper's Table 2; --json writes every measure (min, max,\n"
         "mean, median) overall and per cavity; --plots writes the error histograms and maps\n"
-        "(PNG, VTK offscreen; without $DISPLAY a private Xvfb is started).\n");
+        "(PNG, VTK offscreen; without $DISPLAY a private Xvfb is started).\n\n"
+        "--mesh SCAN measures a fill of SCAN's real holes (no ground truth) against its own\n"
+        "faces (PLY face / tristrips, OBJ f) or range grid (PLY range_grid, triangulated with\n"
+        "edges up to 4 times the median grid step). Its boundary loops (open edges) are holes,\n"
+        "except the outer rim: the longest loop when it holds half the open edges and spans a\n"
+        "quarter of the bounding box. Per loop: filled (a new point inside it: in its PCA plane\n"
+        "within the loop, near the plane), coverage (interior samples at 0.5 AMD with a new\n"
+        "point within 1 AMD in the plane); new points in no hole are false fills, and those\n"
+        "of them off the scan's footprint (as past_rim above) lie past the open rim.\n");
     return kOk;
   }
   if (!a.positional().empty())
     throw UsageError("assess takes options only (got '" + a.positional()[0] + "')");
+  double amd = 0.0;
+  if (a.has("--amd")) {
+    amd = parseNumber(a.value("--amd"), "--amd");
+    if (!(amd > 0.0))
+      throw UsageError("--amd needs a positive length");
+  }
+  if (a.has("--mesh")) {
+    if (!a.has("--filled"))
+      throw UsageError("assess --mesh needs --filled");
+    return assessMesh(a, amd, a.count("--threads", 0));
+  }
   for (const char* need : {"--cut", "--truth", "--filled"})
     if (!a.has(need))
       throw UsageError(std::string("assess needs ") + need);
@@ -63,11 +156,7 @@ assessCommand(const std::vector<std::string>& args)
       throw UsageError(std::string("--analytic: ") + e.what());
     }
   }
-  if (a.has("--amd")) {
-    p.amd = parseNumber(a.value("--amd"), "--amd");
-    if (!(p.amd > 0.0))
-      throw UsageError("--amd needs a positive length");
-  }
+  p.amd = amd;
   p.threads = a.count("--threads", 0);
 
   const LoadedCloud cut_file = loadCloud(a.value("--cut"));
@@ -104,10 +193,11 @@ assessCommand(const std::vector<std::string>& args)
                 a.value("--filled").c_str(), result.points.size(), result.new_points_from.c_str(),
                 result.truth_points, result.cavities.size(), result.amd, result.shape_reference.c_str());
     std::fputs(formatAssessmentTable(result).c_str(), stdout);
-    std::printf("\ncoverage %.1f %%, density ratio %.3f, spill %zu (%.2f %%), originals changed %zu (moved %zu, "
-                "missing %zu)\n",
+    std::printf("\ncoverage %.1f %%, density ratio %.3f, spill %zu (%.2f %%), off the surface %zu (%.2f %%), "
+                "past open rims %zu, originals changed %zu (moved %zu, missing %zu)\n",
                 100.0 * result.overall.coverage, result.overall.density_ratio, result.overall.spill,
-                100.0 * result.overall.spill_share, result.overall.originals_changed,
+                100.0 * result.overall.spill_share, result.overall.off_surface,
+                100.0 * result.overall.off_surface_share, result.overall.past_rim, result.overall.originals_changed,
                 result.overall.originals_moved, result.overall.originals_missing);
   }
   Json report = assessmentJson(result);
@@ -132,12 +222,7 @@ assessCommand(const std::vector<std::string>& args)
     }
   }
 #endif
-  if (a.has("--json")) {
-    const std::string text = report.dump() + "\n";
-    writeFileAtomically(a.value("--json"), [&](std::ostream& out) { out << text; });
-    if (!quiet)
-      std::printf("report: %s\n", a.value("--json").c_str());
-  }
+  writeReport(a, report, quiet);
   if (!plot_error.empty())
     throw std::runtime_error(plot_error);
   return kOk;

@@ -219,6 +219,18 @@ setMeasures(Json& o, const CavityAssessment& c)
   setStats(spill, c.spill_distance);
   o.set("spill", spill);
 
+  Json off = Json::object();
+  off.set("count", Json::number(double(c.off_surface)));
+  off.set("value", Json::number(c.off_surface_share));
+  off.set("of", Json::string("new points farther than 1 AMD from the true surface, over all new points"));
+  o.set("off_surface", off);
+
+  Json rim = Json::object();
+  rim.set("count", Json::number(double(c.past_rim)));
+  rim.set("of", Json::string("new points farther than 2 AMD from the complete scan, displaced along its tangent "
+                             "plane: past an open rim"));
+  o.set("past_rim", rim);
+
   Json changed = Json::object();
   changed.set("count", Json::number(double(c.originals_changed)));
   changed.set("moved", Json::number(double(c.originals_moved)));
@@ -264,6 +276,44 @@ assessmentJson(const Assessment& a)
     cavities.push(o);
   }
   root.set("cavities", cavities);
+  return root;
+}
+
+Json
+meshAssessmentJson(const MeshAssessment& m)
+{
+  Json root = Json::object();
+  root.set("amd", Json::number(m.amd));
+  root.set("mesh_points", Json::number(double(m.mesh_points)));
+  root.set("triangles", Json::number(double(m.triangles)));
+  root.set("filled_points", Json::number(double(m.filled_points)));
+  root.set("new_points", Json::number(double(m.new_points)));
+  root.set("new_points_from", Json::string(m.new_points_from));
+  root.set("added_share", Json::number(m.added_share));
+  root.set("holes", Json::number(double(m.holes)));
+  root.set("holes_filled", Json::number(double(m.holes_filled)));
+  root.set("coverage", Json::number(m.coverage));
+  root.set("in_holes", Json::number(double(m.in_holes)));
+  root.set("false_fill", Json::number(double(m.false_fill)));
+  root.set("past_rim", Json::number(double(m.past_rim)));
+  Json loops = Json::array();
+  for (const LoopAssessment& l : m.loops) {
+    Json o = Json::object();
+    o.set("id", Json::number(l.id));
+    o.set("kind", Json::string(l.kind));
+    o.set("edges", Json::number(double(l.edges)));
+    o.set("closed", Json::boolean(l.closed));
+    o.set("diameter_amd", Json::number(l.diameter));
+    o.set("centre", vec(l.centroid));
+    o.set("normal", vec(l.normal));
+    o.set("samples", Json::number(double(l.samples)));
+    o.set("covered", Json::number(double(l.covered)));
+    o.set("coverage", Json::number(l.coverage));
+    o.set("new_points", Json::number(double(l.new_points)));
+    o.set("filled", Json::boolean(l.filled));
+    loops.push(o);
+  }
+  root.set("loops", loops);
   return root;
 }
 

@@ -5,6 +5,7 @@
 
 #include <crass/assess/artificial_cavities.h>
 #include <crass/assess/assessment.h>
+#include <crass/assess/assessment_mesh.h>
 #include <crass/io/loaded_cloud.h>
 #include <crass/pipeline/json.h>
 
@@ -48,5 +49,9 @@ readCavityList(const std::string& path);
 /// The assessment as the JSON report of `crass assess`.
 Json
 assessmentJson(const Assessment& a);
+
+/// The mesh assessment (`crass assess --mesh`) as JSON: totals and one object per loop.
+Json
+meshAssessmentJson(const MeshAssessment& m);
 
 } // namespace crass::cli
