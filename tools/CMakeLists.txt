@@ -32,3 +32,12 @@ endif()
 target_compile_definitions(crass PRIVATE CRASS_VERSION_STRING="${PROJECT_VERSION}")
 crass_set_warnings(crass)
 install(TARGETS crass RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The quality benchmark of issue 9 (docs/quality.md): `./build/tools/crass-quality`.
+add_executable(crass-quality crass_quality.cpp crass_quality_match.cpp)
+target_link_libraries(crass-quality PRIVATE crass::pipeline crass::assess crass::io)
+add_dependencies(crass-quality crass)
+target_compile_definitions(crass-quality PRIVATE
+  CRASS_BINARY_PATH="$<TARGET_FILE:crass>"
+  CRASS_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data")
+crass_set_warnings(crass-quality)

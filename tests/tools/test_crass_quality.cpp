@@ -1,0 +1,82 @@
+// Smoke test of crass-quality: one tiny synthetic body, the table's columns and sane
+// values (no golden numbers: the figures depend on the fill under test).
+#include "cli_fixture.h"
+
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <map>
+#include <sstream>
+
+using crass::test::Sandbox;
+
+namespace {
+
+std::vector<std::string>
+cells(const std::string& row)
+{
+  std::vector<std::string> out;
+  std::stringstream in(row);
+  std::string cell;
+  std::getline(in, cell, '|'); // before the first bar
+  while (std::getline(in, cell, '|')) {
+    const auto b = cell.find_first_not_of(' '), e = cell.find_last_not_of(' ');
+    out.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
+  }
+  if (!out.empty() && out.back().empty())
+    out.pop_back();
+  return out;
+}
+
+double
+percentOf(const std::string& cell)
+{
+  return std::stod(cell.substr(0, cell.find(' ')));
+}
+
+} // namespace
+
+TEST_CASE("crass-quality --smoke writes the quality table", "[cli][quality]")
+{
+  Sandbox box;
+  const auto r = crass::test::runCommand("cd '" + box.path("") + "' && '" CRASS_QUALITY_BINARY
+                                         "' --smoke --points 20000 --cavities 4 --threads 2 -o q.md");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  std::ifstream in(box.path("q.md"));
+  REQUIRE(in);
+  std::string line, header, row;
+  while (std::getline(in, line)) {
+    if (line.rfind("| scan | cavities", 0) == 0)
+      header = line;
+    else if (line.rfind("| body-smoke", 0) == 0)
+      row = line;
+  }
+  REQUIRE(!header.empty());
+  REQUIRE(!row.empty());
+  const std::vector<std::string> h = cells(header), v = cells(row);
+  const std::vector<std::string> wanted{"cut", "found as one closed loop", "filled", "false fills", "coverage",
+                                        "spill", "off-surface", "past open rims", "fill time"};
+  std::map<std::string, std::string> at;
+  REQUIRE(v.size() == h.size());
+  for (std::size_t k = 0; k < h.size(); ++k)
+    at[h[k]] = v[k];
+  for (const std::string& w : wanted) {
+    INFO(w);
+    CHECK(at.count(w));
+  }
+  const int cut = std::stoi(at["cut"]);
+  CHECK(cut >= 3); // 4 asked, on a 20k body all fit
+  CHECK(cut <= 4);
+  CHECK(std::stoi(at["found as one closed loop"]) <= cut);
+  CHECK(std::stoi(at["filled"]) <= cut);
+  CHECK(std::stoi(at["false fills"]) >= 0);
+  for (const char* share : {"coverage", "spill", "off-surface"}) {
+    INFO(share);
+    CHECK(percentOf(at[share]) >= 0.0);
+    CHECK(percentOf(at[share]) <= 100.0);
+  }
+  CHECK(std::stoi(at["past open rims"]) >= 0);
+  CHECK(at["fill time"].find(" s") != std::string::npos);
+  CHECK(std::stoul(at["points"]) == 20000);
+}
