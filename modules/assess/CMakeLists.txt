@@ -6,6 +6,7 @@ crass_add_module(assess
     src/body_scanlines.cpp
     src/artificial_cavities.cpp
     src/assessment.cpp
+    src/assessment_mesh.cpp
   PUBLIC_DEPS crass::core pcl_common pcl_kdtree pcl_search
   PRIVATE_DEPS crass::filters)
 
