@@ -244,7 +244,8 @@ TEST_CASE("the maps mode carries the robust test's maps and the cavities' kinds"
   for (const crass::ViewerCavity& c : data.cavities)
     CHECK(c.kind == "hole");
 
-  // The maps and the report crass writes today: no new maps, no kinds.
+  // The maps and the report crass writes itself: kinds always, the new maps when the
+  // robust test ran.
   const crass::ViewerData old = crass::loadViewerData(demoInputs());
   CHECK(old.hasMaps());
   if (crass::loadMaps(demoInputs().maps).strength.empty()) {
@@ -253,7 +254,7 @@ TEST_CASE("the maps mode carries the robust test's maps and the cavities' kinds"
     CHECK(old.strength.empty());
   }
   for (const crass::ViewerCavity& c : old.cavities)
-    CHECK(c.kind.empty());
+    CHECK(!c.kind.empty());
 
   // Values that were not computed are counted in a note, as for alpha_max.
   crass::PointMaps partial = robust.maps;

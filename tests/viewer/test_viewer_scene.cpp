@@ -431,7 +431,11 @@ TEST_CASE("labels: filled ones by default, the selected cavity, all or none on d
 {
   if (!haveDisplay())
     return;
-  const crass::ViewerData& data = robustData();
+  // The robust test fills every cavity of the demo sphere; skip the last one here so
+  // there is a skipped cavity to label.
+  crass::ViewerData data = robustData();
+  REQUIRE(data.cavities.size() >= 2);
+  data.cavities.back().report.status = crass::CavityStatus::Open;
   std::vector<int> filled, all;
   int skipped = -1;
   for (const crass::ViewerCavity& c : data.cavities) {
@@ -441,7 +445,6 @@ TEST_CASE("labels: filled ones by default, the selected cavity, all or none on d
     else if (skipped < 0)
       skipped = c.report.id;
   }
-  // The demo sphere's lattice gives skipped pole loops next to the filled cavities.
   REQUIRE(skipped >= 0);
   REQUIRE(!filled.empty());
 
