@@ -30,7 +30,7 @@ pipeline:
 
   - stage: fill                 # paper Sec. 3.6-3.7, Table 6
     method: robust              # loops as classified components (paper: polyline growth)
-    link_radius: 2.5            # in h: boundary points this close join one loop
+    link_radius: 4.0            # in h: boundary points this close join one loop
     max_void_turn: 0.6 pi       # ... when their void directions agree
     min_loop_points: 6
     max_centroid_gap: 0.35 pi   # a loop around its centre is closed even if the walk broke

@@ -31,7 +31,7 @@ pipeline:
 
   - stage: fill
     method: robust                     # loops as classified components
-    link_radius: 2.5                   # in h
+    link_radius: 4.0                   # in h
     fill_openings: false               # mouths and similar openings are reported only
     max_extension_distance: 10 amd     # d_maxExtnd (Table 6: 10 AMD; reference > 2.95)
     forbidden_direction_angle: 0.048 pi  # phi_forbidDir (Table 6: 0.048 pi; reference 0-0.17 pi)

@@ -116,7 +116,7 @@ fill()
       {"method", KeyType::Text, "robust",
        "robust (loops as classified components) or paper (polyline growth); a preceding "
        "boundary_selection's method wins"},
-      {"link_radius", KeyType::Number, "2.5", "robust: boundary points this many h apart join one loop; reference 2-4"},
+      {"link_radius", KeyType::Number, "4.0", "robust: boundary points this many h apart join one loop; reference 3-5"},
       {"max_void_turn", KeyType::Angle, "0.6 pi", "robust: linked points' void directions differ by less"},
       {"min_loop_points", KeyType::Integer, "6", "robust: smaller loops are dropped as noise"},
       {"max_centroid_gap", KeyType::Angle, "0.35 pi",

@@ -16,8 +16,9 @@ namespace crass {
 /// the boundary points (`RimMaps::local_spacing`).
 struct LoopExtractionParameters {
   /// Two boundary points closer than this many h (the larger of their two spacings)
-  /// belong to one loop when their void directions agree. Default 2.5, reference 2-4.
-  double link_radius = 2.5;
+  /// belong to one loop when their void directions agree. Default 4 (scan lines 2.5
+  /// spacings apart leave rim points up to about 4 h apart), reference 3-5.
+  double link_radius = 4.0;
   /// ... agree: they differ by less than this angle, so the two sides of a thin
   /// strip between two holes (void directions opposite) stay apart. Radians;
   /// default 0.6 pi.
