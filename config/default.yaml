@@ -37,7 +37,7 @@ pipeline:
     max_void_gap: 0.5 pi
     sampling_gap_diameter: 4    # in h: smaller holes are reported as sampling gaps
     fill_openings: false        # openings (mouths) are reported, not filled
-    min_sample_clearance: 0.8   # in spacings: samples on measured surface are dropped
+    min_sample_clearance: 0.3   # in spacings; samples surrounded by measured points are dropped too
     # the paper's polyline growth (method: paper):
     max_extension_distance: 10 amd     # d_maxExtnd
     forbidden_direction_angle: 0.048 pi  # phi_forbidDir

@@ -71,10 +71,11 @@ struct CavityFillingParameters {
   /// Fill loops classified as openings (the surface curls inward: a mouth) too.
   /// Default false: they are reported, not filled. Robust method only.
   bool fill_openings = false;
-  /// Robust method: a patch sample closer to a measured point than this many local
-  /// spacings of that point lies on the scanned surface and is dropped, so patches
-  /// do not spill over the rim. Default 0.8.
-  double min_sample_clearance = 0.8;
+  /// Robust method: patch samples on measured surface are dropped, so patches do not
+  /// spill over the rim: those within two local spacings of a measured point with
+  /// measured points all around them, and those closer than this many spacings to a
+  /// measured point whatever is around. Default 0.3.
+  double min_sample_clearance = 0.3;
   /// Cavities whose boundary is wider than this are not filled (the outer rim of a
   /// 2.5D scan is one). Default 150 AMD.
   Length max_cavity_diameter = Length::amd(150.0);

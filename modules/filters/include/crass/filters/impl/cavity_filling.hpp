@@ -6,6 +6,7 @@
 #include <crass/core/plane_fit.h>
 #include <crass/core/point_in_polygon.h>
 #include <crass/core/privileged_nearest.h>
+#include <crass/core/tangent_gap.h>
 #include <crass/filters/cavity_filling.h>
 #include <crass/filters/impl/amd_estimation.hpp>
 #include <crass/filters/impl/boundary_selection.hpp>
@@ -37,9 +38,12 @@ struct CavityGeometry {
   std::size_t normals = 0;
 };
 
+/// With `normal_axis`, z is the mean boundary normal when the normals agree well
+/// enough (mean resultant length >= 0.5): on a fold the rim's best-fit plane can be
+/// tilted against the surface, and the patch must be a height field over the surface.
 template <typename PointT>
 CavityGeometry
-cavityGeometry(const pcl::PointCloud<PointT>& cloud, const pcl::Indices& boundary)
+cavityGeometry(const pcl::PointCloud<PointT>& cloud, const pcl::Indices& boundary, bool normal_axis = false)
 {
   CavityGeometry g;
   const auto n = static_cast<Eigen::Index>(boundary.size());
@@ -59,8 +63,63 @@ cavityGeometry(const pcl::PointCloud<PointT>& cloud, const pcl::Indices& boundar
     g.frame.axes.col(1) = -g.frame.axes.col(1); // stay right-handed
     g.frame.axes.col(2) = -g.frame.axes.col(2);
   }
+  if (normal_axis && g.normals > 0 && g.mean_normal.norm() >= 0.5 * double(g.normals)) {
+    const Eigen::Vector3d z = g.mean_normal.normalized();
+    Eigen::Vector3d x = plane.axes.col(0) - plane.axes.col(0).dot(z) * z;
+    if (x.norm() < 1e-6)
+      x = plane.axes.col(1) - plane.axes.col(1).dot(z) * z;
+    x.normalize();
+    g.frame.axes.col(0) = x;
+    g.frame.axes.col(1) = z.cross(x);
+    g.frame.axes.col(2) = z;
+  }
   g.local = g.frame.axes.transpose() * (g.world.colwise() - g.frame.origin);
   return g;
+}
+
+/// True when a patch sample at `p` (unit normal `n`) lies on measured surface rather
+/// than in the hole: closer than `clearance` local spacings to the nearest measured
+/// point, or within two spacings of it with measured points all around it (no gap of
+/// half a turn or more between its 12 nearest in its tangent plane). Samples beside
+/// the rim, with the hole on one side, stay. `gap2` is the squared distance to the
+/// nearest point `nearest`, `spacing2` that point's squared nearest-neighbour distance.
+template <typename PointT>
+bool
+onMeasuredSurface(const pcl::PointCloud<PointT>& cloud,
+                  const pcl::search::Search<PointT>& search,
+                  const Eigen::Vector3d& p,
+                  const Eigen::Vector3d& n,
+                  double gap2,
+                  double spacing2,
+                  const RimMaps* maps,
+                  std::size_t nearest,
+                  double clearance,
+                  pcl::Indices& nn,
+                  std::vector<float>& d2,
+                  Eigen::Matrix2Xd& offsets,
+                  std::vector<double>& angles)
+{
+  double h2 = spacing2;
+  if (maps && nearest < maps->size() && maps->local_spacing[nearest] > 0.0f)
+    h2 = std::max(h2, double(maps->local_spacing[nearest]) * double(maps->local_spacing[nearest]));
+  if (gap2 < clearance * clearance * h2)
+    return true;
+  if (gap2 >= 4.0 * h2)
+    return false;
+  PointT query;
+  query.getVector3fMap() = p.cast<float>();
+  const int found = search.nearestKSearch(query, 12, nn, d2);
+  if (found < 3)
+    return false;
+  const Eigen::Vector3d helper = std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d ex = n.cross(helper).normalized();
+  const Eigen::Vector3d ey = n.cross(ex);
+  offsets.resize(2, found);
+  for (int k = 0; k < found; ++k) {
+    const Eigen::Vector3d d = positionOf(cloud[static_cast<std::size_t>(nn[static_cast<std::size_t>(k)])]) - p;
+    offsets.col(k) = Eigen::Vector2d(d.dot(ex), d.dot(ey));
+  }
+  return largestTangentGap(offsets, angles).angle < 0.5 * EIGEN_PI;
 }
 
 } // namespace detail
@@ -86,7 +145,8 @@ CavityFilling<PointT>::fillCavity(const Cavity& cavity,
     return fill;
   }
 
-  const detail::CavityGeometry g = detail::cavityGeometry(cloud, boundary);
+  const detail::CavityGeometry g =
+      detail::cavityGeometry(cloud, boundary, this->parameters_.method == BoundaryMethod::Robust);
   r.centroid = g.frame.origin;
   const Eigen::Matrix2Xd xy = g.local.topRows<2>();
   const std::vector<int> hull_ids = convexHull2d(xy);
@@ -250,6 +310,8 @@ CavityFilling<PointT>::fillCavity(const Cavity& cavity,
 
   fill.samples.resize(static_cast<std::size_t>(samples.positions.cols()));
   std::vector<unsigned char> clear(fill.samples.size(), 1);
+  Eigen::Matrix2Xd offsets;
+  std::vector<double> angles;
   const double clearance = robust ? this->parameters_.min_sample_clearance : 0.0;
   std::size_t empty = 0;
   const double amd2 = amd * amd;
@@ -274,11 +336,13 @@ CavityFilling<PointT>::fillCavity(const Cavity& cavity,
     // The nearest point's own spacing: in a region sampled more sparsely than the AMD
     // a sample farther than 1 AMD from the scan is no hole, and a sample closer than
     // min_sample_clearance spacings lies on measured surface.
-    const bool spaced = search.nearestKSearch(cloud[static_cast<std::size_t>(nn[0])], 2, nn, d2) >= 2;
+    const std::size_t nearest = static_cast<std::size_t>(nn[0]);
+    const bool spaced = search.nearestKSearch(cloud[nearest], 2, nn, d2) >= 2;
     const double spacing2 = spaced ? double(d2[1]) : 0.0;
     if (gap2 > amd2 && (!spaced || gap2 > spacing2))
       ++empty;
-    if (spaced && gap2 < clearance * clearance * spacing2)
+    if (robust && detail::onMeasuredSurface(cloud, search, p, n, gap2, spacing2, rim_maps_.get(), nearest, clearance,
+                                            nn, d2, offsets, angles))
       clear[static_cast<std::size_t>(k)] = 0;
   }
   const double empty_fraction = double(empty) / double(fill.samples.size());

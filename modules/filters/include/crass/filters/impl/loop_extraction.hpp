@@ -292,14 +292,18 @@ LoopExtraction<PointT>::extract(std::vector<Cavity>& cavities)
     std::nth_element(spacing.begin(), spacing.begin() + static_cast<std::ptrdiff_t>(spacing.size() / 2),
                      spacing.end());
     const double h = spacing[spacing.size() / 2];
-    Eigen::Vector3d mean_normal = loop.normal.rowwise().sum();
+    // The surface's own axis over the loop: the mean of the rim normals. A mouth or a
+    // tube (normals facing each other across the void) has none; a fold has one even
+    // when the rim's best-fit plane is tilted against it.
+    constexpr bool oriented = pcl::traits::has_normal_v<PointT>;
     Eigen::Vector3d z = plane.normal();
-    if (mean_normal.dot(z) < 0.0)
-      z = -z;
+    if (oriented) {
+      const Eigen::Vector3d resultant = loop.normal.rowwise().sum() / double(m);
+      z = resultant.norm() >= 0.5 ? resultant.normalized() : Eigen::Vector3d::Zero();
+    }
     std::size_t aligned = 0;
     const double cos_normal = std::cos(par.max_normal_angle);
     // Without point normals the PCA normals have no orientation to compare.
-    constexpr bool oriented = pcl::traits::has_normal_v<PointT>;
     for (Eigen::Index k = 0; k < m; ++k) {
       const double c = loop.normal.col(k).dot(z);
       if ((oriented ? c : std::abs(c)) >= cos_normal)
@@ -322,7 +326,7 @@ LoopExtraction<PointT>::extract(std::vector<Cavity>& cavities)
     else if (aligned_share < 0.9) {
       cavity.kind = CavityKind::Opening;
       why << 100.0 * (1.0 - aligned_share) << " % of the rim normals are more than "
-          << par.max_normal_angle * 180.0 / EIGEN_PI << " deg off the loop's normal: the surface curls inward";
+          << par.max_normal_angle * 180.0 / EIGEN_PI << " deg off their mean: the surface curls inward";
     }
     else if (2.0 * radius <= par.sampling_gap_diameter * h) {
       cavity.kind = CavityKind::SamplingGap;
