@@ -201,3 +201,44 @@ TEST_CASE("an opening where the surface curls inward is reported, filled only on
   fill.filter(out);
   CHECK(out.size() > cloud->size());
 }
+
+TEST_CASE("a rim broken by stray points inside the hole is still one closed loop", "[loop_extraction]")
+{
+  const std::vector<Hole> holes{{{30.0, 30.0}, 10.0}};
+  auto plane = crass::test::samplePlane(Sampling::Poisson, 60.0, 60.0, holes);
+  // A ragged stretch of rim: six stray points just inside the hole on one side.
+  for (int k = 0; k < 6; ++k) {
+    const double a = 0.25 * k;
+    pcl::PointNormal p;
+    p.x = float(30.0 + 9.0 * std::cos(a));
+    p.y = float(30.0 + 9.0 * std::sin(a));
+    p.z = 0.0f;
+    p.normal_x = p.normal_y = 0.0f;
+    p.normal_z = 1.0f;
+    plane->push_back(p);
+  }
+  int found = 0;
+  for (const auto& loop : loopsOf(plane))
+    if (fillable(loop) && holeOfLoop(*plane, loop, holes) == 0)
+      ++found;
+  CHECK(found == 1);
+}
+
+TEST_CASE("a gap in the sampling is filled only on the surface, inside the gap", "[loop_extraction]")
+{
+  // A small unsampled patch, as a large triangle of a decimated mesh leaves.
+  const std::vector<Hole> gap{{{30.0, 30.0}, 1.8}};
+  const auto plane = crass::test::samplePlane(Sampling::Poisson, 60.0, 60.0, gap);
+  crass::CavityFilling<pcl::PointNormal> fill;
+  fill.setInputCloud(plane);
+  pcl::PointCloud<pcl::PointNormal> out;
+  fill.filter(out);
+  for (std::size_t i = plane->size(); i < out.size(); ++i) {
+    CHECK(std::abs(out[i].z) < 0.05);
+    CHECK(crass::test::rimDistance(out[i], gap) < 1.5); // within about a spacing of the gap
+  }
+  // The outer border of the scan is never filled.
+  for (const auto& r : fill.getReport())
+    if (r.status == crass::CavityStatus::Filled)
+      CHECK((r.kind == crass::CavityKind::Hole || r.kind == crass::CavityKind::SamplingGap));
+}
