@@ -1,6 +1,7 @@
 #pragma once
 
 #include <crass/core/bezier_patch.h>
+#include <crass/core/patch_sampling.h>
 #include <crass/core/length.h>
 #include <crass/filters/amd_estimation.h>
 #include <crass/filters/filter_settings.h>
@@ -20,6 +21,10 @@
 #include <vector>
 
 namespace crass {
+
+namespace detail {
+struct CavityGeometry;
+} // namespace detail
 
 /// Parameters of one cavity's patch (paper Sec. 3.7, Table 6). They can differ per
 /// cavity (`CavityFilling::setPatchOverride`).
@@ -246,8 +251,44 @@ private:
     Eigen::Vector3f colour = Eigen::Vector3f::Zero();
   };
 
+  /// One cavity, in named phases: geometry, gate, surrounding points, fit, sampling
+  /// inside the outline, sifting the samples.
   Fill
   fillCavity(const Cavity& cavity, const pcl::search::Search<PointT>& search, double amd) const;
+
+  /// The gate: false (and the report's status and detail set) when the cavity is not
+  /// filled.
+  bool
+  passesGate(const Cavity& cavity,
+             const PatchParameters& patch,
+             const detail::CavityGeometry& geometry,
+             std::size_t hull_size,
+             double amd,
+             CavityReport& report) const;
+
+  /// The paper's surrounding points (local frame), one per border sample of `domain`.
+  std::vector<Eigen::Vector3d>
+  surroundingPoints(const detail::CavityGeometry& geometry,
+                    const UvDomain& domain,
+                    int count,
+                    const pcl::search::Search<PointT>& search,
+                    double amd) const;
+
+  /// The polygon (local xy) the samples must fall in, and the tolerance around it.
+  Eigen::Matrix2Xd
+  clipOutline(const Cavity& cavity,
+              const detail::CavityGeometry& geometry,
+              const std::vector<int>& hull_ids,
+              double amd,
+              double& tolerance) const;
+
+  /// World samples kept in `kept`; returns the share of samples in a gap of the scan.
+  double
+  siftSamples(const PatchSamples& samples,
+              const detail::CavityGeometry& geometry,
+              const pcl::search::Search<PointT>& search,
+              double amd,
+              std::vector<Sample>& kept) const;
 
   /// Runs the configured selection (unless boundary points were given) and extraction.
   void

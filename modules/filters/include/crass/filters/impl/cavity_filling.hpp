@@ -31,6 +31,8 @@ namespace detail {
 /// boundary centroid, z turned to agree with the mean boundary normal when there is
 /// one. Returned with the projected boundary (2 x n) and the fitting targets (3 x n).
 struct CavityGeometry {
+  /// The finite boundary points, in the order of the columns below.
+  pcl::Indices indices;
   LocalFrame frame;
   Eigen::Matrix3Xd world;
   Eigen::Matrix3Xd local;
@@ -46,6 +48,7 @@ CavityGeometry
 cavityGeometry(const pcl::PointCloud<PointT>& cloud, const pcl::Indices& boundary, bool normal_axis = false)
 {
   CavityGeometry g;
+  g.indices = boundary;
   const auto n = static_cast<Eigen::Index>(boundary.size());
   g.world.resize(3, n);
   for (Eigen::Index k = 0; k < n; ++k) {
@@ -125,106 +128,63 @@ onMeasuredSurface(const pcl::PointCloud<PointT>& cloud,
 } // namespace detail
 
 template <typename PointT>
-typename CavityFilling<PointT>::Fill
-CavityFilling<PointT>::fillCavity(const Cavity& cavity,
-                                  const pcl::search::Search<PointT>& search,
-                                  double amd) const
+bool
+CavityFilling<PointT>::passesGate(const Cavity& cavity,
+                                  const PatchParameters& patch,
+                                  const detail::CavityGeometry& g,
+                                  std::size_t hull_size,
+                                  double amd,
+                                  CavityReport& r) const
 {
-  const auto& cloud = *this->input_;
-  Fill fill;
-  CavityReport& r = fill.report;
-  r.id = cavity.id;
-  r.closed = cavity.closed;
-  r.kind = cavity.kind;
-  r.kind_reason = cavity.reason;
-  const pcl::Indices boundary = finiteIndices(cloud, &cavity.boundary);
-  r.boundary_points = boundary.size();
-  if (boundary.size() < 3) {
-    r.status = CavityStatus::TooFewPoints;
-    r.detail = "fewer than 3 finite boundary points";
-    return fill;
-  }
-
-  const detail::CavityGeometry g =
-      detail::cavityGeometry(cloud, boundary, this->parameters_.method == BoundaryMethod::Robust);
-  r.centroid = g.frame.origin;
-  const Eigen::Matrix2Xd xy = g.local.topRows<2>();
-  const std::vector<int> hull_ids = convexHull2d(xy);
-  for (std::size_t a = 0; a < hull_ids.size(); ++a)
-    for (std::size_t b = a + 1; b < hull_ids.size(); ++b)
-      r.diameter = std::max(r.diameter, (g.world.col(hull_ids[a]) - g.world.col(hull_ids[b])).norm());
-
-  PatchParameters patch = this->parameters_.patch;
-  if (patch_override_)
-    patch_override_(cavity, r.centroid, patch);
-  r.degree_u = patch.degree_u;
-  r.degree_v = patch.degree_v;
-
-  // The gate: only closed, small, height-field rims whose inside is empty are filled.
-  if (patch.skip) {
-    r.status = CavityStatus::Skipped;
-    r.detail = "skipped on request";
-    return fill;
-  }
-  if (!cavity.closed || cavity.kind == CavityKind::OpenFragment) {
-    r.status = CavityStatus::Open;
-    r.detail = cavity.reason.empty() ? "boundary polyline is not closed" : cavity.reason;
-    return fill;
-  }
-  if (cavity.kind == CavityKind::OuterRim) {
-    r.status = CavityStatus::OuterRim;
-    r.detail = cavity.reason;
-    return fill;
-  }
-  if (cavity.kind == CavityKind::Opening && !this->parameters_.fill_openings) {
-    r.status = CavityStatus::Opening;
-    r.detail = cavity.reason + " (set fill_openings to fill it)";
-    return fill;
-  }
+  const auto fail = [&r](CavityStatus status, std::string detail) {
+    r.status = status;
+    r.detail = std::move(detail);
+    return false;
+  };
+  if (patch.skip)
+    return fail(CavityStatus::Skipped, "skipped on request");
+  if (!cavity.closed || cavity.kind == CavityKind::OpenFragment)
+    return fail(CavityStatus::Open, cavity.reason.empty() ? "boundary polyline is not closed" : cavity.reason);
+  if (cavity.kind == CavityKind::OuterRim)
+    return fail(CavityStatus::OuterRim, cavity.reason);
+  if (cavity.kind == CavityKind::Opening && !this->parameters_.fill_openings)
+    return fail(CavityStatus::Opening, cavity.reason + " (set fill_openings to fill it)");
   const double max_diameter = this->parameters_.max_cavity_diameter.resolve(amd);
-  if (r.diameter > max_diameter) {
-    r.status = CavityStatus::TooLarge;
-    r.detail = "diameter " + std::to_string(r.diameter / amd) + " AMD above " +
-               std::to_string(max_diameter / amd) + " AMD";
-    return fill;
-  }
+  if (r.diameter > max_diameter)
+    return fail(CavityStatus::TooLarge, "diameter " + std::to_string(r.diameter / amd) + " AMD above " +
+                                            std::to_string(max_diameter / amd) + " AMD");
   if (g.normals > 0) {
+    const auto& cloud = *this->input_;
     const double cos_max = std::cos(this->parameters_.max_boundary_normal_angle);
     const Eigen::Vector3d z = g.frame.axes.col(2);
     std::size_t aligned = 0;
-    for (pcl::index_t i : boundary) {
+    for (pcl::index_t i : g.indices) {
       const PointT& p = cloud[static_cast<std::size_t>(i)];
       if (hasUsableNormal(p) && normalOf(p).normalized().dot(z) >= cos_max)
         ++aligned;
     }
-    if (double(aligned) < 0.9 * double(g.normals)) {
-      r.status = CavityStatus::NotHeightField;
-      r.detail = std::to_string(g.normals - aligned) + " of " + std::to_string(g.normals) +
-                 " boundary normals beyond the angle limit";
-      return fill;
-    }
+    if (double(aligned) < 0.9 * double(g.normals))
+      return fail(CavityStatus::NotHeightField, std::to_string(g.normals - aligned) + " of " +
+                                                    std::to_string(g.normals) +
+                                                    " boundary normals beyond the angle limit");
   }
-  if (hull_ids.size() < 3) {
-    r.status = CavityStatus::TooFewPoints;
-    r.detail = "boundary is degenerate (collinear in its plane)";
-    return fill;
-  }
+  if (hull_size < 3)
+    return fail(CavityStatus::TooFewPoints, "boundary is degenerate (collinear in its plane)");
+  return true;
+}
 
-  // (u,v) domain: the bounding rectangle of the projected boundary, enlarged.
-  UvDomain domain;
-  {
-    const Eigen::Vector2d lo = xy.rowwise().minCoeff();
-    const Eigen::Vector2d hi = xy.rowwise().maxCoeff();
-    const Eigen::Vector2d centre = 0.5 * (lo + hi);
-    const Eigen::Vector2d half = 0.5 * (hi - lo) * (1.0 + patch.uv_margin);
-    domain.min = centre - half;
-    domain.max = centre + half;
-  }
-
-  // Surrounding points: for each sample of the rectangle border, the cloud point
-  // nearest to it in the cavity frame with the paper's z privilege.
-  const int unknowns = (patch.degree_u + 1) * (patch.degree_v + 1);
-  const Eigen::Matrix2Xd border = rectangleBorderPoints(domain, std::max(8, unknowns));
+template <typename PointT>
+std::vector<Eigen::Vector3d>
+CavityFilling<PointT>::surroundingPoints(const detail::CavityGeometry& g,
+                                         const UvDomain& domain,
+                                         int count,
+                                         const pcl::search::Search<PointT>& search,
+                                         double amd) const
+{
+  // For each sample of the rectangle border, the cloud point nearest to it in the
+  // cavity frame with the paper's z privilege (Sec. 3.7).
+  const auto& cloud = *this->input_;
+  const Eigen::Matrix2Xd border = rectangleBorderPoints(domain, count);
   std::vector<Eigen::Vector3d> surrounding;
   surrounding.reserve(static_cast<std::size_t>(border.cols()));
   pcl::Indices nn;
@@ -251,8 +211,150 @@ CavityFilling<PointT>::fillCavity(const Cavity& cavity,
     if (found)
       surrounding.push_back(best);
   }
+  return surrounding;
+}
 
-  // Weighted least squares over boundary (mu_b) and surrounding (mu_r) points.
+template <typename PointT>
+Eigen::Matrix2Xd
+CavityFilling<PointT>::clipOutline(const Cavity& cavity,
+                                   const detail::CavityGeometry& g,
+                                   const std::vector<int>& hull_ids,
+                                   double amd,
+                                   double& tolerance) const
+{
+  // The ordered outline when there is one (folds and bent blobs are not convex),
+  // else the convex hull of the projected boundary (the paper's clip).
+  const auto& cloud = *this->input_;
+  Eigen::Matrix2Xd outline;
+  tolerance = 0.0;
+  if (this->parameters_.method == BoundaryMethod::Robust && cavity.ordered_outline && cavity.polyline.size() >= 3) {
+    const pcl::Indices ring = finiteIndices(cloud, &cavity.polyline);
+    outline.resize(2, static_cast<Eigen::Index>(ring.size()));
+    for (std::size_t k = 0; k < ring.size(); ++k)
+      outline.col(static_cast<Eigen::Index>(k)) =
+          g.frame.toLocal(positionOf(cloud[static_cast<std::size_t>(ring[k])])).template head<2>();
+    // The walk follows one line of a rim band a few points wide; siftSamples trims
+    // what reaches over the band onto measured surface.
+    tolerance = 2.0 * amd;
+    return outline;
+  }
+  outline.resize(2, static_cast<Eigen::Index>(hull_ids.size()));
+  for (std::size_t k = 0; k < hull_ids.size(); ++k)
+    outline.col(static_cast<Eigen::Index>(k)) = g.local.col(hull_ids[k]).template head<2>();
+  return outline;
+}
+
+template <typename PointT>
+double
+CavityFilling<PointT>::siftSamples(const PatchSamples& samples,
+                                   const detail::CavityGeometry& g,
+                                   const pcl::search::Search<PointT>& search,
+                                   double amd,
+                                   std::vector<Sample>& kept) const
+{
+  // Each sample in world coordinates; it counts as empty when no input point lies
+  // within 1 AMD nor within the nearest point's own spacing (in a region sampled more
+  // sparsely than the AMD a sample farther than 1 AMD from the scan is no hole). The
+  // robust method also drops the samples that lie on measured surface.
+  const auto& cloud = *this->input_;
+  const bool robust = this->parameters_.method == BoundaryMethod::Robust;
+  const double clearance = robust ? this->parameters_.min_sample_clearance : 0.0;
+  const double amd2 = amd * amd;
+  const Eigen::Vector3d z = g.frame.axes.col(2);
+  pcl::Indices nn;
+  std::vector<float> d2;
+  Eigen::Matrix2Xd offsets;
+  std::vector<double> angles;
+  std::size_t empty = 0;
+  kept.clear();
+  kept.reserve(static_cast<std::size_t>(samples.positions.cols()));
+  for (Eigen::Index k = 0; k < samples.positions.cols(); ++k) {
+    const Eigen::Vector3d p = g.frame.toWorld(samples.positions.col(k));
+    Eigen::Vector3d n = g.frame.directionToWorld(samples.normals.col(k));
+    if (n.dot(z) < 0.0)
+      n = -n;
+    Sample s;
+    s.position = p.cast<float>();
+    s.normal = n.cast<float>();
+    PointT query;
+    query.getVector3fMap() = s.position;
+    if (search.nearestKSearch(query, 1, nn, d2) < 1) {
+      ++empty;
+      kept.push_back(s);
+      continue;
+    }
+    const double gap2 = double(d2[0]);
+    if (gap2 <= amd2 && clearance <= 0.0) {
+      kept.push_back(s);
+      continue;
+    }
+    const std::size_t nearest = static_cast<std::size_t>(nn[0]);
+    const bool spaced = search.nearestKSearch(cloud[nearest], 2, nn, d2) >= 2;
+    const double spacing2 = spaced ? double(d2[1]) : 0.0;
+    if (gap2 > amd2 && (!spaced || gap2 > spacing2))
+      ++empty;
+    if (!robust || !detail::onMeasuredSurface(cloud, search, p, n, gap2, spacing2, rim_maps_.get(), nearest,
+                                              clearance, nn, d2, offsets, angles))
+      kept.push_back(s);
+  }
+  return samples.positions.cols() ? double(empty) / double(samples.positions.cols()) : 0.0;
+}
+
+template <typename PointT>
+typename CavityFilling<PointT>::Fill
+CavityFilling<PointT>::fillCavity(const Cavity& cavity,
+                                  const pcl::search::Search<PointT>& search,
+                                  double amd) const
+{
+  const auto& cloud = *this->input_;
+  Fill fill;
+  CavityReport& r = fill.report;
+  r.id = cavity.id;
+  r.closed = cavity.closed;
+  r.kind = cavity.kind;
+  r.kind_reason = cavity.reason;
+  const pcl::Indices boundary = finiteIndices(cloud, &cavity.boundary);
+  r.boundary_points = boundary.size();
+  if (boundary.size() < 3) {
+    r.status = CavityStatus::TooFewPoints;
+    r.detail = "fewer than 3 finite boundary points";
+    return fill;
+  }
+
+  // 1. Frame, outline and size of the cavity; per-cavity parameters.
+  const detail::CavityGeometry g =
+      detail::cavityGeometry(cloud, boundary, this->parameters_.method == BoundaryMethod::Robust);
+  r.centroid = g.frame.origin;
+  const Eigen::Matrix2Xd xy = g.local.topRows<2>();
+  const std::vector<int> hull_ids = convexHull2d(xy);
+  for (std::size_t a = 0; a < hull_ids.size(); ++a)
+    for (std::size_t b = a + 1; b < hull_ids.size(); ++b)
+      r.diameter = std::max(r.diameter, (g.world.col(hull_ids[a]) - g.world.col(hull_ids[b])).norm());
+  PatchParameters patch = this->parameters_.patch;
+  if (patch_override_)
+    patch_override_(cavity, r.centroid, patch);
+  r.degree_u = patch.degree_u;
+  r.degree_v = patch.degree_v;
+
+  // 2. The gate: only closed, small, height-field holes are filled.
+  if (!passesGate(cavity, patch, g, hull_ids.size(), amd, r))
+    return fill;
+
+  // 3. The (u,v) domain (bounding rectangle of the projected boundary, enlarged) and
+  // the surrounding points on its border.
+  UvDomain domain;
+  {
+    const Eigen::Vector2d lo = xy.rowwise().minCoeff();
+    const Eigen::Vector2d hi = xy.rowwise().maxCoeff();
+    const Eigen::Vector2d centre = 0.5 * (lo + hi);
+    const Eigen::Vector2d half = 0.5 * (hi - lo) * (1.0 + patch.uv_margin);
+    domain.min = centre - half;
+    domain.max = centre + half;
+  }
+  const int unknowns = (patch.degree_u + 1) * (patch.degree_v + 1);
+  const std::vector<Eigen::Vector3d> surrounding = surroundingPoints(g, domain, std::max(8, unknowns), search, amd);
+
+  // 4. Weighted least squares over boundary (mu_b) and surrounding (mu_r) points.
   const Eigen::Index nb = g.local.cols();
   const Eigen::Index ns = static_cast<Eigen::Index>(surrounding.size());
   Eigen::Matrix3Xd targets(3, nb + ns);
@@ -271,8 +373,7 @@ CavityFilling<PointT>::fillCavity(const Cavity& cavity,
                " control points";
     return fill;
   }
-  const PatchFitResult fit =
-      fitBezierPatch(patch.degree_u, patch.degree_v, uv, targets, weights, g.frame);
+  const PatchFitResult fit = fitBezierPatch(patch.degree_u, patch.degree_v, uv, targets, weights, g.frame);
   if (!fit.ok) {
     r.status = CavityStatus::FitFailed;
     r.detail = fit.error;
@@ -280,85 +381,25 @@ CavityFilling<PointT>::fillCavity(const Cavity& cavity,
   }
   r.rms_residual_amd = fit.rms_residual / amd;
 
-  // Sample inside the ordered outline when there is one (folds and bent blobs are
-  // not convex), else inside the convex hull of the projected boundary.
-  const bool robust = this->parameters_.method == BoundaryMethod::Robust;
-  Eigen::Matrix2Xd outline;
-  double outline_tolerance = 0.0;
-  if (robust && cavity.ordered_outline && cavity.polyline.size() >= 3) {
-    const pcl::Indices ring = finiteIndices(cloud, &cavity.polyline);
-    outline.resize(2, static_cast<Eigen::Index>(ring.size()));
-    for (std::size_t k = 0; k < ring.size(); ++k)
-      outline.col(static_cast<Eigen::Index>(k)) =
-          g.frame.toLocal(positionOf(cloud[static_cast<std::size_t>(ring[k])])).template head<2>();
-    // The walk follows one line of a rim band a few points wide; the clearance test
-    // below trims what reaches over the band onto measured surface.
-    outline_tolerance = 2.0 * amd;
-  }
-  else {
-    outline.resize(2, static_cast<Eigen::Index>(hull_ids.size()));
-    for (std::size_t k = 0; k < hull_ids.size(); ++k)
-      outline.col(static_cast<Eigen::Index>(k)) = xy.col(hull_ids[k]);
-  }
-  const PatchSamples samples = samplePatchInPolygon(fit.patch, domain, outline,
-                                                    patch.sampling_step.resolve(amd), outline_tolerance);
+  // 5. Sample the patch inside the outline.
+  double tolerance = 0.0;
+  const Eigen::Matrix2Xd outline = clipOutline(cavity, g, hull_ids, amd, tolerance);
+  const PatchSamples samples =
+      samplePatchInPolygon(fit.patch, domain, outline, patch.sampling_step.resolve(amd), tolerance);
   if (samples.positions.cols() == 0) {
     r.status = CavityStatus::NoSamples;
     r.detail = "no patch sample inside the cavity outline";
     return fill;
   }
 
-  fill.samples.resize(static_cast<std::size_t>(samples.positions.cols()));
-  std::vector<unsigned char> clear(fill.samples.size(), 1);
-  Eigen::Matrix2Xd offsets;
-  std::vector<double> angles;
-  const double clearance = robust ? this->parameters_.min_sample_clearance : 0.0;
-  std::size_t empty = 0;
-  const double amd2 = amd * amd;
-  const Eigen::Vector3d z = g.frame.axes.col(2);
-  for (Eigen::Index k = 0; k < samples.positions.cols(); ++k) {
-    const Eigen::Vector3d p = g.frame.toWorld(samples.positions.col(k));
-    Eigen::Vector3d n = g.frame.directionToWorld(samples.normals.col(k));
-    if (n.dot(z) < 0.0)
-      n = -n;
-    Sample& s = fill.samples[static_cast<std::size_t>(k)];
-    s.position = p.cast<float>();
-    s.normal = n.cast<float>();
-    PointT query;
-    query.getVector3fMap() = s.position;
-    if (search.nearestKSearch(query, 1, nn, d2) < 1) {
-      ++empty;
-      continue;
-    }
-    const double gap2 = double(d2[0]);
-    if (gap2 <= amd2 && clearance <= 0.0)
-      continue;
-    // The nearest point's own spacing: in a region sampled more sparsely than the AMD
-    // a sample farther than 1 AMD from the scan is no hole, and a sample closer than
-    // min_sample_clearance spacings lies on measured surface.
-    const std::size_t nearest = static_cast<std::size_t>(nn[0]);
-    const bool spaced = search.nearestKSearch(cloud[nearest], 2, nn, d2) >= 2;
-    const double spacing2 = spaced ? double(d2[1]) : 0.0;
-    if (gap2 > amd2 && (!spaced || gap2 > spacing2))
-      ++empty;
-    if (robust && detail::onMeasuredSurface(cloud, search, p, n, gap2, spacing2, rim_maps_.get(), nearest, clearance,
-                                            nn, d2, offsets, angles))
-      clear[static_cast<std::size_t>(k)] = 0;
-  }
-  const double empty_fraction = double(empty) / double(fill.samples.size());
+  // 6. The emptiness gate, and the samples that lie in the hole.
+  const double empty_fraction = siftSamples(samples, g, search, amd, fill.samples);
   if (empty_fraction < this->parameters_.min_empty_fraction) {
     fill.samples.clear();
     r.status = CavityStatus::Covered;
-    r.detail = "only " + std::to_string(100.0 * empty_fraction) +
-               " % of the outline is unsampled: not a hole";
+    r.detail = "only " + std::to_string(100.0 * empty_fraction) + " % of the outline is unsampled: not a hole";
     return fill;
   }
-
-  std::size_t kept = 0;
-  for (std::size_t k = 0; k < fill.samples.size(); ++k)
-    if (clear[k])
-      fill.samples[kept++] = fill.samples[k];
-  fill.samples.resize(kept);
   if (fill.samples.empty()) {
     r.status = CavityStatus::NoSamples;
     r.detail = "every patch sample lies on measured surface";
