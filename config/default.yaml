@@ -47,7 +47,8 @@ pipeline:
     max_cavity_diameter: 150 amd       # gate: the rim of a partial scan is wider
     max_boundary_normal_angle: 80 deg  # gate: height field over the cavity plane
     min_empty_fraction: 0.1            # gate: the outline must enclose a hole
-    degree: [2, 2]                     # N, M
+    degree: [2, 2]                     # N, M; auto: per cavity by cross-validation
+    max_degree: 5                      # auto: highest degree tried
     boundary_weight: 1.5               # mu_b
     surrounding_weight: 1.0            # mu_r
     uv_margin: 0.1

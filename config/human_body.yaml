@@ -42,7 +42,9 @@ pipeline:
     max_boundary_normal_angle: 80 deg  # crass gate: the rim must be a height field
     min_empty_fraction: 0.1            # crass gate: the outline must enclose a hole
     degree: [2, 2]                     # N, M (Table 6: 2 or 3; 3 follows muscles better
-                                       # but overshoots more, paper Sec. 5.2.3)
+                                       # but overshoots more, paper Sec. 5.2.3); auto chooses
+                                       # per cavity by cross-validation on the rim
+    max_degree: 5
     boundary_weight: 1.5               # mu_b (Table 6)
     surrounding_weight: 1.0            # mu_r (Table 6)
     uv_margin: 0.1                     # the bounding rectangle enlarged by 10 % (Sec. 3.7)

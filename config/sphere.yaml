@@ -27,6 +27,7 @@ pipeline:
     max_boundary_normal_angle: 80 deg
     min_empty_fraction: 0.1
     degree: [2, 2]                 # Figs. 21-24 use (2,2); (4,4) reproduces a cap better
+    max_degree: 5                  # only used with degree: auto
     boundary_weight: 1.5
     surrounding_weight: 1.0
     uv_margin: 0.1

@@ -60,6 +60,8 @@ struct Options {
   unsigned threads = 2;
   bool smoke = false;
   bool keep = false;
+  /// Print every cut cavity's row (coverage, spill, off-surface) to stderr.
+  bool details = false;
   std::string command;
 };
 
@@ -344,6 +346,11 @@ runCut(const std::string& name,
   row.off_surface = a.overall.off_surface_share;
   row.past_rim = a.overall.past_rim;
   row.new_points = a.points.size();
+  if (options.details)
+    for (const crass::CavityAssessment& c : a.cavities)
+      std::fprintf(stderr, "%s cavity %d %s at (%.4g, %.4g, %.4g): removed %zu new %zu cover %.1f %% spill %.1f %% off %.1f %%\n",
+                   name.c_str(), c.id, c.shape.c_str(), c.frame.origin.x(), c.frame.origin.y(), c.frame.origin.z(),
+                   c.removed, c.new_points, 100.0 * c.coverage, 100.0 * c.spill_share, 100.0 * c.off_surface_share);
 
   std::vector<int> ids;
   for (const ArtificialCavity& c : cut.cavities)
@@ -729,13 +736,15 @@ main(int argc, char** argv)
     if (a == "--help" || a == "-h") {
       std::printf("usage: crass-quality [-o docs/quality.md] [--data DIR] [--crass PATH] [--points N]\n"
                   "                     [--big-points N] [--cavities K] [--big-cavities K]\n"
-                  "                     [--scan-cavities K] [--threads T] [--smoke] [--keep]\n\n"
+                  "                     [--scan-cavities K] [--threads T] [--smoke] [--keep]\n"
+                  "                     [--details]\n\n"
                   "The quality benchmark of issue 9: cuts seeded cavities out of synthetic bodies\n"
                   "(crass synth body, N = 200000 points, one row of 1000000; --big-points 0 drops it)\n"
                   "and every scan of DIR (default ../shared/data or $CRASS_SHARED_DATA), fills them\n"
                   "with crass fill's built-in defaults, assesses, and writes one row per scan to\n"
                   "-o (default docs/quality.md) and stdout; scans with faces or a range grid also\n"
-                  "get a real-holes row. --smoke: one small body only (for the test suite).\n");
+                  "get a real-holes row. --smoke: one small body only (for the test suite).\n"
+                  "--keep: keep the cut files; --details: every cut cavity's row on stderr.\n");
       return 0;
     }
     if (a == "-o")
@@ -760,12 +769,14 @@ main(int argc, char** argv)
       o.smoke = true;
     else if (a == "--keep")
       o.keep = true;
+    else if (a == "--details")
+      o.details = true;
     else {
       std::fprintf(stderr, "crass-quality: unknown argument '%s' (see --help)\n", a.c_str());
       return 2;
     }
     command += " " + a;
-    if (a != "--smoke" && a != "--keep")
+    if (a != "--smoke" && a != "--keep" && a != "--details")
       command += std::string(" ") + argv[i];
   }
   o.command = command;

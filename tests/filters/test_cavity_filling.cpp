@@ -88,6 +88,11 @@ TEST_CASE("a disc cavity on the sphere is filled close to the sphere", "[cavity_
   crass::CavityFilling<pcl::PointNormal> fill;
   fill.setInputCloud(sc.cut);
   pcl::PointCloud<pcl::PointNormal> out22;
+  {
+    auto fixed = fill.getParameters(); // the paper's (2,2), not the per-cavity choice
+    fixed.patch.degree_u = fixed.patch.degree_v = 2;
+    fill.setParameters(fixed);
+  }
   fill.filter(out22);
   const double amd = fill.getResolvedAmd();
   REQUIRE(amd > 0.0);
@@ -131,5 +136,22 @@ TEST_CASE("a disc cavity on the sphere is filled close to the sphere", "[cavity_
   CHECK(s44.mean_error <= 0.05);
   CHECK(s44.worst_normal <= 5.0);
   CHECK(s44.mean_error < s22.mean_error);
+
+  // The per-cavity choice (the default) does at least as well as (2,2) here.
+  parameters.patch.degree_u = parameters.patch.degree_v = 0;
+  fill.setParameters(parameters);
+  pcl::PointCloud<pcl::PointNormal> out_auto;
+  fill.filter(out_auto);
+  const FillScore chosen = score(out_auto, fill.getAddedIndices(), sc.removed, amd);
+  INFO("chosen degree " << fill.getReport().front().degree_u << ": mean error " << chosen.mean_error);
+  CHECK(chosen.coverage >= 0.99);
+  CHECK(chosen.mean_error <= s22.mean_error);
+  for (const auto& row : fill.getReport())
+    if (row.status == crass::CavityStatus::Filled) {
+      CHECK(row.degree_chosen);
+      CHECK(row.degree_u >= 1);
+      CHECK(row.degree_u == row.degree_v);
+      CHECK(row.held_out_residual_amd >= row.rms_residual_amd * 0.5);
+    }
   WARN("sphere: AMD " << amd << "; (2,2) mean " << s22.mean_error << ", (4,4) mean " << s44.mean_error);
 }

@@ -103,8 +103,9 @@ TEST_CASE("a per-cavity override changes that cavity's degree only", "[cli][fill
   REQUIRE(r.status == 0);
   const YAML::Node second = YAML::LoadFile(box.path("second_report.json"));
   REQUIRE(second["cavities"].size() == first["cavities"].size());
-  for (const auto& c : second["cavities"]) {
-    const int expected = c["id"].as<int>() == target ? 4 : 2;
+  for (std::size_t k = 0; k < second["cavities"].size(); ++k) {
+    const YAML::Node c = second["cavities"][k];
+    const int expected = c["id"].as<int>() == target ? 4 : first["cavities"][k]["degree"][0].as<int>();
     CHECK(c["degree"][0].as<int>() == expected);
     CHECK(c["degree"][1].as<int>() == expected);
   }

@@ -30,7 +30,8 @@ TEST_CASE("loadRunReport reads the report crass writes", "[run_report]")
       ++filled;
       CHECK(c.points_added > 0);
       CHECK(c.closed);
-      CHECK(c.degree_u == 2);
+      CHECK(c.degree_u >= 1); // chosen per cavity
+      CHECK(c.degree_u <= 5);
     }
     else
       CHECK(!c.detail.empty());

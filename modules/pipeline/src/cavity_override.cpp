@@ -26,6 +26,8 @@ CavityOverride::apply(PatchParameters& patch, double amd) const
       patch.degree_u = v.degree[0];
       patch.degree_v = v.degree[1];
     }
+    else if (key == "max_degree")
+      patch.max_auto_degree = static_cast<int>(v.number);
     else if (key == "boundary_weight")
       patch.boundary_weight = v.number;
     else if (key == "surrounding_weight")

@@ -91,6 +91,8 @@ buildReport(const ReportInput& in)
     degree.push(Json::number(c.degree_v));
     row.set("degree", degree);
     row.set("rms_residual_amd", Json::number(c.rms_residual_amd));
+    if (c.degree_chosen)
+      row.set("held_out_residual_amd", Json::number(c.held_out_residual_amd));
     row.set("points_added", Json::number(double(c.points_added)));
     cavities.push(row);
   }

@@ -26,6 +26,10 @@ StageConfig::resolved(double amd) const
     case KeyType::Integer: out.set(key, Json::number(value.number)); break;
     case KeyType::Boolean: out.set(key, Json::boolean(value.boolean)); break;
     case KeyType::Degree: {
+      if (value.degree[0] == 0) {
+        out.set(key, Json::string("auto"));
+        break;
+      }
       Json d = Json::array();
       d.push(Json::number(value.degree[0]));
       d.push(Json::number(value.degree[1]));

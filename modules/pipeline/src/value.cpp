@@ -126,12 +126,16 @@ parseValue(const YAML::Node& node, const KeySpec& spec, const std::string& where
   }
   case KeyType::Degree: {
     std::vector<YAML::Node> parts;
+    if (node.IsScalar() && node.Scalar() == "auto") { // chosen per cavity: 0
+      v.degree = {{0, 0}};
+      return v;
+    }
     if (node.IsScalar())
       parts = {node, node};
     else if (node.IsSequence() && node.size() == 2)
       parts = {node[0], node[1]};
     else
-      fail(where, spec, "expected a degree N or [N, M], got " + shown);
+      fail(where, spec, "expected a degree N, [N, M] or auto, got " + shown);
     for (int k = 0; k < 2; ++k) {
       double x = 0.0;
       if (!parts[static_cast<std::size_t>(k)].IsScalar() ||
@@ -186,7 +190,10 @@ describeValue(const Value& value, double amd)
     out << (value.boolean ? "true" : "false");
     break;
   case KeyType::Degree:
-    out << "[" << value.degree[0] << ", " << value.degree[1] << "]";
+    if (value.degree[0] == 0)
+      out << "auto";
+    else
+      out << "[" << value.degree[0] << ", " << value.degree[1] << "]";
     break;
   case KeyType::Text:
     out << value.text;

@@ -3,13 +3,16 @@
 #include <crass/filters/cavity_extraction.h>
 #include <crass/filters/cavity_filling.h>
 #include <crass/pipeline/cavity_override.h>
+#include <crass/pipeline/errors.h>
 
 namespace crass::stages {
 
 std::vector<KeySpec>
 patchKeys()
 {
-  return {{"degree", KeyType::Degree, "[2, 2]", "N, M: Bezier degrees, 1-6 (paper: 2 or 3)"},
+  return {{"degree", KeyType::Degree, "[2, 2]",
+           "N, M: Bezier degrees, 1-6 (paper: 2 or 3), or auto: chosen per cavity by cross-validation on the rim"},
+          {"max_degree", KeyType::Integer, "5", "auto: the highest degree tried (1-6)"},
           {"boundary_weight", KeyType::Number, "1.5", "mu_b: weight of the boundary points"},
           {"surrounding_weight", KeyType::Number, "1.0", "mu_r: weight of the surrounding points"},
           {"uv_margin", KeyType::Number, "0.1", "enlargement of the bounding rectangle (paper: 10 %)"},
@@ -38,6 +41,10 @@ fillParameters(const StageConfig& c)
   p.extraction.max_closure_gap = c.number("max_closure_gap");
   p.patch.degree_u = c.get("degree").degree[0];
   p.patch.degree_v = c.get("degree").degree[1];
+  p.patch.max_auto_degree = static_cast<int>(count(c, "max_degree", 1));
+  if (p.patch.max_auto_degree > 6)
+    throw ConfigError(c.where() + ": key 'max_degree': expected a whole number from 1 to 6, got " +
+                      std::to_string(p.patch.max_auto_degree));
   p.patch.boundary_weight = c.number("boundary_weight");
   p.patch.surrounding_weight = c.number("surrounding_weight");
   p.patch.uv_margin = c.number("uv_margin");

@@ -77,6 +77,10 @@ struct CavityReport {
   int degree_v = 0;
   /// RMS distance of the fitting points (boundary and surrounding) to the patch, in AMD.
   double rms_residual_amd = 0.0;
+  /// True when the degree was chosen per cavity (cross-validation); then the RMS
+  /// distance of held-out fitting points to the patch fitted without them, in AMD.
+  bool degree_chosen = false;
+  double held_out_residual_amd = 0.0;
   std::size_t points_added = 0;
   CavityStatus status = CavityStatus::Filled;
   /// Human-readable reason for a skipped cavity (empty when filled).

@@ -29,10 +29,15 @@ struct CavityGeometry;
 /// Parameters of one cavity's patch (paper Sec. 3.7, Table 6). They can differ per
 /// cavity (`CavityFilling::setPatchOverride`).
 struct PatchParameters {
-  /// N: Bezier degree in u, 1-6. Default 2 (paper: 2 or 3).
+  /// N: Bezier degree in u, 1-6 (default 2; paper: 2 or 3, set by the user per
+  /// cavity), or 0: chosen per cavity, N = M, by cross-validation on the rim (see
+  /// `chooseDegreeByCrossValidation`; not yet the default: without a smoothness term
+  /// it overfits noisy rims, docs/quality.md).
   int degree_u = 2;
-  /// M: Bezier degree in v, 1-6. Default 2 (paper: 2 or 3).
+  /// M: Bezier degree in v, 1-6 (default 2), or 0 with degree_u = 0.
   int degree_v = 2;
+  /// The highest degree the per-cavity choice tries (1-6). Default 5.
+  int max_auto_degree = 5;
   /// mu_b: weight of the boundary points in the fit. Default 1.5.
   double boundary_weight = 1.5;
   /// mu_r: weight of the surrounding points in the fit. Default 1.0.

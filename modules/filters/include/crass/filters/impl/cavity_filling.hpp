@@ -1,6 +1,8 @@
 #pragma once
 
+#include <crass/core/bernstein.h>
 #include <crass/core/convex_hull.h>
+#include <crass/core/degree_selection.h>
 #include <crass/core/patch_fit.h>
 #include <crass/core/patch_sampling.h>
 #include <crass/core/plane_fit.h>
@@ -351,8 +353,11 @@ CavityFilling<PointT>::fillCavity(const Cavity& cavity,
     domain.min = centre - half;
     domain.max = centre + half;
   }
-  const int unknowns = (patch.degree_u + 1) * (patch.degree_v + 1);
-  const std::vector<Eigen::Vector3d> surrounding = surroundingPoints(g, domain, std::max(8, unknowns), search, amd);
+  const bool choose = patch.degree_u <= 0 || patch.degree_v <= 0;
+  const int max_degree = std::clamp(patch.max_auto_degree, 1, kMaxBezierDegree);
+  const int border_degree = choose ? max_degree : std::max(patch.degree_u, patch.degree_v);
+  const std::vector<Eigen::Vector3d> surrounding =
+      surroundingPoints(g, domain, std::max(8, (border_degree + 1) * (border_degree + 1)), search, amd);
 
   // 4. Weighted least squares over boundary (mu_b) and surrounding (mu_r) points.
   const Eigen::Index nb = g.local.cols();
@@ -367,6 +372,21 @@ CavityFilling<PointT>::fillCavity(const Cavity& cavity,
   Eigen::Matrix2Xd uv(2, nb + ns);
   for (Eigen::Index k = 0; k < nb + ns; ++k)
     uv.col(k) = domain.toUv(targets.col(k).head<2>());
+  if (choose) {
+    // Four folds of three 30-degree sectors each, spread round the centre: a held-out
+    // sector is predicted between its neighbours. (Whole quarters held out made every
+    // degree above 1 extrapolate, and degree 1 won everywhere.)
+    std::vector<int> fold(static_cast<std::size_t>(nb + ns));
+    for (Eigen::Index k = 0; k < nb + ns; ++k) {
+      const double a = std::atan2(targets(1, k), targets(0, k)) + EIGEN_PI; // [0, 2 pi]
+      fold[static_cast<std::size_t>(k)] = std::min(11, static_cast<int>(a / (EIGEN_PI / 6.0))) % 4;
+    }
+    const DegreeChoice chosen = chooseDegreeByCrossValidation(uv, targets, weights, fold, 4, 1, max_degree);
+    r.degree_chosen = true;
+    r.degree_u = r.degree_v = patch.degree_u = patch.degree_v = chosen.degree > 0 ? chosen.degree : 1;
+    r.held_out_residual_amd = chosen.held_out_rms / amd;
+  }
+  const int unknowns = (patch.degree_u + 1) * (patch.degree_v + 1);
   if (nb + ns < unknowns) {
     r.status = CavityStatus::TooFewPoints;
     r.detail = std::to_string(nb + ns) + " fitting points for " + std::to_string(unknowns) +
