@@ -257,3 +257,22 @@ TEST_CASE("crass assess --mesh rejects bad input with one line naming the file",
   CHECK(box.crass("assess --mesh plane.ply --cut plane.ply --filled plane.ply").status == 2);
   CHECK(box.crass("assess --mesh plane.ply").status == 2);
 }
+
+TEST_CASE("crass cut --link follows scan lines that the default link breaks", "[cli][assess]")
+{
+  Sandbox box;
+  REQUIRE(box.crass("synth body -o lines.ply --points 40000 --sampling scanlines --quiet").status == 0);
+  const std::string cut = "cut lines.ply -o cut.ply --truth truth.ply --cavities c.json --at 0,-120,300:8amd";
+  REQUIRE(box.crass(cut + " --quiet").status == 0);
+  const std::size_t by_default = YAML::LoadFile(box.path("c.json"))["cavities"][0]["points"].as<std::size_t>();
+  REQUIRE(box.crass(cut + " --link 3amd --quiet").status == 0);
+  const std::size_t linked = YAML::LoadFile(box.path("c.json"))["cavities"][0]["points"].as<std::size_t>();
+  INFO("default link: " << by_default << " points, --link 3amd: " << linked);
+  // An 8 AMD disc at this sampling holds about pi 8^2 / (2.5 x 1) ~ 80 points.
+  CHECK(linked >= 2 * by_default);
+  CHECK(linked >= 50);
+
+  const auto bad = box.crass(cut + " --link 0");
+  CHECK(bad.status == 2);
+  CHECK(bad.output.find("--link") != std::string::npos);
+}

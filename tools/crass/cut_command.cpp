@@ -58,21 +58,24 @@ parseAt(const pcl::PointCloud<pcl::PointNormal>& cloud, const std::string& spec,
 int
 cutCommand(const std::vector<std::string>& args)
 {
-  const Arguments a(args, {"-o", "--truth", "--cavities", "--at", "--random", "--radius", "--seed", "--shape", "--gap"},
+  const Arguments a(args, {"-o", "--truth", "--cavities", "--at", "--random", "--radius", "--seed", "--shape", "--gap", "--link"},
                     {"--quiet", "-q", "--help", "-h"});
   if (a.has("--help") || a.has("-h")) {
     std::printf(
         "usage: crass cut IN -o CUT --truth TRUTH.ply --cavities CAVITIES.json\n"
         "                 (--at x,y,z:r[,r2][:disc|ellipse|blob] ... |\n"
         "                  --random K --radius MIN:MAX [--shape disc|ellipse|blob|mixed] [--gap G])\n"
-        "                 [--seed S] [--quiet]\n\n"
+        "                 [--link L] [--seed S] [--quiet]\n\n"
         "Cuts artificial cavities out of a complete scan with normals (paper Sec. 4.1): around\n"
         "each centre, the outline (disc, ellipse of semi-axes r and r2, or an irregular blob\n"
         "of mean radius r) in the tangent plane, removing only the sheet of points connected\n"
         "to the centre and facing its normal, never the far side. Lengths are cloud units, or\n"
         "AMD with the suffix amd (5amd). Random cavities are centred on random points, their\n"
         "outlines at least --gap apart (default 12amd) and never overlapping; --shape mixed\n"
-        "(default) cycles disc, ellipse, blob.\n"
+        "(default) cycles disc, ellipse, blob. --link: points closer than L are neighbours on\n"
+        "the sheet (default 1.5amd). Irregular samplings need more, or the cut removes\n"
+        "fragments only: about 2.5amd for random points or real mesh vertices, more than the\n"
+        "line spacing for scan lines (3amd for lines 2.5 AMD apart).\n"
         "Writes CUT (the scan without the cavities, in input order), TRUTH (the removed points\n"
         "with x y z nx ny nz and the int field cavity = cavity id) and CAVITIES (id, shape,\n"
         "centre, normal, axis, radii, point count).\n");
@@ -144,7 +147,13 @@ cutCommand(const std::vector<std::string>& args)
       std::fprintf(stderr, "crass cut: room for %zu of %zu cavities only\n", cavities.size(), o.count);
   }
 
-  const ArtificialCut cut = cutArtificialCavities(cloud, cavities);
+  CavityCutParameters cut_parameters;
+  if (a.has("--link")) {
+    cut_parameters.link_distance = parseLength(a.value("--link"), amd, "--link");
+    if (!(cut_parameters.link_distance > 0.0))
+      throw UsageError("--link needs a positive length, got '" + a.value("--link") + "'");
+  }
+  const ArtificialCut cut = cutArtificialCavities(cloud, cavities, cut_parameters);
   // The kept points keep everything the input had (colour too).
   pcl::PointCloud<pcl::PointXYZRGBNormal> kept;
   kept.reserve(cut.kept.size());
