@@ -503,12 +503,12 @@ std::string
 meshTable(const std::vector<MeshRow>& rows)
 {
   std::ostringstream s;
-  s << "| scan | faces | loops | holes filled | hole coverage (largest holes) | points added | false-fill points | "
-       "past open rims | fill time |\n"
-       "|---|---|---|---|---|---|---|---|---|\n";
+  s << "| scan | faces | loops | holes filled | hole coverage (largest holes) | points added | on faces (sampling "
+       "gaps) | false-fill points | past open rims | fill time |\n"
+       "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const MeshRow& r : rows) {
     if (!r.ok) {
-      s << "| " << r.scan << " | " << r.faces << " | | | | | | | skipped: " << r.note << " |\n";
+      s << "| " << r.scan << " | " << r.faces << " | | | | | | | | skipped: " << r.note << " |\n";
       continue;
     }
     const crass::MeshAssessment& m = r.m;
@@ -533,7 +533,8 @@ meshTable(const std::vector<MeshRow>& rows)
     std::snprintf(added, sizeof added, "%zu (%.2f %%)", m.new_points, 100.0 * m.added_share);
     std::snprintf(t, sizeof t, "%.1f s", r.fill_seconds);
     s << "| " << r.scan << " | " << r.faces << " | " << loops << " | " << m.holes_filled << " / " << m.holes << " | "
-      << cover << " | " << added << " | " << m.false_fill << " | " << m.past_rim << " | " << t << " |\n";
+      << cover << " | " << added << " | " << m.on_faces << " | " << m.false_fill << " | " << m.past_rim << " | " << t
+      << " |\n";
   }
   return s.str();
 }
@@ -592,9 +593,11 @@ const char* kDefinitions = R"(## Definitions
   half the open edges and spans a quarter of the bounding-box diagonal). A new point
   is in a hole when it projects inside the loop in the loop's PCA plane (1 AMD margin)
   within max(3 AMD, half the loop's diameter) of that plane. Hole coverage: interior
-  samples (0.5 AMD grid in the plane) with such a point within 1 AMD. False-fill
-  points: new points in no hole; past open rims: those of them outside the footprint
-  as above, against the mesh's vertices.
+  samples (0.5 AMD grid in the plane) with such a point within 1 AMD. On faces: new
+  points in no hole but within 1 AMD of a triangle (they fill a gap of the vertex
+  sampling, such as a large triangle of a decimated mesh, on the surface). False-fill
+  points: all the others; past open rims: those of them outside the footprint as
+  above, against the mesh's vertices.
 )";
 
 int

@@ -9,6 +9,7 @@ crass_add_module(core
     src/degree_selection.cpp
     src/convex_hull.cpp
     src/point_in_polygon.cpp
+    src/triangle_distance.cpp
     src/average_minimum_distance.cpp
     src/privileged_nearest.cpp
     src/patch_sampling.cpp

@@ -117,25 +117,29 @@ TEST_CASE("assessMeshFill: a filled hole, false fills on the surface and past th
   CHECK(a.new_points == 0);
 
   // The hole filled at spacing 1 (slightly curved), plus 10 points on the intact
-  // surface and 6 in the plane beyond the outer rim.
+  // surface (0.2 above its faces: on faces), 4 points 3 above it (false fills) and 6
+  // in the plane beyond the outer rim (false fills past the rim).
   for (double y = 14.5; y <= 24.5; y += 1.0)
     for (double x = 14.5; x <= 24.5; x += 1.0)
       filled.push_back(at(x, y, 0.3 * std::sin(0.3 * x)));
   const std::size_t hole_points = filled.size() - m.vertices.size();
   for (int k = 0; k < 10; ++k)
     filled.push_back(at(3.5 + k, 3.5, 0.2));
+  for (int k = 0; k < 4; ++k)
+    filled.push_back(at(5.5 + k, 30.5, 3.0));
   for (int k = 0; k < 6; ++k)
     filled.push_back(at(45.0 + k, 20.0, 0.0));
   a = assessMeshFill(in, p);
-  CHECK(a.new_points == hole_points + 16);
+  CHECK(a.new_points == hole_points + 20);
   CHECK(a.in_holes == hole_points);
+  CHECK(a.on_faces == 10);
   CHECK(a.loops[1].new_points == hole_points);
   CHECK(a.loops[1].filled);
   CHECK(a.holes_filled == 1);
   CHECK(a.loops[1].coverage > 0.95);
-  CHECK(a.false_fill == 16);
+  CHECK(a.false_fill == 10);
   CHECK(a.past_rim == 6);
-  CHECK(a.added_share == Approx(double(hole_points + 16) / double(m.vertices.size())));
+  CHECK(a.added_share == Approx(double(hole_points + 20) / double(m.vertices.size())));
 
   // Half the hole filled: about half covered.
   Cloud half = m.vertices;

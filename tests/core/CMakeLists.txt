@@ -9,6 +9,7 @@ add_executable(test_core
   test_degree_selection.cpp
   test_convex_hull.cpp
   test_point_in_polygon.cpp
+  test_triangle_distance.cpp
   test_average_minimum_distance.cpp
   test_privileged_nearest.cpp
   test_patch_sampling.cpp

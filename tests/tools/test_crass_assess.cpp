@@ -233,7 +233,7 @@ TEST_CASE("crass assess --mesh measures a fill of a mesh's real hole", "[cli][as
   CHECK(f["new_points_from"].as<std::string>() == "cavity labels");
   CHECK(f["coverage"].as<double>() >= 0.0);
   CHECK(f["coverage"].as<double>() <= 1.0);
-  CHECK(f["in_holes"].as<int>() + f["false_fill"].as<int>() == f["new_points"].as<int>());
+  CHECK(f["in_holes"].as<int>() + f["on_faces"].as<int>() + f["false_fill"].as<int>() == f["new_points"].as<int>());
   CHECK(f["past_rim"].as<int>() <= f["false_fill"].as<int>());
 }
 

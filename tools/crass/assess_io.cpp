@@ -294,6 +294,7 @@ meshAssessmentJson(const MeshAssessment& m)
   root.set("holes_filled", Json::number(double(m.holes_filled)));
   root.set("coverage", Json::number(m.coverage));
   root.set("in_holes", Json::number(double(m.in_holes)));
+  root.set("on_faces", Json::number(double(m.on_faces)));
   root.set("false_fill", Json::number(double(m.false_fill)));
   root.set("past_rim", Json::number(double(m.past_rim)));
   Json loops = Json::array();

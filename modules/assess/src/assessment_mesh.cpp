@@ -4,6 +4,7 @@
 #include <crass/assess/assessment_mesh.h>
 #include <crass/core/plane_fit.h>
 #include <crass/core/point_in_polygon.h>
+#include <crass/core/triangle_distance.h>
 #include <crass/filters/amd_estimation.h>
 #include <crass/filters/point_access.h>
 #include <crass/filters/search_factory.h>
@@ -14,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -271,10 +273,41 @@ assessMeshFill(const MeshAssessmentInput& input, const MeshAssessmentParameters&
     m.loops.push_back(l);
   }
 
-  // Each new point: the first hole it lies in, else a false fill (maybe past the rim).
+  // The triangles of each vertex, for distances to the surface.
+  std::vector<std::size_t> first(vertices.size() + 1, 0);
+  for (const MeshTriangle& t : *input.triangles)
+    for (std::uint32_t v : t)
+      ++first[v + 1];
+  for (std::size_t v = 0; v < vertices.size(); ++v)
+    first[v + 1] += first[v];
+  std::vector<std::uint32_t> incident(first.back());
+  {
+    std::vector<std::size_t> next(first.begin(), first.end() - 1);
+    for (std::size_t t = 0; t < input.triangles->size(); ++t)
+      for (std::uint32_t v : (*input.triangles)[t])
+        incident[next[v]++] = static_cast<std::uint32_t>(t);
+  }
+  const auto faceDistance = [&](const Eigen::Vector3d& p, pcl::Indices& nn, std::vector<float>& d2) {
+    pcl::PointNormal q;
+    q.getVector3fMap() = p.cast<float>();
+    double best = std::numeric_limits<double>::infinity();
+    if (search->nearestKSearch(q, 8, nn, d2) <= 0)
+      return best;
+    for (pcl::index_t v : nn)
+      for (std::size_t k = first[std::size_t(v)]; k < first[std::size_t(v) + 1]; ++k) {
+        const MeshTriangle& t = (*input.triangles)[incident[k]];
+        best = std::min(best, pointTriangleDistance(p, positionOf(vertices[t[0]]), positionOf(vertices[t[1]]),
+                                                    positionOf(vertices[t[2]])));
+      }
+    return best;
+  };
+
+  // Each new point: the first hole it lies in, else on a face (a gap of the vertex
+  // sampling filled on the surface), else a false fill (maybe past the rim).
   const double margin = parameters.hole_margin * amd;
+  const double on_face = parameters.face_distance * amd;
   std::vector<int> hole_of(fresh.size(), -1);
-  std::vector<char> past(fresh.size(), 0);
+  std::vector<char> past(fresh.size(), 0), face(fresh.size(), 0);
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 64)
   for (std::ptrdiff_t s = 0; s < static_cast<std::ptrdiff_t>(fresh.size()); ++s) {
     const Eigen::Vector3d& p = fresh[std::size_t(s)];
@@ -292,13 +325,21 @@ assessMeshFill(const MeshAssessmentInput& input, const MeshAssessmentParameters&
       if (pointInPolygon(l.polygon, q, margin))
         hole_of[std::size_t(s)] = static_cast<int>(k);
     }
-    if (hole_of[std::size_t(s)] < 0)
+    if (hole_of[std::size_t(s)] >= 0)
+      continue;
+    thread_local pcl::Indices nn;
+    thread_local std::vector<float> d2;
+    face[std::size_t(s)] = faceDistance(p, nn, d2) <= on_face;
+    if (!face[std::size_t(s)])
       past[std::size_t(s)] = detail::footprintTest(vertices, *search, p, 10, amd, parameters.rim_distance).past_rim;
   }
   for (std::size_t s = 0; s < fresh.size(); ++s) {
     if (hole_of[s] >= 0) {
       ++m.in_holes;
       ++m.loops[std::size_t(hole_of[s])].new_points;
+    }
+    else if (face[s]) {
+      ++m.on_faces;
     }
     else {
       ++m.false_fill;
@@ -374,10 +415,10 @@ formatMeshAssessmentTable(const MeshAssessment& m, std::size_t max_rows)
     out += line;
   }
   std::snprintf(line, sizeof line,
-                "holes %zu, filled %zu, coverage %.1f %%; new points %zu (%.2f %% of %zu): in holes %zu, false fills "
-                "%zu, past the open rim %zu\n",
+                "holes %zu, filled %zu, coverage %.1f %%; new points %zu (%.2f %% of %zu): in holes %zu, on faces "
+                "%zu, false fills %zu, past the open rim %zu\n",
                 m.holes, m.holes_filled, 100.0 * m.coverage, m.new_points, 100.0 * m.added_share, m.mesh_points,
-                m.in_holes, m.false_fill, m.past_rim);
+                m.in_holes, m.on_faces, m.false_fill, m.past_rim);
   out += line;
   return out;
 }

@@ -59,6 +59,9 @@ struct MeshAssessmentParameters {
   /// A new point farther than this from every vertex and not in a hole lies past an
   /// open rim when it is displaced along the tangent plane (as in assessFill).
   double rim_distance = 2.0;
+  /// A new point in no hole but this close to a triangle (AMD) fills a gap of the
+  /// vertex sampling on the surface: counted as `on_faces`, not as a false fill.
+  double face_distance = 1.0;
   /// The outer rim is the longest loop when it holds at least this share of all open
   /// edges and spans at least `outer_rim_extent` of the mesh's bounding-box diagonal;
   /// every other loop is a hole.
@@ -103,10 +106,14 @@ struct MeshAssessment {
   double added_share = 0.0;
   std::vector<LoopAssessment> loops;
   std::size_t holes = 0, holes_filled = 0;
-  /// New points in some hole; all the others are false fills, of which `past_rim`
-  /// lie outside the scan's footprint (farther than rim_distance from every vertex,
-  /// displaced along the surface).
+  /// New points in some hole; `on_faces`: in no hole but within face_distance of a
+  /// triangle (they fill a gap of the vertex sampling, such as a large triangle of a
+  /// decimated mesh, on the surface); all the others are false fills, of which
+  /// `past_rim` lie outside the scan's footprint (farther than rim_distance from every
+  /// vertex, displaced along the surface). in_holes + on_faces + false_fill ==
+  /// new_points.
   std::size_t in_holes = 0;
+  std::size_t on_faces = 0;
   std::size_t false_fill = 0;
   std::size_t past_rim = 0;
   /// Holes' covered samples over their samples.
