@@ -105,3 +105,12 @@ TEST_CASE("crass synth body rejects bad sampling options with one line naming th
     CHECK_FALSE(box.exists("out.ply"));
   }
 }
+
+TEST_CASE("an option whose value is left out is named, not fed the next option", "[cli][synth]")
+{
+  Sandbox box;
+  const auto r = box.crass("synth body -o out.ply --sampling --quiet");
+  CHECK(r.status == 2);
+  CHECK(r.output.find("option --sampling needs a value") != std::string::npos);
+  CHECK(!std::ifstream(box.path("out.ply")).good());
+}

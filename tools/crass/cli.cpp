@@ -23,7 +23,8 @@ Arguments::Arguments(const std::vector<std::string>& args,
       has_inline = true;
     }
     if (in(valued, arg)) {
-      if (!has_inline && k + 1 >= args.size())
+      // A known option where the value should be means the value was left out.
+      if (!has_inline && (k + 1 >= args.size() || in(valued, args[k + 1]) || in(flags, args[k + 1])))
         throw UsageError("option " + arg + " needs a value");
       options_.emplace_back(arg, has_inline ? inline_value : args[++k]);
     }

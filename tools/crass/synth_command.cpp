@@ -140,9 +140,9 @@ synthCommand(const std::vector<std::string>& args)
     const SpacingStatistics& s = spacing;
     std::printf("%s: %s, %zu points, AMD %.4g (before noise), noise %.3g AMD = %.4g, %.1f s\n", output.c_str(),
                 shape.c_str(), cloud.size(), amd, noise, noise * amd, seconds);
-    std::printf("spacing before noise (nearest neighbour, 20000 points): min %.4g  median %.4g  mean %.4g  max %.4g  "
-                "std/mean %.3f\n",
-                s.min, s.median, s.mean, s.max, s.variation);
+    std::printf("spacing before noise (nearest neighbour over a sample of %zu points): min %.4g  median %.4g  mean "
+                "%.4g  max %.4g  std/mean %.3f\n",
+                s.points, s.min, s.median, s.mean, s.max, s.variation);
     if (!sampling_name.empty())
       std::printf("sampling %s\n", sampling_name.c_str());
     for (const auto& [name, p] : landmarks)
