@@ -1,6 +1,8 @@
-// crass-bench: times each stage of the pipeline on a generated sphere scan with disc
-// cavities (median of several runs) next to a PCL baseline, and prints a Markdown
-// table. A benchmark, not a test: nothing here asserts a time.
+// crass-bench: times each stage of the pipeline on a generated sphere or body scan with
+// disc cavities (median of several runs) next to a PCL baseline, and prints a Markdown
+// table: the robust default (selection, loops, fits) and the paper method side by
+// side, optionally on a noisy scan without normals. A benchmark, not a test: nothing
+// here asserts a time.
 
 #include "demo_scene.h"
 
@@ -8,11 +10,16 @@
 #include <crass/filters/boundary_selection.h>
 #include <crass/filters/cavity_extraction.h>
 #include <crass/filters/cavity_filling.h>
+#include <crass/filters/loop_extraction.h>
+#include <crass/filters/normal_estimation.h>
+#include <crass/filters/robust_boundary_selection.h>
 #include <crass/filters/point_access.h>
 #include <crass/filters/search_factory.h>
+#include <crass/assess/synthetic.h>
 #include <crass/io/ply_writer.h>
 #include <crass/pipeline/runner.h>
 
+#include <pcl/common/io.h>
 #include <pcl/features/boundary.h>
 #include <pcl/features/normal_3d_omp.h>
 
@@ -26,6 +33,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -40,6 +48,16 @@ seconds(const std::function<void()>& body)
   const auto t0 = Clock::now();
   body();
   return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+/// User + system CPU time of the whole process so far, all threads.
+double
+cpuSeconds()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const auto s = [](const timeval& t) { return double(t.tv_sec) + 1e-6 * double(t.tv_usec); };
+  return s(usage.ru_utime) + s(usage.ru_stime);
 }
 
 double
@@ -65,10 +83,15 @@ usage(const char* error)
     std::fprintf(stderr, "crass-bench: %s\n", error);
   std::fprintf(error ? stderr : stdout,
                "usage: crass-bench [--points N] [--cavities K] [--runs R] [--threads T] "
-               "[--seed S] [--shape sphere|body] [--no-baseline] [--scaling] [--markdown FILE]\n"
+               "[--seed S] [--shape sphere|body] [--noise SIGMA] [--no-normals] [--no-paper]\n"
+               "       [--no-baseline] [--scaling] [--markdown FILE]\n"
                "Defaults: 1250000 points before cutting (about 1M after), 250 cavities of radius\n"
-               "3-30 AMD, 3 runs, 2 threads. --scaling adds whole `crass fill` runs at 250k-2M points\n"
-               "and 50-1000 cavities; --markdown also writes the tables to FILE.\n");
+               "3-30 AMD, 3 runs, 2 threads. --noise moves every point along its normal by a\n"
+               "Gaussian of SIGMA AMD (as `crass synth --noise`); --no-normals drops the normals, so\n"
+               "the stages start with NormalEstimation and `crass fill` reads a file without them;\n"
+               "--no-paper skips the rows of the paper method (`method: paper`). --scaling adds\n"
+               "whole `crass fill` runs at 250k-2M points and 50-1000 cavities; --markdown also\n"
+               "writes the tables to FILE.\n");
   return error ? 2 : 0;
 }
 
@@ -79,28 +102,110 @@ struct WholeRun {
   crass::ScanSummary last;
 };
 
-WholeRun
-wholeFill(const crass::tools::Scene& scene, unsigned threads, int runs, const std::filesystem::path& dir)
+/// Writes `cut` as the binary PLY `crass fill` reads: with normals, or x y z only (then
+/// `crass fill` estimates and orients them).
+std::string
+writeScan(const pcl::PointCloud<pcl::PointNormal>& cut, const std::filesystem::path& dir, bool normals)
 {
-  const std::string scan = (dir / "bench_scan.ply").string();
-  crass::writePly(scan, *scene.cut);
-  crass::PipelineConfig config = crass::parseConfig(crass::defaultConfigText(), "built-in default");
+  const std::string scan = (dir / (normals ? "bench_scan.ply" : "bench_scan_xyz.ply")).string();
+  if (normals)
+    crass::writePly(scan, cut);
+  else {
+    pcl::PointCloud<pcl::PointXYZ> xyz;
+    pcl::copyPointCloud(cut, xyz);
+    crass::writePly(scan, xyz);
+  }
+  return scan;
+}
+
+/// The built-in configuration with `sets` applied, writing into `dir`.
+crass::PipelineConfig
+benchConfig(const std::filesystem::path& dir, const std::vector<std::string>& sets = {})
+{
+  crass::PipelineConfig config = crass::parseConfig(crass::defaultConfigText(), "built-in default", sets);
   config.outputs.cloud = (dir / "bench_filled.ply").string();
   config.outputs.report = (dir / "bench_report.json").string();
+  return config;
+}
+
+/// One `crass fill` run; exits on failure.
+crass::ScanSummary
+fillOnce(const crass::PipelineConfig& config, const std::string& scan, unsigned threads)
+{
   crass::RunOptions options;
   options.threads = threads;
+  crass::ScanSummary summary = crass::runScan(config, scan, options);
+  if (!summary.ok) {
+    std::fprintf(stderr, "crass-bench: %s\n", summary.error.c_str());
+    std::exit(1);
+  }
+  return summary;
+}
+
+WholeRun
+wholeFill(const pcl::PointCloud<pcl::PointNormal>& cut, unsigned threads, int runs, const std::filesystem::path& dir)
+{
+  const std::string scan = writeScan(cut, dir, true);
+  const crass::PipelineConfig config = benchConfig(dir);
   WholeRun out;
   std::vector<double> t;
-  for (int r = 0; r < runs; ++r) {
-    t.push_back(seconds([&] { out.last = crass::runScan(config, scan, options); }));
-    if (!out.last.ok) {
-      std::fprintf(stderr, "crass-bench: %s\n", out.last.error.c_str());
-      std::exit(1);
-    }
-  }
+  for (int r = 0; r < runs; ++r)
+    t.push_back(seconds([&] { out.last = fillOnce(config, scan, threads); }));
   out.median_s = median(t);
   return out;
 }
+
+/// The settings every stage row shares: the input, the AMD, the thread count, and
+/// the shared search for the stages that take one (extraction searches its own points).
+template <typename Stage>
+Stage&
+setUp(Stage& stage, const pcl::PointCloud<pcl::PointNormal>::ConstPtr& cloud, double amd, unsigned threads,
+      const pcl::search::Search<pcl::PointNormal>::Ptr& search = nullptr)
+{
+  stage.setInputCloud(cloud);
+  if (search)
+    stage.setSearchMethod(search);
+  stage.setAmd(amd);
+  stage.setNumberOfThreads(threads);
+  return stage;
+}
+
+/// What a CavityFilling run found, filled and added.
+struct FillCounts {
+  std::size_t found = 0, filled = 0, added = 0;
+};
+
+/// CavityFilling with `method` on `cloud`: on the given cavities with the shared
+/// search and AMD (the patch fit + sampling rows), or, without them, the whole filter
+/// as a user calls it (its own search, AMD, selection and extraction).
+FillCounts
+runFilling(const pcl::PointCloud<pcl::PointNormal>::ConstPtr& cloud, crass::BoundaryMethod method,
+           unsigned threads, const std::vector<crass::Cavity>* cavities = nullptr,
+           const pcl::search::Search<pcl::PointNormal>::Ptr& search = nullptr, double amd = 0.0)
+{
+  crass::CavityFilling<pcl::PointNormal> fill;
+  auto p = fill.getParameters();
+  p.method = method;
+  fill.setParameters(p);
+  fill.setInputCloud(cloud);
+  if (cavities) {
+    fill.setSearchMethod(search);
+    fill.setAmd(amd);
+    fill.setCavities(*cavities);
+  }
+  fill.setNumberOfThreads(threads);
+  pcl::PointCloud<pcl::PointNormal> out;
+  fill.filter(out);
+  FillCounts counts;
+  counts.found = fill.getReport().size();
+  for (const auto& r : fill.getReport())
+    counts.filled += r.status == crass::CavityStatus::Filled;
+  counts.added = fill.getAddedIndices().size();
+  return counts;
+}
+
+/// The `--set`s of the paper method in both stages that have one.
+const std::vector<std::string> paper_sets = {"boundary_selection.method=paper", "fill.method=paper"};
 
 } // namespace
 
@@ -114,6 +219,9 @@ main(int argc, char** argv)
   unsigned threads = 2;
   bool baseline = true;
   bool scaling = false;
+  bool normals = true;
+  bool paper = true;
+  double noise = 0.0;
   std::string markdown;
   for (int k = 1; k < argc; ++k) {
     const std::string arg = argv[k];
@@ -121,6 +229,14 @@ main(int argc, char** argv)
       return usage(nullptr);
     if (arg == "--no-baseline") {
       baseline = false;
+      continue;
+    }
+    if (arg == "--no-normals") {
+      normals = false;
+      continue;
+    }
+    if (arg == "--no-paper") {
+      paper = false;
       continue;
     }
     if (arg == "--scaling") {
@@ -138,6 +254,12 @@ main(int argc, char** argv)
     if (k + 1 >= argc)
       return usage(("missing value after " + arg).c_str());
     char* end = nullptr;
+    if (arg == "--noise") {
+      noise = std::strtod(argv[++k], &end);
+      if (!end || *end != '\0' || !(noise >= 0.0))
+        return usage("--noise needs a number >= 0 (in AMD)");
+      continue;
+    }
     const unsigned long long n = std::strtoull(argv[++k], &end, 10);
     if (!end || *end != '\0')
       return usage(("not an integer for " + arg).c_str());
@@ -155,64 +277,102 @@ main(int argc, char** argv)
       return usage(("unknown option " + arg).c_str());
   }
 
-  const crass::tools::Scene scene = crass::tools::makeScene(options);
-  const auto cloud = scene.cut;
-  std::fprintf(stderr, "scene: %zu points, %zu cavities cut\n", cloud->size(), scene.cavities.size());
+  crass::tools::Scene scene = crass::tools::makeScene(options);
+  if (noise > 0.0) { // as `crass synth --noise`: sigma in AMD of the cloud, normals exact
+    const pcl::Indices all = crass::finiteIndices(*scene.cut);
+    const double amd = crass::estimateAmd(*scene.cut, all, *crass::makeSearch<pcl::PointNormal>(scene.cut, all));
+    crass::addNormalNoise(*scene.cut, noise * amd, options.seed ^ 0x6e6f697365ULL);
+  }
+  // The input of the stages: the scan, or the scan with its normals unset (NaN),
+  // which NormalEstimation fills in place before the other stages run.
+  const auto cloud = std::make_shared<pcl::PointCloud<pcl::PointNormal>>(*scene.cut);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const auto unsetNormals = [&] {
+    for (auto& p : *cloud) {
+      p.normal_x = p.normal_y = p.normal_z = nan;
+      p.curvature = 0.0f;
+    }
+  };
+  std::fprintf(stderr, "scene: %zu points, %zu cavities cut, noise %.2f AMD, normals %s\n", cloud->size(),
+               scene.cavities.size(), noise, normals ? "from the scene" : "estimated");
   char tmp_pattern[] = "/tmp/crass_bench_XXXXXX";
   const std::filesystem::path dir = ::mkdtemp(tmp_pattern);
 
-  std::map<std::string, std::vector<double>> times;
-  std::size_t found = 0, filled = 0, added = 0;
+  // Wall and CPU (user + system, all threads) seconds of each row, one entry per run.
+  // Every row, the whole `crass fill` runs included, is timed once per run, so a
+  // change of load on a shared machine hits all rows of a run alike.
+  std::map<std::string, std::vector<double>> times, cpu;
+  const auto timed = [&](const std::string& row, const std::function<void()>& body) {
+    const double c0 = cpuSeconds();
+    times[row].push_back(seconds(body));
+    cpu[row].push_back(cpuSeconds() - c0);
+  };
+  const std::string scan = writeScan(*scene.cut, dir, normals);
+  const crass::PipelineConfig robust_config = benchConfig(dir);
+  const crass::PipelineConfig paper_config = benchConfig(dir, paper_sets);
+  crass::ScanSummary whole, whole_paper;
+  FillCounts robust_counts, paper_counts;
+  std::size_t boundary_points = 0, stage_loops = 0, stage_filled = 0, paper_boundary = 0;
+  const std::string normals_row = "3 normals (NormalEstimation: PCA + MST orientation)";
   for (int run = 0; run < runs; ++run) {
-    // The stages one by one, sharing one search structure as CavityFilling does.
+    if (!normals)
+      unsetNormals();
+    // The stages one by one, sharing one search structure as CavityFilling and
+    // `crass fill` do.
     const pcl::Indices finite = crass::finiteIndices(*cloud);
     pcl::search::Search<pcl::PointNormal>::Ptr search;
-    times["1 k-d tree"].push_back(seconds([&] { search = crass::makeSearch<pcl::PointNormal>(cloud, finite); }));
+    timed("1 k-d tree", [&] { search = crass::makeSearch<pcl::PointNormal>(cloud, finite); });
     double amd = 0.0;
-    times["2 AMD"].push_back(seconds([&] { amd = crass::estimateAmd(*cloud, finite, *search); }));
+    timed("2 AMD", [&] { amd = crass::estimateAmd(*cloud, finite, *search); });
+    if (!normals)
+      timed(normals_row, [&] {
+        crass::NormalEstimation<pcl::PointNormal> ne; // the defaults of the normals stage
+        pcl::PointCloud<pcl::PointNormal> with_normals;
+        setUp(ne, cloud, amd, threads, search).filter(with_normals);
+        *cloud = with_normals; // same points, in place: the search stays valid
+      });
     pcl::Indices boundary;
-    times["3 boundary selection"].push_back(seconds([&] {
-      crass::BoundarySelection<pcl::PointNormal> select;
-      select.setInputCloud(cloud);
-      select.setSearchMethod(search);
-      select.setAmd(amd);
-      select.setNumberOfThreads(threads);
-      select.filter(boundary);
-    }));
-    std::vector<crass::Cavity> cavities;
-    times["4 cavity extraction"].push_back(seconds([&] {
-      crass::CavityExtraction<pcl::PointNormal> extraction;
-      extraction.setInputCloud(cloud);
-      extraction.setIndices(std::make_shared<const pcl::Indices>(boundary));
-      extraction.setAmd(amd);
-      extraction.setNumberOfThreads(threads);
-      extraction.extract(cavities);
-    }));
-    times["5 patch fit + sampling"].push_back(seconds([&] {
-      crass::CavityFilling<pcl::PointNormal> fill;
-      fill.setInputCloud(cloud);
-      fill.setSearchMethod(search);
-      fill.setAmd(amd);
-      fill.setCavities(cavities);
-      fill.setNumberOfThreads(threads);
-      pcl::PointCloud<pcl::PointNormal> out;
-      fill.filter(out);
-    }));
-    // The whole filter as a user calls it.
-    times["6 CavityFilling (library, all)"].push_back(seconds([&] {
-      crass::CavityFilling<pcl::PointNormal> fill;
-      fill.setInputCloud(cloud);
-      fill.setNumberOfThreads(threads);
-      pcl::PointCloud<pcl::PointNormal> out;
-      fill.filter(out);
-      found = fill.getReport().size();
-      filled = 0;
-      for (const auto& r : fill.getReport())
-        filled += r.status == crass::CavityStatus::Filled;
-      added = fill.getAddedIndices().size();
-    }));
+    std::shared_ptr<const crass::RimMaps> maps;
+    timed("4 robust boundary selection", [&] {
+      crass::RobustBoundarySelection<pcl::PointNormal> select;
+      setUp(select, cloud, amd, threads, search).filter(boundary);
+      maps = select.getMaps();
+    });
+    boundary_points = boundary.size();
+    std::vector<crass::Cavity> loops;
+    timed("5 loop extraction", [&] {
+      crass::LoopExtraction<pcl::PointNormal> extraction;
+      setUp(extraction, cloud, amd, threads).setIndices(std::make_shared<const pcl::Indices>(boundary));
+      extraction.setRimMaps(maps);
+      extraction.extract(loops);
+    });
+    stage_loops = loops.size();
+    timed("6 patch fit + sampling", [&] {
+      stage_filled = runFilling(cloud, crass::BoundaryMethod::Robust, threads, &loops, search, amd).filled;
+    });
+    // The whole filter as a user calls it (selection and loops inside).
+    timed("7 CavityFilling (library, all)",
+          [&] { robust_counts = runFilling(cloud, crass::BoundaryMethod::Robust, threads); });
+    if (paper) {
+      pcl::Indices paper_points;
+      timed("p3 paper: boundary selection", [&] {
+        crass::BoundarySelection<pcl::PointNormal> select;
+        setUp(select, cloud, amd, threads, search).filter(paper_points);
+      });
+      paper_boundary = paper_points.size();
+      std::vector<crass::Cavity> cavities;
+      timed("p4 paper: cavity extraction", [&] {
+        crass::CavityExtraction<pcl::PointNormal> extraction;
+        setUp(extraction, cloud, amd, threads).setIndices(std::make_shared<const pcl::Indices>(paper_points));
+        extraction.extract(cavities);
+      });
+      timed("p5 paper: patch fit + sampling",
+            [&] { runFilling(cloud, crass::BoundaryMethod::Paper, threads, &cavities, search, amd); });
+      timed("p7 paper: CavityFilling (library, all)",
+            [&] { paper_counts = runFilling(cloud, crass::BoundaryMethod::Paper, threads); });
+    }
     if (baseline)
-      times["8 PCL normals + boundary (baseline)"].push_back(seconds([&] {
+      timed("9 PCL normals + boundary (baseline)", [&] {
         pcl::NormalEstimationOMP<pcl::PointNormal, pcl::Normal> normals(static_cast<int>(threads));
         auto tree = std::make_shared<pcl::search::KdTree<pcl::PointNormal>>();
         normals.setInputCloud(cloud);
@@ -227,36 +387,58 @@ main(int argc, char** argv)
         boundaries.setKSearch(16);
         pcl::PointCloud<pcl::Boundary> b;
         boundaries.compute(b);
-      }));
+      });
+    timed("8 crass fill (load ... save)", [&] { whole = fillOnce(robust_config, scan, threads); });
+    if (paper)
+      timed("p8 paper: crass fill (load ... save)", [&] { whole_paper = fillOnce(paper_config, scan, threads); });
     std::fprintf(stderr, "run %d of %d done\n", run + 1, runs);
   }
-  const WholeRun whole = wholeFill(scene, threads, runs, dir);
-  times["7 crass fill (load ... save)"].push_back(whole.median_s);
   const double peak = peakMemoryMiB(); // before the scaling runs grow the process
 
   std::ostringstream md;
-  char line[256];
-  md << "| stage | median s | min s | max s | points/s |\n|---|---|---|---|---|\n";
+  char line[512];
+  md << "| stage | median s | min s | max s | points/s | median cpu s |\n|---|---|---|---|---|---|\n";
   for (const auto& [stage, v] : times) {
     const double m = median(v);
-    std::snprintf(line, sizeof line, "| %s | %.3f | %.3f | %.3f | %.3g |\n", stage.c_str(), m,
+    std::snprintf(line, sizeof line, "| %s | %.3f | %.3f | %.3f | %.3g | %.3f |\n", stage.c_str(), m,
                   *std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end()),
-                  double(cloud->size()) / m);
+                  double(cloud->size()) / m, median(cpu[stage]));
     md << line;
   }
   std::snprintf(line, sizeof line,
-                "\npoints %zu, cavities cut %zu, found %zu, filled %zu, points added %zu\n", cloud->size(),
-                scene.cavities.size(), found, filled, added);
+                "\npoints %zu, noise %.2f AMD, normals %s, cavities cut %zu;\n"
+                "robust: boundary points %zu, loops %zu (filled %zu of them in row 6), library found %zu, "
+                "filled %zu, points added %zu; crass fill found %zu, filled %zu, added %zu\n",
+                cloud->size(), noise, normals ? "from the scene" : "estimated", scene.cavities.size(),
+                boundary_points, stage_loops, stage_filled, robust_counts.found, robust_counts.filled,
+                robust_counts.added, whole.cavities,
+                whole.filled, whole.added);
   md << line;
-  std::snprintf(line, sizeof line, "threads %u, runs %d (row 7: median of %d), peak memory %.0f MiB\n", threads,
+  if (paper) {
+    std::snprintf(line, sizeof line,
+                  "paper: boundary points %zu, library found %zu, filled %zu, points added %zu; crass fill "
+                  "found %zu, filled %zu, added %zu\n",
+                  paper_boundary, paper_counts.found, paper_counts.filled, paper_counts.added, whole_paper.cavities,
+                  whole_paper.filled, whole_paper.added);
+    md << line;
+  }
+  std::snprintf(line, sizeof line, "threads %u, runs %d (every row: median of %d), peak memory %.0f MiB\n", threads,
                 runs, runs, peak);
   md << line;
   if (baseline) {
-    const double base = median(times["8 PCL normals + boundary (baseline)"]);
+    const double base = median(times["9 PCL normals + boundary (baseline)"]);
     std::snprintf(line, sizeof line,
-                  "ratio CavityFilling / PCL baseline: %.2f; whole crass fill / PCL baseline: %.2f\n",
-                  median(times["6 CavityFilling (library, all)"]) / base, whole.median_s / base);
+                  "ratio to the PCL baseline: CavityFilling %.2f, whole crass fill %.2f",
+                  median(times["7 CavityFilling (library, all)"]) / base,
+                  median(times["8 crass fill (load ... save)"]) / base);
     md << line;
+    if (paper) {
+      std::snprintf(line, sizeof line, "; paper method: CavityFilling %.2f, whole crass fill %.2f",
+                    median(times["p7 paper: CavityFilling (library, all)"]) / base,
+                    median(times["p8 paper: crass fill (load ... save)"]) / base);
+      md << line;
+    }
+    md << "\n";
   }
 
   if (scaling) {
@@ -269,7 +451,7 @@ main(int argc, char** argv)
       if (count > 400) // 1000 cavities of up to 30 AMD do not fit on the surface
         o.max_radius = 12.0;
       const crass::tools::Scene sc = crass::tools::makeScene(o);
-      const WholeRun w = wholeFill(sc, threads, runs, dir);
+      const WholeRun w = wholeFill(*sc.cut, threads, runs, dir);
       std::snprintf(line, sizeof line, "| %zu | %zu | %zu | %.3f | %.3f | %.2f |\n", sc.cut->size(),
                     sc.cavities.size(), w.last.filled, w.median_s, 1e6 * w.median_s / double(sc.cut->size()),
                     w.last.filled ? 1e3 * w.median_s / double(w.last.filled) : 0.0);
