@@ -78,3 +78,22 @@ TEST_CASE("empty circle is bounded by the far side of a hole and unbounded at a 
   CHECK(crass::emptyCircleRadius(offsets.leftCols(3), Eigen::Vector2d(0.0, 1.0), 7.5) == 7.5);
   CHECK(std::isinf(crass::emptyCircleRadius(offsets.leftCols(3), Eigen::Vector2d(0.0, 1.0))));
 }
+
+TEST_CASE("tangent gaps are accurate to 2e-5 rad in every octant", "[tangent_gap]")
+{
+  std::vector<double> scratch;
+  // Two directions at angles a and a + w: the gaps are w and 2 pi - w.
+  for (int k = 0; k < 720; ++k) {
+    const double a = 2.0 * EIGEN_PI * k / 720.0 + 0.0013;
+    for (double w : {0.1, 1.0, 2.5}) {
+      Eigen::Matrix2Xd two(2, 2);
+      two.col(0) = 3.0 * Eigen::Vector2d(std::cos(a), std::sin(a));
+      two.col(1) = 0.5 * Eigen::Vector2d(std::cos(a + w), std::sin(a + w));
+      const crass::TangentGap gap = crass::largestTangentGap(two, scratch);
+      CHECK(std::abs(gap.angle - (2.0 * EIGEN_PI - w)) < 2e-5);
+      // The bisector of the wide gap points away from the pair.
+      const Eigen::Vector2d away(std::cos(a + 0.5 * w + EIGEN_PI), std::sin(a + 0.5 * w + EIGEN_PI));
+      CHECK(gap.bisector.dot(away) > 1.0 - 1e-8);
+    }
+  }
+}

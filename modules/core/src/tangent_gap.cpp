@@ -7,7 +7,28 @@ namespace crass {
 
 namespace {
 constexpr double kTwoPi = 2.0 * EIGEN_PI;
+
+/// Polar angle of (x, y) in [0, 2 pi), not both zero, to within 2e-5 rad: a minimax
+/// polynomial for atan on [0, 1] and octant symmetry. The robust boundary test calls
+/// it 24 times per point, where std::atan2 took an eighth of the whole fill.
+double
+polarAngle(double x, double y)
+{
+  const double ax = std::abs(x), ay = std::abs(y);
+  const bool steep = ay > ax;
+  const double t = steep ? ax / ay : ay / ax;
+  const double t2 = t * t;
+  double a = t * (0.99997726 + t2 * (-0.33262347 + t2 * (0.19354346 + t2 * (-0.11643287 + t2 * (0.05265332 + t2 * -0.01172120)))));
+  if (steep)
+    a = 0.5 * EIGEN_PI - a;
+  if (x < 0.0)
+    a = EIGEN_PI - a;
+  if (y < 0.0)
+    a = kTwoPi - a;
+  return a >= kTwoPi ? a - kTwoPi : a;
 }
+
+} // namespace
 
 TangentGap
 largestTangentGap(const Eigen::Ref<const Eigen::Matrix2Xd>& offsets, std::vector<double>& scratch)
@@ -17,14 +38,8 @@ largestTangentGap(const Eigen::Ref<const Eigen::Matrix2Xd>& offsets, std::vector
   for (Eigen::Index k = 0; k < offsets.cols(); ++k) {
     const double x = offsets(0, k);
     const double y = offsets(1, k);
-    if (x != 0.0 || y != 0.0) {
-      double a = std::atan2(y, x); // (-pi, pi]
-      if (a < 0.0)
-        a += kTwoPi;
-      if (a >= kTwoPi)
-        a -= kTwoPi;
-      scratch.push_back(a);
-    }
+    if (x != 0.0 || y != 0.0)
+      scratch.push_back(polarAngle(x, y));
   }
   if (scratch.empty())
     return gap;

@@ -18,7 +18,8 @@ struct TangentGap {
 };
 
 /// The largest angular gap of the in-plane neighbour offsets (2 x n, apex at the
-/// origin) and its bisector. Zero offsets carry no direction and are ignored.
+/// origin) and its bisector. Zero offsets carry no direction and are ignored. Angles
+/// are accurate to 2e-5 rad (a polynomial, not std::atan2: this runs for every point).
 /// `scratch` is reused between calls to avoid allocations.
 TangentGap
 largestTangentGap(const Eigen::Ref<const Eigen::Matrix2Xd>& offsets, std::vector<double>& scratch);
