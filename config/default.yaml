@@ -38,6 +38,7 @@ pipeline:
     sampling_gap_diameter: 4    # in h: smaller holes are reported as sampling gaps
     fill_openings: false        # openings (mouths) are reported, not filled
     min_sample_clearance: 0.3   # in spacings; samples surrounded by measured points are dropped too
+    max_fit_residual: 1.5 amd   # patches that miss their rim by more are not filled
     # the paper's polyline growth (method: paper):
     max_extension_distance: 10 amd     # d_maxExtnd
     forbidden_direction_angle: 0.048 pi  # phi_forbidDir

@@ -177,11 +177,14 @@ TEST_CASE("end to end on a real scan: nefertiti_lowres", "[cli][e2e][shared_data
 // 0.393 / 0.587 / 0 / 104 / 3.
 // Uncut: 683 points (1.4 %), all false fill, 108 past the open rim at the neck. Misses
 // the targets (cavities not filled, off-surface, points past the open rim); bounds:
-// what it does now, with a margin.
+// what it does now, with a margin. Since the max_fit_residual gate (1.5 AMD), seed 1
+// fills 2 of 5: cavity 1's patch (RMS 1.5-3 AMD) covered 35 % of it and took the
+// off-surface share near the cut from 0.032 to 0.137, so it is refused now: coverage
+// 0.40, off-surface 0.032 (measured), hence the bounds 0.38 and 2 (was 0.42 and 3).
 TEST_CASE("end to end on a real scan: flame_head_scan", "[cli][e2e][shared_data]")
 {
   const MeshBounds mesh{0.02, 140, 850, 0, 0.0};
-  scanTest("flame_head_scan.obj", 1, {0.42, 0.55, 0.15, 140, 3}, &mesh);
+  scanTest("flame_head_scan.obj", 1, {0.38, 0.55, 0.15, 140, 2}, &mesh);
 }
 
 // Normals from the file. Seeds 1-3: 0.009 / 0.188 / 0.42 / 0 / 0 of 2, 0.071 / 0.154 /

@@ -34,6 +34,7 @@ fillParameters(const StageConfig& c)
   p.loops.sampling_gap_diameter = positive(c, "sampling_gap_diameter");
   p.fill_openings = c.boolean("fill_openings");
   p.min_sample_clearance = c.number("min_sample_clearance");
+  p.max_fit_residual = c.length("max_fit_residual");
   p.extraction.max_extension_distance = c.length("max_extension_distance");
   p.extraction.forbidden_direction_angle = c.number("forbidden_direction_angle");
   p.extraction.absorb_distance = c.length("absorb_distance");
@@ -133,6 +134,8 @@ fill()
       {"fill_openings", KeyType::Boolean, "false", "robust: fill openings (the surface curls inward: mouths) too"},
       {"min_sample_clearance", KeyType::Number, "0.3",
        "robust: samples closer than this many spacings to a measured point are dropped (and those surrounded by measured points within 2 spacings)"},
+      {"max_fit_residual", KeyType::Length, "1.5 amd",
+       "robust: cavities whose patch misses its fitting points by a larger RMS are not filled"},
       {"max_extension_distance", KeyType::Length, "10 amd", "paper: d_maxExtnd; reference > 2.95 amd"},
       {"forbidden_direction_angle", KeyType::Angle, "0.048 pi", "paper: phi_forbidDir; reference 0-0.17 pi"},
       {"absorb_distance", KeyType::Length, "2 amd", "paper: boundary strip points this close join the cavity"},

@@ -86,6 +86,11 @@ struct CavityFillingParameters {
   /// measured points all around them, and those closer than this many spacings to a
   /// measured point whatever is around. Default 0.3.
   double min_sample_clearance = 0.3;
+  /// Robust method: a cavity whose patch misses its own fitting points (boundary and
+  /// surrounding) by more than this RMS is not filled (fit_failed): the rim is no
+  /// height field the patch can follow (a cavity over a shoulder, say), and its points
+  /// would leave the surface. Default 1.5 AMD.
+  Length max_fit_residual = Length::amd(1.5);
   /// Cavities whose boundary is wider than this are not filled (the outer rim of a
   /// 2.5D scan is one). Default 150 AMD.
   Length max_cavity_diameter = Length::amd(150.0);

@@ -400,6 +400,15 @@ CavityFilling<PointT>::fillCavity(const Cavity& cavity,
     return fill;
   }
   r.rms_residual_amd = fit.rms_residual / amd;
+  if (this->parameters_.method == BoundaryMethod::Robust) {
+    const double limit = this->parameters_.max_fit_residual.resolve(amd);
+    if (fit.rms_residual > limit) {
+      r.status = CavityStatus::FitFailed;
+      r.detail = "RMS residual " + std::to_string(fit.rms_residual / amd) + " AMD above " +
+                 std::to_string(limit / amd) + " AMD: the patch does not follow the rim";
+      return fill;
+    }
+  }
 
   // 5. Sample the patch inside the outline.
   double tolerance = 0.0;
