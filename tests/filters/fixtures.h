@@ -21,13 +21,12 @@ struct Hole {
   double radius;
 };
 
-/// A hexagonal grid (spacing 1, so AMD 1) of width x height with circular holes.
+/// The points of `cloud` outside every hole (by their x, y).
 inline pcl::PointCloud<pcl::PointNormal>::Ptr
-planeWithHoles(double width, double height, const std::vector<Hole>& holes)
+withoutHoles(const pcl::PointCloud<pcl::PointNormal>& cloud, const std::vector<Hole>& holes)
 {
-  const auto grid = makeHexPlane(width, height, 1.0);
   auto out = std::make_shared<pcl::PointCloud<pcl::PointNormal>>();
-  for (const auto& p : grid) {
+  for (const auto& p : cloud) {
     bool inside = false;
     for (const Hole& h : holes)
       inside = inside || (Eigen::Vector2d(p.x, p.y) - h.centre).norm() < h.radius;
@@ -35,6 +34,13 @@ planeWithHoles(double width, double height, const std::vector<Hole>& holes)
       out->push_back(p);
   }
   return out;
+}
+
+/// A hexagonal grid (spacing 1, so AMD 1) of width x height with circular holes.
+inline pcl::PointCloud<pcl::PointNormal>::Ptr
+planeWithHoles(double width, double height, const std::vector<Hole>& holes)
+{
+  return withoutHoles(makeHexPlane(width, height, 1.0), holes);
 }
 
 /// Distance of a plane point to the nearest hole rim (positive outside the holes).

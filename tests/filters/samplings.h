@@ -98,15 +98,7 @@ samplePlane(Sampling sampling, double width, double height, const std::vector<Ho
         add(x + 0.1 * (rng.uniform() - 0.5), y + 0.2 * (rng.uniform() - 0.5), 0.0);
     break;
   }
-  auto out = std::make_shared<pcl::PointCloud<pcl::PointNormal>>();
-  for (const auto& p : raw) {
-    bool inside = false;
-    for (const Hole& h : holes)
-      inside = inside || (Eigen::Vector2d(p.x, p.y) - h.centre).norm() < h.radius;
-    if (!inside)
-      out->push_back(p);
-  }
-  return out;
+  return withoutHoles(raw, holes);
 }
 
 } // namespace crass::test

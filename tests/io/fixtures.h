@@ -1,5 +1,6 @@
 #pragma once
 
+#include "../support/shared_data.h"
 #include "../support/temp_dir.h"
 
 #include <crass/io/cloud_io.h>
@@ -118,6 +119,7 @@ checkSameCloud(const Cloud& expected, const Cloud& loaded, bool normals, bool co
 }
 
 using TempDir = crass::test::TempDir;
+using crass::test::sharedDataDir;
 
 inline void
 writeBytes(const std::string& path, const std::string& bytes)
@@ -185,22 +187,6 @@ ioErrorOf(Function&& function)
   }
   FAIL("no IoError thrown");
   return {};
-}
-
-/// The folder of real scans, or empty when it is absent.
-inline std::string
-sharedDataDir()
-{
-  std::string dir;
-  if (const char* env = std::getenv("CRASS_SHARED_DATA"))
-    dir = env;
-#ifdef CRASS_SHARED_DATA_DIR
-  if (dir.empty())
-    dir = CRASS_SHARED_DATA_DIR;
-#endif
-  std::error_code ignored;
-  return !dir.empty() && std::filesystem::is_directory(dir, ignored) ? dir
-                                                                     : std::string();
 }
 
 /// A small LZF compressor (greedy, brute-force match search), so that tests can

@@ -9,6 +9,7 @@
 // is added to every `crass fill` (to check that a broken fill fails the bounds).
 
 #include "cli_fixture.h"
+#include "../support/shared_data.h"
 
 #include <crass/assess/artificial_cavities.h>
 
@@ -26,22 +27,6 @@
 #include <vector>
 
 namespace crass::test {
-
-/// The real scans next to the repository (CRASS_SHARED_DATA overrides the compiled
-/// default), or "" when the folder is absent.
-inline std::string
-sharedDataDir()
-{
-  std::string dir;
-  if (const char* env = std::getenv("CRASS_SHARED_DATA"))
-    dir = env;
-#ifdef CRASS_SHARED_DATA_DIR
-  if (dir.empty())
-    dir = CRASS_SHARED_DATA_DIR;
-#endif
-  std::error_code ignored;
-  return !dir.empty() && std::filesystem::is_directory(dir, ignored) ? dir : std::string();
-}
 
 inline bool
 verbose()

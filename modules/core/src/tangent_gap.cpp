@@ -1,5 +1,7 @@
 #include <crass/core/tangent_gap.h>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 
@@ -29,6 +31,16 @@ polarAngle(double x, double y)
 }
 
 } // namespace
+
+Eigen::Matrix<double, 3, 2>
+tangentBasis(const Eigen::Vector3d& normal)
+{
+  const Eigen::Vector3d helper = std::abs(normal.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  Eigen::Matrix<double, 3, 2> basis;
+  basis.col(0) = normal.cross(helper).normalized();
+  basis.col(1) = normal.cross(basis.col(0));
+  return basis;
+}
 
 TangentGap
 largestTangentGap(const Eigen::Ref<const Eigen::Matrix2Xd>& offsets, std::vector<double>& scratch)

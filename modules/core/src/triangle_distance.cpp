@@ -1,24 +1,13 @@
 #include <crass/core/triangle_distance.h>
 
+#include "segment_distance.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
 
 namespace crass {
-
-namespace {
-
-double
-segmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b)
-{
-  const Eigen::Vector3d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
-}
-
-} // namespace
 
 double
 pointTriangleDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
@@ -35,7 +24,7 @@ pointTriangleDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const 
     if (u >= 0.0 && v >= 0.0 && w >= 0.0)
       return std::abs(n.dot(p - a)) / std::sqrt(area2);
   }
-  return std::min({segmentDistance(p, a, b), segmentDistance(p, b, c), segmentDistance(p, c, a)});
+  return std::min({detail::segmentDistance(p, a, b), detail::segmentDistance(p, b, c), detail::segmentDistance(p, c, a)});
 }
 
 } // namespace crass

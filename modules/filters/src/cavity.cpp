@@ -2,6 +2,19 @@
 
 namespace crass {
 
+std::vector<pcl::PointIndices>
+toPointIndices(const std::vector<Cavity>& cavities)
+{
+  std::vector<pcl::PointIndices> out;
+  out.reserve(cavities.size());
+  for (const Cavity& c : cavities) {
+    pcl::PointIndices pi;
+    pi.indices = c.boundary;
+    out.push_back(std::move(pi));
+  }
+  return out;
+}
+
 const char*
 toString(CavityStatus status)
 {

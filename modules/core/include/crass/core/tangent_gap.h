@@ -17,6 +17,11 @@ struct TangentGap {
   Eigen::Vector2d bisector = Eigen::Vector2d::Zero();
 };
 
+/// A right-handed orthonormal basis (columns x, y) of the plane orthogonal to the
+/// unit `normal`, so that x, y, normal is right-handed.
+Eigen::Matrix<double, 3, 2>
+tangentBasis(const Eigen::Vector3d& normal);
+
 /// The largest angular gap of the in-plane neighbour offsets (2 x n, apex at the
 /// origin) and its bisector. Zero offsets carry no direction and are ignored. Angles
 /// are accurate to 2e-5 rad (a polynomial, not std::atan2: this runs for every point).

@@ -1,10 +1,12 @@
 #pragma once
 
+#include <pcl/PointIndices.h>
 #include <pcl/types.h>
 
 #include <Eigen/Core>
 
 #include <string>
+#include <vector>
 
 namespace crass {
 
@@ -41,6 +43,11 @@ struct Cavity {
   /// walk); otherwise the patch is clipped to the convex hull of the boundary.
   bool ordered_outline = false;
 };
+
+/// Each cavity's boundary set as `pcl::PointIndices` (the form PCL's cluster
+/// extractions return), in the same order.
+std::vector<pcl::PointIndices>
+toPointIndices(const std::vector<Cavity>& cavities);
 
 /// What happened to a cavity in `CavityFilling`.
 enum class CavityStatus {

@@ -201,13 +201,7 @@ CavityExtraction<PointT>::extract(std::vector<pcl::PointIndices>& cavities)
 {
   std::vector<Cavity> found;
   extract(found);
-  cavities.clear();
-  cavities.reserve(found.size());
-  for (const Cavity& c : found) {
-    pcl::PointIndices pi;
-    pi.indices = c.boundary;
-    cavities.push_back(std::move(pi));
-  }
+  cavities = toPointIndices(found);
 }
 
 } // namespace crass

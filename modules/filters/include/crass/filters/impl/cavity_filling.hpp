@@ -116,14 +116,11 @@ onMeasuredSurface(const pcl::PointCloud<PointT>& cloud,
   const int found = search.nearestKSearch(query, 12, nn, d2);
   if (found < 3)
     return false;
-  const Eigen::Vector3d helper = std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-  const Eigen::Vector3d ex = n.cross(helper).normalized();
-  const Eigen::Vector3d ey = n.cross(ex);
+  const Eigen::Matrix<double, 3, 2> tangent = tangentBasis(n);
   offsets.resize(2, found);
-  for (int k = 0; k < found; ++k) {
-    const Eigen::Vector3d d = positionOf(cloud[static_cast<std::size_t>(nn[static_cast<std::size_t>(k)])]) - p;
-    offsets.col(k) = Eigen::Vector2d(d.dot(ex), d.dot(ey));
-  }
+  for (int k = 0; k < found; ++k)
+    offsets.col(k) =
+        tangent.transpose() * (positionOf(cloud[static_cast<std::size_t>(nn[static_cast<std::size_t>(k)])]) - p);
   return largestTangentGap(offsets, angles).angle < 0.5 * EIGEN_PI;
 }
 

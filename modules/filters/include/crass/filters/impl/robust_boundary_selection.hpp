@@ -61,9 +61,9 @@ measureRim(const pcl::PointCloud<PointT>& cloud,
   }
   m.normal = n;
   // Any right-handed basis of the tangent plane will do.
-  const Eigen::Vector3d helper = std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-  const Eigen::Vector3d ex = n.cross(helper).normalized();
-  const Eigen::Vector3d ey = n.cross(ex);
+  const Eigen::Matrix<double, 3, 2> tangent = tangentBasis(n);
+  const Eigen::Vector3d ex = tangent.col(0);
+  const Eigen::Vector3d ey = tangent.col(1);
   offsets.resize(2, static_cast<Eigen::Index>(count));
   for (std::size_t k = 0; k < count; ++k) {
     const Eigen::Vector3d d = positionOf(cloud[static_cast<std::size_t>(neighbours[k])]) - p;
