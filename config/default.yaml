@@ -30,6 +30,7 @@ pipeline:
 
   - stage: fill                 # paper Sec. 3.6-3.7, Table 6
     method: robust              # loops as classified components (paper: polyline growth)
+    fit: band                   # height field fitted to the rim band (paper: Sec. 3.7's fit)
     link_radius: 4.0            # in h: boundary points this close join one loop
     max_void_turn: 0.6 pi       # ... when their void directions agree
     min_loop_points: 6
@@ -37,7 +38,7 @@ pipeline:
     max_void_gap: 0.5 pi
     sampling_gap_diameter: 4    # in h: smaller holes are reported as sampling gaps
     fill_openings: false        # openings (mouths) are reported, not filled
-    min_sample_clearance: 0.3   # in spacings; samples surrounded by measured points are dropped too
+    min_sample_clearance: 0.5   # in spacings; samples surrounded by measured points are dropped too
     max_fit_residual: 1.5 amd   # patches that miss their rim by more are not filled
     # the paper's polyline growth (method: paper):
     max_extension_distance: 10 amd     # d_maxExtnd
@@ -48,9 +49,14 @@ pipeline:
     max_cavity_diameter: 150 amd       # gate: the rim of a partial scan is wider
     max_boundary_normal_angle: 80 deg  # gate: height field over the cavity plane
     min_empty_fraction: 0.1            # gate: the outline must enclose a hole
-    degree: [2, 2]                     # N, M; auto: per cavity by cross-validation
-    max_degree: 5                      # auto: highest degree tried
+    degree: auto                       # N, M, e.g. [2, 2]; auto: per cavity by cross-validation
+    max_degree: 6                      # auto: highest degree tried
     boundary_weight: 1.5               # mu_b
+    rim_band: 4 amd                    # band fit: measured points round the rim it is fitted to
+    normal_weight: 1.0                 # band fit: the band's normals, in h^2 (tangent continuity)
+    robust_iterations: 4               # band fit: Huber reweighting rounds (0: plain least squares)
+    sampling_spacing: 1.0              # band fit: sample spacing in local spacings h
+    # the paper's fit (fit: paper):
     surrounding_weight: 1.0            # mu_r
     uv_margin: 0.1
     sampling_step: 1 amd

@@ -31,6 +31,8 @@ pipeline:
 
   - stage: fill
     method: robust                     # loops as classified components
+    fit: band                          # height field fitted to the rim band (bending energy,
+                                       # Huber weights, rim normals, degree by cross-validation)
     link_radius: 4.0                   # in h
     fill_openings: false               # mouths and similar openings are reported only
     max_extension_distance: 10 amd     # d_maxExtnd (Table 6: 10 AMD; reference > 2.95)
@@ -41,14 +43,18 @@ pipeline:
     max_cavity_diameter: 150 amd       # crass gate: 15 cm at 1 mm, larger than any armpit
     max_boundary_normal_angle: 80 deg  # crass gate: the rim must be a height field
     min_empty_fraction: 0.1            # crass gate: the outline must enclose a hole
-    degree: [2, 2]                     # N, M (Table 6: 2 or 3; 3 follows muscles better
-                                       # but overshoots more, paper Sec. 5.2.3); auto chooses
-                                       # per cavity by cross-validation on the rim
-    max_degree: 5
+    degree: auto                       # per cavity by cross-validation on the rim band (Table 6:
+                                       # 2 or 3 set by hand; 3 follows muscles better but
+                                       # overshoots more with the paper's fit, Sec. 5.2.3)
+    max_degree: 6
     boundary_weight: 1.5               # mu_b (Table 6)
-    surrounding_weight: 1.0            # mu_r (Table 6)
-    uv_margin: 0.1                     # the bounding rectangle enlarged by 10 % (Sec. 3.7)
-    sampling_step: 1 amd               # patch samples at the scan's own spacing
+    rim_band: 4 amd                    # the measured band round the rim the patch follows
+    normal_weight: 1.0                 # tangent continuity with the scan at the rim
+    robust_iterations: 4               # noisy rims: Huber reweighting
+    sampling_spacing: 1.0              # patch samples at the rim's own local spacing
+    surrounding_weight: 1.0            # fit: paper only: mu_r (Table 6)
+    uv_margin: 0.1                     # fit: paper only: rectangle enlarged by 10 % (Sec. 3.7)
+    sampling_step: 1 amd               # fit: paper only: sample spacing
 
   # Post-processing (paper Sec. 3.8), as the paper used it for the figures: blend the
   # patches into the scan and even out the density near them. It moves measured

@@ -18,6 +18,7 @@ pipeline:
 
   - stage: fill
     method: paper                  # the paper's polyline growth
+    fit: paper                     # the paper's fit (boundary + surrounding points)
     max_extension_distance: 20     # d_maxExtend = 20 (sphere units, Sec. 4.4)
     forbidden_direction_angle: 0.7 # phi_forbidDir = 0.7 rad (Sec. 4.4)
     absorb_distance: 2 amd

@@ -6,6 +6,7 @@ crass_add_module(core
     src/bernstein.cpp
     src/bezier_patch.cpp
     src/patch_fit.cpp
+    src/height_field_fit.cpp
     src/degree_selection.cpp
     src/convex_hull.cpp
     src/point_in_polygon.cpp

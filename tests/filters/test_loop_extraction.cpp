@@ -199,6 +199,14 @@ TEST_CASE("an opening where the surface curls inward is reported, filled only on
   p.max_boundary_normal_angle = EIGEN_PI; // the height-field gate would still refuse it
   fill.setParameters(p);
   fill.filter(out);
+  // The open end of the tube passes the kind gate now; the band fit refuses it all
+  // the same, since the tube's wall is no height field over the loop's plane.
+  for (const auto& r : fill.getReport())
+    if (r.kind == crass::CavityKind::Opening)
+      CHECK((r.status == crass::CavityStatus::Filled || r.status == crass::CavityStatus::FitFailed));
+  p.fit = crass::FitMethod::Paper; // the paper's fit caps it
+  fill.setParameters(p);
+  fill.filter(out);
   CHECK(out.size() > cloud->size());
 }
 

@@ -9,7 +9,8 @@ TEST_CASE("the built-in default configuration is valid and complete", "[config]"
   const crass::PipelineConfig c = crass::parseConfig(crass::defaultConfigText(), "default");
   REQUIRE(c.stages.size() == 3);
   CHECK(c.stages[2].stage() == "fill");
-  CHECK(c.stages[2].get("degree").degree[0] == 2);
+  CHECK(c.stages[2].get("degree").degree[0] == 0); // auto
+  CHECK(c.stages[2].get("fit").text == "band");
   CHECK(c.stages[1].number("wedge_angle_threshold") == Approx(0.48 * EIGEN_PI));
   CHECK(c.amd.sample_size == 5000);
   CHECK(c.outputs.cloud == "{stem}_filled.ply");

@@ -8,6 +8,12 @@ crass::toString(BoundaryMethod method)
   return method == BoundaryMethod::Paper ? "paper" : "robust";
 }
 
+const char*
+crass::toString(FitMethod method)
+{
+  return method == FitMethod::Paper ? "paper" : "band";
+}
+
 template class crass::CavityFilling<pcl::PointXYZ>;
 template class crass::CavityFilling<pcl::PointNormal>;
 template class crass::CavityFilling<pcl::PointXYZRGBNormal>;

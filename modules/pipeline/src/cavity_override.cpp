@@ -3,6 +3,8 @@
 #include <crass/pipeline/cavity_override.h>
 #include <crass/pipeline/errors.h>
 
+#include <algorithm>
+
 namespace crass {
 
 bool
@@ -36,6 +38,14 @@ CavityOverride::apply(PatchParameters& patch, double amd) const
       patch.uv_margin = v.number;
     else if (key == "sampling_step")
       patch.sampling_step = v.length;
+    else if (key == "rim_band")
+      patch.rim_band = v.length;
+    else if (key == "normal_weight")
+      patch.normal_weight = std::max(0.0, v.number);
+    else if (key == "robust_iterations")
+      patch.robust_iterations = static_cast<int>(std::clamp(v.number, 0.0, 100.0));
+    else if (key == "sampling_spacing" && v.number > 0.0)
+      patch.sampling_spacing = v.number;
     else if (key == "skip")
       patch.skip = v.boolean;
   }

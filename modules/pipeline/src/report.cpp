@@ -2,6 +2,8 @@
 
 #include <crass/filters/cavity.h>
 
+#include <cmath>
+
 namespace crass::detail {
 
 namespace {
@@ -91,8 +93,15 @@ buildReport(const ReportInput& in)
     degree.push(Json::number(c.degree_v));
     row.set("degree", degree);
     row.set("rms_residual_amd", Json::number(c.rms_residual_amd));
-    if (c.degree_chosen)
+    if (c.degree_chosen && std::isfinite(c.held_out_residual_amd))
       row.set("held_out_residual_amd", Json::number(c.held_out_residual_amd));
+    if (c.fit_points > 0) {
+      row.set("smoothing", Json::number(c.smoothing));
+      row.set("fit_points", Json::number(double(c.fit_points)));
+      row.set("downweighted_points", Json::number(double(c.downweighted_points)));
+    }
+    if (std::isfinite(c.rim_normal_jump_deg))
+      row.set("rim_normal_jump_deg", Json::number(c.rim_normal_jump_deg));
     row.set("points_added", Json::number(double(c.points_added)));
     cavities.push(row);
   }

@@ -10,13 +10,31 @@ namespace crass::stages {
 std::vector<KeySpec>
 patchKeys()
 {
-  return {{"degree", KeyType::Degree, "[2, 2]",
+  return {{"degree", KeyType::Degree, "auto",
            "N, M: Bezier degrees, 1-6 (paper: 2 or 3), or auto: chosen per cavity by cross-validation on the rim"},
-          {"max_degree", KeyType::Integer, "5", "auto: the highest degree tried (1-6)"},
+          {"max_degree", KeyType::Integer, "6", "auto: the highest degree tried (1-6)"},
           {"boundary_weight", KeyType::Number, "1.5", "mu_b: weight of the boundary points"},
-          {"surrounding_weight", KeyType::Number, "1.0", "mu_r: weight of the surrounding points"},
-          {"uv_margin", KeyType::Number, "0.1", "enlargement of the bounding rectangle (paper: 10 %)"},
-          {"sampling_step", KeyType::Length, "1 amd", "spacing of the patch samples"}};
+          {"rim_band", KeyType::Length, "4 amd",
+           "band fit: width of the band of measured points round the rim the patch is fitted to (at least 3 h); reference 3-6 amd"},
+          {"normal_weight", KeyType::Number, "1.0",
+           "band fit: weight of the band's normals against its positions, in h^2 (0: positions only); reference 0-4"},
+          {"robust_iterations", KeyType::Integer, "4", "band fit: rounds of Huber reweighting (0: plain least squares)"},
+          {"sampling_spacing", KeyType::Number, "1.0",
+           "band fit: spacing of the patch samples in local spacings h of the rim; reference 0.8-1.2"},
+          {"surrounding_weight", KeyType::Number, "1.0", "paper fit: mu_r, weight of the surrounding points"},
+          {"uv_margin", KeyType::Number, "0.1", "paper fit: enlargement of the bounding rectangle (paper: 10 %)"},
+          {"sampling_step", KeyType::Length, "1 amd", "paper fit: spacing of the patch samples"}};
+}
+
+FitMethod
+fitMethod(const StageConfig& c)
+{
+  const std::string& m = c.get("fit").text;
+  if (m == "band")
+    return FitMethod::Band;
+  if (m == "paper")
+    return FitMethod::Paper;
+  throw ConfigError(c.where() + ": key 'fit': expected band or paper, got '" + m + "'");
 }
 
 namespace {
@@ -26,6 +44,7 @@ fillParameters(const StageConfig& c)
 {
   CavityFillingParameters p;
   p.method = boundaryMethod(c);
+  p.fit = fitMethod(c);
   p.loops.link_radius = positive(c, "link_radius");
   p.loops.max_void_turn = positive(c, "max_void_turn");
   p.loops.min_loop_points = count(c, "min_loop_points", 3);
@@ -50,6 +69,12 @@ fillParameters(const StageConfig& c)
   p.patch.surrounding_weight = c.number("surrounding_weight");
   p.patch.uv_margin = c.number("uv_margin");
   p.patch.sampling_step = c.length("sampling_step");
+  p.patch.rim_band = c.length("rim_band");
+  p.patch.normal_weight = c.number("normal_weight");
+  if (!(p.patch.normal_weight >= 0.0) || p.patch.normal_weight > 1e6)
+    throw ConfigError(c.where() + ": key 'normal_weight': expected a number from 0 to 1e6");
+  p.patch.robust_iterations = static_cast<int>(count(c, "robust_iterations", 0));
+  p.patch.sampling_spacing = positive(c, "sampling_spacing");
   p.max_cavity_diameter = c.length("max_cavity_diameter");
   p.max_boundary_normal_angle = c.number("max_boundary_normal_angle");
   p.loops.max_normal_angle = p.max_boundary_normal_angle;
@@ -124,6 +149,9 @@ fill()
       {"method", KeyType::Text, "robust",
        "robust (loops as classified components) or paper (polyline growth); a preceding "
        "boundary_selection's method wins"},
+      {"fit", KeyType::Text, "band",
+       "band (height field fitted to the rim band: bending energy, Huber weights, normals, degree and smoothing by "
+       "cross-validation) or paper (boundary and surrounding points, Sec. 3.7)"},
       {"link_radius", KeyType::Number, "4.0", "robust: boundary points this many h apart join one loop; reference 3-5"},
       {"max_void_turn", KeyType::Angle, "0.6 pi", "robust: linked points' void directions differ by less"},
       {"min_loop_points", KeyType::Integer, "6", "robust: smaller loops are dropped as noise"},
@@ -132,7 +160,7 @@ fill()
       {"max_void_gap", KeyType::Angle, "0.5 pi", "robust: see max_centroid_gap"},
       {"sampling_gap_diameter", KeyType::Number, "4", "robust: holes at most this many h across are sampling gaps"},
       {"fill_openings", KeyType::Boolean, "false", "robust: fill openings (the surface curls inward: mouths) too"},
-      {"min_sample_clearance", KeyType::Number, "0.3",
+      {"min_sample_clearance", KeyType::Number, "0.5",
        "robust: samples closer than this many spacings to a measured point are dropped (and those surrounded by measured points within 2 spacings)"},
       {"max_fit_residual", KeyType::Length, "1.5 amd",
        "robust: cavities whose patch misses its fitting points by a larger RMS are not filled"},

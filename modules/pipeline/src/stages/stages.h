@@ -28,6 +28,10 @@ fill();
 BoundaryMethod
 boundaryMethod(const StageConfig& config);
 
+/// The fill's `fit` key: band or paper; ConfigError otherwise.
+FitMethod
+fitMethod(const StageConfig& config);
+
 /// A whole-number key of at least `min`; ConfigError otherwise.
 std::size_t
 count(const StageConfig& config, const std::string& key, double min);

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -88,9 +89,18 @@ struct CavityReport {
   /// distance of held-out fitting points to the patch fitted without them, in AMD.
   bool degree_chosen = false;
   double held_out_residual_amd = 0.0;
+  /// Band fit: the smoothing length chosen, in local spacings; the measured points
+  /// the patch was fitted to, and how many of them the robust weights discounted.
+  double smoothing = 0.0;
+  std::size_t fit_points = 0;
+  std::size_t downweighted_points = 0;
+  /// Median angle between the patch's normal and the rim points' normals at the rim,
+  /// degrees (NaN without normals or without a patch).
+  double rim_normal_jump_deg = std::numeric_limits<double>::quiet_NaN();
   std::size_t points_added = 0;
   CavityStatus status = CavityStatus::Filled;
-  /// Human-readable reason for a skipped cavity (empty when filled).
+  /// Human-readable reason for a skipped cavity; for a filled one, a note on the fit
+  /// when it had to fall back (a singular degree), else empty.
   std::string detail;
 };
 

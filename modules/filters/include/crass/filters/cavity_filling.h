@@ -29,27 +29,55 @@ struct CavityGeometry;
 /// Parameters of one cavity's patch (paper Sec. 3.7, Table 6). They can differ per
 /// cavity (`CavityFilling::setPatchOverride`).
 struct PatchParameters {
-  /// N: Bezier degree in u, 1-6 (default 2; paper: 2 or 3, set by the user per
-  /// cavity), or 0: chosen per cavity, N = M, by cross-validation on the rim (see
-  /// `chooseDegreeByCrossValidation`; not yet the default: without a smoothness term
-  /// it overfits noisy rims, docs/quality.md).
-  int degree_u = 2;
-  /// M: Bezier degree in v, 1-6 (default 2), or 0 with degree_u = 0.
-  int degree_v = 2;
-  /// The highest degree the per-cavity choice tries (1-6). Default 5.
-  int max_auto_degree = 5;
+  /// N: Bezier degree in u, 1-6, or 0 (the default): chosen per cavity, N = M, by
+  /// cross-validation on the rim (the band fit chooses among 1..max_auto_degree and
+  /// the smoothing; the paper fit uses `chooseDegreeByCrossValidation`). The paper
+  /// leaves it to the user (2 or 3).
+  int degree_u = 0;
+  /// M: Bezier degree in v, 1-6, or 0 with degree_u = 0.
+  int degree_v = 0;
+  /// The highest degree the per-cavity choice tries (1-6). Default 6.
+  int max_auto_degree = 6;
   /// mu_b: weight of the boundary points in the fit. Default 1.5.
   double boundary_weight = 1.5;
-  /// mu_r: weight of the surrounding points in the fit. Default 1.0.
+  /// mu_r: weight of the surrounding points in the fit (paper fit). Default 1.0.
   double surrounding_weight = 1.0;
   /// Enlargement of the boundary's bounding rectangle that becomes [0,1]^2 in (u,v)
-  /// (fraction of each side). Default 0.1 (the paper's 10 %).
+  /// (fraction of each side; paper fit). Default 0.1 (the paper's 10 %).
   double uv_margin = 0.1;
-  /// Spacing of the patch samples in the cavity plane. Default 1 AMD.
+  /// Paper fit: spacing of the patch samples in the cavity plane. Default 1 AMD.
   Length sampling_step = Length::amd(1.0);
+  /// Band fit: width of the band of measured points round the rim that the patch is
+  /// fitted to (at least 3 local spacings). Default 4 AMD.
+  Length rim_band = Length::amd(4.0);
+  /// Band fit: spacing of the patch samples in local spacings h of the rim, so the
+  /// fill has the density of the scan round it. Default 1.
+  double sampling_spacing = 1.0;
+  /// Band fit: weight of the band points' normals (slopes) against their positions,
+  /// in units of h^2 (0: positions only). Makes the patch meet the rim with the
+  /// scan's normal. Default 1.
+  double normal_weight = 1.0;
+  /// Band fit: rounds of Huber reweighting (0: plain least squares). Default 4.
+  int robust_iterations = 4;
   /// Leave this cavity unfilled (reported as skipped).
   bool skip = false;
 };
+
+/// How a cavity's patch is fitted.
+enum class FitMethod {
+  /// A height-field Bezier patch over the cavity plane fitted to the band of measured
+  /// points round the rim (positions and normals), penalised by bending energy,
+  /// Huber-reweighted, degree and smoothing chosen per cavity by cross-validation
+  /// (`fitHeightField`). The default.
+  Band,
+  /// The paper's fit (Sec. 3.7): boundary points and the surrounding points found on
+  /// the enlarged bounding rectangle with the z privilege, plain least squares.
+  Paper,
+};
+
+/// "band" or "paper".
+const char*
+toString(FitMethod method);
 
 /// How boundary points are found and grouped into cavities.
 enum class BoundaryMethod {
@@ -71,6 +99,7 @@ toString(BoundaryMethod method);
 /// which cavities are filled.
 struct CavityFillingParameters {
   BoundaryMethod method = BoundaryMethod::Robust;
+  FitMethod fit = FitMethod::Band;
   /// The paper method's selection and extraction.
   BoundarySelectionParameters boundary;
   CavityExtractionParameters extraction;
@@ -84,12 +113,13 @@ struct CavityFillingParameters {
   /// Robust method: patch samples on measured surface are dropped, so patches do not
   /// spill over the rim: those within two local spacings of a measured point with
   /// measured points all around them, and those closer than this many spacings to a
-  /// measured point whatever is around. Default 0.3.
-  double min_sample_clearance = 0.3;
-  /// Robust method: a cavity whose patch misses its own fitting points (boundary and
-  /// surrounding) by more than this RMS is not filled (fit_failed): the rim is no
-  /// height field the patch can follow (a cavity over a shoulder, say), and its points
-  /// would leave the surface. Default 1.5 AMD.
+  /// measured point whatever is around. Default 0.5.
+  double min_sample_clearance = 0.5;
+  /// Robust method: a cavity whose patch misses its own fitting points by more than
+  /// this (RMS for the paper fit, the robust scale of the residuals for the band fit)
+  /// is not filled (fit_failed): the rim is no height field the patch can follow (a
+  /// cavity over a shoulder, say), and its points would leave the surface. Default
+  /// 1.5 AMD.
   Length max_fit_residual = Length::amd(1.5);
   /// Cavities whose boundary is wider than this are not filled (the outer rim of a
   /// 2.5D scan is one). Default 150 AMD.
@@ -275,6 +305,35 @@ private:
              std::size_t hull_size,
              double amd,
              CavityReport& report) const;
+
+  /// A fitted patch, its (u,v) domain and the spacing to sample it at.
+  struct FittedPatch {
+    BezierPatch patch;
+    UvDomain domain;
+    double step = 0.0;
+  };
+
+  /// The band fit (`FitMethod::Band`); false (report set) when it fails.
+  bool
+  fitBand(const detail::CavityGeometry& geometry,
+          const PatchParameters& patch,
+          const pcl::search::Search<PointT>& search,
+          double amd,
+          FittedPatch& fitted,
+          CavityReport& report) const;
+
+  /// The paper's fit (`FitMethod::Paper`); false (report set) when it fails.
+  bool
+  fitPaper(const detail::CavityGeometry& geometry,
+           PatchParameters& patch,
+           const pcl::search::Search<PointT>& search,
+           double amd,
+           FittedPatch& fitted,
+           CavityReport& report) const;
+
+  /// Median angle between the patch normal and the rim points' normals, degrees.
+  double
+  rimNormalJump(const detail::CavityGeometry& geometry, const FittedPatch& fitted) const;
 
   /// The paper's surrounding points (local frame), one per border sample of `domain`.
   std::vector<Eigen::Vector3d>

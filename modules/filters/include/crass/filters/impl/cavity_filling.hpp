@@ -3,6 +3,7 @@
 #include <crass/core/bernstein.h>
 #include <crass/core/convex_hull.h>
 #include <crass/core/degree_selection.h>
+#include <crass/core/height_field_fit.h>
 #include <crass/core/patch_fit.h>
 #include <crass/core/patch_sampling.h>
 #include <crass/core/plane_fit.h>
@@ -214,6 +215,258 @@ CavityFilling<PointT>::surroundingPoints(const detail::CavityGeometry& g,
 }
 
 template <typename PointT>
+bool
+CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
+                               const PatchParameters& patch,
+                               const pcl::search::Search<PointT>& search,
+                               double amd,
+                               FittedPatch& fitted,
+                               CavityReport& r) const
+{
+  const auto& cloud = *this->input_;
+  const RimMaps* maps = rim_maps_.get();
+  // The local spacing of the rim: the unit of the smoothing, the robust scale floor
+  // and the sampling.
+  double h = amd;
+  if (maps) {
+    std::vector<double> spacing;
+    for (pcl::index_t i : g.indices)
+      if (static_cast<std::size_t>(i) < maps->size() && maps->local_spacing[static_cast<std::size_t>(i)] > 0.0f)
+        spacing.push_back(maps->local_spacing[static_cast<std::size_t>(i)]);
+    if (!spacing.empty()) {
+      const auto mid = spacing.begin() + static_cast<std::ptrdiff_t>(spacing.size() / 2);
+      std::nth_element(spacing.begin(), mid, spacing.end());
+      h = *mid;
+    }
+  }
+
+  // The band: measured points within rim_band of a boundary point.
+  const double radius = std::max(patch.rim_band.resolve(amd), 3.0 * h);
+  pcl::Indices band;
+  {
+    pcl::Indices nn;
+    std::vector<float> d2;
+    for (pcl::index_t i : g.indices) {
+      search.radiusSearch(cloud[static_cast<std::size_t>(i)], radius, nn, d2);
+      band.insert(band.end(), nn.begin(), nn.end());
+    }
+    std::sort(band.begin(), band.end());
+    band.erase(std::unique(band.begin(), band.end()), band.end());
+  }
+  pcl::Indices rim = g.indices;
+  std::sort(rim.begin(), rim.end());
+
+  // Positions, weights, slopes from the normals (the point's own, else the tangent
+  // plane of the selection), folds of 30-degree sectors round the centre.
+  const Eigen::Matrix3d to_local = g.frame.axes.transpose();
+  const double cos_slope = 0.5; // slopes only where the surface is within 60 degrees of the plane
+  const double cos_steep = std::cos(this->parameters_.max_boundary_normal_angle);
+  HeightFieldData data;
+  std::vector<Eigen::Vector3d> points;
+  std::vector<double> weights, slope_weights;
+  std::vector<Eigen::Vector2d> slopes;
+  for (pcl::index_t i : band) {
+    const PointT& p = cloud[static_cast<std::size_t>(i)];
+    if (!pcl::isFinite(p))
+      continue;
+    Eigen::Vector3d n = Eigen::Vector3d::Zero();
+    bool own = false;
+    if (hasUsableNormal(p)) {
+      n = normalOf(p).normalized();
+      own = true;
+    }
+    else if (maps && static_cast<std::size_t>(i) < maps->size())
+      n = maps->surface_normal[static_cast<std::size_t>(i)].template cast<double>();
+    Eigen::Vector3d nl = to_local * n;
+    if (!own && nl.z() < 0.0)
+      nl = -nl; // a tangent plane's normal has no side
+    // The far side of a thin part (another sheet), or surface too steep for a height
+    // field over the cavity plane (the wall of a tube behind an opening).
+    if (n.squaredNorm() > 0.0 && nl.z() < cos_steep)
+      continue;
+    const bool boundary = std::binary_search(rim.begin(), rim.end(), i);
+    const double w = boundary ? patch.boundary_weight : 1.0;
+    points.push_back(g.frame.toLocal(positionOf(p)));
+    weights.push_back(w);
+    if (patch.normal_weight > 0.0 && nl.z() >= cos_slope) {
+      slopes.emplace_back(-nl.x() / nl.z(), -nl.y() / nl.z());
+      slope_weights.push_back(patch.normal_weight * h * h * w);
+    }
+    else {
+      slopes.emplace_back(0.0, 0.0);
+      slope_weights.push_back(0.0);
+    }
+  }
+  const auto count = static_cast<Eigen::Index>(points.size());
+  r.fit_points = points.size();
+  data.points.resize(3, count);
+  data.weights.resize(count);
+  data.slopes.resize(2, count);
+  data.slope_weights.resize(count);
+  data.fold.resize(points.size());
+  for (Eigen::Index k = 0; k < count; ++k) {
+    const std::size_t ks = static_cast<std::size_t>(k);
+    data.points.col(k) = points[ks];
+    data.weights(k) = weights[ks];
+    data.slopes.col(k) = slopes[ks];
+    data.slope_weights(k) = slope_weights[ks];
+    const double a = std::atan2(points[ks].y(), points[ks].x()) + EIGEN_PI; // [0, 2 pi]
+    data.fold[ks] = std::min(11, static_cast<int>(a / (EIGEN_PI / 6.0))) % 4;
+  }
+  if (count < 3) {
+    r.status = CavityStatus::TooFewPoints;
+    r.detail = std::to_string(count) + " measured points round the rim";
+    return false;
+  }
+  const Eigen::Vector2d lo = data.points.topRows<2>().rowwise().minCoeff();
+  const Eigen::Vector2d hi = data.points.topRows<2>().rowwise().maxCoeff();
+  const Eigen::Vector2d pad = 0.01 * (hi - lo) + Eigen::Vector2d::Constant(1e-3 * h);
+  fitted.domain.min = lo - pad;
+  fitted.domain.max = hi + pad;
+
+  HeightFieldFitOptions options;
+  options.max_degree = std::clamp(patch.max_auto_degree, 1, kMaxBezierDegree);
+  if (patch.degree_u > 0 && patch.degree_v > 0) {
+    options.degree_u = patch.degree_u;
+    options.degree_v = patch.degree_v;
+  }
+  options.spacing = h;
+  options.robust_iterations = std::max(0, patch.robust_iterations);
+  const HeightFieldFit fit = fitHeightField(data, fitted.domain, options, g.frame);
+  if (!fit.ok) {
+    r.status = CavityStatus::FitFailed;
+    r.detail = fit.error;
+    return false;
+  }
+  fitted.patch = fit.patch;
+  fitted.step = patch.sampling_spacing * h;
+  r.degree_u = fit.degree_u;
+  r.degree_v = fit.degree_v;
+  r.degree_chosen = options.degree_u == 0;
+  r.held_out_residual_amd = fit.held_out_rms / amd;
+  r.smoothing = fit.smoothing;
+  r.downweighted_points = fit.downweighted;
+  r.rms_residual_amd = fit.rms_residual / amd;
+  r.detail = fit.note;
+  const double limit = this->parameters_.max_fit_residual.resolve(amd);
+  if (fit.robust_scale > limit) {
+    r.status = CavityStatus::FitFailed;
+    r.detail = "residual scale " + std::to_string(fit.robust_scale / amd) + " AMD above " +
+               std::to_string(limit / amd) + " AMD: the patch does not follow the rim";
+    return false;
+  }
+  return true;
+}
+
+template <typename PointT>
+bool
+CavityFilling<PointT>::fitPaper(const detail::CavityGeometry& g,
+                                PatchParameters& patch,
+                                const pcl::search::Search<PointT>& search,
+                                double amd,
+                                FittedPatch& fitted,
+                                CavityReport& r) const
+{
+  // The (u,v) domain (bounding rectangle of the projected boundary, enlarged) and
+  // the surrounding points on its border.
+  const Eigen::Matrix2Xd xy = g.local.topRows<2>();
+  UvDomain& domain = fitted.domain;
+  {
+    const Eigen::Vector2d lo = xy.rowwise().minCoeff();
+    const Eigen::Vector2d hi = xy.rowwise().maxCoeff();
+    const Eigen::Vector2d centre = 0.5 * (lo + hi);
+    const Eigen::Vector2d half = 0.5 * (hi - lo) * (1.0 + patch.uv_margin);
+    domain.min = centre - half;
+    domain.max = centre + half;
+  }
+  const bool choose = patch.degree_u <= 0 || patch.degree_v <= 0;
+  const int max_degree = std::clamp(patch.max_auto_degree, 1, kMaxBezierDegree);
+  const int border_degree = choose ? max_degree : std::max(patch.degree_u, patch.degree_v);
+  const std::vector<Eigen::Vector3d> surrounding =
+      surroundingPoints(g, domain, std::max(8, (border_degree + 1) * (border_degree + 1)), search, amd);
+
+  // Weighted least squares over boundary (mu_b) and surrounding (mu_r) points.
+  const Eigen::Index nb = g.local.cols();
+  const Eigen::Index ns = static_cast<Eigen::Index>(surrounding.size());
+  Eigen::Matrix3Xd targets(3, nb + ns);
+  Eigen::VectorXd weights(nb + ns);
+  targets.leftCols(nb) = g.local;
+  weights.head(nb).setConstant(patch.boundary_weight);
+  for (Eigen::Index k = 0; k < ns; ++k)
+    targets.col(nb + k) = surrounding[static_cast<std::size_t>(k)];
+  weights.tail(ns).setConstant(patch.surrounding_weight);
+  Eigen::Matrix2Xd uv(2, nb + ns);
+  for (Eigen::Index k = 0; k < nb + ns; ++k)
+    uv.col(k) = domain.toUv(targets.col(k).head<2>());
+  if (choose) {
+    // Four folds of three 30-degree sectors each, spread round the centre: a held-out
+    // sector is predicted between its neighbours. (Whole quarters held out made every
+    // degree above 1 extrapolate, and degree 1 won everywhere.)
+    std::vector<int> fold(static_cast<std::size_t>(nb + ns));
+    for (Eigen::Index k = 0; k < nb + ns; ++k) {
+      const double a = std::atan2(targets(1, k), targets(0, k)) + EIGEN_PI; // [0, 2 pi]
+      fold[static_cast<std::size_t>(k)] = std::min(11, static_cast<int>(a / (EIGEN_PI / 6.0))) % 4;
+    }
+    const DegreeChoice chosen = chooseDegreeByCrossValidation(uv, targets, weights, fold, 4, 1, max_degree);
+    r.degree_chosen = true;
+    r.degree_u = r.degree_v = patch.degree_u = patch.degree_v = chosen.degree > 0 ? chosen.degree : 1;
+    r.held_out_residual_amd = chosen.held_out_rms / amd;
+  }
+  const int unknowns = (patch.degree_u + 1) * (patch.degree_v + 1);
+  if (nb + ns < unknowns) {
+    r.status = CavityStatus::TooFewPoints;
+    r.detail = std::to_string(nb + ns) + " fitting points for " + std::to_string(unknowns) +
+               " control points";
+    return false;
+  }
+  const PatchFitResult fit = fitBezierPatch(patch.degree_u, patch.degree_v, uv, targets, weights, g.frame);
+  if (!fit.ok) {
+    r.status = CavityStatus::FitFailed;
+    r.detail = fit.error;
+    return false;
+  }
+  fitted.patch = fit.patch;
+  fitted.step = patch.sampling_step.resolve(amd);
+  r.rms_residual_amd = fit.rms_residual / amd;
+  if (this->parameters_.method == BoundaryMethod::Robust) {
+    const double limit = this->parameters_.max_fit_residual.resolve(amd);
+    if (fit.rms_residual > limit) {
+      r.status = CavityStatus::FitFailed;
+      r.detail = "RMS residual " + std::to_string(fit.rms_residual / amd) + " AMD above " +
+                 std::to_string(limit / amd) + " AMD: the patch does not follow the rim";
+      return false;
+    }
+  }
+  return true;
+}
+
+template <typename PointT>
+double
+CavityFilling<PointT>::rimNormalJump(const detail::CavityGeometry& g, const FittedPatch& fitted) const
+{
+  // Where the patch meets the rim: at each rim point's own (u, v) for a height field,
+  // which is where the patch lies over it.
+  const auto& cloud = *this->input_;
+  std::vector<double> angles;
+  for (Eigen::Index k = 0; k < g.local.cols(); ++k) {
+    const PointT& p = cloud[static_cast<std::size_t>(g.indices[static_cast<std::size_t>(k)])];
+    if (!hasUsableNormal(p))
+      continue;
+    const Eigen::Vector2d uv = fitted.domain.toUv(g.local.col(k).template head<2>());
+    const Eigen::Vector3d n = fitted.patch.evaluate(uv.x(), uv.y()).normal;
+    if (n.squaredNorm() == 0.0)
+      continue;
+    const double c = std::min(1.0, std::abs(n.dot(normalOf(p).normalized())));
+    angles.push_back(std::acos(c) * 180.0 / double(EIGEN_PI));
+  }
+  if (angles.empty())
+    return std::numeric_limits<double>::quiet_NaN();
+  const auto mid = angles.begin() + static_cast<std::ptrdiff_t>(angles.size() / 2);
+  std::nth_element(angles.begin(), mid, angles.end());
+  return *mid;
+}
+
+template <typename PointT>
 Eigen::Matrix2Xd
 CavityFilling<PointT>::clipOutline(const Cavity& cavity,
                                    const detail::CavityGeometry& g,
@@ -339,79 +592,18 @@ CavityFilling<PointT>::fillCavity(const Cavity& cavity,
   if (!passesGate(cavity, patch, g, hull_ids.size(), amd, r))
     return fill;
 
-  // 3. The (u,v) domain (bounding rectangle of the projected boundary, enlarged) and
-  // the surrounding points on its border.
-  UvDomain domain;
-  {
-    const Eigen::Vector2d lo = xy.rowwise().minCoeff();
-    const Eigen::Vector2d hi = xy.rowwise().maxCoeff();
-    const Eigen::Vector2d centre = 0.5 * (lo + hi);
-    const Eigen::Vector2d half = 0.5 * (hi - lo) * (1.0 + patch.uv_margin);
-    domain.min = centre - half;
-    domain.max = centre + half;
-  }
-  const bool choose = patch.degree_u <= 0 || patch.degree_v <= 0;
-  const int max_degree = std::clamp(patch.max_auto_degree, 1, kMaxBezierDegree);
-  const int border_degree = choose ? max_degree : std::max(patch.degree_u, patch.degree_v);
-  const std::vector<Eigen::Vector3d> surrounding =
-      surroundingPoints(g, domain, std::max(8, (border_degree + 1) * (border_degree + 1)), search, amd);
-
-  // 4. Weighted least squares over boundary (mu_b) and surrounding (mu_r) points.
-  const Eigen::Index nb = g.local.cols();
-  const Eigen::Index ns = static_cast<Eigen::Index>(surrounding.size());
-  Eigen::Matrix3Xd targets(3, nb + ns);
-  Eigen::VectorXd weights(nb + ns);
-  targets.leftCols(nb) = g.local;
-  weights.head(nb).setConstant(patch.boundary_weight);
-  for (Eigen::Index k = 0; k < ns; ++k)
-    targets.col(nb + k) = surrounding[static_cast<std::size_t>(k)];
-  weights.tail(ns).setConstant(patch.surrounding_weight);
-  Eigen::Matrix2Xd uv(2, nb + ns);
-  for (Eigen::Index k = 0; k < nb + ns; ++k)
-    uv.col(k) = domain.toUv(targets.col(k).head<2>());
-  if (choose) {
-    // Four folds of three 30-degree sectors each, spread round the centre: a held-out
-    // sector is predicted between its neighbours. (Whole quarters held out made every
-    // degree above 1 extrapolate, and degree 1 won everywhere.)
-    std::vector<int> fold(static_cast<std::size_t>(nb + ns));
-    for (Eigen::Index k = 0; k < nb + ns; ++k) {
-      const double a = std::atan2(targets(1, k), targets(0, k)) + EIGEN_PI; // [0, 2 pi]
-      fold[static_cast<std::size_t>(k)] = std::min(11, static_cast<int>(a / (EIGEN_PI / 6.0))) % 4;
-    }
-    const DegreeChoice chosen = chooseDegreeByCrossValidation(uv, targets, weights, fold, 4, 1, max_degree);
-    r.degree_chosen = true;
-    r.degree_u = r.degree_v = patch.degree_u = patch.degree_v = chosen.degree > 0 ? chosen.degree : 1;
-    r.held_out_residual_amd = chosen.held_out_rms / amd;
-  }
-  const int unknowns = (patch.degree_u + 1) * (patch.degree_v + 1);
-  if (nb + ns < unknowns) {
-    r.status = CavityStatus::TooFewPoints;
-    r.detail = std::to_string(nb + ns) + " fitting points for " + std::to_string(unknowns) +
-               " control points";
+  // 3-4. The patch: fitted to the band round the rim, or the paper's way.
+  FittedPatch fitted;
+  const bool fitted_ok = this->parameters_.fit == FitMethod::Band ? fitBand(g, patch, search, amd, fitted, r)
+                                                                  : fitPaper(g, patch, search, amd, fitted, r);
+  if (!fitted_ok)
     return fill;
-  }
-  const PatchFitResult fit = fitBezierPatch(patch.degree_u, patch.degree_v, uv, targets, weights, g.frame);
-  if (!fit.ok) {
-    r.status = CavityStatus::FitFailed;
-    r.detail = fit.error;
-    return fill;
-  }
-  r.rms_residual_amd = fit.rms_residual / amd;
-  if (this->parameters_.method == BoundaryMethod::Robust) {
-    const double limit = this->parameters_.max_fit_residual.resolve(amd);
-    if (fit.rms_residual > limit) {
-      r.status = CavityStatus::FitFailed;
-      r.detail = "RMS residual " + std::to_string(fit.rms_residual / amd) + " AMD above " +
-                 std::to_string(limit / amd) + " AMD: the patch does not follow the rim";
-      return fill;
-    }
-  }
+  r.rim_normal_jump_deg = rimNormalJump(g, fitted);
 
   // 5. Sample the patch inside the outline.
   double tolerance = 0.0;
   const Eigen::Matrix2Xd outline = clipOutline(cavity, g, hull_ids, amd, tolerance);
-  const PatchSamples samples =
-      samplePatchInPolygon(fit.patch, domain, outline, patch.sampling_step.resolve(amd), tolerance);
+  const PatchSamples samples = samplePatchInPolygon(fitted.patch, fitted.domain, outline, fitted.step, tolerance);
   if (samples.positions.cols() == 0) {
     r.status = CavityStatus::NoSamples;
     r.detail = "no patch sample inside the cavity outline";
