@@ -7,6 +7,7 @@ crass_add_module(core
     src/bezier_patch.cpp
     src/patch_fit.cpp
     src/height_field_fit.cpp
+    src/cylinder_chart.cpp
     src/degree_selection.cpp
     src/convex_hull.cpp
     src/point_in_polygon.cpp

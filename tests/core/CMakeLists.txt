@@ -7,6 +7,7 @@ add_executable(test_core
   test_bezier_patch.cpp
   test_patch_fit.cpp
   test_height_field_fit.cpp
+  test_cylinder_chart.cpp
   test_degree_selection.cpp
   test_convex_hull.cpp
   test_point_in_polygon.cpp

@@ -146,12 +146,17 @@ TEST_CASE("a disc cavity on the sphere is filled close to the sphere", "[cavity_
   INFO("chosen degree " << fill.getReport().front().degree_u << ": mean error " << chosen.mean_error);
   CHECK(chosen.coverage >= 0.99);
   CHECK(chosen.mean_error <= s22.mean_error);
+  CHECK(chosen.mean_error <= 0.03); // issue 10's target for the sphere
+  CHECK(chosen.worst_normal <= 5.0);
   for (const auto& row : fill.getReport())
     if (row.status == crass::CavityStatus::Filled) {
       CHECK(row.degree_chosen);
       CHECK(row.degree_u >= 1);
       CHECK(row.degree_u == row.degree_v);
       CHECK(row.held_out_residual_amd >= row.rms_residual_amd * 0.5);
+      CHECK(row.fit_points > row.boundary_points); // the band, not the rim alone
+      CHECK(row.rim_normal_jump_deg < 2.0);       // tangent continuity with the sphere
     }
-  WARN("sphere: AMD " << amd << "; (2,2) mean " << s22.mean_error << ", (4,4) mean " << s44.mean_error);
+  WARN("sphere: AMD " << amd << "; (2,2) mean " << s22.mean_error << ", (4,4) mean " << s44.mean_error
+                      << ", band fit, degree chosen: " << chosen.mean_error);
 }

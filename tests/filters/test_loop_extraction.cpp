@@ -199,11 +199,15 @@ TEST_CASE("an opening where the surface curls inward is reported, filled only on
   p.max_boundary_normal_angle = EIGEN_PI; // the height-field gate would still refuse it
   fill.setParameters(p);
   fill.filter(out);
-  // The open end of the tube passes the kind gate now; the band fit refuses it all
-  // the same, since the tube's wall is no height field over the loop's plane.
+  // The open end of the tube passes the kind gate now; the band fit does not fill it
+  // all the same: the tube's wall turns away from the loop's plane (max_rim_tilt),
+  // and over the tube's own unrolled cylinder the end is no hole in the surface.
   for (const auto& r : fill.getReport())
-    if (r.kind == crass::CavityKind::Opening)
-      CHECK((r.status == crass::CavityStatus::Filled || r.status == crass::CavityStatus::FitFailed));
+    if (r.kind == crass::CavityKind::Opening) {
+      INFO(crass::toString(r.status) << ": " << r.detail);
+      CHECK(r.status != crass::CavityStatus::Filled);
+      CHECK(r.status != crass::CavityStatus::Opening);
+    }
   p.fit = crass::FitMethod::Paper; // the paper's fit caps it
   fill.setParameters(p);
   fill.filter(out);

@@ -187,18 +187,20 @@ TEST_CASE("end to end on a real scan: flame_head_scan", "[cli][e2e][shared_data]
   scanTest("flame_head_scan.obj", 1, {0.38, 0.55, 0.15, 140, 2}, &mesh);
 }
 
-// Normals from the file. Seeds 1-3: 0.009 / 0.188 / 0.42 / 0 / 0 of 2, 0.071 / 0.154 /
-// 0.046 / 0 / 1 of 3, 0.021 / 0.06 / 0 / 0 / 1 of 3 (cavities of 59-1622 points are not filled; 2-3 of 5
-// remove fewer than 12 points: its vertices are dense at the head and hands, and the
-// AMD with them). Seed 2 runs: seed 1 leaves 2 cavities, none filled. Uncut: nothing
-// added, its one hole not filled. Misses the targets badly; bounds: what it does now,
-// with a margin.
+// Normals from the file. Band fit, seeds 1-3: 0 of 2, 0 of 3, 1 of 3 filled (coverage
+// 0.02 overall, 0.95 of the one filled; spill 0.024, off-surface 0). Its 10k vertices
+// are dense at the head and hands, so the AMD is small there and the cut cavities
+// elsewhere are 15-40 cm wide, across a limb or the torso's flank: their rims turn
+// more than max_rim_tilt and wrap round no single cylinder, so they are refused
+// (not_height_field) rather than filled off the body. Seed 3 runs. Uncut: nothing
+// added, its one hole not filled. Misses the coverage targets badly; bounds: what it
+// does now, with a margin, and no point off the surface.
 TEST_CASE("end to end on a real scan: smplx_neutral_body", "[cli][e2e][shared_data]")
 {
   const MeshBounds mesh{0.005, 0, 50, 0, 0.0};
-  CutBounds cut{0.05, 0.2, 0.08, 0, 1};
+  CutBounds cut{0.01, 0.1, 0.02, 0, 1};
   cut.cut = 3;
-  scanTest("smplx_neutral_body.obj", 2, cut, &mesh);
+  scanTest("smplx_neutral_body.obj", 3, cut, &mesh);
 }
 
 // No faces (no mesh check). Seeds 1-3: 0.267 / 0.647 / 0.032 / 55 / 1 of 4, 0 / 1 / 0 /

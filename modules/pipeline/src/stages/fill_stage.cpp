@@ -79,6 +79,7 @@ fillParameters(const StageConfig& c)
   p.max_boundary_normal_angle = c.number("max_boundary_normal_angle");
   p.loops.max_normal_angle = p.max_boundary_normal_angle;
   p.min_empty_fraction = c.number("min_empty_fraction");
+  p.max_rim_tilt = positive(c, "max_rim_tilt");
   return p;
 }
 
@@ -172,7 +173,9 @@ fill()
        "paper: a rim band leaving no wider angular gap around its centroid is closed"},
       {"max_cavity_diameter", KeyType::Length, "150 amd", "gate: wider rims (a partial scan's edge) are not filled"},
       {"max_boundary_normal_angle", KeyType::Angle, "80 deg", "gate: 90 % of rim normals within this of the plane normal"},
-      {"min_empty_fraction", KeyType::Number, "0.1", "gate: share of patch samples with no measured point within 1 amd"}};
+      {"min_empty_fraction", KeyType::Number, "0.1", "gate: share of patch samples with no measured point within 1 amd"},
+      {"max_rim_tilt", KeyType::Angle, "30 deg",
+       "band fit gate: largest median angle of the rim normals to the cavity plane's normal (the surface curves away)"}};
   const std::vector<KeySpec> patch = patchKeys();
   keys.insert(keys.end(), patch.begin(), patch.end());
   return {"fill",

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <crass/core/bezier_patch.h>
+#include <crass/core/cylinder_chart.h>
 #include <crass/core/patch_sampling.h>
 #include <crass/core/length.h>
 #include <crass/filters/amd_estimation.h>
@@ -128,6 +129,13 @@ struct CavityFillingParameters {
   /// angle of the cavity plane's normal (only for point types with normals). Radians;
   /// default 80 degrees.
   double max_boundary_normal_angle = 80.0 / 180.0 * EIGEN_PI;
+  /// Band fit gate: a cavity is not filled when the median angle between its rim
+  /// normals and the cavity plane's normal exceeds this: the surface curves away
+  /// across it (a cavity round a neck or a limb, the base of a bust, a tube's end), and
+  /// a height field over one plane would leave it. Radians; default 30 degrees (a
+  /// hole of radius r in a sphere of radius R has asin(r / R): 17 degrees for a
+  /// 30 mm hole in a 100 mm torso curve).
+  double max_rim_tilt = 30.0 / 180.0 * EIGEN_PI;
   /// Emptiness gate: at least this fraction of the patch samples must lie in a gap of
   /// the scan (no input point within 1 AMD, nor within the nearest point's own
   /// nearest-neighbour distance, so sparsely sampled regions are no gaps), or the
@@ -306,11 +314,30 @@ private:
              double amd,
              CavityReport& report) const;
 
-  /// A fitted patch, its (u,v) domain and the spacing to sample it at.
+  /// A fitted patch, its (u,v) domain and the spacing to sample it at. The patch
+  /// lives in the cavity frame (`frame`), or, for a cavity round a neck or a limb, in
+  /// the unrolled chart of a cylinder (`cylinder`).
   struct FittedPatch {
     BezierPatch patch;
     UvDomain domain;
     double step = 0.0;
+    LocalFrame frame;
+    std::optional<CylinderChart> cylinder;
+    /// The side the scan's normals face: along frame z, or (cylinder) +1 outward
+    /// from the axis, -1 inward.
+    double side = 1.0;
+
+    /// Patch coordinates (local frame or chart) of a world point.
+    Eigen::Vector3d
+    toPatch(const Eigen::Vector3d& world) const;
+
+    /// World position and unit normal (facing the scan's side) of the patch point
+    /// with patch coordinates `local` and patch normal `local_normal`.
+    void
+    toWorld(const Eigen::Vector3d& local,
+            const Eigen::Vector3d& local_normal,
+            Eigen::Vector3d& position,
+            Eigen::Vector3d& normal) const;
   };
 
   /// The band fit (`FitMethod::Band`); false (report set) when it fails.
@@ -343,18 +370,19 @@ private:
                     const pcl::search::Search<PointT>& search,
                     double amd) const;
 
-  /// The polygon (local xy) the samples must fall in, and the tolerance around it.
+  /// The polygon (patch xy) the samples must fall in, and the tolerance around it.
   Eigen::Matrix2Xd
   clipOutline(const Cavity& cavity,
               const detail::CavityGeometry& geometry,
-              const std::vector<int>& hull_ids,
+              const FittedPatch& fitted,
               double amd,
               double& tolerance) const;
 
-  /// World samples kept in `kept`; returns the share of samples in a gap of the scan.
+  /// The patch samples (patch coordinates) that lie in the hole, in world
+  /// coordinates, into `kept`; returns the share of samples in a gap of the scan.
   double
   siftSamples(const PatchSamples& samples,
-              const detail::CavityGeometry& geometry,
+              const FittedPatch& fitted,
               const pcl::search::Search<PointT>& search,
               double amd,
               std::vector<Sample>& kept) const;

@@ -153,7 +153,8 @@ CavityFilling<PointT>::passesGate(const Cavity& cavity,
   if (r.diameter > max_diameter)
     return fail(CavityStatus::TooLarge, "diameter " + std::to_string(r.diameter / amd) + " AMD above " +
                                             std::to_string(max_diameter / amd) + " AMD");
-  if (g.normals > 0) {
+  // The band fit judges the rim itself (max_rim_tilt, the cylinder chart).
+  if (g.normals > 0 && this->parameters_.fit == FitMethod::Paper) {
     const auto& cloud = *this->input_;
     const double cos_max = std::cos(this->parameters_.max_boundary_normal_angle);
     const Eigen::Vector3d z = g.frame.axes.col(2);
@@ -215,6 +216,44 @@ CavityFilling<PointT>::surroundingPoints(const detail::CavityGeometry& g,
 }
 
 template <typename PointT>
+Eigen::Vector3d
+CavityFilling<PointT>::FittedPatch::toPatch(const Eigen::Vector3d& world) const
+{
+  return cylinder ? cylinder->toChart(world) : frame.toLocal(world);
+}
+
+template <typename PointT>
+void
+CavityFilling<PointT>::FittedPatch::toWorld(const Eigen::Vector3d& local,
+                                            const Eigen::Vector3d& local_normal,
+                                            Eigen::Vector3d& position,
+                                            Eigen::Vector3d& normal) const
+{
+  if (!cylinder) {
+    position = frame.toWorld(local);
+    normal = frame.directionToWorld(local_normal);
+    if (normal.dot(frame.axes.col(2)) * side < 0.0)
+      normal = -normal;
+    return;
+  }
+  // The chart's height field z(x, y) wraps round the axis: its tangents are
+  // (rho / R) t + z_x r along x and a + z_y r along y (r radial, t tangential).
+  const CylinderChart& c = *cylinder;
+  position = c.toWorld(local);
+  const double theta = local.x() / c.radius;
+  const Eigen::Vector3d radial = std::cos(theta) * c.e1 + std::sin(theta) * c.e2;
+  const Eigen::Vector3d tangential = c.axis.cross(radial);
+  const double nz = std::abs(local_normal.z()) > 1e-12 ? local_normal.z() : 1e-12;
+  const double zx = -local_normal.x() / nz;
+  const double zy = -local_normal.y() / nz;
+  const Eigen::Vector3d dx = ((c.radius + local.z()) / c.radius) * tangential + zx * radial;
+  const Eigen::Vector3d dy = c.axis + zy * radial;
+  normal = dx.cross(dy).normalized();
+  if (normal.dot(radial) * side < 0.0)
+    normal = -normal;
+}
+
+template <typename PointT>
 bool
 CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
                                const PatchParameters& patch,
@@ -240,6 +279,28 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
     }
   }
 
+  // Round a hole the surface goes on across it. Where the rim normals turn far from
+  // the cavity plane's normal (a cavity round a neck or a limb, the base of a bust, a
+  // tube's end) a height field over one plane cannot continue it: the patch is then a
+  // height field over the unrolled cylinder the band wraps round, if there is one.
+  bool wraps = false;
+  {
+    std::vector<double> tilt;
+    for (pcl::index_t i : g.indices) {
+      const PointT& p = cloud[static_cast<std::size_t>(i)];
+      if (hasUsableNormal(p))
+        tilt.push_back(std::acos(std::clamp(normalOf(p).normalized().dot(g.frame.axes.col(2)), -1.0, 1.0)));
+      else if (maps && static_cast<std::size_t>(i) < maps->size())
+        tilt.push_back(std::acos(std::min(1.0, std::abs(double(
+            maps->surface_normal[static_cast<std::size_t>(i)].template cast<double>().dot(g.frame.axes.col(2)))))));
+    }
+    if (!tilt.empty()) {
+      const auto mid = tilt.begin() + static_cast<std::ptrdiff_t>(tilt.size() / 2);
+      std::nth_element(tilt.begin(), mid, tilt.end());
+      wraps = *mid > this->parameters_.max_rim_tilt;
+    }
+  }
+
   // The band: measured points within rim_band of a boundary point.
   const double radius = std::max(patch.rim_band.resolve(amd), 3.0 * h);
   pcl::Indices band;
@@ -256,15 +317,10 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
   pcl::Indices rim = g.indices;
   std::sort(rim.begin(), rim.end());
 
-  // Positions, weights, slopes from the normals (the point's own, else the tangent
-  // plane of the selection), folds of 30-degree sectors round the centre.
-  const Eigen::Matrix3d to_local = g.frame.axes.transpose();
-  const double cos_slope = 0.5; // slopes only where the surface is within 60 degrees of the plane
-  const double cos_steep = std::cos(this->parameters_.max_boundary_normal_angle);
-  HeightFieldData data;
-  std::vector<Eigen::Vector3d> points;
-  std::vector<double> weights, slope_weights;
-  std::vector<Eigen::Vector2d> slopes;
+  // The band's normals: the point's own, else the tangent plane of the selection.
+  std::vector<pcl::index_t> kept_ids;
+  std::vector<Eigen::Vector3d> normals;
+  std::vector<bool> own_normal;
   for (pcl::index_t i : band) {
     const PointT& p = cloud[static_cast<std::size_t>(i)];
     if (!pcl::isFinite(p))
@@ -277,28 +333,104 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
     }
     else if (maps && static_cast<std::size_t>(i) < maps->size())
       n = maps->surface_normal[static_cast<std::size_t>(i)].template cast<double>();
-    Eigen::Vector3d nl = to_local * n;
-    if (!own && nl.z() < 0.0)
-      nl = -nl; // a tangent plane's normal has no side
-    // The far side of a thin part (another sheet), or surface too steep for a height
-    // field over the cavity plane (the wall of a tube behind an opening).
-    if (n.squaredNorm() > 0.0 && nl.z() < cos_steep)
-      continue;
+    kept_ids.push_back(i);
+    normals.push_back(n);
+    own_normal.push_back(own);
+  }
+
+  fitted.frame = g.frame;
+  fitted.cylinder.reset();
+  fitted.side = 1.0;
+  if (wraps) {
+    Eigen::Matrix3Xd wp(3, static_cast<Eigen::Index>(kept_ids.size()));
+    Eigen::Matrix3Xd wn(3, static_cast<Eigen::Index>(kept_ids.size()));
+    Eigen::Index m = 0;
+    for (std::size_t k = 0; k < kept_ids.size(); ++k)
+      if (normals[k].squaredNorm() > 0.0) {
+        wp.col(m) = positionOf(cloud[static_cast<std::size_t>(kept_ids[k])]);
+        wn.col(m) = normals[k];
+        ++m;
+      }
+    CylinderChart chart;
+    if (!fitCylinderChart(wp.leftCols(m), wn.leftCols(m), g.frame.origin, chart)) {
+      r.status = CavityStatus::NotHeightField;
+      r.detail = "the rim normals turn more than max_rim_tilt from the cavity plane's normal and the band "
+                 "wraps round no cylinder: the surface curves away across the cavity";
+      return false;
+    }
+    fitted.cylinder = chart;
+    double outward = 0.0;
+    for (Eigen::Index k = 0; k < m; ++k) {
+      const Eigen::Vector3d q = wp.col(k) - chart.origin;
+      outward += wn.col(k).dot(q - q.dot(chart.axis) * chart.axis);
+    }
+    fitted.side = outward < 0.0 ? -1.0 : 1.0;
+  }
+
+  // Positions and weights in patch coordinates, slopes from the normals, folds of
+  // 30-degree sectors round the centre.
+  const Eigen::Matrix3d to_local = g.frame.axes.transpose();
+  const double cos_slope = 0.5; // slopes only where the surface is within 60 degrees of the plane
+  const double cos_steep = std::cos(this->parameters_.max_boundary_normal_angle);
+  HeightFieldData data;
+  std::vector<Eigen::Vector3d> points;
+  std::vector<double> weights, slope_weights;
+  std::vector<Eigen::Vector2d> slopes;
+  std::size_t usable_rim = 0, steep_rim = 0;
+  for (std::size_t k = 0; k < kept_ids.size(); ++k) {
+    const pcl::index_t i = kept_ids[k];
+    const Eigen::Vector3d& n = normals[k];
+    const Eigen::Vector3d q = fitted.toPatch(positionOf(cloud[static_cast<std::size_t>(i)]));
     const bool boundary = std::binary_search(rim.begin(), rim.end(), i);
     const double w = boundary ? patch.boundary_weight : 1.0;
-    points.push_back(g.frame.toLocal(positionOf(p)));
+    Eigen::Vector2d slope = Eigen::Vector2d::Zero();
+    bool has_slope = false;
+    if (n.squaredNorm() > 0.0) {
+      // The far side of a thin part (another sheet), or surface too steep for a height
+      // field over the chart (the wall of a tube behind an opening), is left out.
+      double along = 0.0;
+      if (fitted.cylinder) {
+        const double theta = q.x() / fitted.cylinder->radius;
+        const Eigen::Vector3d radial =
+            std::cos(theta) * fitted.cylinder->e1 + std::sin(theta) * fitted.cylinder->e2;
+        along = n.dot(radial) * fitted.side;
+        has_slope = fitted.cylinder->normalToSlopes(q, n, slope);
+      }
+      else {
+        Eigen::Vector3d nl = to_local * n;
+        if (!own_normal[k] && nl.z() < 0.0)
+          nl = -nl; // a tangent plane's normal has no side
+        along = nl.z();
+        has_slope = nl.z() >= cos_slope;
+        if (has_slope)
+          slope << -nl.x() / nl.z(), -nl.y() / nl.z();
+      }
+      if (!own_normal[k])
+        along = std::abs(along);
+      if (boundary) {
+        ++usable_rim;
+        steep_rim += along < std::cos(this->parameters_.max_rim_tilt) ? 1 : 0;
+      }
+      if (along < cos_steep)
+        continue;
+    }
+    points.push_back(q); // the cavity centre is at x = y = 0 in either chart
     weights.push_back(w);
-    if (patch.normal_weight > 0.0 && nl.z() >= cos_slope) {
-      slopes.emplace_back(-nl.x() / nl.z(), -nl.y() / nl.z());
-      slope_weights.push_back(patch.normal_weight * h * h * w);
-    }
-    else {
-      slopes.emplace_back(0.0, 0.0);
-      slope_weights.push_back(0.0);
-    }
+    const bool use_slope = has_slope && patch.normal_weight > 0.0;
+    slopes.push_back(use_slope ? slope : Eigen::Vector2d::Zero());
+    slope_weights.push_back(use_slope ? patch.normal_weight * h * h * w : 0.0);
+  }
+  // In the chart the rim must face outward as a height field does: a dome or a saddle
+  // that the cylinder does not describe stays refused.
+  if (fitted.cylinder && 2 * steep_rim > usable_rim) {
+    r.status = CavityStatus::NotHeightField;
+    r.detail = "the rim normals turn more than max_rim_tilt from the cavity plane's normal and from the "
+               "cylinder the band wraps round";
+    return false;
   }
   const auto count = static_cast<Eigen::Index>(points.size());
   r.fit_points = points.size();
+
   data.points.resize(3, count);
   data.weights.resize(count);
   data.slopes.resize(2, count);
@@ -332,7 +464,7 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
   }
   options.spacing = h;
   options.robust_iterations = std::max(0, patch.robust_iterations);
-  const HeightFieldFit fit = fitHeightField(data, fitted.domain, options, g.frame);
+  const HeightFieldFit fit = fitHeightField(data, fitted.domain, options);
   if (!fit.ok) {
     r.status = CavityStatus::FitFailed;
     r.detail = fit.error;
@@ -426,6 +558,7 @@ CavityFilling<PointT>::fitPaper(const detail::CavityGeometry& g,
     return false;
   }
   fitted.patch = fit.patch;
+  fitted.frame = g.frame;
   fitted.step = patch.sampling_step.resolve(amd);
   r.rms_residual_amd = fit.rms_residual / amd;
   if (this->parameters_.method == BoundaryMethod::Robust) {
@@ -444,19 +577,22 @@ template <typename PointT>
 double
 CavityFilling<PointT>::rimNormalJump(const detail::CavityGeometry& g, const FittedPatch& fitted) const
 {
-  // Where the patch meets the rim: at each rim point's own (u, v) for a height field,
-  // which is where the patch lies over it.
+  // Where the patch meets the rim: at each rim point's own (u, v), which is where the
+  // height field lies over it.
   const auto& cloud = *this->input_;
   std::vector<double> angles;
-  for (Eigen::Index k = 0; k < g.local.cols(); ++k) {
-    const PointT& p = cloud[static_cast<std::size_t>(g.indices[static_cast<std::size_t>(k)])];
+  for (pcl::index_t i : g.indices) {
+    const PointT& p = cloud[static_cast<std::size_t>(i)];
     if (!hasUsableNormal(p))
       continue;
-    const Eigen::Vector2d uv = fitted.domain.toUv(g.local.col(k).template head<2>());
-    const Eigen::Vector3d n = fitted.patch.evaluate(uv.x(), uv.y()).normal;
-    if (n.squaredNorm() == 0.0)
+    const Eigen::Vector3d local = fitted.toPatch(positionOf(p));
+    const Eigen::Vector2d uv = fitted.domain.toUv(local.template head<2>());
+    const PatchPoint at = fitted.patch.evaluateLocal(uv.x(), uv.y());
+    if (at.normal.squaredNorm() == 0.0)
       continue;
-    const double c = std::min(1.0, std::abs(n.dot(normalOf(p).normalized())));
+    Eigen::Vector3d position, normal;
+    fitted.toWorld(at.position, at.normal, position, normal);
+    const double c = std::min(1.0, std::abs(normal.dot(normalOf(p).normalized())));
     angles.push_back(std::acos(c) * 180.0 / double(EIGEN_PI));
   }
   if (angles.empty())
@@ -470,36 +606,38 @@ template <typename PointT>
 Eigen::Matrix2Xd
 CavityFilling<PointT>::clipOutline(const Cavity& cavity,
                                    const detail::CavityGeometry& g,
-                                   const std::vector<int>& hull_ids,
+                                   const FittedPatch& fitted,
                                    double amd,
                                    double& tolerance) const
 {
   // The ordered outline when there is one (folds and bent blobs are not convex),
-  // else the convex hull of the projected boundary (the paper's clip).
+  // else the convex hull of the boundary (the paper's clip), in patch coordinates.
   const auto& cloud = *this->input_;
-  Eigen::Matrix2Xd outline;
   tolerance = 0.0;
-  if (this->parameters_.method == BoundaryMethod::Robust && cavity.ordered_outline && cavity.polyline.size() >= 3) {
-    const pcl::Indices ring = finiteIndices(cloud, &cavity.polyline);
-    outline.resize(2, static_cast<Eigen::Index>(ring.size()));
-    for (std::size_t k = 0; k < ring.size(); ++k)
-      outline.col(static_cast<Eigen::Index>(k)) =
-          g.frame.toLocal(positionOf(cloud[static_cast<std::size_t>(ring[k])])).template head<2>();
+  const bool ordered =
+      this->parameters_.method == BoundaryMethod::Robust && cavity.ordered_outline && cavity.polyline.size() >= 3;
+  const pcl::Indices ring = ordered ? finiteIndices(cloud, &cavity.polyline) : g.indices;
+  Eigen::Matrix2Xd xy(2, static_cast<Eigen::Index>(ring.size()));
+  for (std::size_t k = 0; k < ring.size(); ++k)
+    xy.col(static_cast<Eigen::Index>(k)) =
+        fitted.toPatch(positionOf(cloud[static_cast<std::size_t>(ring[k])])).template head<2>();
+  if (ordered) {
     // The walk follows one line of a rim band a few points wide; siftSamples trims
     // what reaches over the band onto measured surface.
     tolerance = 2.0 * amd;
-    return outline;
+    return xy;
   }
-  outline.resize(2, static_cast<Eigen::Index>(hull_ids.size()));
-  for (std::size_t k = 0; k < hull_ids.size(); ++k)
-    outline.col(static_cast<Eigen::Index>(k)) = g.local.col(hull_ids[k]).template head<2>();
+  const std::vector<int> hull = convexHull2d(xy);
+  Eigen::Matrix2Xd outline(2, static_cast<Eigen::Index>(hull.size()));
+  for (std::size_t k = 0; k < hull.size(); ++k)
+    outline.col(static_cast<Eigen::Index>(k)) = xy.col(hull[k]);
   return outline;
 }
 
 template <typename PointT>
 double
 CavityFilling<PointT>::siftSamples(const PatchSamples& samples,
-                                   const detail::CavityGeometry& g,
+                                   const FittedPatch& fitted,
                                    const pcl::search::Search<PointT>& search,
                                    double amd,
                                    std::vector<Sample>& kept) const
@@ -512,7 +650,6 @@ CavityFilling<PointT>::siftSamples(const PatchSamples& samples,
   const bool robust = this->parameters_.method == BoundaryMethod::Robust;
   const double clearance = robust ? this->parameters_.min_sample_clearance : 0.0;
   const double amd2 = amd * amd;
-  const Eigen::Vector3d z = g.frame.axes.col(2);
   pcl::Indices nn;
   std::vector<float> d2;
   Eigen::Matrix2Xd offsets;
@@ -521,10 +658,8 @@ CavityFilling<PointT>::siftSamples(const PatchSamples& samples,
   kept.clear();
   kept.reserve(static_cast<std::size_t>(samples.positions.cols()));
   for (Eigen::Index k = 0; k < samples.positions.cols(); ++k) {
-    const Eigen::Vector3d p = g.frame.toWorld(samples.positions.col(k));
-    Eigen::Vector3d n = g.frame.directionToWorld(samples.normals.col(k));
-    if (n.dot(z) < 0.0)
-      n = -n;
+    Eigen::Vector3d p, n;
+    fitted.toWorld(samples.positions.col(k), samples.normals.col(k), p, n);
     Sample s;
     s.position = p.cast<float>();
     s.normal = n.cast<float>();
@@ -602,7 +737,7 @@ CavityFilling<PointT>::fillCavity(const Cavity& cavity,
 
   // 5. Sample the patch inside the outline.
   double tolerance = 0.0;
-  const Eigen::Matrix2Xd outline = clipOutline(cavity, g, hull_ids, amd, tolerance);
+  const Eigen::Matrix2Xd outline = clipOutline(cavity, g, fitted, amd, tolerance);
   const PatchSamples samples = samplePatchInPolygon(fitted.patch, fitted.domain, outline, fitted.step, tolerance);
   if (samples.positions.cols() == 0) {
     r.status = CavityStatus::NoSamples;
@@ -611,7 +746,7 @@ CavityFilling<PointT>::fillCavity(const Cavity& cavity,
   }
 
   // 6. The emptiness gate, and the samples that lie in the hole.
-  const double empty_fraction = siftSamples(samples, g, search, amd, fill.samples);
+  const double empty_fraction = siftSamples(samples, fitted, search, amd, fill.samples);
   if (empty_fraction < this->parameters_.min_empty_fraction) {
     fill.samples.clear();
     r.status = CavityStatus::Covered;
