@@ -16,4 +16,5 @@ crass_add_module(core
     src/privileged_nearest.cpp
     src/patch_sampling.cpp
     src/spanning_tree.cpp
+    src/printable.cpp
   PUBLIC_DEPS Eigen3::Eigen)

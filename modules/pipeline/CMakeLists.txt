@@ -25,6 +25,7 @@ crass_add_module(pipeline
     src/stages/simplification_stage.cpp
     src/stages/boundary_stage.cpp
     src/stages/fill_stage.cpp
+    src/parameter_docs.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/default_config.cpp
   PUBLIC_DEPS crass::filters crass::io yaml-cpp
   PRIVATE_DEPS pcl_filters)

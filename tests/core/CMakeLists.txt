@@ -16,7 +16,8 @@ add_executable(test_core
   test_privileged_nearest.cpp
   test_patch_sampling.cpp
   test_random.cpp
-  test_spanning_tree.cpp)
+  test_spanning_tree.cpp
+  test_printable.cpp)
 target_link_libraries(test_core PRIVATE crass::core Catch2::Catch2)
 crass_set_warnings(test_core)
 catch_discover_tests(test_core)

@@ -43,7 +43,7 @@ fillCommand(const std::vector<std::string>& args)
   const ScanSummary s = runScan(config, input, options);
   if (!s.ok) {
     std::fprintf(stderr, "crass fill: %s\n", s.error.c_str());
-    return kFailed;
+    return s.config_error ? kUsage : kFailed;
   }
   std::printf("%s -> %s: %s\n", input.c_str(), s.cloud_path.c_str(), describeScan(s).c_str());
   std::printf("report: %s\n", s.report_path.c_str());

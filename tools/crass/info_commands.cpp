@@ -6,40 +6,26 @@
 #include <crass/filters/point_access.h>
 #include <crass/filters/search_factory.h>
 #include <crass/io/cloud_io.h>
-#include <crass/pipeline/cavity_override.h>
+#include <crass/pipeline/parameter_docs.h>
 #include <crass/pipeline/stage_registry.h>
 
 #include <cstdio>
 
 namespace crass::cli {
 
-namespace {
-void
-printKeys(const std::vector<KeySpec>& keys)
-{
-  for (const KeySpec& k : keys)
-    std::printf("    %-26s %-8s %-18s %s\n", k.name.c_str(), toString(k.type),
-                k.default_value.empty() ? "\"\"" : k.default_value.c_str(), k.doc.c_str());
-}
-} // namespace
-
 int
 stagesCommand(const std::vector<std::string>& args)
 {
-  const Arguments a(args, {}, {"--help", "-h"});
+  const Arguments a(args, {}, {"--markdown", "--help", "-h"});
   if (a.has("--help") || a.has("-h")) {
-    std::printf("usage: crass stages\n\nLists the built-in pipeline stages, their keys, types and defaults.\n");
+    std::printf("usage: crass stages [--markdown]\n\n"
+                "Lists the configuration sections, the built-in pipeline stages and their keys, types,\n"
+                "defaults and ranges. --markdown prints docs/parameters.md.\n");
     return kOk;
   }
   if (!a.positional().empty())
     throw UsageError("stages takes no arguments");
-  std::printf("Lengths: a number in cloud units or \"<x> amd\"; angles: radians, \"<x> pi\" or \"<x> deg\".\n");
-  for (const StageInfo& s : builtinStages()) {
-    std::printf("\n%s\n  %s\n", s.name.c_str(), s.doc.c_str());
-    printKeys(s.keys);
-  }
-  std::printf("\ncavities: (per-cavity overrides) select with id: N, sphere: {centre, radius} or box: {min, max}\n");
-  printKeys(cavityOverrideKeys());
+  std::fputs((a.has("--markdown") ? parameterMarkdown() : parameterListing()).c_str(), stdout);
   return kOk;
 }
 

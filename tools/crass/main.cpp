@@ -3,6 +3,7 @@
 #include "cli.h"
 #include "commands.h"
 
+#include <crass/core/printable.h>
 #include <crass/io/atomic_file.h>
 #include <crass/pipeline/errors.h>
 
@@ -51,6 +52,7 @@ main(int argc, char** argv)
   // The library's own messages (PCL_WARN about ignored points etc.) are in the report.
   pcl::console::setVerbosityLevel(pcl::console::L_ERROR);
   const std::vector<std::string> rest(all.begin() + 1, all.end());
+  const std::string command = crass::printable(all[0]);
   try {
     if (all[0] == "fill")
       return fillCommand(rest);
@@ -66,23 +68,24 @@ main(int argc, char** argv)
       return cutCommand(rest);
     if (all[0] == "assess")
       return assessCommand(rest);
-    std::fprintf(stderr, "crass: unknown command '%s' (try crass --help)\n", all[0].c_str());
+    std::fprintf(stderr, "crass: unknown command '%s' (try crass --help)\n", command.c_str());
     return kUsage;
   }
   catch (const UsageError& e) {
-    std::fprintf(stderr, "crass %s: %s (try crass %s --help)\n", all[0].c_str(), e.what(), all[0].c_str());
+    std::fprintf(stderr, "crass %s: %s (try crass %s --help)\n", command.c_str(), crass::printable(e.what()).c_str(),
+                 command.c_str());
     return kUsage;
   }
   catch (const crass::ConfigError& e) {
-    std::fprintf(stderr, "crass %s: %s\n", all[0].c_str(), e.what());
+    std::fprintf(stderr, "crass %s: %s\n", command.c_str(), crass::printable(e.what()).c_str());
     return kUsage;
   }
   catch (const crass::IoError& e) {
-    std::fprintf(stderr, "crass %s: %s\n", all[0].c_str(), e.what());
+    std::fprintf(stderr, "crass %s: %s\n", command.c_str(), crass::printable(e.what()).c_str());
     return kFailed;
   }
   catch (const std::exception& e) {
-    std::fprintf(stderr, "crass %s: %s\n", all[0].c_str(), e.what());
+    std::fprintf(stderr, "crass %s: %s\n", command.c_str(), crass::printable(e.what()).c_str());
     return kFailed;
   }
 }

@@ -48,7 +48,8 @@ runCommand(const std::vector<std::string>& args)
                 "`inputs:` paths and glob patterns. --jobs scans run in parallel (default 1), each\n"
                 "with --threads threads (default: the cores shared among the jobs). Outputs follow\n"
                 "the config's `outputs:` patterns. A failed scan does not stop the others; the exit\n"
-                "status is 1 when any failed.\n");
+                "status is 1 when any failed, 2 when a value of the configuration was out of range\n"
+                "for a scan (a length in cloud units, checked against the scan's AMD).\n");
     return kOk;
   }
   if (a.positional().empty())
@@ -91,10 +92,12 @@ runCommand(const std::vector<std::string>& args)
     t.join();
 
   std::size_t failed = 0;
+  bool config_error = false;
   std::printf("%-32s %-6s %9s %9s %7s %7s %8s  %s\n", "input", "status", "points", "added", "found",
               "filled", "time s", "output / error");
   for (const ScanSummary& s : results) {
     failed += !s.ok;
+    config_error = config_error || s.config_error;
     const std::string name = std::filesystem::path(s.input).filename().string();
     if (s.ok)
       std::printf("%-32s %-6s %9zu %9zu %7zu %7zu %8.2f  %s\n", name.c_str(), "ok", s.input_points, s.added,
@@ -104,7 +107,7 @@ runCommand(const std::vector<std::string>& args)
                   s.error.c_str());
   }
   std::printf("%zu scans, %zu ok, %zu failed\n", results.size(), results.size() - failed, failed);
-  return failed ? kFailed : kOk;
+  return config_error ? kUsage : failed ? kFailed : kOk;
 }
 
 } // namespace crass::cli

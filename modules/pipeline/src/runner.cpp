@@ -1,5 +1,6 @@
 #include "report.h"
 
+#include <crass/core/printable.h>
 #include <crass/filters/amd_estimation.h>
 #include <crass/filters/point_access.h>
 #include <crass/filters/search_factory.h>
@@ -140,6 +141,7 @@ runStages(const PipelineConfig& config, const std::string& input, const RunOptio
   record("amd", t0);
   if (!(state.amd > 0.0))
     throw RunError(input + ": cannot estimate the average minimum distance (all points duplicated?)");
+  checkForAmd(config, state.amd); // lengths in cloud units, patch sizes: before any allocation
 
   // Normals: the file's, or estimated before the first stage unless that is a
   // normals stage of the config.
@@ -232,7 +234,8 @@ runScan(const PipelineConfig& config, const std::string& input, const RunOptions
   }
   catch (const std::exception& e) {
     summary.ok = false;
-    summary.error = e.what();
+    summary.error = printable(e.what());
+    summary.config_error = dynamic_cast<const ConfigError*>(&e) != nullptr;
     // A failed run leaves no partial result: remove what this run already wrote.
     std::error_code ignored;
     if (cloud_written)

@@ -1,7 +1,6 @@
+#include <crass/core/printable.h>
 #include <crass/pipeline/errors.h>
 #include <crass/pipeline/stage.h>
-
-#include <set>
 
 namespace crass {
 
@@ -12,6 +11,13 @@ StageConfig::get(const std::string& key) const
   if (it == values_.end())
     throw std::logic_error("stage '" + stage_ + "' has no key '" + key + "'");
   return it->second;
+}
+
+void
+StageConfig::set(const std::string& key, Value value)
+{
+  get(key); // throws for a key the stage does not have
+  values_[key] = std::move(value);
 }
 
 Json
@@ -36,7 +42,8 @@ StageConfig::resolved(double amd) const
       out.set(key, d);
       break;
     }
-    case KeyType::Text: out.set(key, Json::string(value.text)); break;
+    case KeyType::Text:
+    case KeyType::Enum: out.set(key, Json::string(value.text)); break;
     case KeyType::Point: {
       Json p = Json::array();
       for (int k = 0; k < 3; ++k)
@@ -49,37 +56,24 @@ StageConfig::resolved(double amd) const
   return out;
 }
 
-namespace {
-std::string
-allowedKeys(const std::vector<KeySpec>& keys)
-{
-  std::string list;
-  for (const KeySpec& k : keys)
-    list += (list.empty() ? "" : ", ") + k.name;
-  return list.empty() ? "(none)" : list;
-}
-} // namespace
-
 StageConfig
 parseStageConfig(const StageInfo& info, const YAML::Node& entry, const std::string& file)
 {
-  const std::string where = locationOf(file, entry) + ": stage '" + info.name + "'";
+  const std::string context = "stage '" + info.name + "'";
+  const std::string where = locationOf(file, entry) + ": " + context;
   std::map<std::string, Value> values;
   for (const KeySpec& spec : info.keys)
     values[spec.name] = defaultValue(spec);
-  for (const auto& item : entry) {
-    const std::string key = item.first.as<std::string>();
-    if (key == "stage")
-      continue;
-    const KeySpec* spec = nullptr;
-    for (const KeySpec& k : info.keys)
-      if (k.name == key)
-        spec = &k;
-    const std::string at = locationOf(file, item.first) + ": stage '" + info.name + "'";
-    if (!spec)
-      throw ConfigError(at + ": unknown key '" + key + "' (allowed keys: " + allowedKeys(info.keys) + ")");
-    values[key] = parseValue(item.second, *spec, at);
-  }
+  forEachKey(entry, file, context,
+             [&](const std::string& key, const YAML::Node&, const YAML::Node& value, const std::string& at) {
+               if (key == "stage")
+                 return;
+               const KeySpec* spec = findKey(info.keys, key);
+               if (!spec)
+                 throw ConfigError(at + ": unknown key '" + printable(key) +
+                                   "' (allowed keys: " + keyNames(info.keys) + ")");
+               values[key] = parseValue(value, *spec, at);
+             });
   return StageConfig(info.name, where, std::move(values));
 }
 

@@ -1,8 +1,10 @@
+#include <crass/core/printable.h>
 #include <crass/pipeline/errors.h>
 #include <crass/pipeline/value.h>
 
 #include <cmath>
 #include <cstdlib>
+#include <map>
 #include <sstream>
 
 namespace crass {
@@ -19,8 +21,51 @@ toString(KeyType type)
   case KeyType::Degree: return "degree";
   case KeyType::Text: return "text";
   case KeyType::Point: return "point";
+  case KeyType::Enum: return "enum";
   }
   return "?";
+}
+
+namespace {
+
+/// Whole numbers without exponent or decimals, others with 10 significant digits.
+std::string
+formatNumber(double x)
+{
+  std::ostringstream out;
+  if (x == std::floor(x) && std::abs(x) < 1e10)
+    out << static_cast<long long>(x);
+  else {
+    out.precision(10);
+    out << x;
+  }
+  return out.str();
+}
+
+} // namespace
+
+bool
+Range::contains(double x) const
+{
+  // Angles computed from degrees ("360 deg") may miss a bound by a rounding error.
+  const double slack_lo = 1e-12 * std::max(1.0, std::abs(min));
+  const double slack_hi = 1e-12 * std::max(1.0, std::abs(max));
+  if (!(x <= max + slack_hi))
+    return false;
+  return min_open ? x > min : x >= min - slack_lo;
+}
+
+std::string
+Range::describe(KeyType type) const
+{
+  const double scale = type == KeyType::Angle ? EIGEN_PI : 1.0;
+  std::string out = std::string(min_open ? "(" : "[") + formatNumber(min / scale) + ", " +
+                    formatNumber(max / scale) + "]";
+  if (type == KeyType::Length)
+    out += " amd";
+  else if (type == KeyType::Angle)
+    out += " pi";
+  return out;
 }
 
 std::string
@@ -28,8 +73,55 @@ locationOf(const std::string& file, const YAML::Node& node)
 {
   const YAML::Mark mark = node.Mark();
   if (mark.line < 0)
-    return file;
-  return file + ":" + std::to_string(mark.line + 1);
+    return printable(file);
+  return printable(file) + ":" + std::to_string(mark.line + 1);
+}
+
+ConfigError
+keyError(const std::string& where, const std::string& key, const std::string& what)
+{
+  return ConfigError(where + ": key '" + printable(key) + "': " + what);
+}
+
+const KeySpec*
+findKey(const std::vector<KeySpec>& keys, const std::string& name)
+{
+  for (const KeySpec& k : keys)
+    if (k.name == name)
+      return &k;
+  return nullptr;
+}
+
+std::string
+keyNames(const std::vector<KeySpec>& keys)
+{
+  std::string list;
+  for (const KeySpec& k : keys)
+    list += (list.empty() ? "" : ", ") + k.name;
+  return list.empty() ? "(none)" : list;
+}
+
+void
+forEachKey(const YAML::Node& node,
+           const std::string& file,
+           const std::string& context,
+           const std::function<void(const std::string&, const YAML::Node&, const YAML::Node&, const std::string&)>&
+               visit)
+{
+  std::map<std::string, int> seen; // key -> line of its first occurrence
+  for (const auto& item : node) {
+    const std::string at = locationOf(file, item.first) + (context.empty() ? "" : ": " + context);
+    if (!item.first.IsScalar())
+      throw ConfigError(at + ": a key must be a plain name, got a " +
+                        (item.first.IsSequence() ? "list" : item.first.IsMap() ? "map" : "null") +
+                        (context.empty() ? " as a section name" : ""));
+    const std::string key = item.first.Scalar();
+    const auto [first, fresh] = seen.emplace(key, item.first.Mark().line + 1);
+    if (!fresh)
+      throw ConfigError(at + ": " + (context.empty() ? "section '" : "key '") + printable(key) +
+                        "' given twice (first on line " + std::to_string(first->second) + ")");
+    visit(key, item.first, item.second, at);
+  }
 }
 
 namespace {
@@ -37,7 +129,7 @@ namespace {
 [[noreturn]] void
 fail(const std::string& where, const KeySpec& spec, const std::string& what)
 {
-  throw ConfigError(where + ": key '" + spec.name + "': " + what);
+  throw keyError(where, spec.name, what);
 }
 
 bool
@@ -63,6 +155,25 @@ splitUnit(const std::string& text, double& number, std::string& unit)
   return parseDouble(first, number);
 }
 
+std::string
+shownNode(const YAML::Node& node)
+{
+  if (node.IsScalar())
+    return "'" + printable(node.Scalar()) + "'";
+  if (node.IsSequence())
+    return "a list";
+  if (node.IsMap())
+    return "a map";
+  return "nothing";
+}
+
+void
+checkRange(double x, const KeySpec& spec, const std::string& where, const std::string& shown)
+{
+  if (spec.range && !spec.range->contains(x))
+    fail(where, spec, shown + " is out of range " + spec.range->describe(spec.type));
+}
+
 } // namespace
 
 Value
@@ -70,15 +181,14 @@ parseValue(const YAML::Node& node, const KeySpec& spec, const std::string& where
 {
   Value v;
   v.type = spec.type;
-  const std::string shown = node.IsScalar() ? "'" + node.Scalar() + "'" : "a " + std::string(node.IsSequence() ? "list" : "map");
+  v.where = where;
+  const std::string shown = shownNode(node);
   switch (spec.type) {
   case KeyType::Length:
   case KeyType::Angle: {
-    if (!node.IsScalar())
-      fail(where, spec, "expected a " + std::string(toString(spec.type)) + ", got " + shown);
     double x = 0.0;
     std::string unit;
-    if (!splitUnit(node.Scalar(), x, unit))
+    if (!node.IsScalar() || !splitUnit(node.Scalar(), x, unit))
       fail(where, spec, "expected a " + std::string(toString(spec.type)) + ", got " + shown);
     if (spec.type == KeyType::Length) {
       if (unit.empty())
@@ -86,9 +196,13 @@ parseValue(const YAML::Node& node, const KeySpec& spec, const std::string& where
       else if (unit == "amd" || unit == "AMD")
         v.length = Length::amd(x);
       else
-        fail(where, spec, "bad unit '" + unit + "' (use a number in cloud units or \"<x> amd\")");
+        fail(where, spec, "bad unit '" + printable(unit) + "' (use a number in cloud units or \"<x> amd\")");
       if (x < 0.0)
         fail(where, spec, "a length cannot be negative, got " + shown);
+      if (v.length.isAmd())
+        checkRange(x, spec, where, shown);
+      else if (spec.range && spec.range->min_open && !(x > 0.0))
+        fail(where, spec, shown + " is out of range " + spec.range->describe(spec.type));
     }
     else {
       if (unit.empty())
@@ -98,7 +212,8 @@ parseValue(const YAML::Node& node, const KeySpec& spec, const std::string& where
       else if (unit == "deg")
         v.number = x * EIGEN_PI / 180.0;
       else
-        fail(where, spec, "bad unit '" + unit + "' (use radians, \"<x> pi\" or \"<x> deg\")");
+        fail(where, spec, "bad unit '" + printable(unit) + "' (use radians, \"<x> pi\" or \"<x> deg\")");
+      checkRange(v.number, spec, where, shown);
     }
     return v;
   }
@@ -109,6 +224,7 @@ parseValue(const YAML::Node& node, const KeySpec& spec, const std::string& where
       fail(where, spec, "expected a " + std::string(toString(spec.type)) + ", got " + shown);
     if (spec.type == KeyType::Integer && x != std::floor(x))
       fail(where, spec, "expected a whole number, got " + shown);
+    checkRange(x, spec, where, shown); // before any conversion to an integer type
     v.number = x;
     return v;
   }
@@ -136,32 +252,59 @@ parseValue(const YAML::Node& node, const KeySpec& spec, const std::string& where
       parts = {node[0], node[1]};
     else
       fail(where, spec, "expected a degree N, [N, M] or auto, got " + shown);
-    for (int k = 0; k < 2; ++k) {
+    for (std::size_t k = 0; k < 2; ++k) {
       double x = 0.0;
-      if (!parts[static_cast<std::size_t>(k)].IsScalar() ||
-          !parseDouble(parts[static_cast<std::size_t>(k)].Scalar(), x) || x != std::floor(x) || x < 1 || x > 6)
+      if (!parts[k].IsScalar() || !parseDouble(parts[k].Scalar(), x) || x != std::floor(x) || x < 1 || x > 6)
         fail(where, spec, "a degree must be a whole number from 1 to 6, got " + shown);
-      v.degree[static_cast<std::size_t>(k)] = static_cast<int>(x);
+      v.degree[k] = static_cast<int>(x);
     }
     return v;
   }
   case KeyType::Text:
+    if (node.IsNull())
+      return v;
     if (!node.IsScalar())
       fail(where, spec, "expected text, got " + shown);
     v.text = node.Scalar();
     return v;
+  case KeyType::Enum: {
+    std::string list;
+    for (const std::string& c : spec.choices)
+      list += (list.empty() ? "" : ", ") + c;
+    if (!node.IsScalar())
+      fail(where, spec, "expected one of " + list + ", got " + shown);
+    for (const std::string& c : spec.choices)
+      if (node.Scalar() == c) {
+        v.text = c;
+        return v;
+      }
+    fail(where, spec, "expected one of " + list + ", got " + shown);
+  }
   case KeyType::Point:
     if (!node.IsSequence() || node.size() != 3)
       fail(where, spec, "expected a point [x, y, z], got " + shown);
     for (std::size_t k = 0; k < 3; ++k) {
       double x = 0.0;
       if (!node[k].IsScalar() || !parseDouble(node[k].Scalar(), x))
-        fail(where, spec, "expected a point [x, y, z] of numbers");
+        fail(where, spec, "expected a point [x, y, z] of numbers, got " + shownNode(node[k]));
+      checkRange(x, spec, where, "coordinate " + shownNode(node[k]));
       v.point(static_cast<Eigen::Index>(k)) = x;
     }
     return v;
   }
   fail(where, spec, "unsupported type");
+}
+
+void
+checkLength(const Value& value, const KeySpec& spec, double amd)
+{
+  if (value.type != KeyType::Length || value.length.isAmd() || !spec.range || !(amd > 0.0))
+    return;
+  const double multiple = value.length.value / amd;
+  if (!spec.range->contains(multiple))
+    fail(value.where, spec,
+         formatNumber(value.length.value) + " (" + formatNumber(multiple) + " amd for this scan's AMD " +
+             formatNumber(amd) + ") is out of range " + spec.range->describe(spec.type));
 }
 
 Value
@@ -184,7 +327,7 @@ describeValue(const Value& value, double amd)
     out << value.number;
     break;
   case KeyType::Integer:
-    out << static_cast<long long>(value.number);
+    out << formatNumber(value.number);
     break;
   case KeyType::Boolean:
     out << (value.boolean ? "true" : "false");
@@ -196,6 +339,7 @@ describeValue(const Value& value, double amd)
       out << "[" << value.degree[0] << ", " << value.degree[1] << "]";
     break;
   case KeyType::Text:
+  case KeyType::Enum:
     out << value.text;
     break;
   case KeyType::Point:
@@ -203,6 +347,19 @@ describeValue(const Value& value, double amd)
     break;
   }
   return out.str();
+}
+
+std::string
+writtenValue(const Value& value)
+{
+  switch (value.type) {
+  case KeyType::Length:
+    return formatNumber(value.length.value) + (value.length.isAmd() ? " amd" : "");
+  case KeyType::Angle:
+    return formatNumber(value.number / EIGEN_PI) + " pi";
+  default:
+    return describeValue(value, 1.0);
+  }
 }
 
 } // namespace crass

@@ -2,77 +2,99 @@
 
 #include <crass/filters/boundary_selection.h>
 #include <crass/filters/robust_boundary_selection.h>
-#include <crass/pipeline/errors.h>
-
-#include <cmath>
 
 namespace crass::stages {
 
-BoundaryMethod
-boundaryMethod(const StageConfig& c)
+const std::vector<std::pair<std::string, BoundaryMethod>>&
+boundaryMethods()
 {
-  const std::string& m = c.get("method").text;
-  if (m == "robust")
-    return BoundaryMethod::Robust;
-  if (m == "paper")
-    return BoundaryMethod::Paper;
-  throw ConfigError(c.where() + ": key 'method': expected robust or paper, got '" + m + "'");
-}
-
-std::size_t
-count(const StageConfig& c, const std::string& key, double min)
-{
-  const double x = c.number(key);
-  if (!(x >= min) || x > 1e6)
-    throw ConfigError(c.where() + ": key '" + key + "': expected a whole number from " +
-                      std::to_string(static_cast<long>(min)) + " to 1000000, got " + std::to_string(x));
-  return static_cast<std::size_t>(x);
-}
-
-double
-positive(const StageConfig& c, const std::string& key)
-{
-  const double x = c.number(key);
-  if (!(x > 0.0) || !std::isfinite(x))
-    throw ConfigError(c.where() + ": key '" + key + "': expected a positive number, got " + std::to_string(x));
-  return x;
+  static const std::vector<std::pair<std::string, BoundaryMethod>> names{{"robust", BoundaryMethod::Robust},
+                                                                         {"paper", BoundaryMethod::Paper}};
+  return names;
 }
 
 namespace {
 
-BoundarySelectionParameters
-paperParameters(const StageConfig& c)
-{
-  BoundarySelectionParameters p;
-  p.distance_radius = c.length("distance_radius");
-  p.distance_threshold = c.length("distance_threshold");
-  p.angle_radius = c.length("angle_radius");
-  p.wedge_angle_threshold = c.number("wedge_angle_threshold");
-  p.compute_all_wedge_angles = c.boolean("all_wedge_angles");
-  return p;
-}
+constexpr double kPi = EIGEN_PI;
 
-RobustBoundaryParameters
-robustParameters(const StageConfig& c)
+/// The boundary stage sets both selections' parameters; `method` picks one.
+struct BoundaryStageParameters {
+  BoundaryMethod method = BoundaryMethod::Robust;
+  BoundarySelectionParameters paper;
+  RobustBoundaryParameters robust;
+};
+
+using P = BoundaryStageParameters;
+
+const ParameterTable<P>&
+boundaryTable()
 {
-  RobustBoundaryParameters p;
-  p.neighbours = static_cast<int>(count(c, "neighbours", 3));
-  p.spacing_neighbours = static_cast<int>(count(c, "spacing_neighbours", 0));
-  p.strong_gap_angle = positive(c, "strong_gap_angle");
-  p.strong_empty_circle = positive(c, "strong_empty_circle");
-  p.weak_gap_angle = positive(c, "weak_gap_angle");
-  p.weak_empty_circle = positive(c, "weak_empty_circle");
-  p.hysteresis_radius = positive(c, "hysteresis_radius");
-  return p;
+  static const ParameterTable<P> rows{
+      bindEnum<P>(KeySpec{"method", KeyType::Enum, "robust",
+                       "robust (k nearest neighbours in the tangent plane, local spacing, hysteresis) or paper"},
+               "", boundaryMethods(), &P::method),
+      bindField<P>(KeySpec{"neighbours", KeyType::Integer, "24", "robust: k nearest neighbours"}
+               .in(Range::closed(3, 256))
+               .ref("16-32 (fewer flag the interior, more lose small holes)"),
+           "RobustBoundaryParameters::neighbours", &P::robust, &RobustBoundaryParameters::neighbours),
+      bindField<P>(KeySpec{"spacing_neighbours", KeyType::Integer, "6", "robust: neighbours whose spacings give the median h"}
+               .in(Range::closed(0, 64)),
+           "RobustBoundaryParameters::spacing_neighbours", &P::robust, &RobustBoundaryParameters::spacing_neighbours),
+      bindField<P>(KeySpec{"strong_gap_angle", KeyType::Angle, "0.5 pi", "robust: gap angle of a strong point"}
+               .in(Range::above(0, 2 * kPi))
+               .ref("0.45-0.6 pi (interior points: 0.15-0.45 pi)"),
+           "RobustBoundaryParameters::strong_gap_angle", &P::robust, &RobustBoundaryParameters::strong_gap_angle),
+      bindField<P>(KeySpec{"strong_empty_circle", KeyType::Number, "1.25", "robust: empty-circle radius of a strong point, in h"}
+               .in(Range::above(0, 100))
+               .ref("1.1-1.6 (interior of blue noise 0.55-0.9; rims 0.9-5)"),
+           "RobustBoundaryParameters::strong_empty_circle", &P::robust,
+           &RobustBoundaryParameters::strong_empty_circle),
+      bindField<P>(KeySpec{"weak_gap_angle", KeyType::Angle, "0.4 pi", "robust: gap angle of a weak point"}.in(
+               Range::above(0, 2 * kPi)),
+           "RobustBoundaryParameters::weak_gap_angle", &P::robust, &RobustBoundaryParameters::weak_gap_angle),
+      bindField<P>(KeySpec{"weak_empty_circle", KeyType::Number, "0.9", "robust: empty-circle radius of a weak point, in h"}
+               .in(Range::above(0, 100)),
+           "RobustBoundaryParameters::weak_empty_circle", &P::robust, &RobustBoundaryParameters::weak_empty_circle),
+      bindField<P>(KeySpec{"hysteresis_radius", KeyType::Number, "2.0",
+                   "robust: weak points within this many h of a kept point are kept"}
+               .in(Range::above(0, 20)),
+           "RobustBoundaryParameters::hysteresis_radius", &P::robust, &RobustBoundaryParameters::hysteresis_radius),
+      bindField<P>(KeySpec{"distance_radius", KeyType::Length, "1.5 amd", "paper: neighbourhood of the centroid test"}
+               .in(Range::above(0, 20))
+               .paper("r_dist")
+               .ref("1.25-1.75 amd"),
+           "BoundarySelectionParameters::distance_radius", &P::paper, &BoundarySelectionParameters::distance_radius),
+      bindField<P>(KeySpec{"distance_threshold", KeyType::Length, "0.3 amd",
+                   "paper: minimum offset from the neighbourhood centroid"}
+               .in(Range::above(0, 20))
+               .paper("eps_dist")
+               .ref("0.2-0.6 amd"),
+           "BoundarySelectionParameters::distance_threshold", &P::paper,
+           &BoundarySelectionParameters::distance_threshold),
+      bindField<P>(KeySpec{"angle_radius", KeyType::Length, "1.5 amd", "paper: neighbourhood of the wedge-angle test"}
+               .in(Range::above(0, 20))
+               .paper("r_ang")
+               .ref("1.25-1.75 amd"),
+           "BoundarySelectionParameters::angle_radius", &P::paper, &BoundarySelectionParameters::angle_radius),
+      bindField<P>(KeySpec{"wedge_angle_threshold", KeyType::Angle, "0.48 pi", "paper: minimum alpha_max of a boundary point"}
+               .in(Range::above(0, 2 * kPi))
+               .paper("eps_bangle")
+               .ref("0.4-0.9 pi"),
+           "BoundarySelectionParameters::wedge_angle_threshold", &P::paper,
+           &BoundarySelectionParameters::wedge_angle_threshold),
+      bindField<P>(KeySpec{"all_wedge_angles", KeyType::Boolean, "false",
+                   "paper: compute alpha_max for every point (the full map for the viewer), not only the "
+                   "distance-test survivors"},
+           "BoundarySelectionParameters::compute_all_wedge_angles", &P::paper,
+           &BoundarySelectionParameters::compute_all_wedge_angles)};
+  return rows;
 }
 
 /// Boundary-point selection, robust (default) or the paper's (Sec. 3.5); a
 /// following fill uses its boundary and maps.
 class BoundaryStage : public Stage {
 public:
-  explicit BoundaryStage(const StageConfig& config)
-  : method_(boundaryMethod(config)), paper_(paperParameters(config)), robust_(robustParameters(config))
-  {}
+  explicit BoundaryStage(const StageConfig& config) : p_(build(boundaryTable(), config)) {}
 
   void
   run(RunState& state) const override
@@ -80,9 +102,9 @@ public:
     state.rim_maps.reset();
     state.wedge_angles.clear();
     state.centroid_offsets.clear();
-    if (method_ == BoundaryMethod::Robust) {
+    if (p_.method == BoundaryMethod::Robust) {
       RobustBoundarySelection<PipelinePoint> select;
-      select.setParameters(robust_);
+      select.setParameters(p_.robust);
       select.setNumberOfThreads(state.threads);
       select.setInputCloud(state.cloud);
       select.setSearchMethod(state.search());
@@ -92,7 +114,7 @@ public:
     }
     else {
       BoundarySelection<PipelinePoint> select;
-      select.setParameters(paper_);
+      select.setParameters(p_.paper);
       select.setAmd(state.amd);
       select.setNumberOfThreads(state.threads);
       select.setInputCloud(state.cloud);
@@ -101,15 +123,13 @@ public:
       state.wedge_angles = select.getWedgeAngles();
       state.centroid_offsets = select.getCentroidOffsets();
     }
-    state.boundary_method = method_;
+    state.boundary_method = p_.method;
     state.maps_cloud = state.cloud;
     state.boundary_current = true;
   }
 
 private:
-  BoundaryMethod method_;
-  BoundarySelectionParameters paper_;
-  RobustBoundaryParameters robust_;
+  BoundaryStageParameters p_;
 };
 
 } // namespace
@@ -120,25 +140,7 @@ boundarySelection()
   return {"boundary_selection",
           "boundary points: the robust tangent-plane test (default) or the paper's centroid-distance "
           "and wedge-angle tests (3.5); maps for the viewer",
-          {{"method", KeyType::Text, "robust",
-            "robust (k nearest neighbours in the tangent plane, local spacing, hysteresis) or paper"},
-           {"neighbours", KeyType::Integer, "24", "robust: k nearest neighbours; reference 16-32"},
-           {"spacing_neighbours", KeyType::Integer, "6",
-            "robust: neighbours averaged into the local spacing h"},
-           {"strong_gap_angle", KeyType::Angle, "0.5 pi", "robust: gap angle of a strong point; reference 0.45-0.6 pi"},
-           {"strong_empty_circle", KeyType::Number, "1.25",
-            "robust: empty-circle radius of a strong point, in h; reference 1.1-1.6"},
-           {"weak_gap_angle", KeyType::Angle, "0.4 pi", "robust: gap angle of a weak point"},
-           {"weak_empty_circle", KeyType::Number, "0.9", "robust: empty-circle radius of a weak point, in h"},
-           {"hysteresis_radius", KeyType::Number, "2.0",
-            "robust: weak points within this many h of a kept point are kept"},
-           {"distance_radius", KeyType::Length, "1.5 amd", "paper: r_dist; reference 1.25-1.75 amd"},
-           {"distance_threshold", KeyType::Length, "0.3 amd", "paper: eps_dist; reference 0.2-0.6 amd"},
-           {"angle_radius", KeyType::Length, "1.5 amd", "paper: r_ang; reference 1.25-1.75 amd"},
-           {"wedge_angle_threshold", KeyType::Angle, "0.48 pi", "paper: eps_bangle; reference 0.4-0.9 pi"},
-           {"all_wedge_angles", KeyType::Boolean, "false",
-            "paper: compute alpha_max for every point (full wedge-angle map), not only the distance-test survivors"}},
-          [](const StageConfig& c) { return std::make_unique<BoundaryStage>(c); }};
+          specsOf(boundaryTable()), [](const StageConfig& c) { return std::make_unique<BoundaryStage>(c); }};
 }
 
 } // namespace crass::stages

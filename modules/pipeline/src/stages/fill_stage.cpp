@@ -3,84 +3,198 @@
 #include <crass/filters/cavity_extraction.h>
 #include <crass/filters/cavity_filling.h>
 #include <crass/pipeline/cavity_override.h>
-#include <crass/pipeline/errors.h>
 
 namespace crass::stages {
 
-std::vector<KeySpec>
-patchKeys()
+namespace {
+constexpr double kPi = EIGEN_PI;
+} // namespace
+
+const std::vector<std::pair<std::string, FitMethod>>&
+fitMethods()
 {
-  return {{"degree", KeyType::Degree, "auto",
-           "N, M: Bezier degrees, 1-6 (paper: 2 or 3), or auto: chosen per cavity by cross-validation on the rim"},
-          {"max_degree", KeyType::Integer, "6", "auto: the highest degree tried (1-6)"},
-          {"boundary_weight", KeyType::Number, "1.5", "mu_b: weight of the boundary points"},
-          {"rim_band", KeyType::Length, "4 amd",
-           "band fit: width of the band of measured points round the rim the patch is fitted to (at least 3 h); reference 3-6 amd"},
-          {"normal_weight", KeyType::Number, "1.0",
-           "band fit: weight of the band's normals against its positions, in h^2 (0: positions only); reference 0-4"},
-          {"robust_iterations", KeyType::Integer, "4", "band fit: rounds of Huber reweighting (0: plain least squares)"},
-          {"sampling_spacing", KeyType::Number, "1.0",
-           "band fit: spacing of the patch samples in local spacings h of the rim; reference 0.8-1.2"},
-          {"surrounding_weight", KeyType::Number, "1.0", "paper fit: mu_r, weight of the surrounding points"},
-          {"uv_margin", KeyType::Number, "0.1", "paper fit: enlargement of the bounding rectangle (paper: 10 %)"},
-          {"sampling_step", KeyType::Length, "1 amd", "paper fit: spacing of the patch samples"}};
+  static const std::vector<std::pair<std::string, FitMethod>> names{{"band", FitMethod::Band},
+                                                                    {"paper", FitMethod::Paper}};
+  return names;
 }
 
-FitMethod
-fitMethod(const StageConfig& c)
+const ParameterTable<PatchParameters>&
+patchTable()
 {
-  const std::string& m = c.get("fit").text;
-  if (m == "band")
-    return FitMethod::Band;
-  if (m == "paper")
-    return FitMethod::Paper;
-  throw ConfigError(c.where() + ": key 'fit': expected band or paper, got '" + m + "'");
+  using Q = PatchParameters;
+  static const ParameterTable<Q> rows{
+      custom<Q>(KeySpec{"degree", KeyType::Degree, "auto",
+                        "Bezier degrees [N, M] (1-6), or auto: N = M chosen per cavity by cross-validation on the "
+                        "rim (band fit: degree 1..max_degree and the smoothing; paper fit: "
+                        "chooseDegreeByCrossValidation)"}
+                    .paper("N, M")
+                    .ref("paper: 2 or 3"),
+                "PatchParameters::degree_u, degree_v",
+                [](Q& p, const Value& v) {
+                  p.degree_u = v.degree[0];
+                  p.degree_v = v.degree[1];
+                },
+                [](const Q& p) {
+                  Value v;
+                  v.type = KeyType::Degree;
+                  v.degree = {{p.degree_u, p.degree_v}};
+                  return v;
+                }),
+      bindField<Q>(KeySpec{"max_degree", KeyType::Integer, "6", "auto: the highest degree tried"}.in(Range::closed(1, 6)),
+              "PatchParameters::max_auto_degree", &Q::max_auto_degree),
+      bindField<Q>(KeySpec{"boundary_weight", KeyType::Number, "1.5", "weight of the boundary points in the fit"}
+                  .in(Range::closed(0, 1e6))
+                  .paper("mu_b"),
+              "PatchParameters::boundary_weight", &Q::boundary_weight),
+      bindField<Q>(KeySpec{"rim_band", KeyType::Length, "4 amd",
+                           "band fit: width of the band of measured points round the rim the patch is fitted to "
+                           "(at least 3 h)"}
+                       .in(Range::above(0, 20))
+                       .ref("3-6 amd"),
+                   "PatchParameters::rim_band", &Q::rim_band),
+      bindField<Q>(KeySpec{"normal_weight", KeyType::Number, "1.0",
+                           "band fit: weight of the band's normals against its positions, in h^2 (0: positions only)"}
+                       .in(Range::closed(0, 1e6))
+                       .ref("0-4"),
+                   "PatchParameters::normal_weight", &Q::normal_weight),
+      bindField<Q>(KeySpec{"robust_iterations", KeyType::Integer, "4",
+                           "band fit: rounds of Huber reweighting (0: plain least squares)"}
+                       .in(Range::closed(0, 100)),
+                   "PatchParameters::robust_iterations", &Q::robust_iterations),
+      bindField<Q>(KeySpec{"sampling_spacing", KeyType::Number, "1.0",
+                           "band fit: spacing of the patch samples in local spacings h of the rim; with "
+                           "max_cavity_diameter and rim_band it may give at most 4000000 samples per cavity (h taken "
+                           "as the AMD)"}
+                       .in(Range::above(0, 10))
+                       .ref("0.8-1.2"),
+                   "PatchParameters::sampling_spacing", &Q::sampling_spacing),
+      bindField<Q>(KeySpec{"surrounding_weight", KeyType::Number, "1.0", "paper fit: weight of the surrounding points"}
+                  .in(Range::closed(0, 1e6))
+                  .paper("mu_r"),
+              "PatchParameters::surrounding_weight", &Q::surrounding_weight),
+      bindField<Q>(KeySpec{"uv_margin", KeyType::Number, "0.1",
+                      "paper fit: enlargement of the bounding rectangle, a fraction of each side (the paper's "
+                              "10 %)"}
+                  .in(Range::closed(0, 2)),
+              "PatchParameters::uv_margin", &Q::uv_margin),
+      bindField<Q>(KeySpec{"sampling_step", KeyType::Length, "1 amd",
+                      "paper fit: spacing of the patch samples in the cavity plane; with max_cavity_diameter and "
+                      "uv_margin it may give at most 4000000 samples per cavity"}
+                  .in(Range::above(0, 100)),
+              "PatchParameters::sampling_step", &Q::sampling_step)};
+  return rows;
 }
 
 namespace {
 
-CavityFillingParameters
-fillParameters(const StageConfig& c)
+using P = CavityFillingParameters;
+using L = LoopExtractionParameters;
+using X = CavityExtractionParameters;
+
+const ParameterTable<P>&
+fillTable()
 {
-  CavityFillingParameters p;
-  p.method = boundaryMethod(c);
-  p.fit = fitMethod(c);
-  p.loops.link_radius = positive(c, "link_radius");
-  p.loops.max_void_turn = positive(c, "max_void_turn");
-  p.loops.min_loop_points = count(c, "min_loop_points", 3);
-  p.loops.max_centroid_gap = positive(c, "max_centroid_gap");
-  p.loops.max_void_gap = positive(c, "max_void_gap");
-  p.loops.sampling_gap_diameter = positive(c, "sampling_gap_diameter");
-  p.fill_openings = c.boolean("fill_openings");
-  p.min_sample_clearance = c.number("min_sample_clearance");
-  p.max_fit_residual = c.length("max_fit_residual");
-  p.extraction.max_extension_distance = c.length("max_extension_distance");
-  p.extraction.forbidden_direction_angle = c.number("forbidden_direction_angle");
-  p.extraction.absorb_distance = c.length("absorb_distance");
-  p.extraction.min_cavity_points = static_cast<std::size_t>(c.number("min_cavity_points"));
-  p.extraction.max_closure_gap = c.number("max_closure_gap");
-  p.patch.degree_u = c.get("degree").degree[0];
-  p.patch.degree_v = c.get("degree").degree[1];
-  p.patch.max_auto_degree = static_cast<int>(count(c, "max_degree", 1));
-  if (p.patch.max_auto_degree > 6)
-    throw ConfigError(c.where() + ": key 'max_degree': expected a whole number from 1 to 6, got " +
-                      std::to_string(p.patch.max_auto_degree));
-  p.patch.boundary_weight = c.number("boundary_weight");
-  p.patch.surrounding_weight = c.number("surrounding_weight");
-  p.patch.uv_margin = c.number("uv_margin");
-  p.patch.sampling_step = c.length("sampling_step");
-  p.patch.rim_band = c.length("rim_band");
-  p.patch.normal_weight = c.number("normal_weight");
-  if (!(p.patch.normal_weight >= 0.0) || p.patch.normal_weight > 1e6)
-    throw ConfigError(c.where() + ": key 'normal_weight': expected a number from 0 to 1e6");
-  p.patch.robust_iterations = static_cast<int>(count(c, "robust_iterations", 0));
-  p.patch.sampling_spacing = positive(c, "sampling_spacing");
-  p.max_cavity_diameter = c.length("max_cavity_diameter");
-  p.max_boundary_normal_angle = c.number("max_boundary_normal_angle");
-  p.loops.max_normal_angle = p.max_boundary_normal_angle;
-  p.min_empty_fraction = c.number("min_empty_fraction");
-  p.max_rim_tilt = positive(c, "max_rim_tilt");
-  return p;
+  static const ParameterTable<P> rows = [] {
+    ParameterTable<P> t{
+        bindEnum<P>(KeySpec{"method", KeyType::Enum, "robust",
+                            "robust (loops as classified components) or paper (polyline growth); a preceding "
+                            "boundary_selection's method wins"},
+                    "CavityFillingParameters::method", boundaryMethods(), &P::method),
+        bindEnum<P>(KeySpec{"fit", KeyType::Enum, "band",
+                            "band (height field fitted to the rim band: bending energy, Huber weights, normals, "
+                            "degree and smoothing by cross-validation) or paper (boundary and surrounding points, "
+                            "Sec. 3.7)"},
+                    "CavityFillingParameters::fit", fitMethods(), &P::fit),
+        bindField<P>(KeySpec{"link_radius", KeyType::Number, "4.0",
+                        "robust, in h: boundary points this close join one loop (scan lines need about 4)"}
+                    .in(Range::above(0, 20))
+                    .ref("3-5"),
+                "LoopExtractionParameters::link_radius", &P::loops, &L::link_radius),
+        bindField<P>(KeySpec{"max_void_turn", KeyType::Angle, "0.6 pi",
+                        "robust: linked points' void directions differ by less (the two sides of a thin strip stay "
+                        "apart)"}
+                    .in(Range::above(0, kPi)),
+                "LoopExtractionParameters::max_void_turn", &P::loops, &L::max_void_turn),
+        bindField<P>(KeySpec{"min_loop_points", KeyType::Integer, "6", "robust: smaller loops are noise"}.in(
+                    Range::closed(3, 1e6)),
+                "LoopExtractionParameters::min_loop_points", &P::loops, &L::min_loop_points),
+        bindField<P>(KeySpec{"max_centroid_gap", KeyType::Angle, "0.35 pi",
+                        "robust: a loop leaving no wider gap around its centre, with void directions covering the "
+                        "circle, is closed even when its walk broke"}
+                    .in(Range::above(0, 2 * kPi)),
+                "LoopExtractionParameters::max_centroid_gap", &P::loops, &L::max_centroid_gap),
+        bindField<P>(KeySpec{"max_void_gap", KeyType::Angle, "0.5 pi", "robust: see max_centroid_gap"}.in(
+                    Range::above(0, 2 * kPi)),
+                "LoopExtractionParameters::max_void_gap", &P::loops, &L::max_void_gap),
+        bindField<P>(KeySpec{"sampling_gap_diameter", KeyType::Number, "4",
+                        "robust, in h: holes at most this wide are reported as sampling gaps (filled)"}
+                    .in(Range::above(0, 1000)),
+                "LoopExtractionParameters::sampling_gap_diameter", &P::loops, &L::sampling_gap_diameter),
+        bindField<P>(KeySpec{"fill_openings", KeyType::Boolean, "false",
+                        "robust: fill openings (the surface curls inward: mouths) too"},
+                "CavityFillingParameters::fill_openings", &P::fill_openings),
+        bindField<P>(KeySpec{"min_sample_clearance", KeyType::Number, "0.5",
+                        "robust: patch samples closer than this many spacings to a measured point are dropped, and "
+                        "so are those within 2 spacings with measured points all around"}
+                    .in(Range::closed(0, 10)),
+                "CavityFillingParameters::min_sample_clearance", &P::min_sample_clearance),
+        bindField<P>(KeySpec{"max_fit_residual", KeyType::Length, "1.5 amd",
+                        "robust: a cavity whose patch misses its fitting points (RMS) by more is not filled "
+                        "(fit_failed)"}
+                    .in(Range::above(0, 1000)),
+                "CavityFillingParameters::max_fit_residual", &P::max_fit_residual),
+        bindField<P>(KeySpec{"max_extension_distance", KeyType::Length, "10 amd",
+                        "paper: longest polyline step; largest end gap of a closed loop"}
+                    .in(Range::above(0, 100))
+                    .paper("d_maxExtnd")
+                    .ref("> 2.95 amd"),
+                "CavityExtractionParameters::max_extension_distance", &P::extraction, &X::max_extension_distance),
+        bindField<P>(KeySpec{"forbidden_direction_angle", KeyType::Angle, "0.048 pi",
+                        "paper: smallest admissible turn angle at a polyline end"}
+                    .in(Range::closed(0, kPi))
+                    .paper("phi_forbidDir")
+                    .ref("0-0.17 pi"),
+                "CavityExtractionParameters::forbidden_direction_angle", &P::extraction,
+                &X::forbidden_direction_angle),
+        bindField<P>(KeySpec{"absorb_distance", KeyType::Length, "2 amd",
+                        "paper: boundary strip points this close join their cavity"}
+                    .in(Range::closed(0, 100)),
+                "CavityExtractionParameters::absorb_distance", &P::extraction, &X::absorb_distance),
+        bindField<P>(KeySpec{"min_cavity_points", KeyType::Integer, "10", "paper: smaller cavities are noise"}.in(
+                    Range::closed(1, 1e6)),
+                "CavityExtractionParameters::min_cavity_points", &P::extraction, &X::min_cavity_points),
+        bindField<P>(KeySpec{"max_closure_gap", KeyType::Angle, "0.25 pi",
+                        "paper: a cavity whose polyline ends did not meet is closed when its rim band leaves no "
+                        "wider angular gap around its centroid"}
+                    .in(Range::above(0, 2 * kPi)),
+                "CavityExtractionParameters::max_closure_gap", &P::extraction, &X::max_closure_gap),
+        bindField<P>(KeySpec{"max_cavity_diameter", KeyType::Length, "150 amd",
+                        "gate: wider rims (a partial scan's edge) are not filled"}
+                    .in(Range::above(0, 100000)),
+                "CavityFillingParameters::max_cavity_diameter", &P::max_cavity_diameter),
+        custom<P>(KeySpec{"max_boundary_normal_angle", KeyType::Angle, "80 deg",
+                          "gate: 90 % of the rim normals within this of the cavity plane's normal (robust: fewer "
+                          "mark an opening)"}
+                      .in(Range::closed(0, kPi)),
+                  "CavityFillingParameters::max_boundary_normal_angle, LoopExtractionParameters::max_normal_angle",
+                  [](P& p, const Value& v) { p.max_boundary_normal_angle = p.loops.max_normal_angle = v.number; },
+                  [](const P& p) {
+                    Value v;
+                    v.type = KeyType::Angle;
+                    // Both fields must agree for the default to be one value.
+                    v.number = p.max_boundary_normal_angle == p.loops.max_normal_angle ? p.max_boundary_normal_angle
+                                                                                        : -1.0;
+                    return v;
+                  }),
+        bindField<P>(KeySpec{"min_empty_fraction", KeyType::Number, "0.1",
+                        "gate: share of patch samples with no measured point within 1 amd"}
+                    .in(Range::closed(0, 1)),
+                "CavityFillingParameters::min_empty_fraction", &P::min_empty_fraction)};
+    const ParameterTable<P> patch = nested(patchTable(), &P::patch);
+    t.insert(t.end(), patch.begin(), patch.end());
+    return t;
+  }();
+  return rows;
 }
 
 /// Cavity extraction and filling (paper Sec. 3.6, 3.7). Uses the boundary (and the
@@ -88,7 +202,7 @@ fillParameters(const StageConfig& c)
 /// `method` at its defaults.
 class FillStage : public Stage {
 public:
-  explicit FillStage(const StageConfig& config) : parameters_(fillParameters(config)) {}
+  explicit FillStage(const StageConfig& config) : parameters_(build(fillTable(), config)) {}
 
   void
   run(RunState& state) const override
@@ -146,41 +260,9 @@ private:
 StageInfo
 fill()
 {
-  std::vector<KeySpec> keys{
-      {"method", KeyType::Text, "robust",
-       "robust (loops as classified components) or paper (polyline growth); a preceding "
-       "boundary_selection's method wins"},
-      {"fit", KeyType::Text, "band",
-       "band (height field fitted to the rim band: bending energy, Huber weights, normals, degree and smoothing by "
-       "cross-validation) or paper (boundary and surrounding points, Sec. 3.7)"},
-      {"link_radius", KeyType::Number, "4.0", "robust: boundary points this many h apart join one loop; reference 3-5"},
-      {"max_void_turn", KeyType::Angle, "0.6 pi", "robust: linked points' void directions differ by less"},
-      {"min_loop_points", KeyType::Integer, "6", "robust: smaller loops are dropped as noise"},
-      {"max_centroid_gap", KeyType::Angle, "0.35 pi",
-       "robust: a loop leaving no wider gap around its centre (and void directions covering the circle) is closed"},
-      {"max_void_gap", KeyType::Angle, "0.5 pi", "robust: see max_centroid_gap"},
-      {"sampling_gap_diameter", KeyType::Number, "4", "robust: holes at most this many h across are sampling gaps"},
-      {"fill_openings", KeyType::Boolean, "false", "robust: fill openings (the surface curls inward: mouths) too"},
-      {"min_sample_clearance", KeyType::Number, "0.5",
-       "robust: samples closer than this many spacings to a measured point are dropped (and those surrounded by measured points within 2 spacings)"},
-      {"max_fit_residual", KeyType::Length, "1.5 amd",
-       "robust: cavities whose patch misses its fitting points by a larger RMS are not filled"},
-      {"max_extension_distance", KeyType::Length, "10 amd", "paper: d_maxExtnd; reference > 2.95 amd"},
-      {"forbidden_direction_angle", KeyType::Angle, "0.048 pi", "paper: phi_forbidDir; reference 0-0.17 pi"},
-      {"absorb_distance", KeyType::Length, "2 amd", "paper: boundary strip points this close join the cavity"},
-      {"min_cavity_points", KeyType::Integer, "10", "paper: smaller cavities are dropped as noise"},
-      {"max_closure_gap", KeyType::Angle, "0.25 pi",
-       "paper: a rim band leaving no wider angular gap around its centroid is closed"},
-      {"max_cavity_diameter", KeyType::Length, "150 amd", "gate: wider rims (a partial scan's edge) are not filled"},
-      {"max_boundary_normal_angle", KeyType::Angle, "80 deg", "gate: 90 % of rim normals within this of the plane normal"},
-      {"min_empty_fraction", KeyType::Number, "0.1", "gate: share of patch samples with no measured point within 1 amd"},
-      {"max_rim_tilt", KeyType::Angle, "30 deg",
-       "band fit gate: largest median angle of the rim normals to the cavity plane's normal (the surface curves away)"}};
-  const std::vector<KeySpec> patch = patchKeys();
-  keys.insert(keys.end(), patch.begin(), patch.end());
   return {"fill",
           "cavity extraction and Bezier patch filling with the gate (paper 3.6, 3.7); per-cavity overrides apply",
-          keys, [](const StageConfig& c) { return std::make_unique<FillStage>(c); }};
+          specsOf(fillTable()), [](const StageConfig& c) { return std::make_unique<FillStage>(c); }};
 }
 
 } // namespace crass::stages

@@ -7,28 +7,38 @@ namespace crass::stages {
 
 namespace {
 
+using P = NormalEstimationParameters;
+
+const ParameterTable<P>&
+normalsTable()
+{
+  static const ParameterTable<P> rows{
+      own<P>(KeySpec{"when", KeyType::Enum, "missing", "missing: only for files without normals; always: recompute"}
+                 .oneOf({"missing", "always"})),
+      bindField<P>(KeySpec{"radius", KeyType::Length, "2.5 amd", "PCA neighbourhood radius"}.in(Range::above(0, 20)),
+                   "NormalEstimationParameters::radius", &P::radius),
+      bindField<P>(KeySpec{"orient", KeyType::Boolean, "true", "propagate one orientation over each connected surface"},
+                   "NormalEstimationParameters::orient", &P::orient),
+      bindEnum<P>(KeySpec{"orientation", KeyType::Enum, "outward",
+                          "outward (closed scans), viewpoint (2.5D scans, towards `viewpoint`), keep (the file's "
+                          "signs)"},
+                  "NormalEstimationParameters::orientation",
+                  std::vector<std::pair<std::string, NormalOrientation>>{{"outward", NormalOrientation::Outward},
+                                                                         {"viewpoint", NormalOrientation::Viewpoint},
+                                                                         {"keep", NormalOrientation::Keep}},
+                  &P::orientation),
+      bindField<P>(KeySpec{"viewpoint", KeyType::Point, "[0, 0, 0]", "scanner position, for orientation: viewpoint"}
+                       .in(Range::closed(-1e12, 1e12)),
+                   "NormalEstimationParameters::viewpoint", &P::viewpoint)};
+  return rows;
+}
+
 /// Normal estimation with consistent orientation, for scans without normals.
 class NormalsStage : public Stage {
 public:
   explicit NormalsStage(const StageConfig& config)
-  : always_(config.get("when").text == "always"), where_(config.where())
-  {
-    parameters_.radius = config.length("radius");
-    parameters_.orient = config.boolean("orient");
-    const std::string& o = config.get("orientation").text;
-    if (o == "outward")
-      parameters_.orientation = NormalOrientation::Outward;
-    else if (o == "viewpoint")
-      parameters_.orientation = NormalOrientation::Viewpoint;
-    else if (o == "keep")
-      parameters_.orientation = NormalOrientation::Keep;
-    else
-      throw ConfigError(where_ + ": key 'orientation': expected outward, viewpoint or keep, got '" + o + "'");
-    parameters_.viewpoint = config.get("viewpoint").point;
-    const std::string& when = config.get("when").text;
-    if (when != "always" && when != "missing")
-      throw ConfigError(where_ + ": key 'when': expected missing or always, got '" + when + "'");
-  }
+  : parameters_(build(normalsTable(), config)), always_(config.get("when").text == "always")
+  {}
 
   void
   run(RunState& state) const override
@@ -56,7 +66,6 @@ public:
 private:
   NormalEstimationParameters parameters_;
   bool always_;
-  std::string where_;
 };
 
 } // namespace
@@ -66,13 +75,7 @@ normals()
 {
   return {"normals",
           "estimate normals by PCA and orient them consistently (MST propagation); by default only when the file has none",
-          {{"when", KeyType::Text, "missing", "missing: only for files without normals; always: recompute"},
-           {"radius", KeyType::Length, "2.5 amd", "PCA neighbourhood radius"},
-           {"orient", KeyType::Boolean, "true", "propagate a consistent orientation over the surface"},
-           {"orientation", KeyType::Text, "outward",
-            "outward (closed scans), viewpoint (2.5D scans, towards `viewpoint`), keep (the file's signs)"},
-           {"viewpoint", KeyType::Point, "[0, 0, 0]", "scanner position for orientation: viewpoint"}},
-          [](const StageConfig& c) { return std::make_unique<NormalsStage>(c); }};
+          specsOf(normalsTable()), [](const StageConfig& c) { return std::make_unique<NormalsStage>(c); }};
 }
 
 } // namespace crass::stages

@@ -4,6 +4,7 @@
 
 #include <crass/pipeline/errors.h>
 
+
 #include <pcl/filters/radius_outlier_removal.h>
 #include <pcl/filters/statistical_outlier_removal.h>
 #include <pcl/filters/voxel_grid.h>
@@ -11,6 +12,39 @@
 namespace crass::stages {
 
 namespace {
+
+/// The PCL filters' keys belong to the stages (PCL has no parameter structs).
+struct NoStruct {};
+
+const ParameterTable<NoStruct>&
+voxelGridTable()
+{
+  static const ParameterTable<NoStruct> rows{
+      own<NoStruct>(KeySpec{"leaf_size", KeyType::Length, "1 amd", "edge of the voxels"}.in(Range::closed(0.1, 10)))};
+  return rows;
+}
+
+const ParameterTable<NoStruct>&
+statisticalTable()
+{
+  static const ParameterTable<NoStruct> rows{
+      own<NoStruct>(KeySpec{"mean_k", KeyType::Integer, "16", "neighbours whose mean distance is compared"}.in(
+          Range::closed(1, 1000))),
+      own<NoStruct>(KeySpec{"stddev_multiplier", KeyType::Number, "2.0",
+                            "points beyond mean + this many standard deviations are dropped"}
+                        .in(Range::closed(0, 100)))};
+  return rows;
+}
+
+const ParameterTable<NoStruct>&
+radiusTable()
+{
+  static const ParameterTable<NoStruct> rows{
+      own<NoStruct>(KeySpec{"radius", KeyType::Length, "2 amd", "search radius"}.in(Range::above(0, 20))),
+      own<NoStruct>(KeySpec{"min_neighbours", KeyType::Integer, "4", "points with fewer neighbours are dropped"}.in(
+          Range::closed(0, 1000)))};
+  return rows;
+}
 
 bool
 hasPatchPoints(const RunState& state)
@@ -105,7 +139,7 @@ voxelGrid()
 {
   return {"voxel_grid",
           "PCL VoxelGrid: replace the points of each cubic voxel by their centroid (pre-processing only)",
-          {{"leaf_size", KeyType::Length, "1 amd", "edge of the voxels"}},
+          specsOf(voxelGridTable()),
           [](const StageConfig& c) { return std::make_unique<VoxelGridStage>(c); }};
 }
 
@@ -114,9 +148,7 @@ statisticalOutlierRemoval()
 {
   return {"statistical_outlier_removal",
           "PCL StatisticalOutlierRemoval: drop points whose mean neighbour distance is unusually large",
-          {{"mean_k", KeyType::Integer, "16", "neighbours averaged per point"},
-           {"stddev_multiplier", KeyType::Number, "2.0",
-            "drop points beyond mean + this many standard deviations"}},
+          specsOf(statisticalTable()),
           [](const StageConfig& c) { return std::make_unique<StatisticalOutlierStage>(c); }};
 }
 
@@ -125,8 +157,7 @@ radiusOutlierRemoval()
 {
   return {"radius_outlier_removal",
           "PCL RadiusOutlierRemoval: drop points with too few neighbours within a radius",
-          {{"radius", KeyType::Length, "2 amd", "search radius"},
-           {"min_neighbours", KeyType::Integer, "4", "fewer neighbours than this: dropped"}},
+          specsOf(radiusTable()),
           [](const StageConfig& c) { return std::make_unique<RadiusOutlierStage>(c); }};
 }
 

@@ -6,21 +6,35 @@ namespace crass::stages {
 
 namespace {
 
+using P = MinDistanceSimplificationParameters;
+
+const ParameterTable<P>&
+simplificationTable()
+{
+  static const ParameterTable<P> rows{
+      bindField<P>(KeySpec{"min_distance", KeyType::Length, "0.5 amd",
+                           "a point closer than this to an earlier kept point is dropped"}
+                       .in(Range::above(0, 10))
+                       .paper("d_preSimpl, d_postSimpl")
+                       .ref("d_postSimpl < 1 amd (no measured point lost)"),
+                   "MinDistanceSimplificationParameters::min_distance", &P::min_distance),
+      own<P>(KeySpec{"patches_only", KeyType::Boolean, "false", "never drop a measured point, only patch points"})};
+  return rows;
+}
+
 /// Minimum-distance simplification (paper Sec. 3.4, 3.8). Measured points come first
 /// in the cloud, so they win every conflict with patch points.
 class SimplificationStage : public Stage {
 public:
   explicit SimplificationStage(const StageConfig& config)
-  : distance_(config.length("min_distance")), patches_only_(config.boolean("patches_only"))
+  : parameters_(build(simplificationTable(), config)), patches_only_(config.boolean("patches_only"))
   {}
 
   void
   run(RunState& state) const override
   {
     MinDistanceSimplification<PipelinePoint> simplify;
-    MinDistanceSimplificationParameters p;
-    p.min_distance = distance_;
-    simplify.setParameters(p);
+    simplify.setParameters(parameters_);
     simplify.setAmd(state.amd);
     simplify.setNumberOfThreads(state.threads);
     simplify.setInputCloud(state.cloud);
@@ -45,7 +59,7 @@ public:
   }
 
 private:
-  Length distance_;
+  MinDistanceSimplificationParameters parameters_;
   bool patches_only_;
 };
 
@@ -56,8 +70,7 @@ simplification()
 {
   return {"simplification",
           "minimum-distance simplification: drop points closer than d to an earlier kept point (paper 3.4, 3.8)",
-          {{"min_distance", KeyType::Length, "0.5 amd", "d_preSimpl / d_postSimpl; keep below 1 amd after fill"},
-           {"patches_only", KeyType::Boolean, "false", "never drop a measured point, only patch points"}},
+          specsOf(simplificationTable()),
           [](const StageConfig& c) { return std::make_unique<SimplificationStage>(c); }};
 }
 

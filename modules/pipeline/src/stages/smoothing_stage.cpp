@@ -9,20 +9,35 @@ namespace crass::stages {
 
 namespace {
 
+using P = PlaneFitSmoothingParameters;
+
+const ParameterTable<P>&
+smoothingTable()
+{
+  static const ParameterTable<P> rows{
+      bindField<P>(KeySpec{"radius", KeyType::Length, "1.5 amd", "smoothing neighbourhood"}
+                       .in(Range::above(0, 20))
+                       .paper("r_preSmooth, r_postSmooth"),
+                   "PlaneFitSmoothingParameters::radius", &P::radius),
+      own<P>(KeySpec{"near_patches", KeyType::Length, "0",
+                     "after fill: only patch points and measured points this close to them move (0: every point)"}
+                 .in(Range::closed(0, 1000)))};
+  return rows;
+}
+
 /// Plane-fit smoothing (paper Sec. 3.4, 3.8) of the whole cloud, or, after a fill,
 /// only of the patch points and the measured points near them.
 class SmoothingStage : public Stage {
 public:
   explicit SmoothingStage(const StageConfig& config)
-  : radius_(config.length("radius")), near_patches_(config.length("near_patches"))
+  : parameters_(build(smoothingTable(), config)), near_patches_(config.length("near_patches"))
   {}
 
   void
   run(RunState& state) const override
   {
     PlaneFitSmoothing<PipelinePoint> smooth;
-    PlaneFitSmoothingParameters p;
-    p.radius = radius_;
+    PlaneFitSmoothingParameters p = parameters_;
     p.update_normals = state.has_normals;
     smooth.setParameters(p);
     smooth.setAmd(state.amd);
@@ -63,7 +78,7 @@ private:
     return indices;
   }
 
-  Length radius_;
+  PlaneFitSmoothingParameters parameters_;
   Length near_patches_;
 };
 
@@ -74,9 +89,7 @@ smoothing()
 {
   return {"smoothing",
           "plane-fit smoothing: project points onto the PCA plane of their neighbourhood (paper 3.4, 3.8)",
-          {{"radius", KeyType::Length, "1.5 amd", "neighbourhood radius (r_preSmooth / r_postSmooth)"},
-           {"near_patches", KeyType::Length, "0",
-            "after fill: smooth only patch points and measured points this close to them (0: all points)"}},
+          specsOf(smoothingTable()),
           [](const StageConfig& c) { return std::make_unique<SmoothingStage>(c); }};
 }
 

@@ -1,6 +1,9 @@
 #pragma once
 
-// The built-in stages, one source file each. Only the registry includes this.
+// The built-in stages, one source file each. Only the registry and the config parser
+// include this.
+
+#include "../parameter_table.h"
 
 #include <crass/filters/cavity_filling.h>
 #include <crass/pipeline/stage.h>
@@ -24,25 +27,17 @@ boundarySelection();
 StageInfo
 fill();
 
-/// The `method` key of the boundary and fill stages; ConfigError otherwise.
-BoundaryMethod
-boundaryMethod(const StageConfig& config);
+/// The names of the boundary methods, for Enum keys.
+const std::vector<std::pair<std::string, BoundaryMethod>>&
+boundaryMethods();
 
-/// The fill's `fit` key: band or paper; ConfigError otherwise.
-FitMethod
-fitMethod(const StageConfig& config);
-
-/// A whole-number key of at least `min`; ConfigError otherwise.
-std::size_t
-count(const StageConfig& config, const std::string& key, double min);
-
-/// A positive finite number key; ConfigError otherwise.
-double
-positive(const StageConfig& config, const std::string& key);
+/// The names of the fit methods, for Enum keys.
+const std::vector<std::pair<std::string, FitMethod>>&
+fitMethods();
 
 /// The patch keys shared by the fill stage and the `cavities:` overrides.
-std::vector<KeySpec>
-patchKeys();
+const ParameterTable<PatchParameters>&
+patchTable();
 
 /// Reports progress of `stage` when the state has a callback.
 void

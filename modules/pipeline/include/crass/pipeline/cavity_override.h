@@ -38,12 +38,16 @@ struct CavityOverride {
   apply(PatchParameters& patch, double amd) const;
 };
 
-/// The keys a `cavities:` entry may override, with their types.
+/// The keys a `cavities:` entry may override (the fill stage's patch keys and `skip`).
 const std::vector<KeySpec>&
 cavityOverrideKeys();
 
+/// The keys that select cavities: `id`, and those of `sphere` and `box`.
+const std::vector<KeySpec>&
+cavitySelectorKeys();
+
 /// Parses the `cavities:` list (`node` may be null). Throws ConfigError naming the
-/// file, line and key.
+/// file, line and key (also for a key given twice in an entry).
 std::vector<CavityOverride>
 parseCavityOverrides(const YAML::Node& node, const std::string& file);
 

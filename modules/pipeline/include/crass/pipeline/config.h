@@ -1,5 +1,6 @@
 #pragma once
 
+#include <crass/filters/amd_estimation.h>
 #include <crass/pipeline/cavity_override.h>
 #include <crass/pipeline/stage.h>
 
@@ -10,10 +11,9 @@
 
 namespace crass {
 
-/// How the AMD of each scan is obtained (`amd:` section).
-struct AmdSettings {
-  std::size_t sample_size = 5000;
-  std::uint64_t seed = 5489;
+/// How the AMD of each scan is obtained (`amd:` section): the estimate's sample size
+/// and seed, or a fixed value.
+struct AmdSettings : AmdParameters {
   /// A fixed AMD in cloud units instead of the estimate.
   std::optional<double> value;
 };
@@ -40,9 +40,17 @@ struct PipelineConfig {
   std::vector<CavityOverride> cavities;
 };
 
+/// At most this many patch samples per cavity: the sampling grid of the largest
+/// cavity the gate lets through, (max_cavity_diameter x (1 + uv_margin) /
+/// sampling_step)^2, must stay below it (about 200 MB of samples per thread).
+constexpr double kMaxPatchSamples = 4e6;
+
 /// Parses and validates a configuration. `sets` are "stage.key=value",
-/// "amd.key=value" or "outputs.key=value" overrides applied before validation (the
-/// stage is the first pipeline entry of that name). Throws ConfigError.
+/// "amd.key=value" or "outputs.key=value" overrides (the stage is the first pipeline
+/// entry of that name); their errors name the override. Every value is checked
+/// against its key's range, and the patch samples per cavity against
+/// kMaxPatchSamples, as far as that does not depend on the scan's AMD (lengths in
+/// cloud units: see `checkForAmd`). Throws ConfigError.
 PipelineConfig
 parseConfig(const std::string& yaml_text, const std::string& file, const std::vector<std::string>& sets = {});
 
@@ -57,5 +65,17 @@ defaultConfigText();
 /// The top-level keys of a configuration.
 const std::vector<std::string>&
 configSections();
+
+/// The keys of the `amd:` and `outputs:` sections.
+const std::vector<KeySpec>&
+amdKeys();
+const std::vector<KeySpec>&
+outputKeys();
+
+/// What only the scan's AMD decides: lengths given in cloud units against their
+/// ranges (which are in AMD), and the patch samples per cavity. The runner calls it
+/// once the AMD is known, before any stage runs. Throws ConfigError naming the key.
+void
+checkForAmd(const PipelineConfig& config, double amd);
 
 } // namespace crass

@@ -26,6 +26,9 @@ struct ScanSummary {
   bool ok = false;
   /// One line: what went wrong (empty when ok).
   std::string error;
+  /// The error is a configuration value this scan's AMD puts out of range (a length
+  /// in cloud units, the patch samples per cavity): a usage error.
+  bool config_error = false;
   std::string cloud_path, report_path, maps_path;
   std::size_t input_points = 0, non_finite = 0, output_points = 0, added = 0;
   std::size_t cavities = 0, filled = 0;

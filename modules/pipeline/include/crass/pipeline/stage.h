@@ -58,6 +58,16 @@ public:
   Json
   resolved(double amd) const;
 
+  const std::map<std::string, Value>&
+  values() const
+  {
+    return values_;
+  }
+
+  /// Replaces a key's value (a `--set` override); the key must exist.
+  void
+  set(const std::string& key, Value value);
+
 private:
   std::string stage_;
   std::string where_;
@@ -82,7 +92,8 @@ struct StageInfo {
 };
 
 /// Validates a stage entry (a YAML map with `stage: NAME` and the stage's keys)
-/// against `info`. Unknown keys are errors listing the allowed keys.
+/// against `info`. Unknown keys are errors listing the allowed keys; so are keys
+/// given twice and keys that are not plain names.
 StageConfig
 parseStageConfig(const StageInfo& info, const YAML::Node& entry, const std::string& file);
 
