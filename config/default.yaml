@@ -27,6 +27,7 @@ pipeline:
     distance_threshold: 0.3 amd # eps_dist
     angle_radius: 1.5 amd       # r_ang
     wedge_angle_threshold: 0.48 pi  # eps_bangle
+    all_wedge_angles: false     # alpha_max of every point, for the viewer's map
 
   - stage: fill                 # paper Sec. 3.6-3.7, Table 6
     method: robust              # loops as classified components (paper: polyline growth)

@@ -61,3 +61,39 @@ TEST_CASE("runScan fills a scan, writes its outputs and reports failures", "[run
   CHECK(missing.error.find("nothere.ply") != std::string::npos);
   fs::remove_all(dir);
 }
+
+TEST_CASE("runScan refuses, before any stage, values the scan's AMD puts out of range", "[runner]")
+{
+  namespace fs = std::filesystem;
+  char pattern[] = "/tmp/crass_runner_XXXXXX";
+  const fs::path dir = ::mkdtemp(pattern);
+  const auto sphere = crass::makeSphere(3000, crass::sphereRadiusForSpacing(3000, 1.0));
+  pcl::PointCloud<pcl::PointXYZRGBNormal> scan;
+  pcl::copyPointCloud(sphere, scan);
+  crass::saveCloud((dir / "scan.pcd").string(), scan);
+
+  // Issue 11: 1e-6 in cloud units on a scan of AMD ~1 asked for 10^17 patch samples.
+  crass::PipelineConfig config = crass::parseConfig(crass::defaultConfigText(), "default", {"fill.sampling_step=1e-6"});
+  config.outputs.cloud = (dir / "{stem}_out.ply").string();
+  config.outputs.report = (dir / "{stem}_out.json").string();
+  std::vector<std::string> stages;
+  crass::RunOptions options;
+  options.threads = 1;
+  options.stage_finished = [&](const std::string& stage, double) { stages.push_back(stage); };
+  const crass::ScanSummary s = crass::runScan(config, (dir / "scan.pcd").string(), options);
+  CHECK(!s.ok);
+  CHECK(s.config_error);
+  CHECK_THAT(s.error, Catch::Contains("--set 'fill.sampling_step=1e-6': stage 'fill': key 'sampling_step'") &&
+                          Catch::Contains("patch samples per cavity"));
+  CHECK(stages == std::vector<std::string>{"load", "amd"});
+  CHECK(!fs::exists(dir / "scan_out.ply"));
+  CHECK(!fs::exists(dir / "scan_out.json"));
+
+  const crass::ScanSummary leaf = crass::runScan(
+      crass::parseConfig("pipeline:\n  - stage: voxel_grid\n    leaf_size: 0\n", "v.yaml"),
+      (dir / "scan.pcd").string(), options);
+  CHECK(!leaf.ok);
+  CHECK(leaf.config_error);
+  CHECK_THAT(leaf.error, Catch::Contains("v.yaml:3: stage 'voxel_grid': key 'leaf_size'"));
+  fs::remove_all(dir);
+}

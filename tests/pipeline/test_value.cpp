@@ -58,3 +58,45 @@ TEST_CASE("describeValue resolves lengths for a report", "[value]")
   CHECK(crass::describeValue(parse("\"2 amd\"", KeyType::Length), 0.5) == "1");
   CHECK(crass::describeValue(parse("[2, 3]", KeyType::Degree), 1.0) == "[2, 3]");
 }
+
+TEST_CASE("ranges are checked before any conversion; enums list their choices", "[value]")
+{
+  KeySpec count{"n", KeyType::Integer, "", ""};
+  count.in(crass::Range::closed(1, 100));
+  CHECK(crass::parseValue(YAML::Load("100"), count, "t.yaml:1").number == 100);
+  CHECK_THROWS_WITH(crass::parseValue(YAML::Load("1e300"), count, "t.yaml:1"),
+                    "t.yaml:1: key 'n': '1e300' is out of range [1, 100]");
+  CHECK_THROWS_WITH(crass::parseValue(YAML::Load("-1"), count, "t.yaml:1"), Catch::Contains("[1, 100]"));
+  CHECK_THROWS_WITH(crass::parseValue(YAML::Load(".nan"), count, "t.yaml:1"), Catch::Contains("expected an"));
+
+  KeySpec radius{"r", KeyType::Length, "", ""};
+  radius.in(crass::Range::above(0, 20));
+  CHECK_THROWS_WITH(crass::parseValue(YAML::Load("\"0 amd\""), radius, "t.yaml:1"),
+                    Catch::Contains("'0 amd' is out of range (0, 20] amd"));
+  CHECK_THROWS_WITH(crass::parseValue(YAML::Load("0"), radius, "t.yaml:1"), Catch::Contains("(0, 20] amd"));
+  const crass::Value cloud = crass::parseValue(YAML::Load("50"), radius, "t.yaml:1"); // in cloud units
+  CHECK_NOTHROW(crass::checkLength(cloud, radius, 10.0));                            // 5 amd
+  CHECK_THROWS_WITH(crass::checkLength(cloud, radius, 1.0),
+                    "t.yaml:1: key 'r': 50 (50 amd for this scan's AMD 1) is out of range (0, 20] amd");
+
+  KeySpec method{"method", KeyType::Enum, "", ""};
+  method.oneOf({"robust", "paper"});
+  CHECK(crass::parseValue(YAML::Load("paper"), method, "t.yaml:1").text == "paper");
+  CHECK_THROWS_WITH(crass::parseValue(YAML::Load("papr"), method, "t.yaml:1"),
+                    "t.yaml:1: key 'method': expected one of robust, paper, got 'papr'");
+}
+
+TEST_CASE("forEachKey refuses duplicate and non-scalar keys", "[value]")
+{
+  const auto visit = [](const std::string& yaml) {
+    std::vector<std::string> keys;
+    crass::forEachKey(YAML::Load(yaml), "t.yaml", "amd",
+                      [&](const std::string& key, const YAML::Node&, const YAML::Node&, const std::string& at) {
+                        keys.push_back(key + "@" + at);
+                      });
+    return keys;
+  };
+  CHECK(visit("a: 1\nb: 2\n") == std::vector<std::string>{"a@t.yaml:1: amd", "b@t.yaml:2: amd"});
+  CHECK_THROWS_WITH(visit("a: 1\nb: 2\na: 3\n"), "t.yaml:3: amd: key 'a' given twice (first on line 1)");
+  CHECK_THROWS_WITH(visit("[x]: 1\n"), "t.yaml:1: amd: a key must be a plain name, got a list");
+}

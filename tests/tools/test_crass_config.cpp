@@ -103,14 +103,16 @@ TEST_CASE("the embedded default is config/default.yaml, and the presets load", "
   }
 }
 
-TEST_CASE("crass stages lists every stage, and config/README.md documents every key", "[cli][config]")
+TEST_CASE("crass stages lists every section and stage; --markdown is docs/parameters.md", "[cli][config]")
 {
   Sandbox box;
   const auto r = box.crass("stages");
   REQUIRE(r.status == 0);
-  std::ifstream in(CRASS_SOURCE_DIR "/config/README.md");
-  const std::string readme((std::istreambuf_iterator<char>(in)), {});
-  // Each stage header is a line of its own, each key line starts with four spaces.
+  std::ifstream in(CRASS_SOURCE_DIR "/docs/parameters.md", std::ios::binary);
+  const std::string docs((std::istreambuf_iterator<char>(in)), {});
+  std::ifstream readme_in(CRASS_SOURCE_DIR "/config/README.md");
+  const std::string readme((std::istreambuf_iterator<char>(readme_in)), {});
+  // Each section or stage header is a line of its own, each key line starts with four spaces.
   const std::regex stage_line("^([a-z_]+)$"), key_line("^    ([a-z_]+) ");
   std::size_t stages = 0, keys = 0;
   std::istringstream lines(r.output);
@@ -119,13 +121,91 @@ TEST_CASE("crass stages lists every stage, and config/README.md documents every 
     if (std::regex_match(line, m, stage_line)) {
       ++stages;
       CHECK(readme.find("`" + m[1].str() + "`") != std::string::npos);
+      CHECK(docs.find("### `" + m[1].str() + "`") != std::string::npos);
     }
     else if (std::regex_search(line, m, key_line)) {
       ++keys;
       INFO("key " << m[1].str());
-      CHECK(readme.find("`" + m[1].str() + "`") != std::string::npos);
+      CHECK(docs.find("| `" + m[1].str() + "` |") != std::string::npos);
     }
   }
-  CHECK(stages == 8);
-  CHECK(keys > 30);
+  CHECK(stages == 11); // amd, outputs, 8 stages, cavities
+  CHECK(keys > 60);
+
+  // The committed docs are the generated ones (regenerate: crass stages --markdown > docs/parameters.md).
+  const auto markdown = box.crass("stages --markdown");
+  REQUIRE(markdown.status == 0);
+  CHECK(markdown.output == docs);
+}
+
+TEST_CASE("hostile values of issue 11 are one-line usage errors naming key and value", "[cli][config]")
+{
+  Sandbox box;
+  crass::test::writeScan(box.path("scan.ply"), *crass::test::scanWithHoles(10000, 1, 1));
+  struct Case {
+    std::string args, expected;
+  };
+  const std::vector<Case> cases{
+      // Lengths in cloud units are checked against the scan's AMD, before any stage runs.
+      {"--set fill.sampling_step=1e-6", "key 'sampling_step': 1e-06 allows up to"},
+      {"--set 'fill.sampling_step=0.001 amd'", "key 'sampling_step': 0.001 amd allows up to"},
+      {"--set 'fill.sampling_step=1e-300 amd'", "key 'sampling_step': 1e-300 amd allows up to"},
+      {"--set fill.uv_margin=1e300", "key 'uv_margin': '1e300' is out of range [0, 2]"},
+      {"--set amd.sample_size=1e300", "key 'sample_size': '1e300' is out of range"},
+      {"--set amd.seed=-1", "key 'seed': '-1' is out of range"},
+      {"--set fill.min_cavity_points=-1", "key 'min_cavity_points': '-1' is out of range"},
+      {"-c pre.yaml --set voxel_grid.leaf_size=0", "key 'leaf_size': 0 (0 amd for this scan's AMD"},
+      {"-c pre.yaml --set simplification.min_distance=1e30", "key 'min_distance': 1e+30"},
+      {"-c pre.yaml --set statistical_outlier_removal.mean_k=-5", "key 'mean_k': '-5' is out of range"},
+      {"-c pre.yaml --set radius_outlier_removal.min_neighbours=-1", "key 'min_neighbours': '-1' is out of range"},
+      {"-c override.yaml", "override.yaml:5: cavities entry: key 'uv_margin': '1e300' is out of range"},
+      {"-c override_step.yaml", "override_step.yaml:5: cavities entry: key 'sampling_step': 1e-06 allows"},
+  };
+  box.write("pre.yaml", "pipeline:\n  - stage: voxel_grid\n  - stage: statistical_outlier_removal\n"
+                        "  - stage: radius_outlier_removal\n  - stage: simplification\n  - stage: fill\n");
+  box.write("override.yaml", "pipeline:\n  - stage: fill\ncavities:\n  - id: 1\n    uv_margin: 1e300\n");
+  box.write("override_step.yaml", "pipeline:\n  - stage: fill\ncavities:\n  - id: 1\n    sampling_step: 1e-6\n");
+  for (const Case& c : cases) {
+    const auto r = box.crass("fill scan.ply -o out.ply -q --threads 2 " + c.args);
+    INFO(c.args << ": " << r.output);
+    CHECK(r.status == 2);
+    CHECK(r.output.find(c.expected) != std::string::npos);
+    CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);
+  }
+  CHECK(!box.exists("out.ply"));
+
+  // crass run: the same, exit status 2.
+  box.write("batch.yaml", "pipeline:\n  - stage: fill\n    sampling_step: 1e-6\noutputs:\n  cloud: \"{stem}_x.ply\"\n");
+  const auto run = box.crass("run batch.yaml scan.ply -q");
+  CHECK(run.status == 2);
+  CHECK(run.output.find("batch.yaml:3: stage 'fill': key 'sampling_step'") != std::string::npos);
+  CHECK(!box.exists("scan_x.ply"));
+}
+
+TEST_CASE("strict YAML on the command line: duplicates, non-scalar keys, --set, control bytes", "[cli][config]")
+{
+  Sandbox box;
+  crass::test::writeScan(box.path("scan.ply"), *crass::test::scanWithHoles(10000, 1, 1));
+  box.write("dup.yaml", "pipeline:\n  - stage: fill\n    degree: 2\n    degree: 3\n");
+  box.write("sections.yaml", "pipeline:\n  - stage: fill\npipeline:\n  - stage: voxel_grid\n");
+  box.write("key.yaml", "pipeline:\n  - stage: fill\n    [a, b]: 3\n");
+  box.write("evil.yaml", "pipeline:\n  - stage: fill\n    deg\x1b[2J\x1b]0;x\x07ree: 3\n");
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"-c dup.yaml", "dup.yaml:4: stage 'fill': key 'degree' given twice (first on line 3)"},
+      {"-c sections.yaml", "sections.yaml:3: section 'pipeline' given twice"},
+      {"-c key.yaml", "key.yaml:3: stage 'fill': a key must be a plain name"},
+      {"--set fill.degree=x", "--set 'fill.degree=x': stage 'fill': key 'degree'"},
+      {"-c evil.yaml", "unknown key 'deg\\x1B[2J\\x1B]0;x\\x07ree'"},
+  };
+  for (const auto& [args, expected] : cases) {
+    const auto r = box.crass("fill scan.ply -o out.ply " + args);
+    INFO(args << ": " << r.output);
+    CHECK(r.status == 2);
+    CHECK(r.output.find(expected) != std::string::npos);
+    CHECK(r.output.find("bad conversion") == std::string::npos);
+    CHECK(r.output.find("built-in default") == std::string::npos);
+    for (char c : r.output) // control bytes from the file are escaped
+      CHECK((c == '\n' || static_cast<unsigned char>(c) >= 0x20));
+  }
+  CHECK(!box.exists("out.ply"));
 }

@@ -155,6 +155,14 @@ splitUnit(const std::string& text, double& number, std::string& unit)
   return parseDouble(first, number);
 }
 
+/// "a length", "an integer".
+std::string
+expected(KeyType type)
+{
+  const std::string name = toString(type);
+  return std::string(name[0] == 'a' || name[0] == 'e' || name[0] == 'i' ? "expected an " : "expected a ") + name;
+}
+
 std::string
 shownNode(const YAML::Node& node)
 {
@@ -189,7 +197,7 @@ parseValue(const YAML::Node& node, const KeySpec& spec, const std::string& where
     double x = 0.0;
     std::string unit;
     if (!node.IsScalar() || !splitUnit(node.Scalar(), x, unit))
-      fail(where, spec, "expected a " + std::string(toString(spec.type)) + ", got " + shown);
+      fail(where, spec, expected(spec.type) + ", got " + shown);
     if (spec.type == KeyType::Length) {
       if (unit.empty())
         v.length = Length::cloud(x);
@@ -221,7 +229,7 @@ parseValue(const YAML::Node& node, const KeySpec& spec, const std::string& where
   case KeyType::Number: {
     double x = 0.0;
     if (!node.IsScalar() || !parseDouble(node.Scalar(), x))
-      fail(where, spec, "expected a " + std::string(toString(spec.type)) + ", got " + shown);
+      fail(where, spec, expected(spec.type) + ", got " + shown);
     if (spec.type == KeyType::Integer && x != std::floor(x))
       fail(where, spec, "expected a whole number, got " + shown);
     checkRange(x, spec, where, shown); // before any conversion to an integer type
@@ -310,6 +318,13 @@ checkLength(const Value& value, const KeySpec& spec, double amd)
 Value
 defaultValue(const KeySpec& spec)
 {
+  if (spec.type == KeyType::Text) { // patterns like {stem}_x.ply are no YAML scalars
+    Value v;
+    v.type = KeyType::Text;
+    v.text = spec.default_value;
+    v.where = "built-in default";
+    return v;
+  }
   return parseValue(YAML::Load(spec.default_value), spec, "built-in default");
 }
 
