@@ -211,7 +211,7 @@ TEST_CASE("non-scalar keys and values give file, line, stage and key, never a ya
              Contains("x.yaml:2: outputs: key 'cloud': expected text, got a map"));
 }
 
-TEST_CASE("--set errors name the override, not a line of the file", "[config]")
+TEST_CASE("errors of --set overrides name the override, not a line of the file", "[config]")
 {
   using Catch::Contains;
   const std::string degree = errorOf(crass::defaultConfigText(), {"fill.degree=x"});

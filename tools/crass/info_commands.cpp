@@ -55,6 +55,7 @@ amdCommand(const std::vector<std::string>& args)
                  a.positional()[0].c_str(), finite.size());
     return kFailed;
   }
+  checkForAmd(config, amd); // the lengths in cloud units, as a run would check them
   std::printf("%s: %zu points (%zu finite), %s, normals %s\n", a.positional()[0].c_str(), loaded.cloud->size(),
               finite.size(), loaded.format.c_str(), loaded.has_normals ? "from the file" : "missing");
   std::printf("AMD %.6g (%s, sample %zu, seed %llu)\n\n", amd, config.amd.value ? "fixed" : "estimated",

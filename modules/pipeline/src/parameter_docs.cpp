@@ -3,6 +3,7 @@
 #include <crass/pipeline/parameter_docs.h>
 #include <crass/pipeline/stage_registry.h>
 
+#include <cctype>
 #include <cstdio>
 #include <sstream>
 
@@ -143,7 +144,9 @@ parameterMarkdown()
   tableOf(out, cavityOverrideKeys());
   out += "## Stages\n\n";
   for (const StageInfo& s : builtinStages()) {
-    out += "### `" + s.name + "`\n\n" + s.doc + ".\n\n";
+    std::string doc = s.doc;
+    doc[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(doc[0])));
+    out += "### `" + s.name + "`\n\n" + doc + ".\n\n";
     tableOf(out, s.keys);
   }
   out.pop_back(); // one newline at the end
