@@ -141,33 +141,48 @@ TEST_CASE("values out of range name the file, line, stage, key, value and range 
 TEST_CASE("patch samples per cavity are bounded before allocation, naming the key", "[config]")
 {
   using Catch::Contains;
+  // The paper fit: (max_cavity_diameter x (1 + uv_margin) / sampling_step)^2.
+  const auto paper = [](const std::string& line) { return fillWith("fit: paper\n    " + line); }; // line 4
   // Both in AMD: known from the file.
-  const std::string amd = errorOf(fillWith("sampling_step: 0.001 amd"));
-  CHECK_THAT(amd, Contains("x.yaml:3: stage 'fill': key 'sampling_step': 0.001 amd allows up to 2.72e+10 patch "
+  const std::string amd = errorOf(paper("sampling_step: 0.001 amd"));
+  CHECK_THAT(amd, Contains("x.yaml:4: stage 'fill': key 'sampling_step': 0.001 amd allows up to 2.72e+10 patch "
                            "samples per cavity"));
   CHECK_THAT(amd, Contains("more than 4e+06"));
-  CHECK_THAT(errorOf(fillWith("sampling_step: 1e-300 amd")), Contains("key 'sampling_step'"));
-  CHECK_THAT(errorOf(fillWith("max_cavity_diameter: 100000 amd")),
-             Contains("x.yaml:3: stage 'fill': key 'max_cavity_diameter': 100000 amd allows up to"));
-  CHECK(errorOf(fillWith("sampling_step: 0.2 amd")).empty()); // 825^2 samples
+  CHECK_THAT(errorOf(paper("sampling_step: 1e-300 amd")), Contains("key 'sampling_step'"));
+  CHECK_THAT(errorOf(paper("max_cavity_diameter: 100000 amd")),
+             Contains("x.yaml:4: stage 'fill': key 'max_cavity_diameter': 100000 amd allows up to"));
+  CHECK(errorOf(paper("sampling_step: 0.2 amd")).empty()); // 825^2 samples
   // In cloud units: once the AMD is known.
-  CHECK(errorOf(fillWith("sampling_step: 1e-6")).empty());
-  CHECK_THAT(errorForAmd(fillWith("sampling_step: 1e-6"), 1.0),
-             Contains("x.yaml:3: stage 'fill': key 'sampling_step': 1e-06 allows up to"));
-  CHECK_THAT(errorForAmd(fillWith("sampling_step: 1e-6"), 1.0), Contains("for this scan's AMD 1"));
-  CHECK(errorForAmd(fillWith("sampling_step: 0.5"), 1.0).empty());
+  CHECK(errorOf(paper("sampling_step: 1e-6")).empty());
+  CHECK_THAT(errorForAmd(paper("sampling_step: 1e-6"), 1.0),
+             Contains("x.yaml:4: stage 'fill': key 'sampling_step': 1e-06 allows up to"));
+  CHECK_THAT(errorForAmd(paper("sampling_step: 1e-6"), 1.0), Contains("for this scan's AMD 1"));
+  CHECK(errorForAmd(paper("sampling_step: 0.5"), 1.0).empty());
+  // The band fit (the default) does not sample at sampling_step ...
+  CHECK(errorForAmd(fillWith("sampling_step: 1e-6"), 1.0).empty());
+  // ... but at sampling_spacing local spacings: ((max_cavity_diameter + 2 rim_band) / sampling_spacing h)^2.
+  CHECK_THAT(errorOf(fillWith("sampling_spacing: 0.0001")),
+             Contains("x.yaml:3: stage 'fill': key 'sampling_spacing': 0.0001 allows up to 2.5e+12 patch samples"));
+  CHECK_THAT(errorOf(fillWith("max_cavity_diameter: 100000 amd")), Contains("key 'max_cavity_diameter'"));
+  CHECK(errorOf(fillWith("max_cavity_diameter: 1500 amd")).empty());
+  CHECK(errorOf(fillWith("max_cavity_diameter: 1e9")).empty()); // cloud units: depends on the AMD
+  CHECK_THAT(errorForAmd(fillWith("max_cavity_diameter: 1e4"), 1.0),
+             Contains("key 'max_cavity_diameter': 10000 allows up to"));
+  CHECK(errorForAmd(fillWith("max_cavity_diameter: 1e4"), 10.0).empty());
 
   // The same through per-cavity overrides, naming the entry's line.
-  const std::string fill = "pipeline:\n  - stage: fill\ncavities:\n  - id: 2\n";
+  const std::string fill = "pipeline:\n  - stage: fill\n    fit: paper\ncavities:\n  - id: 2\n";
   CHECK_THAT(errorOf(fill + "    uv_margin: 1e300\n"),
-             Contains("x.yaml:5: cavities entry: key 'uv_margin': '1e300' is out of range [0, 2]"));
+             Contains("x.yaml:6: cavities entry: key 'uv_margin': '1e300' is out of range [0, 2]"));
   CHECK_THAT(errorOf(fill + "    sampling_step: 0.001 amd\n"),
-             Contains("x.yaml:5: cavities entry: key 'sampling_step': 0.001 amd allows up to"));
+             Contains("x.yaml:6: cavities entry: key 'sampling_step': 0.001 amd allows up to"));
   CHECK_THAT(errorForAmd(fill + "    sampling_step: 1e-5\n", 1.0),
-             Contains("x.yaml:5: cavities entry: key 'sampling_step': 1e-05 allows up to"));
-  CHECK_THAT(errorForAmd(fill + "    sampling_step: 1e-5\n", 1.0), Contains("x.yaml:5"));
+             Contains("x.yaml:6: cavities entry: key 'sampling_step': 1e-05 allows up to"));
   CHECK_THAT(errorForAmd(fill + "    sampling_step: 1e30\n", 1.0), Contains("is out of range (0, 100] amd"));
-  CHECK_THAT(errorOf(fill + "    id: -3\n"), Contains("x.yaml:5: cavities entry: key 'id'"));
+  CHECK_THAT(errorOf("pipeline:\n  - stage: fill\ncavities:\n  - id: -3\n"),
+             Contains("x.yaml:4: cavities entry: key 'id': '-3' is out of range"));
+  CHECK_THAT(errorOf("pipeline:\n  - stage: fill\ncavities:\n  - id: 2\n    sampling_spacing: 1e-4\n"),
+             Contains("x.yaml:5: cavities entry: key 'sampling_spacing': 0.0001 allows up to"));
 }
 
 TEST_CASE("duplicate keys and sections are errors naming the file and line", "[config]")
@@ -222,8 +237,10 @@ TEST_CASE("errors of --set overrides name the override, not a line of the file",
              Contains("--set 'amd.seed=-1': amd: key 'seed': '-1' is out of range"));
   CHECK_THAT(errorOf(crass::defaultConfigText(), {"fill.uv_margin=1e300"}),
              Contains("--set 'fill.uv_margin=1e300': stage 'fill': key 'uv_margin'"));
-  CHECK_THAT(errorOf(crass::defaultConfigText(), {"fill.sampling_step=0.001 amd"}),
+  CHECK_THAT(errorOf(crass::defaultConfigText(), {"fill.fit=paper", "fill.sampling_step=0.001 amd"}),
              Contains("--set 'fill.sampling_step=0.001 amd': stage 'fill': key 'sampling_step': 0.001 amd allows"));
+  CHECK_THAT(errorOf(crass::defaultConfigText(), {"fill.sampling_spacing=1e-4"}),
+             Contains("--set 'fill.sampling_spacing=1e-4': stage 'fill': key 'sampling_spacing': 0.0001 allows"));
   CHECK_THAT(errorOf(crass::defaultConfigText(), {"fill.colour=3"}),
              Contains("--set 'fill.colour=3': stage 'fill': unknown key 'colour'"));
   CHECK_THAT(errorOf(crass::defaultConfigText(), {"outputs.colour=3"}),

@@ -73,7 +73,8 @@ TEST_CASE("runScan refuses, before any stage, values the scan's AMD puts out of 
   crass::saveCloud((dir / "scan.pcd").string(), scan);
 
   // Issue 11: 1e-6 in cloud units on a scan of AMD ~1 asked for 10^17 patch samples.
-  crass::PipelineConfig config = crass::parseConfig(crass::defaultConfigText(), "default", {"fill.sampling_step=1e-6"});
+  crass::PipelineConfig config =
+      crass::parseConfig(crass::defaultConfigText(), "default", {"fill.fit=paper", "fill.sampling_step=1e-6"});
   config.outputs.cloud = (dir / "{stem}_out.ply").string();
   config.outputs.report = (dir / "{stem}_out.json").string();
   std::vector<std::string> stages;

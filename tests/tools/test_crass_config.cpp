@@ -147,9 +147,11 @@ TEST_CASE("hostile values of issue 11 are one-line usage errors naming key and v
   };
   const std::vector<Case> cases{
       // Lengths in cloud units are checked against the scan's AMD, before any stage runs.
-      {"--set fill.sampling_step=1e-6", "key 'sampling_step': 1e-06 allows up to"},
-      {"--set 'fill.sampling_step=0.001 amd'", "key 'sampling_step': 0.001 amd allows up to"},
-      {"--set 'fill.sampling_step=1e-300 amd'", "key 'sampling_step': 1e-300 amd allows up to"},
+      {"--set fill.fit=paper --set fill.sampling_step=1e-6", "key 'sampling_step': 1e-06 allows up to"},
+      {"--set fill.fit=paper --set 'fill.sampling_step=0.001 amd'", "key 'sampling_step': 0.001 amd allows up to"},
+      {"--set fill.fit=paper --set 'fill.sampling_step=1e-300 amd'", "key 'sampling_step': 1e-300 amd allows"},
+      {"--set fill.sampling_spacing=1e-4", "key 'sampling_spacing': 0.0001 allows up to"},
+      {"--set fill.max_cavity_diameter=5e4", "key 'max_cavity_diameter': 50000 allows up to"},
       {"--set fill.uv_margin=1e300", "key 'uv_margin': '1e300' is out of range [0, 2]"},
       {"--set amd.sample_size=1e300", "key 'sample_size': '1e300' is out of range"},
       {"--set amd.seed=-1", "key 'seed': '-1' is out of range"},
@@ -159,12 +161,13 @@ TEST_CASE("hostile values of issue 11 are one-line usage errors naming key and v
       {"-c pre.yaml --set statistical_outlier_removal.mean_k=-5", "key 'mean_k': '-5' is out of range"},
       {"-c pre.yaml --set radius_outlier_removal.min_neighbours=-1", "key 'min_neighbours': '-1' is out of range"},
       {"-c override.yaml", "override.yaml:5: cavities entry: key 'uv_margin': '1e300' is out of range"},
-      {"-c override_step.yaml", "override_step.yaml:5: cavities entry: key 'sampling_step': 1e-06 allows"},
+      {"-c override_step.yaml", "override_step.yaml:6: cavities entry: key 'sampling_step': 1e-06 allows"},
   };
   box.write("pre.yaml", "pipeline:\n  - stage: voxel_grid\n  - stage: statistical_outlier_removal\n"
                         "  - stage: radius_outlier_removal\n  - stage: simplification\n  - stage: fill\n");
   box.write("override.yaml", "pipeline:\n  - stage: fill\ncavities:\n  - id: 1\n    uv_margin: 1e300\n");
-  box.write("override_step.yaml", "pipeline:\n  - stage: fill\ncavities:\n  - id: 1\n    sampling_step: 1e-6\n");
+  box.write("override_step.yaml",
+            "pipeline:\n  - stage: fill\n    fit: paper\ncavities:\n  - id: 1\n    sampling_step: 1e-6\n");
   for (const Case& c : cases) {
     const auto r = box.crass("fill scan.ply -o out.ply -q --threads 2 " + c.args);
     INFO(c.args << ": " << r.output);
@@ -175,10 +178,10 @@ TEST_CASE("hostile values of issue 11 are one-line usage errors naming key and v
   CHECK(!box.exists("out.ply"));
 
   // crass run: the same, exit status 2.
-  box.write("batch.yaml", "pipeline:\n  - stage: fill\n    sampling_step: 1e-6\noutputs:\n  cloud: \"{stem}_x.ply\"\n");
+  box.write("batch.yaml", "pipeline:\n  - stage: fill\n    max_cavity_diameter: 5e4\noutputs:\n  cloud: \"{stem}_x.ply\"\n");
   const auto run = box.crass("run batch.yaml scan.ply -q");
   CHECK(run.status == 2);
-  CHECK(run.output.find("batch.yaml:3: stage 'fill': key 'sampling_step'") != std::string::npos);
+  CHECK(run.output.find("batch.yaml:3: stage 'fill': key 'max_cavity_diameter'") != std::string::npos);
   CHECK(!box.exists("scan_x.ply"));
 }
 

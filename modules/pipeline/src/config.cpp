@@ -5,7 +5,9 @@
 #include <crass/pipeline/errors.h>
 #include <crass/pipeline/stage_registry.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <fstream>
 #include <sstream>
 
@@ -157,66 +159,111 @@ formatCount(double x)
   return out.str();
 }
 
-/// The patch-size check of one set of patch values (the fill stage's, or an override
-/// over them); `amd` unknown: only when the diameter and the step share their unit.
+/// The keys a patch-size bound depends on, in the order they are blamed.
+using Blame = std::vector<std::pair<std::string, const Value*>>;
+
+/// Refuses a patch sampling grid of more than kMaxPatchSamples.
 void
-checkPatchGrid(const Value& diameter,
-               const Value& margin,
-               const Value& step,
-               const std::optional<double>& amd,
-               const std::vector<std::pair<std::string, const Value*>>& blame)
+refuseLargeGrid(double samples, const std::string& formula, const Blame& blame, const std::string& advice)
 {
-  double d = 0.0, s = 0.0;
-  if (amd) {
-    d = diameter.length.resolve(*amd);
-    s = step.length.resolve(*amd);
-  }
-  else if (diameter.length.isAmd() == step.length.isAmd()) {
-    d = diameter.length.value;
-    s = step.length.value;
-  }
-  else
-    return;
-  const double side = std::ceil(d * (1.0 + margin.number) / s);
-  const double samples = side * side;
   if (samples <= kMaxPatchSamples)
     return;
-  // Blame the first key, in the order given, that the user set.
+  // The first key, in the order given, whose value is not its default: the one the
+  // user changed (all are fill keys; an override's keys are too).
+  const std::vector<KeySpec>& keys = findStage("fill")->keys;
   const auto* culprit = &blame.front();
   for (const auto& candidate : blame)
-    if (candidate.second->where != "built-in default") {
+    if (writtenValue(*candidate.second) != writtenValue(defaultValue(*findKey(keys, candidate.first)))) {
       culprit = &candidate;
       break;
     }
   throw keyError(culprit->second->where, culprit->first,
-                 writtenValue(*culprit->second) + " allows up to " + formatCount(samples) +
-                     " patch samples per cavity ((max_cavity_diameter " + writtenValue(diameter) +
-                     " x (1 + uv_margin " + writtenValue(margin) + ") / sampling_step " + writtenValue(step) +
-                     ")^2" + (amd ? " for this scan's AMD " + formatCount(*amd) : std::string()) +
-                     "), more than " + formatCount(kMaxPatchSamples) +
-                     ": raise sampling_step or lower max_cavity_diameter");
+                 writtenValue(*culprit->second) + " allows up to " + formatCount(samples) + " patch samples per cavity (" +
+                     formula + "), more than " + formatCount(kMaxPatchSamples) + ": " + advice);
 }
 
+/// Two lengths in one unit: in AMD when the AMD is known, else as given when they
+/// share their unit (nothing to check yet otherwise).
+bool
+commonUnit(const Value& a, const Value& b, const std::optional<double>& amd, double& x, double& y)
+{
+  if (amd) {
+    x = a.length.resolve(*amd) / *amd;
+    y = b.length.resolve(*amd) / *amd;
+    return true;
+  }
+  if (a.length.isAmd() != b.length.isAmd())
+    return false;
+  x = a.length.value;
+  y = b.length.value;
+  return true;
+}
+
+/// Paper fit: the grid spans the enlarged bounding rectangle of the rim, at most
+/// max_cavity_diameter x (1 + uv_margin) a side, at sampling_step.
+void
+checkPaperGrid(const Value& diameter, const Value& margin, const Value& step, const std::optional<double>& amd)
+{
+  double d = 0.0, s = 0.0;
+  if (!commonUnit(diameter, step, amd, d, s))
+    return;
+  const double side = std::ceil(d * (1.0 + margin.number) / s);
+  refuseLargeGrid(side * side,
+                  "(max_cavity_diameter " + writtenValue(diameter) + " x (1 + uv_margin " + writtenValue(margin) +
+                      ") / sampling_step " + writtenValue(step) + ")^2" +
+                      (amd ? " for this scan's AMD " + formatCount(*amd) : std::string()),
+                  {{"sampling_step", &step}, {"uv_margin", &margin}, {"max_cavity_diameter", &diameter}},
+                  "raise sampling_step or lower max_cavity_diameter");
+}
+
+/// Band fit: the grid spans the rim band, at most max_cavity_diameter + 2 rim_band
+/// (at least 3 h) a side, at sampling_spacing h; h, the rim's local spacing, is taken
+/// as the AMD here (the filter measures it per cavity).
+void
+checkBandGrid(const Value& diameter, const Value& band, const Value& spacing, const std::optional<double>& amd)
+{
+  const auto inAmd = [&](const Value& v, double& x) {
+    if (v.length.isAmd())
+      x = v.length.value;
+    else if (amd)
+      x = v.length.value / *amd;
+    return v.length.isAmd() || amd.has_value();
+  };
+  double d = 0.0, b = 0.0;
+  if (!inAmd(diameter, d) || !inAmd(band, b))
+    return;
+  const double side = std::ceil((d + 2.0 * std::max(b, 3.0)) / spacing.number);
+  refuseLargeGrid(side * side,
+                  "((max_cavity_diameter " + writtenValue(diameter) + " + 2 rim_band " + writtenValue(band) +
+                      ") / (sampling_spacing " + writtenValue(spacing) + " x h))^2 with h = 1 amd" +
+                      (amd ? " = " + formatCount(*amd) : std::string()),
+                  {{"sampling_spacing", &spacing}, {"rim_band", &band}, {"max_cavity_diameter", &diameter}},
+                  "raise sampling_spacing or lower max_cavity_diameter");
+}
+
+/// The patch samples per cavity of the fill stage, and of every `cavities:` entry over
+/// it, for the fill's `fit`.
 void
 checkPatchSizes(const PipelineConfig& config, const std::optional<double>& amd)
 {
   for (const StageConfig& stage : config.stages) {
     if (stage.stage() != "fill")
       continue;
+    const bool band = stage.get("fit").text == "band";
     const Value& d = stage.get("max_cavity_diameter");
-    const Value& m = stage.get("uv_margin");
-    const Value& s = stage.get("sampling_step");
-    checkPatchGrid(d, m, s, amd, {{"sampling_step", &s}, {"uv_margin", &m}, {"max_cavity_diameter", &d}});
-    for (const CavityOverride& o : config.cavities) {
-      const auto given = [&](const std::string& key, const Value& fallback) {
-        const auto it = o.values.find(key);
-        return it == o.values.end() ? &fallback : &it->second;
+    const auto check = [&](const std::map<std::string, Value>& values) {
+      const auto value = [&](const std::string& key) -> const Value& {
+        const auto it = values.find(key);
+        return it == values.end() ? stage.get(key) : it->second;
       };
-      const Value* om = given("uv_margin", m);
-      const Value* os = given("sampling_step", s);
-      if (om != &m || os != &s)
-        checkPatchGrid(d, *om, *os, amd, {{"sampling_step", os}, {"uv_margin", om}, {"max_cavity_diameter", &d}});
-    }
+      if (band)
+        checkBandGrid(d, value("rim_band"), value("sampling_spacing"), amd);
+      else
+        checkPaperGrid(d, value("uv_margin"), value("sampling_step"), amd);
+    };
+    check({});
+    for (const CavityOverride& o : config.cavities)
+      check(o.values);
   }
 }
 
