@@ -189,7 +189,13 @@ fillTable()
         bindField<P>(KeySpec{"min_empty_fraction", KeyType::Number, "0.1",
                         "gate: share of patch samples with no measured point within 1 amd"}
                     .in(Range::closed(0, 1)),
-                "CavityFillingParameters::min_empty_fraction", &P::min_empty_fraction)};
+                "CavityFillingParameters::min_empty_fraction", &P::min_empty_fraction),
+        bindField<P>(KeySpec{"max_rim_tilt", KeyType::Angle, "30 deg",
+                        "band fit gate: largest median angle of the rim normals to the cavity plane's normal; above "
+                        "it the patch is a height field over the cylinder the band wraps round, or, with none, the "
+                        "cavity is not filled"}
+                    .in(Range::closed(0, kPi)),
+                "CavityFillingParameters::max_rim_tilt", &P::max_rim_tilt)};
     const ParameterTable<P> patch = nested(patchTable(), &P::patch);
     t.insert(t.end(), patch.begin(), patch.end());
     return t;
