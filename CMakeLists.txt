@@ -13,6 +13,15 @@ endif()
 option(CRASS_WERROR "Treat compiler warnings as errors" OFF)
 option(CRASS_BUILD_TESTS "Build the Catch2 test suites" ON)
 option(CRASS_BUILD_TOOLS "Build the command-line tools" ON)
+# Sanitizers for CI (.ci/run: address,undefined) and libFuzzer targets (fuzz/, clang):
+# both instrument every crass library, and the flags travel with the exported targets,
+# so tests, tools and an out-of-tree consumer are built the same way (see
+# cmake/CrassTargets.cmake and docs/reliability.md).
+set(CRASS_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list for every crass target, e.g. address,undefined")
+option(CRASS_FUZZ "Build the libFuzzer targets in fuzz/ (clang; implies address,undefined)" OFF)
+if(CRASS_FUZZ AND NOT CRASS_SANITIZE)
+  set(CRASS_SANITIZE "address,undefined")
+endif()
 
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
@@ -51,6 +60,9 @@ endif()
 if(CRASS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(CRASS_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 # --- install and export -------------------------------------------------------

@@ -1,16 +1,18 @@
 #!/usr/bin/env bash
 # Sets crass up on a fresh Debian 12 machine: installs the missing Debian packages,
 # builds in ./build (Release, warnings as errors), then
-#   demo  generates a scan with cavities (no downloads) and fills it with `crass fill`, or
-#   test  runs the whole test suite with ctest (including the out-of-tree consumer).
+#   demo      generates a scan with cavities (no downloads) and fills it with `crass fill`,
+#   test      runs the whole test suite with ctest (including the out-of-tree consumer), or
+#   sanitize  builds in ./build-asan with -fsanitize=address,undefined (-O1, no viewer or
+#             bench) and runs the whole test suite there (docs/reliability.md).
 set -euo pipefail
 mode=${1:-demo}
-case $mode in demo|test) ;; *) echo "usage: $0 demo|test" >&2; exit 2 ;; esac
+case $mode in demo|test|sanitize) ;; *) echo "usage: $0 demo|test|sanitize" >&2; exit 2 ;; esac
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${CRASS_BUILD_DIR:-$root/build}
 
 packages=(g++ cmake ninja-build pkg-config libpcl-dev libeigen3-dev libflann-dev libboost-dev
-          libyaml-cpp-dev catch2 xvfb xauth libgl1-mesa-dri)
+          libyaml-cpp-dev catch2 xvfb xauth libgl1-mesa-dri ccache)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -22,8 +24,27 @@ if ((${#missing[@]})); then
   $sudo apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
+# ccache makes a second CI run on the same machine mostly cache hits.
+launcher=()
+if command -v ccache > /dev/null; then
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
 
-cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCRASS_WERROR=ON
+if [ "$mode" = sanitize ]; then
+  build=${CRASS_ASAN_BUILD_DIR:-$root/build-asan}
+  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
+        -DCRASS_WERROR=ON -DCRASS_SANITIZE=address,undefined -DCRASS_BUILD_VIEWER=OFF \
+        -DCRASS_BUILD_BENCH=OFF "${launcher[@]}"
+  cmake --build "$build" --parallel "$(nproc)"
+  # detect_leaks=0: PCL and OpenMP keep process-lifetime allocations. The allocator
+  # limit bounds what a test may take, as RLIMIT_AS does in the release build.
+  export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:allocator_may_return_null=0:max_allocation_size_mb=4096
+  export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+  ctest --test-dir "$build" --output-on-failure --timeout 1500 -j "$(nproc)"
+  exit 0
+fi
+
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCRASS_WERROR=ON "${launcher[@]}"
 cmake --build "$build" --parallel "$(nproc)"
 
 if [ "$mode" = demo ]; then

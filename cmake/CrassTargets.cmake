@@ -8,6 +8,26 @@ function(crass_set_warnings target)
   endif()
 endfunction()
 
+# CRASS_SANITIZE (address, undefined, ...) on a library, PUBLIC so that whatever links
+# it (tests, tools, an installed consumer through the exported target) is built and
+# linked the same way. Eigen turns its aligned allocator off under ASan (Memory.h tests
+# __SANITIZE_ADDRESS__) and then frees through a stored offset: memory that Debian's
+# non-ASan PCL allocated with plain malloc would be freed wrongly. glibc's malloc is
+# 16-byte aligned on x86-64, so EIGEN_MALLOC_ALREADY_ALIGNED=1 keeps Eigen on malloc/free,
+# as in PCL. CRASS_FUZZ adds libFuzzer's coverage instrumentation.
+function(crass_set_sanitizers target)
+  if(NOT CRASS_SANITIZE)
+    return()
+  endif()
+  set(flags -fsanitize=${CRASS_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  if(CRASS_FUZZ)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
+  target_compile_options(${target} PUBLIC ${flags})
+  target_link_options(${target} PUBLIC -fsanitize=${CRASS_SANITIZE})
+  target_compile_definitions(${target} PUBLIC EIGEN_MALLOC_ALREADY_ALIGNED=1)
+endfunction()
+
 # crass_add_module(<name> SOURCES ... PUBLIC_DEPS ... PRIVATE_DEPS ...)
 # Builds library crass_<name> with alias crass::<name>, headers in include/, and
 # installs and exports it.
@@ -23,6 +43,7 @@ function(crass_add_module name)
   target_compile_features(${target} PUBLIC cxx_std_17)
   target_link_libraries(${target} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
   crass_set_warnings(${target})
+  crass_set_sanitizers(${target})
   install(TARGETS ${target} EXPORT crassTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

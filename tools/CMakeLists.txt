@@ -4,11 +4,17 @@ add_executable(crass-demo crass_demo.cpp demo_scene.cpp)
 target_link_libraries(crass-demo PRIVATE crass::filters crass::assess crass::io)
 crass_set_warnings(crass-demo)
 
-add_executable(crass-bench crass_bench.cpp demo_scene.cpp)
-target_link_libraries(crass-bench PRIVATE crass::pipeline crass::assess pcl_features)
-crass_set_warnings(crass-bench)
+# The timing benchmark; the sanitizer build of CI leaves it out (its timings would mean
+# nothing there, and pcl_features is a long link).
+option(CRASS_BUILD_BENCH "Build crass-bench" ON)
+if(CRASS_BUILD_BENCH)
+  add_executable(crass-bench crass_bench.cpp demo_scene.cpp)
+  target_link_libraries(crass-bench PRIVATE crass::pipeline crass::assess pcl_features)
+  crass_set_warnings(crass-bench)
+  install(TARGETS crass-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
 
-install(TARGETS crass-demo crass-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS crass-demo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 add_executable(crass
   crass/main.cpp

@@ -17,6 +17,7 @@ crass_add_module(pipeline
     src/cavity_override.cpp
     src/config.cpp
     src/runner.cpp
+    src/output_plan.cpp
     src/report.cpp
     src/maps_writer.cpp
     src/stages/normals_stage.cpp

@@ -3,6 +3,7 @@ add_executable(test_filters
   test_boundary_selection.cpp
   test_robust_boundary_selection.cpp
   test_loop_extraction.cpp
+  test_input_checks.cpp
   test_cavity_extraction.cpp
   test_cavity_filling.cpp
   test_bad_input.cpp

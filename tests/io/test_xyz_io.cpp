@@ -77,3 +77,16 @@ TEST_CASE("bad XYZ lines raise IoErrors naming the file and the line", "[xyz_io]
   CHECK_THAT(error("binary.xyz", std::string("1 2 3\n\0", 7)),
              Catch::Contains("binary"));
 }
+
+TEST_CASE("XYZ with decimal commas is refused naming the line; comma-separated columns are fine", "[xyz_io]")
+{
+  TempDir dir;
+  writeBytes(dir.file("comma.xyz"), "1 2 3\n0,5 0,25 0,5\n");
+  const std::string message = ioErrorOf([&] { crass::loadXyz(dir.file("comma.xyz")); });
+  CHECK_THAT(message, Catch::Contains("comma.xyz") && Catch::Contains("line 2") && Catch::Contains("decimal comma"));
+  writeBytes(dir.file("one.xyz"), "1,5 2 3\n");
+  CHECK_THAT(ioErrorOf([&] { crass::loadXyz(dir.file("one.xyz")); }), Catch::Contains("line 1"));
+  // Commas as the separator, with or without blanks after them, stay accepted.
+  writeBytes(dir.file("csv.xyz"), "1,2,3\n1.5, 2.5, 3.5\n4 ,5 ,6\n");
+  CHECK(crass::loadXyz(dir.file("csv.xyz")).cloud->size() == 3);
+}

@@ -3,6 +3,7 @@
 #include "summary.h"
 
 #include <crass/filters/amd_estimation.h>
+#include <crass/filters/input_checks.h>
 #include <crass/filters/point_access.h>
 #include <crass/filters/search_factory.h>
 #include <crass/io/cloud_io.h>
@@ -32,18 +33,27 @@ stagesCommand(const std::vector<std::string>& args)
 int
 amdCommand(const std::vector<std::string>& args)
 {
-  const Arguments a(args, {"-c", "--set"}, {"--help", "-h"});
+  const Arguments a(args, {"-c", "--set", "--format"}, {"--help", "-h"});
   if (a.has("--help") || a.has("-h")) {
-    std::printf("usage: crass amd IN [-c CONFIG] [--set stage.key=value ...]\n\n"
+    std::printf("usage: crass amd IN [-c CONFIG] [--set stage.key=value ...] [--format ply|pcd|obj|xyz]\n\n"
                 "Prints the average minimum distance of IN and every parameter of the\n"
-                "configuration (default: the built-in one, paper Table 6) resolved for it.\n");
+                "configuration (default: the built-in one, paper Table 6) resolved for it.\n"
+                "IN \"-\" reads standard input in the format --format names.\n");
     return kOk;
   }
   if (a.positional().size() != 1)
     throw UsageError("amd needs exactly one input file");
   const PipelineConfig config = chooseConfig(a.value("-c"), a.values("--set"));
-  const LoadedCloud loaded = loadCloud(a.positional()[0]);
+  const std::string& input = a.positional()[0];
+  if (input == "-" && !a.has("--format"))
+    throw UsageError("input \"-\" needs --format ply|pcd|obj|xyz");
+  const LoadedCloud loaded = a.has("--format") ? loadCloud(input, formatFromName(a.value("--format")))
+                                               : loadCloud(input);
   const pcl::Indices finite = finiteIndices(*loaded.cloud);
+  if (const std::string problem = inputProblem(*loaded.cloud, finite); !problem.empty()) {
+    std::fprintf(stderr, "crass amd: %s: %s\n", input.c_str(), problem.c_str());
+    return kFailed;
+  }
   AmdParameters p;
   p.sample_size = config.amd.sample_size;
   p.seed = config.amd.seed;

@@ -6,6 +6,7 @@
 #include <crass/core/printable.h>
 #include <crass/io/atomic_file.h>
 #include <crass/pipeline/errors.h>
+#include <crass/pipeline/output_plan.h>
 
 #include <pcl/console/print.h>
 
@@ -75,6 +76,14 @@ main(int argc, char** argv)
     std::fprintf(stderr, "crass %s: %s (try crass %s --help)\n", command.c_str(), crass::printable(e.what()).c_str(),
                  command.c_str());
     return kUsage;
+  }
+  catch (const crass::OutputError& e) {
+    std::fprintf(stderr, "crass %s: %s\n", all[0].c_str(), e.what());
+    return kUsage;
+  }
+  catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "crass %s: out of memory\n", all[0].c_str());
+    return kFailed;
   }
   catch (const crass::ConfigError& e) {
     std::fprintf(stderr, "crass %s: %s\n", command.c_str(), crass::printable(e.what()).c_str());

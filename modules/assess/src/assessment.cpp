@@ -342,77 +342,81 @@ assessFill(const AssessmentInput& input, const AssessmentParameters& parameters)
   // Per new point: nearest removed original, shape error, the paper's error.
   a.points.resize(fresh->size());
   const int k_plane = std::max(3, parameters.plane_neighbours);
+  ParallelErrors errors;
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 64)
   for (std::ptrdiff_t s = 0; s < static_cast<std::ptrdiff_t>(fresh->size()); ++s) {
-    const pcl::PointNormal& q = (*fresh)[static_cast<std::size_t>(s)];
-    NewPointError& e = a.points[static_cast<std::size_t>(s)];
-    e.position = positionOf(q);
-    e.global = unroll(e.position);
-    pcl::Indices nn;
-    std::vector<float> d2;
-    Eigen::Vector3d surface_normal = Eigen::Vector3d::Zero();
-    e.nearest_removed = std::numeric_limits<double>::infinity();
-    if (truth_search && truth_search->nearestKSearch(q, k_plane, nn, d2) > 0) {
-      e.nearest_removed = std::sqrt(double(d2[0])) / amd;
-      e.cavity = truth_cav[static_cast<std::size_t>(nn[0])];
-      // Spill lies away from the removed originals: its true surface is that of the
-      // nearest originals of the complete scan.
-      const bool away = !(e.nearest_removed <= parameters.spill_radius);
-      const Cloud& reference = away ? *complete : truth;
-      if (away)
-        complete_search->nearestKSearch(q, k_plane, nn, d2);
-      Eigen::Matrix3Xd m(3, static_cast<Eigen::Index>(nn.size()));
-      Eigen::Vector3d towards = Eigen::Vector3d::Zero();
-      for (std::size_t j = 0; j < nn.size(); ++j) {
-        const pcl::PointNormal& t = reference[static_cast<std::size_t>(nn[j])];
-        m.col(static_cast<Eigen::Index>(j)) = positionOf(t);
-        if (hasUsableNormal(t))
-          towards += normalOf(t);
-      }
-      if (parameters.analytic.kind == AnalyticSurface::Kind::None) {
-        const LocalFrame f = frameOf(fitPlane(m), towards);
-        e.shape_signed = (e.position - f.origin).dot(f.axes.col(2)) / amd;
-        surface_normal = f.axes.col(2);
-      }
-    }
-    if (parameters.analytic.kind != AnalyticSurface::Kind::None) {
-      e.shape_signed = parameters.analytic.signedDistance(e.position) / amd;
-      surface_normal = parameters.analytic.kind == AnalyticSurface::Kind::Sphere
-                           ? (e.position - parameters.analytic.centre).normalized()
-                           : parameters.analytic.normal;
-    }
-    e.shape_error = std::abs(e.shape_signed);
-    e.off_surface = e.shape_error > parameters.off_surface_distance;
-    e.spill = !(e.nearest_removed <= parameters.spill_radius);
-    const detail::FootprintTest footprint =
-        detail::footprintTest(*complete, *complete_search, e.position, k_plane, amd, parameters.rim_distance);
-    e.nearest_original = footprint.nearest;
-    e.past_rim = footprint.past_rim;
-    if (e.cavity >= 0)
-      e.local = a.cavities[static_cast<std::size_t>(e.cavity)].frame.toLocal(e.position).head<2>();
-
-    // Paper Sec. 4.1: the original nearest in p_r's tangent frame, xy privileged.
-    const Eigen::Vector3d n = hasUsableNormal(q) ? Eigen::Vector3d(normalOf(q).normalized()) : surface_normal;
-    e.paper_error = std::numeric_limits<double>::infinity();
-    if (complete_search->nearestKSearch(q, 1, nn, d2) > 0) {
-      complete_search->radiusSearch(q, std::sqrt(double(d2[0])) + 2.0 * amd, nn, d2);
-      bool found = false;
-      LocalOffset best_offset;
-      double best = 0.0;
-      for (pcl::index_t j : nn) {
-        const Eigen::Vector3d d = positionOf((*complete)[static_cast<std::size_t>(j)]) - e.position;
-        const double z = d.dot(n);
-        const LocalOffset offset{(d - z * n).norm(), std::abs(z)};
-        if (!found || privilegedCloser(offset, best_offset, kPrivilegeRatio)) {
-          best_offset = offset;
-          best = d.norm();
-          found = true;
+    errors.run([&] {
+      const pcl::PointNormal& q = (*fresh)[static_cast<std::size_t>(s)];
+      NewPointError& e = a.points[static_cast<std::size_t>(s)];
+      e.position = positionOf(q);
+      e.global = unroll(e.position);
+      pcl::Indices nn;
+      std::vector<float> d2;
+      Eigen::Vector3d surface_normal = Eigen::Vector3d::Zero();
+      e.nearest_removed = std::numeric_limits<double>::infinity();
+      if (truth_search && truth_search->nearestKSearch(q, k_plane, nn, d2) > 0) {
+        e.nearest_removed = std::sqrt(double(d2[0])) / amd;
+        e.cavity = truth_cav[static_cast<std::size_t>(nn[0])];
+        // Spill lies away from the removed originals: its true surface is that of the
+        // nearest originals of the complete scan.
+        const bool away = !(e.nearest_removed <= parameters.spill_radius);
+        const Cloud& reference = away ? *complete : truth;
+        if (away)
+          complete_search->nearestKSearch(q, k_plane, nn, d2);
+        Eigen::Matrix3Xd m(3, static_cast<Eigen::Index>(nn.size()));
+        Eigen::Vector3d towards = Eigen::Vector3d::Zero();
+        for (std::size_t j = 0; j < nn.size(); ++j) {
+          const pcl::PointNormal& t = reference[static_cast<std::size_t>(nn[j])];
+          m.col(static_cast<Eigen::Index>(j)) = positionOf(t);
+          if (hasUsableNormal(t))
+            towards += normalOf(t);
+        }
+        if (parameters.analytic.kind == AnalyticSurface::Kind::None) {
+          const LocalFrame f = frameOf(fitPlane(m), towards);
+          e.shape_signed = (e.position - f.origin).dot(f.axes.col(2)) / amd;
+          surface_normal = f.axes.col(2);
         }
       }
-      if (found)
-        e.paper_error = best / amd;
-    }
+      if (parameters.analytic.kind != AnalyticSurface::Kind::None) {
+        e.shape_signed = parameters.analytic.signedDistance(e.position) / amd;
+        surface_normal = parameters.analytic.kind == AnalyticSurface::Kind::Sphere
+                             ? (e.position - parameters.analytic.centre).normalized()
+                             : parameters.analytic.normal;
+      }
+      e.shape_error = std::abs(e.shape_signed);
+      e.off_surface = e.shape_error > parameters.off_surface_distance;
+      e.spill = !(e.nearest_removed <= parameters.spill_radius);
+      const detail::FootprintTest footprint =
+          detail::footprintTest(*complete, *complete_search, e.position, k_plane, amd, parameters.rim_distance);
+      e.nearest_original = footprint.nearest;
+      e.past_rim = footprint.past_rim;
+      if (e.cavity >= 0)
+        e.local = a.cavities[static_cast<std::size_t>(e.cavity)].frame.toLocal(e.position).head<2>();
+
+      // Paper Sec. 4.1: the original nearest in p_r's tangent frame, xy privileged.
+      const Eigen::Vector3d n = hasUsableNormal(q) ? Eigen::Vector3d(normalOf(q).normalized()) : surface_normal;
+      e.paper_error = std::numeric_limits<double>::infinity();
+      if (complete_search->nearestKSearch(q, 1, nn, d2) > 0) {
+        complete_search->radiusSearch(q, std::sqrt(double(d2[0])) + 2.0 * amd, nn, d2);
+        bool found = false;
+        LocalOffset best_offset;
+        double best = 0.0;
+        for (pcl::index_t j : nn) {
+          const Eigen::Vector3d d = positionOf((*complete)[static_cast<std::size_t>(j)]) - e.position;
+          const double z = d.dot(n);
+          const LocalOffset offset{(d - z * n).norm(), std::abs(z)};
+          if (!found || privilegedCloser(offset, best_offset, kPrivilegeRatio)) {
+            best_offset = offset;
+            best = d.norm();
+            found = true;
+          }
+        }
+        if (found)
+          e.paper_error = best / amd;
+      }
+    });
   }
+  errors.rethrow();
 
   // Per removed original: the gap to the nearest new point, the local density ratio.
   std::vector<double> gap(truth.size(), std::numeric_limits<double>::infinity());
@@ -420,17 +424,20 @@ assessFill(const AssessmentInput& input, const AssessmentParameters& parameters)
   const double density_r = parameters.density_radius * amd;
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 256)
   for (std::ptrdiff_t s = 0; s < static_cast<std::ptrdiff_t>(truth.size()); ++s) {
-    const std::size_t i = static_cast<std::size_t>(s);
-    if (!pcl::isFinite(truth[i]))
-      continue;
-    pcl::Indices nn;
-    std::vector<float> d2;
-    if (fresh_search && fresh_search->nearestKSearch(truth[i], 1, nn, d2) > 0)
-      gap[i] = std::sqrt(double(d2[0])) / amd;
-    const int news = fresh_search ? fresh_search->radiusSearch(truth[i], density_r, nn, d2) : 0;
-    const int olds = truth_search->radiusSearch(truth[i], density_r, nn, d2);
-    density[i] = olds > 0 ? double(news) / double(olds) : 0.0;
+    errors.run([&] {
+      const std::size_t i = static_cast<std::size_t>(s);
+      if (!pcl::isFinite(truth[i]))
+        return;
+      pcl::Indices nn;
+      std::vector<float> d2;
+      if (fresh_search && fresh_search->nearestKSearch(truth[i], 1, nn, d2) > 0)
+        gap[i] = std::sqrt(double(d2[0])) / amd;
+      const int news = fresh_search ? fresh_search->radiusSearch(truth[i], density_r, nn, d2) : 0;
+      const int olds = truth_search->radiusSearch(truth[i], density_r, nn, d2);
+      density[i] = olds > 0 ? double(news) / double(olds) : 0.0;
+    });
   }
+  errors.rethrow();
 
   // Originals: missing or moved, in order.
   struct Changed {

@@ -308,31 +308,35 @@ assessMeshFill(const MeshAssessmentInput& input, const MeshAssessmentParameters&
   const double on_face = parameters.face_distance * amd;
   std::vector<int> hole_of(fresh.size(), -1);
   std::vector<char> past(fresh.size(), 0), face(fresh.size(), 0);
+  ParallelErrors errors;
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 64)
   for (std::ptrdiff_t s = 0; s < static_cast<std::ptrdiff_t>(fresh.size()); ++s) {
-    const Eigen::Vector3d& p = fresh[std::size_t(s)];
-    for (std::size_t k = 0; k < loops.size() && hole_of[std::size_t(s)] < 0; ++k) {
-      if (m.loops[k].kind != "hole")
-        continue;
-      const LoopPlane& l = planes[k];
-      if ((p - l.plane.centroid).norm() > 0.5 * l.diameter + std::max(parameters.slab * amd, 0.5 * l.diameter))
-        continue;
-      if (std::abs(l.height(p)) > std::max(parameters.slab * amd, 0.5 * l.diameter))
-        continue;
-      const Eigen::Vector2d q = l.project(p);
-      if ((q.array() < l.low.array() - margin).any() || (q.array() > l.high.array() + margin).any())
-        continue;
-      if (pointInPolygon(l.polygon, q, margin))
-        hole_of[std::size_t(s)] = static_cast<int>(k);
-    }
-    if (hole_of[std::size_t(s)] >= 0)
-      continue;
-    thread_local pcl::Indices nn;
-    thread_local std::vector<float> d2;
-    face[std::size_t(s)] = faceDistance(p, nn, d2) <= on_face;
-    if (!face[std::size_t(s)])
-      past[std::size_t(s)] = detail::footprintTest(vertices, *search, p, 10, amd, parameters.rim_distance).past_rim;
+    errors.run([&] {
+      const Eigen::Vector3d& p = fresh[std::size_t(s)];
+      for (std::size_t k = 0; k < loops.size() && hole_of[std::size_t(s)] < 0; ++k) {
+        if (m.loops[k].kind != "hole")
+          continue;
+        const LoopPlane& l = planes[k];
+        if ((p - l.plane.centroid).norm() > 0.5 * l.diameter + std::max(parameters.slab * amd, 0.5 * l.diameter))
+          continue;
+        if (std::abs(l.height(p)) > std::max(parameters.slab * amd, 0.5 * l.diameter))
+          continue;
+        const Eigen::Vector2d q = l.project(p);
+        if ((q.array() < l.low.array() - margin).any() || (q.array() > l.high.array() + margin).any())
+          continue;
+        if (pointInPolygon(l.polygon, q, margin))
+          hole_of[std::size_t(s)] = static_cast<int>(k);
+      }
+      if (hole_of[std::size_t(s)] >= 0)
+        return;
+      thread_local pcl::Indices nn;
+      thread_local std::vector<float> d2;
+      face[std::size_t(s)] = faceDistance(p, nn, d2) <= on_face;
+      if (!face[std::size_t(s)])
+        past[std::size_t(s)] = detail::footprintTest(vertices, *search, p, 10, amd, parameters.rim_distance).past_rim;
+    });
   }
+  errors.rethrow();
   for (std::size_t s = 0; s < fresh.size(); ++s) {
     if (hole_of[s] >= 0) {
       ++m.in_holes;
@@ -360,29 +364,32 @@ assessMeshFill(const MeshAssessmentInput& input, const MeshAssessmentParameters&
   std::size_t samples = 0, covered = 0;
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1) reduction(+ : samples, covered)
   for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(loops.size()); ++k) {
-    LoopAssessment& l = m.loops[std::size_t(k)];
-    const LoopPlane& plane = planes[std::size_t(k)];
-    l.filled = l.new_points > 0;
-    if (l.kind != "hole" || !loops[std::size_t(k)].closed)
-      continue;
-    detail::SpatialHash hash(radius, projected[std::size_t(k)].size());
-    hash.build(projected[std::size_t(k)]);
-    for (double y = plane.low.y() + 0.5 * step; y < plane.high.y(); y += step)
-      for (double x = plane.low.x() + 0.5 * step; x < plane.high.x(); x += step) {
-        const Eigen::Vector2d q(x, y);
-        if (!pointInPolygon(plane.polygon, q, 0.0))
-          continue;
-        ++l.samples;
-        bool hit = false;
-        hash.forNearBuilt(Eigen::Vector3d(x, y, 0.0), [&](int, const Eigen::Vector3d& p) {
-          hit = hit || (p.head<2>() - q).squaredNorm() <= radius * radius;
-        });
-        l.covered += hit;
-      }
-    l.coverage = l.samples ? double(l.covered) / double(l.samples) : 0.0;
-    samples += l.samples;
-    covered += l.covered;
+    errors.run([&] {
+      LoopAssessment& l = m.loops[std::size_t(k)];
+      const LoopPlane& plane = planes[std::size_t(k)];
+      l.filled = l.new_points > 0;
+      if (l.kind != "hole" || !loops[std::size_t(k)].closed)
+        return;
+      detail::SpatialHash hash(radius, projected[std::size_t(k)].size());
+      hash.build(projected[std::size_t(k)]);
+      for (double y = plane.low.y() + 0.5 * step; y < plane.high.y(); y += step)
+        for (double x = plane.low.x() + 0.5 * step; x < plane.high.x(); x += step) {
+          const Eigen::Vector2d q(x, y);
+          if (!pointInPolygon(plane.polygon, q, 0.0))
+            continue;
+          ++l.samples;
+          bool hit = false;
+          hash.forNearBuilt(Eigen::Vector3d(x, y, 0.0), [&](int, const Eigen::Vector3d& p) {
+            hit = hit || (p.head<2>() - q).squaredNorm() <= radius * radius;
+          });
+          l.covered += hit;
+        }
+      l.coverage = l.samples ? double(l.covered) / double(l.samples) : 0.0;
+      samples += l.samples;
+      covered += l.covered;
+    });
   }
+  errors.rethrow();
   for (const LoopAssessment& l : m.loops)
     if (l.kind == "hole") {
       ++m.holes;

@@ -43,21 +43,61 @@ formatFromPath(const std::string& path)
                 " (expected .ply, .pcd, .obj, .xyz, .txt or .pts)");
 }
 
-LoadedCloud
-loadCloud(const std::string& path)
+CloudFormat
+formatFromName(const std::string& name)
 {
-  return detail::guarded(path, [&] {
-    switch (formatFromPath(path)) {
+  try {
+    return formatFromPath("." + name);
+  }
+  catch (const IoError&) {
+    throw IoError("unknown point cloud format '" + name + "' (expected ply, pcd, obj or xyz)");
+  }
+}
+
+LoadedCloud
+loadCloud(const std::string& path, CloudFormat format)
+{
+  const std::string& source = path == "-" ? kStdinPath : path;
+  return detail::guarded(source, [&] {
+    switch (format) {
     case CloudFormat::Ply:
-      return loadPly(path);
+      return loadPly(source);
     case CloudFormat::Pcd:
-      return loadPcd(path);
+      return loadPcd(source);
     case CloudFormat::Obj:
-      return loadObj(path);
+      return loadObj(source);
     case CloudFormat::Xyz:
       break;
     }
-    return loadXyz(path);
+    return loadXyz(source);
+  });
+}
+
+LoadedCloud
+loadCloud(const std::string& path)
+{
+  return loadCloud(path, formatFromPath(path));
+}
+
+void
+saveCloud(const std::string& path,
+          const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
+          const SaveOptions& options,
+          CloudFormat format)
+{
+  const std::string& target = path == "-" ? kStdoutPath : path;
+  detail::guarded(target, [&] {
+    switch (format) {
+    case CloudFormat::Ply:
+      return savePly(target, cloud, options);
+    case CloudFormat::Pcd:
+      return savePcd(target, cloud, options);
+    case CloudFormat::Obj:
+      return saveObj(target, cloud, options);
+    case CloudFormat::Xyz:
+      break;
+    }
+    saveXyz(target, cloud, options);
   });
 }
 
@@ -66,19 +106,7 @@ saveCloud(const std::string& path,
           const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
           const SaveOptions& options)
 {
-  detail::guarded(path, [&] {
-    switch (formatFromPath(path)) {
-    case CloudFormat::Ply:
-      return savePly(path, cloud, options);
-    case CloudFormat::Pcd:
-      return savePcd(path, cloud, options);
-    case CloudFormat::Obj:
-      return saveObj(path, cloud, options);
-    case CloudFormat::Xyz:
-      break;
-    }
-    saveXyz(path, cloud, options);
-  });
+  saveCloud(path, cloud, options, formatFromPath(path));
 }
 
 } // namespace crass

@@ -27,6 +27,10 @@ struct Descriptor {
 
 FileBuffer::FileBuffer(const std::string& path)
 {
+  if (path == kStdinPath) {
+    readStream(STDIN_FILENO, path);
+    return;
+  }
   // O_NONBLOCK: opening a FIFO must not wait for a writer; regular files ignore it.
   Descriptor file{::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK)};
   if (file.fd < 0)
@@ -54,6 +58,32 @@ FileBuffer::FileBuffer(const std::string& path)
     done += static_cast<std::size_t>(got);
   }
   size_ = done;
+}
+
+void
+FileBuffer::readStream(int fd, const std::string& path)
+{
+  // A pipe has no size: grow the buffer by doubling as the data comes.
+  std::size_t capacity = 1 << 16;
+  data_.reset(new char[capacity]);
+  size_ = 0;
+  for (;;) {
+    if (size_ == capacity) {
+      std::unique_ptr<char[]> bigger(new char[2 * capacity]);
+      std::memcpy(bigger.get(), data_.get(), size_);
+      data_ = std::move(bigger);
+      capacity *= 2;
+    }
+    const ssize_t got = ::read(fd, data_.get() + size_, capacity - size_);
+    if (got < 0) {
+      if (errno == EINTR)
+        continue;
+      throw IoError(path + ": read failed: " + std::strerror(errno));
+    }
+    if (got == 0)
+      break;
+    size_ += static_cast<std::size_t>(got);
+  }
 }
 
 } // namespace crass::detail

@@ -27,6 +27,9 @@ public:
   }
 
 private:
+  void
+  readStream(int fd, const std::string& path);
+
   std::unique_ptr<char[]> data_;
   std::size_t size_ = 0;
 };

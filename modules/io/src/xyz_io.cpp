@@ -22,6 +22,33 @@ failAt(const std::string& path, std::size_t line, const std::string& what)
   throw IoError(path + ": line " + std::to_string(line) + ": " + what);
 }
 
+bool
+isDigit(char c)
+{
+  return c >= '0' && c <= '9';
+}
+
+/// True when the line separates its columns with blanks and has a comma between two
+/// digits: "0,5 0,25 0,5" is three numbers written with decimal commas, which the
+/// comma separator would silently read as six other numbers.
+bool
+hasDecimalComma(std::string_view line)
+{
+  bool blank_between = false, comma_in_number = false;
+  for (std::size_t k = 1; k + 1 < line.size(); ++k) {
+    if (line[k] == ',' && isDigit(line[k - 1]) && isDigit(line[k + 1]))
+      comma_in_number = true;
+    if (detail::isBlank(line[k]) && !detail::isBlank(line[k - 1]) && line[k - 1] != ',') {
+      std::size_t next = k;
+      while (next < line.size() && detail::isBlank(line[next]))
+        ++next;
+      if (next < line.size() && line[next] != ',')
+        blank_between = true;
+    }
+  }
+  return blank_between && comma_in_number;
+}
+
 LoadedCloud
 readXyz(const std::string& path)
 {
@@ -52,6 +79,11 @@ readXyz(const std::string& path)
     if (count == 0)
       continue;
     const std::size_t number = lines.lineNumber();
+    if (hasDecimalComma(line))
+      failAt(path,
+             number,
+             "a comma inside a number between blank-separated columns: decimal commas "
+             "are not read (write 0.5, not 0,5)");
     if (count == 8)
       count += tokens.remaining();
     if (columns == 0) {

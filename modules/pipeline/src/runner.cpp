@@ -2,6 +2,7 @@
 
 #include <crass/core/printable.h>
 #include <crass/filters/amd_estimation.h>
+#include <crass/filters/input_checks.h>
 #include <crass/filters/point_access.h>
 #include <crass/filters/search_factory.h>
 #include <crass/io/atomic_file.h>
@@ -75,9 +76,12 @@ samePath(const std::string& a, const std::string& b)
 
 /// Loads the scan into a fresh run state (non-finite points dropped).
 RunState
-loadState(const std::string& input, LoadInfo& info)
+loadState(const std::string& input, const RunOptions& options, LoadInfo& info)
 {
-  LoadedCloud loaded = loadCloud(input); // throws IoError naming the file
+  // Throws IoError naming the file.
+  LoadedCloud loaded = options.input_format.empty() && input != "-"
+                           ? loadCloud(input)
+                           : loadCloud(input, formatFromName(options.input_format));
   info.format = loaded.format;
   info.input_points = loaded.cloud->size();
   RunState state;
@@ -85,6 +89,8 @@ loadState(const std::string& input, LoadInfo& info)
   state.has_colour = loaded.has_colour;
   const pcl::Indices finite = finiteIndices(*loaded.cloud);
   info.non_finite = loaded.cloud->size() - finite.size();
+  if (const std::string problem = inputProblem(*loaded.cloud, finite); !problem.empty())
+    throw RunError((input == "-" ? std::string("standard input") : input) + ": " + problem);
   state.cloud = loaded.cloud;
   state.labels.assign(loaded.cloud->size(), -1);
   if (info.non_finite > 0)
@@ -117,7 +123,7 @@ RunState
 runStages(const PipelineConfig& config, const std::string& input, const RunOptions& options, LoadInfo& info)
 {
   auto t0 = Clock::now();
-  RunState state = loadState(input, info);
+  RunState state = loadState(input, options, info);
   const auto record = [&](const std::string& stage, Clock::time_point start) {
     recordStage(state, options, stage, start);
   };
@@ -172,16 +178,23 @@ runScan(const PipelineConfig& config, const std::string& input, const RunOptions
                                                   : options.cloud_path;
   summary.report_path = options.report_path.empty() ? expandOutputPattern(config.outputs.report, input)
                                                     : options.report_path;
-  if (!config.outputs.maps.empty())
+  if (!options.maps_path.empty())
+    summary.maps_path = options.maps_path;
+  else if (!config.outputs.maps.empty())
     summary.maps_path = expandOutputPattern(config.outputs.maps, input);
+  if (!options.write_report)
+    summary.report_path.clear();
   bool cloud_written = false, maps_written = false;
   try {
     for (const std::string* out : {&summary.cloud_path, &summary.report_path, &summary.maps_path})
-      if (!out->empty() && samePath(*out, input))
+      if (!out->empty() && *out != "-" && input != "-" && samePath(*out, input))
         throw RunError(input + ": refusing to write an output over the input (" + *out + ")");
-    if (summary.cloud_path == summary.report_path)
-      throw RunError(input + ": the cloud and the report would be written to the same file " +
-                     summary.cloud_path);
+    if (summary.cloud_path.empty())
+      throw RunError(input + ": the output path is empty");
+    if (summary.cloud_path == summary.report_path || samePath(summary.cloud_path, summary.report_path) ||
+        (!summary.maps_path.empty() && (samePath(summary.maps_path, summary.cloud_path) ||
+                                        samePath(summary.maps_path, summary.report_path))))
+      throw RunError(input + ": two outputs (cloud, report, maps) would be written to the same file");
 
     LoadInfo info;
     RunState state = runStages(config, input, options, info);
@@ -213,7 +226,11 @@ runScan(const PipelineConfig& config, const std::string& input, const RunOptions
     save.normals = state.has_normals;
     save.colour = state.has_colour;
     save.cavity = &state.labels;
-    saveCloud(summary.cloud_path, *state.cloud, save);
+    if (summary.cloud_path == "-" || !options.cloud_format.empty())
+      saveCloud(summary.cloud_path, *state.cloud, save,
+                formatFromName(options.cloud_format.empty() ? "ply" : options.cloud_format));
+    else
+      saveCloud(summary.cloud_path, *state.cloud, save);
     cloud_written = true;
     if (!summary.maps_path.empty()) {
       detail::writeMaps(summary.maps_path, state);
@@ -229,16 +246,19 @@ runScan(const PipelineConfig& config, const std::string& input, const RunOptions
     report.format = format;
     report.normals_source = file_normals ? "file" : "estimated";
     const std::string text = detail::buildReport(report).dump();
-    writeFileAtomically(summary.report_path, [&](std::ostream& out) { out << text; });
+    if (!summary.report_path.empty())
+      writeFileAtomically(summary.report_path, [&](std::ostream& out) { out << text; });
     summary.ok = true;
   }
   catch (const std::exception& e) {
     summary.ok = false;
     summary.error = printable(e.what());
     summary.config_error = dynamic_cast<const ConfigError*>(&e) != nullptr;
+    if (dynamic_cast<const std::bad_alloc*>(&e))
+      summary.error = input + ": out of memory (" + summary.error + ")";
     // A failed run leaves no partial result: remove what this run already wrote.
     std::error_code ignored;
-    if (cloud_written)
+    if (cloud_written && summary.cloud_path != "-")
       fs::remove(summary.cloud_path, ignored);
     if (maps_written)
       fs::remove(summary.maps_path, ignored);

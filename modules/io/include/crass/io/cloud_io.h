@@ -20,6 +20,11 @@ enum class CloudFormat { Ply, Pcd, Obj, Xyz };
 CloudFormat
 formatFromPath(const std::string& path);
 
+/// The format named by `name`: "ply", "pcd", "obj" or "xyz" (also "txt", "pts"), in
+/// any letter case, as `--format` takes it. Throws IoError for any other name.
+CloudFormat
+formatFromName(const std::string& name);
+
 /// Reads a point cloud, choosing the reader by extension (loadPly, loadPcd, loadObj,
 /// loadXyz; their headers list the fields and encodings each understands). Throws
 /// IoError, and nothing else, with one line naming the file (and the line number
@@ -32,6 +37,11 @@ formatFromPath(const std::string& path);
 /// \endcode
 LoadedCloud
 loadCloud(const std::string& path);
+
+/// Reads a point cloud in the given format, whatever the extension; `path` "-" (or
+/// kStdinPath) reads standard input to its end.
+LoadedCloud
+loadCloud(const std::string& path, CloudFormat format);
 
 /// Writes a point cloud in the format of its extension with the fields `options`
 /// asks for (savePly, savePcd, saveObj, saveXyz), always atomically: the file is
@@ -47,5 +57,14 @@ void
 saveCloud(const std::string& path,
           const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
           const SaveOptions& options = {});
+
+/// Writes a point cloud in the given format, whatever the extension; `path` "-" (or
+/// kStdoutPath) writes to standard output, in place (a failure may leave part of it
+/// written there).
+void
+saveCloud(const std::string& path,
+          const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
+          const SaveOptions& options,
+          CloudFormat format);
 
 } // namespace crass

@@ -18,8 +18,9 @@ namespace crass {
 ///
 /// Throws IoError, one line naming the file (and the line), for: an empty or
 /// unreadable file, binary data (a NUL byte), a line with a column count other than
-/// 3, 6 or 7 or other than the first data line's, a non-number or a cavity label
-/// that is not an integer.
+/// 3, 6 or 7 or other than the first data line's, a non-number, a cavity label
+/// that is not an integer, or decimal commas (a comma between two digits on a line
+/// whose columns are separated by blanks, as in `0,5 0,25 0,5`).
 LoadedCloud
 loadXyz(const std::string& path);
 

@@ -15,9 +15,16 @@ struct RunOptions {
   ProgressCallback progress;
   /// Called when a stage (load, amd, each configured stage, save) has finished.
   std::function<void(const std::string& stage, double seconds)> stage_finished;
-  /// Explicit output paths (empty: the config's `outputs` patterns).
+  /// Explicit output paths (empty: the config's `outputs` patterns, see also
+  /// planOutputs). A cloud path "-" writes to standard output in `cloud_format`.
   std::string cloud_path;
   std::string report_path;
+  std::string maps_path;
+  /// Write the JSON report (off when the cloud goes to standard output unasked).
+  bool write_report = true;
+  /// Input format when `input` is "-" (standard input), output format when
+  /// `cloud_path` is "-"; else the extensions decide.
+  std::string input_format, cloud_format;
 };
 
 /// What happened to one scan.
@@ -59,7 +66,9 @@ runStages(const PipelineConfig& config, const std::string& input, const RunOptio
 /// report and (when configured) the maps. Never throws: failures are in the
 /// summary, and a failed run leaves no output file behind (outputs are written
 /// atomically, and only after every stage succeeded). An output path equal to the
-/// input is refused.
+/// input is refused; planOutputs checks a whole batch before any work. Coordinates
+/// beyond kMaxCoordinate are refused after loading (their squared distances overflow
+/// float), and running out of memory is reported as such.
 ScanSummary
 runScan(const PipelineConfig& config, const std::string& input, const RunOptions& options = RunOptions());
 

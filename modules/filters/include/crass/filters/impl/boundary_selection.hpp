@@ -4,6 +4,7 @@
 #include <crass/core/wedge_angle.h>
 #include <crass/filters/boundary_selection.h>
 #include <crass/filters/impl/amd_estimation.hpp>
+#include <crass/filters/input_checks.h>
 #include <crass/filters/point_access.h>
 #include <crass/filters/search_factory.h>
 #include <crass/filters/threads.h>
@@ -79,6 +80,8 @@ BoundarySelection<PointT>::applyFilter(pcl::Indices& indices)
               this->getClassName().c_str());
     return;
   }
+  if (!acceptInput(inputProblem(*this->input_, *this->indices_), this->getClassName()))
+    return;
 
   // The finite points are only needed to build a search or estimate the AMD; a caller
   // that hands in both (CavityFilling, the pipeline) skips that pass over the cloud.
@@ -114,6 +117,7 @@ BoundarySelection<PointT>::applyFilter(pcl::Indices& indices)
   std::vector<unsigned char> boundary(query.size(), 0);
   const int n = static_cast<int>(query.size());
 
+  ParallelErrors errors;
 #pragma omp parallel num_threads(resolveThreads(this->threads_))
   {
     pcl::Indices nn, nn_angle;
@@ -121,36 +125,39 @@ BoundarySelection<PointT>::applyFilter(pcl::Indices& indices)
     std::vector<double> angles;
 #pragma omp for schedule(dynamic, 512)
     for (int q = 0; q < n; ++q) {
-      const pcl::index_t idx = query[static_cast<std::size_t>(q)];
-      const PointT& pt = cloud[static_cast<std::size_t>(idx)];
-      if (!pcl::isXYZFinite(pt))
-        continue;
-      // One search at the larger radius serves both tests: results are sorted, so
-      // each radius is a prefix of the list.
-      search->radiusSearch(pt, r_big, nn, d2);
-      const Eigen::Vector3d p = positionOf(pt);
-      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-      std::size_t count = 0, in_angle = 0;
-      for (std::size_t k = 0; k < nn.size(); ++k) {
-        if (d2[k] <= r_dist2 && nn[k] != idx) {
-          sum += positionOf(cloud[static_cast<std::size_t>(nn[k])]);
-          ++count;
+      errors.run([&] {
+        const pcl::index_t idx = query[static_cast<std::size_t>(q)];
+        const PointT& pt = cloud[static_cast<std::size_t>(idx)];
+        if (!pcl::isXYZFinite(pt))
+          return;
+        // One search at the larger radius serves both tests: results are sorted, so
+        // each radius is a prefix of the list.
+        search->radiusSearch(pt, r_big, nn, d2);
+        const Eigen::Vector3d p = positionOf(pt);
+        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+        std::size_t count = 0, in_angle = 0;
+        for (std::size_t k = 0; k < nn.size(); ++k) {
+          if (d2[k] <= r_dist2 && nn[k] != idx) {
+            sum += positionOf(cloud[static_cast<std::size_t>(nn[k])]);
+            ++count;
+          }
+          if (d2[k] <= r_ang2)
+            in_angle = k + 1;
         }
-        if (d2[k] <= r_ang2)
-          in_angle = k + 1;
-      }
-      const double offset =
-          count == 0 ? std::numeric_limits<double>::infinity() : (p - sum / double(count)).norm();
-      centroid_offsets_[static_cast<std::size_t>(idx)] = static_cast<float>(offset);
-      const bool passes_distance = offset >= eps_dist;
-      if (!passes_distance && !all_angles)
-        continue;
-      const double alpha = detail::wedgeAngleOf(cloud, idx, nn, in_angle, angles);
-      wedge_angles_[static_cast<std::size_t>(idx)] = static_cast<float>(alpha);
-      if (passes_distance && alpha >= eps_angle)
-        boundary[static_cast<std::size_t>(q)] = 1;
+        const double offset =
+            count == 0 ? std::numeric_limits<double>::infinity() : (p - sum / double(count)).norm();
+        centroid_offsets_[static_cast<std::size_t>(idx)] = static_cast<float>(offset);
+        const bool passes_distance = offset >= eps_dist;
+        if (!passes_distance && !all_angles)
+          return;
+        const double alpha = detail::wedgeAngleOf(cloud, idx, nn, in_angle, angles);
+        wedge_angles_[static_cast<std::size_t>(idx)] = static_cast<float>(alpha);
+        if (passes_distance && alpha >= eps_angle)
+          boundary[static_cast<std::size_t>(q)] = 1;
+      });
     }
   }
+  errors.rethrow();
 
   // Serial compaction keeps the order of *indices_ whatever the thread count.
   indices.reserve(query.size());

@@ -4,6 +4,7 @@
 #include <crass/core/wedge_angle.h>
 #include <crass/filters/cavity_extraction.h>
 #include <crass/filters/impl/amd_estimation.hpp>
+#include <crass/filters/input_checks.h>
 #include <crass/filters/point_access.h>
 #include <crass/filters/search_factory.h>
 #include <crass/filters/threads.h>
@@ -58,6 +59,10 @@ CavityExtraction<PointT>::extract(std::vector<Cavity>& cavities)
   if (!this->initCompute())
     return;
   const auto& cloud = *this->input_;
+  if (!acceptInput(inputProblem(*this->input_, *this->indices_), "CavityExtraction")) {
+    this->deinitCompute();
+    return;
+  }
   const pcl::Indices boundary = finiteIndices(cloud, this->indices_.get());
   if (boundary.size() < 2) {
     this->deinitCompute();
@@ -92,10 +97,15 @@ CavityExtraction<PointT>::extract(std::vector<Cavity>& cavities)
   std::vector<pcl::Indices> near_ids(boundary.size());
   std::vector<std::vector<float>> near_d2(boundary.size());
   const int count = static_cast<int>(boundary.size());
+  ParallelErrors errors;
 #pragma omp parallel for schedule(dynamic, 256) num_threads(resolveThreads(this->threads_))
-  for (int k = 0; k < count; ++k)
-    search->radiusSearch(cloud[static_cast<std::size_t>(boundary[static_cast<std::size_t>(k)])], reach,
-                         near_ids[static_cast<std::size_t>(k)], near_d2[static_cast<std::size_t>(k)]);
+  for (int k = 0; k < count; ++k) {
+    errors.run([&] {
+      search->radiusSearch(cloud[static_cast<std::size_t>(boundary[static_cast<std::size_t>(k)])], reach,
+                           near_ids[static_cast<std::size_t>(k)], near_d2[static_cast<std::size_t>(k)]);
+    });
+  }
+  errors.rethrow();
   const auto neighbours = [&](pcl::index_t i) -> std::size_t {
     return static_cast<std::size_t>(slot[static_cast<std::size_t>(i)]);
   };

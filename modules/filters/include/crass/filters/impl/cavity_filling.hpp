@@ -16,6 +16,7 @@
 #include <crass/filters/impl/cavity_extraction.hpp>
 #include <crass/filters/impl/loop_extraction.hpp>
 #include <crass/filters/impl/robust_boundary_selection.hpp>
+#include <crass/filters/input_checks.h>
 #include <crass/filters/point_access.h>
 #include <crass/filters/search_factory.h>
 #include <crass/filters/threads.h>
@@ -851,6 +852,26 @@ CavityFilling<PointT>::applyFilter(PointCloud& output)
     PCL_ERROR("[crass::%s::applyFilter] The input cloud is empty.\n", this->getClassName().c_str());
     return;
   }
+  if (!acceptInput(inputProblem(cloud, *this->indices_), this->getClassName()))
+    return;
+  if (given_cavities_)
+    for (std::size_t c = 0; c < given_cavities_->size(); ++c) {
+      const Cavity& cavity = (*given_cavities_)[c];
+      const std::string name = "cavity " + std::to_string(c);
+      std::string problem = indicesProblem(cloud, cavity.boundary, name + "'s boundary");
+      if (problem.empty())
+        problem = indicesProblem(cloud, cavity.polyline, name + "'s polyline");
+      if (!acceptInput(problem, this->getClassName()))
+        return;
+    }
+  if (given_boundary_ && !acceptInput(indicesProblem(cloud, *given_boundary_, "the boundary indices"),
+                                      this->getClassName()))
+    return;
+  if (given_maps_ && given_maps_->size() != cloud.size() &&
+      !acceptInput("the rim maps hold " + std::to_string(given_maps_->size()) + " points, the cloud " +
+                       std::to_string(cloud.size()),
+                   this->getClassName()))
+    return;
   const pcl::Indices finite = finiteIndices(cloud);
   if (finite.size() < 10) {
     PCL_ERROR("[crass::%s::applyFilter] The input cloud has %zu finite points; at least 10 "
@@ -858,6 +879,8 @@ CavityFilling<PointT>::applyFilter(PointCloud& output)
               this->getClassName().c_str(), finite.size());
     return;
   }
+  if (!acceptInput(normalsProblem(cloud, finite), this->getClassName()))
+    return;
   if (finite.size() < cloud.size())
     PCL_WARN("[crass::%s::applyFilter] Ignoring %zu non-finite points (kept in the output).\n",
              this->getClassName().c_str(), cloud.size() - finite.size());
@@ -888,14 +911,18 @@ CavityFilling<PointT>::applyFilter(PointCloud& output)
   // Each cavity is independent; results land in their own slot, so the output does
   // not depend on the thread count.
   std::size_t done = 0;
+  ParallelErrors errors;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(resolveThreads(this->threads_))
   for (int c = 0; c < count; ++c) {
-    fills[static_cast<std::size_t>(c)] = fillCavity(cavities_[static_cast<std::size_t>(c)], *search, this->resolved_amd_);
-    if (progress_) {
+    errors.run([&] {
+      fills[static_cast<std::size_t>(c)] = fillCavity(cavities_[static_cast<std::size_t>(c)], *search, this->resolved_amd_);
+      if (progress_) {
 #pragma omp critical(crass_cavity_filling_progress)
-      progress_(++done, cavities_.size());
-    }
+        progress_(++done, cavities_.size());
+      }
+    });
   }
+  errors.rethrow();
 
   std::size_t added = 0;
   for (const Fill& f : fills)

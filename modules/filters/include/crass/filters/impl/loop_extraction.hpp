@@ -3,6 +3,7 @@
 #include <crass/core/plane_fit.h>
 #include <crass/core/wedge_angle.h>
 #include <crass/filters/loop_extraction.h>
+#include <crass/filters/input_checks.h>
 #include <crass/filters/point_access.h>
 #include <crass/filters/search_factory.h>
 #include <crass/filters/threads.h>
@@ -139,6 +140,10 @@ LoopExtraction<PointT>::extract(std::vector<Cavity>& cavities)
   if (!this->initCompute())
     return;
   const auto& cloud = *this->input_;
+  if (!acceptInput(inputProblem(*this->input_, *this->indices_), "LoopExtraction")) {
+    this->deinitCompute();
+    return;
+  }
   if (!maps_ || maps_->size() != cloud.size()) {
     PCL_ERROR("[crass::LoopExtraction::extract] The rim maps are missing or do not match the "
               "input cloud (%zu maps for %zu points); run RobustBoundarySelection first.\n",
@@ -167,16 +172,20 @@ LoopExtraction<PointT>::extract(std::vector<Cavity>& cavities)
     slot[static_cast<std::size_t>(boundary[k])] = static_cast<pcl::index_t>(k);
   std::vector<pcl::Indices> near(boundary.size());
   const int count = static_cast<int>(boundary.size());
+  ParallelErrors errors;
 #pragma omp parallel num_threads(resolveThreads(this->threads_))
   {
     std::vector<float> d2;
 #pragma omp for schedule(dynamic, 256)
     for (int k = 0; k < count; ++k) {
-      const std::size_t i = static_cast<std::size_t>(boundary[static_cast<std::size_t>(k)]);
-      search->radiusSearch(cloud[i], par.link_radius * double(maps.local_spacing[i]),
-                           near[static_cast<std::size_t>(k)], d2);
+      errors.run([&] {
+        const std::size_t i = static_cast<std::size_t>(boundary[static_cast<std::size_t>(k)]);
+        search->radiusSearch(cloud[i], par.link_radius * double(maps.local_spacing[i]),
+                             near[static_cast<std::size_t>(k)], d2);
+      });
     }
   }
+  errors.rethrow();
   const double cos_turn = std::cos(par.max_void_turn);
   detail::DisjointSets sets(boundary.size());
   for (std::size_t k = 0; k < boundary.size(); ++k) {
@@ -213,127 +222,130 @@ LoopExtraction<PointT>::extract(std::vector<Cavity>& cavities)
   const int loop_count = static_cast<int>(components.size());
 #pragma omp parallel for schedule(dynamic, 1) num_threads(resolveThreads(this->threads_))
   for (int c = 0; c < loop_count; ++c) {
-    const std::vector<std::size_t>& members = components[static_cast<std::size_t>(c)];
-    detail::LoopPoints loop;
-    const auto m = static_cast<Eigen::Index>(members.size());
-    loop.position.resize(3, m);
-    loop.void_direction.resize(3, m);
-    loop.normal.resize(3, m);
-    loop.spacing.resize(members.size());
-    for (Eigen::Index k = 0; k < m; ++k) {
-      const std::size_t s = members[static_cast<std::size_t>(k)];
-      const std::size_t i = static_cast<std::size_t>(boundary[s]);
-      loop.position.col(k) = positionOf(cloud[i]);
-      loop.void_direction.col(k) = maps.void_direction[i].template cast<double>();
-      loop.normal.col(k) = maps.surface_normal[i].template cast<double>();
-      loop.spacing[static_cast<std::size_t>(k)] = double(maps.local_spacing[i]);
-    }
-    std::vector<std::vector<Eigen::Index>> local_near(members.size());
-    for (Eigen::Index k = 0; k < m; ++k)
-      for (pcl::index_t j : near[members[static_cast<std::size_t>(k)]]) {
-        const std::size_t s = static_cast<std::size_t>(slot[static_cast<std::size_t>(j)]);
-        if (loop_of[s] == c && column_of[s] != k)
-          local_near[static_cast<std::size_t>(k)].push_back(column_of[s]);
+    errors.run([&] {
+      const std::vector<std::size_t>& members = components[static_cast<std::size_t>(c)];
+      detail::LoopPoints loop;
+      const auto m = static_cast<Eigen::Index>(members.size());
+      loop.position.resize(3, m);
+      loop.void_direction.resize(3, m);
+      loop.normal.resize(3, m);
+      loop.spacing.resize(members.size());
+      for (Eigen::Index k = 0; k < m; ++k) {
+        const std::size_t s = members[static_cast<std::size_t>(k)];
+        const std::size_t i = static_cast<std::size_t>(boundary[s]);
+        loop.position.col(k) = positionOf(cloud[i]);
+        loop.void_direction.col(k) = maps.void_direction[i].template cast<double>();
+        loop.normal.col(k) = maps.surface_normal[i].template cast<double>();
+        loop.spacing[static_cast<std::size_t>(k)] = double(maps.local_spacing[i]);
       }
+      std::vector<std::vector<Eigen::Index>> local_near(members.size());
+      for (Eigen::Index k = 0; k < m; ++k)
+        for (pcl::index_t j : near[members[static_cast<std::size_t>(k)]]) {
+          const std::size_t s = static_cast<std::size_t>(slot[static_cast<std::size_t>(j)]);
+          if (loop_of[s] == c && column_of[s] != k)
+            local_near[static_cast<std::size_t>(k)].push_back(column_of[s]);
+        }
 
-    Cavity& cavity = loops[static_cast<std::size_t>(c)];
-    for (std::size_t s : members)
-      cavity.boundary.push_back(boundary[s]);
+      Cavity& cavity = loops[static_cast<std::size_t>(c)];
+      for (std::size_t s : members)
+        cavity.boundary.push_back(boundary[s]);
 
-    // The plane of the loop, its centre, and how its void directions face it.
-    const Plane plane = fitPlane(loop.position);
-    const Eigen::Matrix<double, 2, 3> to_plane = plane.axes.leftCols<2>().transpose();
-    const Eigen::Matrix2Xd offsets = to_plane * (loop.position.colwise() - plane.centroid);
-    Eigen::Matrix2Xd voids = to_plane * loop.void_direction;
-    double inward = 0.0, radius = 0.0;
-    for (Eigen::Index k = 0; k < m; ++k) {
-      const Eigen::Vector2d to_centre = -offsets.col(k);
-      radius = std::max(radius, to_centre.norm());
-      if (to_centre.norm() > 0.0 && voids.col(k).norm() > 1e-6)
-        inward += voids.col(k).normalized().dot(to_centre.normalized());
-    }
-    inward /= double(m);
-    const double centroid_gap = maxWedgeAngle(offsets);
-    const double void_gap = maxWedgeAngle(voids);
-
-    // Ordered outline: walk the rim from the point nearest the centre's far side (the
-    // first point), both ways when the first walk does not close.
-    std::vector<unsigned char> used(members.size(), 0);
-    bool walk_closed = false;
-    std::vector<Eigen::Index> path = detail::walkRim(loop, local_near, 0, 1.0, par.link_radius, used, walk_closed);
-    if (!walk_closed) {
-      bool unused = false;
-      std::vector<Eigen::Index> back = detail::walkRim(loop, local_near, 0, -1.0, par.link_radius, used, unused);
-      std::reverse(back.begin(), back.end());
-      back.pop_back(); // the start, already in `path`
-      path.insert(path.begin(), back.begin(), back.end());
-    }
-    for (Eigen::Index k : path)
-      cavity.polyline.push_back(boundary[members[static_cast<std::size_t>(k)]]);
-    const bool covers = centroid_gap <= par.max_centroid_gap && void_gap <= par.max_void_gap;
-    // An arc has ends: points with no loop point ahead of them, or none behind, along
-    // the rim tangent. A closed rim of any shape (folds, bent blobs) has none.
-    std::size_t ends = 0;
-    for (Eigen::Index k = 0; k < m; ++k) {
-      const Eigen::Vector3d t = loop.normal.col(k).cross(loop.void_direction.col(k));
-      bool ahead = false, behind = false;
-      for (Eigen::Index j : local_near[static_cast<std::size_t>(k)]) {
-        const Eigen::Vector3d d = loop.position.col(j) - loop.position.col(k);
-        const double along = d.dot(t);
-        ahead = ahead || along > 0.3 * d.norm();
-        behind = behind || along < -0.3 * d.norm();
+      // The plane of the loop, its centre, and how its void directions face it.
+      const Plane plane = fitPlane(loop.position);
+      const Eigen::Matrix<double, 2, 3> to_plane = plane.axes.leftCols<2>().transpose();
+      const Eigen::Matrix2Xd offsets = to_plane * (loop.position.colwise() - plane.centroid);
+      Eigen::Matrix2Xd voids = to_plane * loop.void_direction;
+      double inward = 0.0, radius = 0.0;
+      for (Eigen::Index k = 0; k < m; ++k) {
+        const Eigen::Vector2d to_centre = -offsets.col(k);
+        radius = std::max(radius, to_centre.norm());
+        if (to_centre.norm() > 0.0 && voids.col(k).norm() > 1e-6)
+          inward += voids.col(k).normalized().dot(to_centre.normalized());
       }
-      ends += !(ahead && behind);
-    }
-    cavity.closed = walk_closed || covers || ends == 0;
-    cavity.ordered_outline = walk_closed;
+      inward /= double(m);
+      const double centroid_gap = maxWedgeAngle(offsets);
+      const double void_gap = maxWedgeAngle(voids);
 
-    std::vector<double> spacing = loop.spacing;
-    std::nth_element(spacing.begin(), spacing.begin() + static_cast<std::ptrdiff_t>(spacing.size() / 2),
-                     spacing.end());
-    const double h = spacing[spacing.size() / 2];
-    // The surface's own axis over the loop: the mean of the rim normals. A mouth or a
-    // tube (normals facing each other across the void) has none; a fold has one even
-    // when the rim's best-fit plane is tilted against it.
-    constexpr bool oriented = pcl::traits::has_normal_v<PointT>;
-    Eigen::Vector3d z = plane.normal();
-    if (oriented) {
-      const Eigen::Vector3d resultant = loop.normal.rowwise().sum() / double(m);
-      z = resultant.norm() >= 0.5 ? resultant.normalized() : Eigen::Vector3d::Zero();
-    }
-    std::size_t aligned = 0;
-    const double cos_normal = std::cos(par.max_normal_angle);
-    // Without point normals the PCA normals have no orientation to compare.
-    for (Eigen::Index k = 0; k < m; ++k) {
-      const double c = loop.normal.col(k).dot(z);
-      if ((oriented ? c : std::abs(c)) >= cos_normal)
-        ++aligned;
-    }
-    const double aligned_share = double(aligned) / double(m);
+      // Ordered outline: walk the rim from the point nearest the centre's far side (the
+      // first point), both ways when the first walk does not close.
+      std::vector<unsigned char> used(members.size(), 0);
+      bool walk_closed = false;
+      std::vector<Eigen::Index> path = detail::walkRim(loop, local_near, 0, 1.0, par.link_radius, used, walk_closed);
+      if (!walk_closed) {
+        bool unused = false;
+        std::vector<Eigen::Index> back = detail::walkRim(loop, local_near, 0, -1.0, par.link_radius, used, unused);
+        std::reverse(back.begin(), back.end());
+        back.pop_back(); // the start, already in `path`
+        path.insert(path.begin(), back.begin(), back.end());
+      }
+      for (Eigen::Index k : path)
+        cavity.polyline.push_back(boundary[members[static_cast<std::size_t>(k)]]);
+      const bool covers = centroid_gap <= par.max_centroid_gap && void_gap <= par.max_void_gap;
+      // An arc has ends: points with no loop point ahead of them, or none behind, along
+      // the rim tangent. A closed rim of any shape (folds, bent blobs) has none.
+      std::size_t ends = 0;
+      for (Eigen::Index k = 0; k < m; ++k) {
+        const Eigen::Vector3d t = loop.normal.col(k).cross(loop.void_direction.col(k));
+        bool ahead = false, behind = false;
+        for (Eigen::Index j : local_near[static_cast<std::size_t>(k)]) {
+          const Eigen::Vector3d d = loop.position.col(j) - loop.position.col(k);
+          const double along = d.dot(t);
+          ahead = ahead || along > 0.3 * d.norm();
+          behind = behind || along < -0.3 * d.norm();
+        }
+        ends += !(ahead && behind);
+      }
+      cavity.closed = walk_closed || covers || ends == 0;
+      cavity.ordered_outline = walk_closed;
 
-    std::ostringstream why;
-    why.precision(3);
-    if (!cavity.closed) {
-      cavity.kind = CavityKind::OpenFragment;
-      why << "the rim has " << ends << " end points and leaves a gap of " << centroid_gap / EIGEN_PI
-          << " pi around its centre";
-    }
-    else if (inward < 0.0) {
-      cavity.kind = CavityKind::OuterRim;
-      why << "the void lies outside the loop (mean cosine of the void directions to the centre "
-          << inward << ")";
-    }
-    else if (aligned_share < 0.9) {
-      cavity.kind = CavityKind::Opening;
-      why << 100.0 * (1.0 - aligned_share) << " % of the rim normals are more than "
-          << par.max_normal_angle * 180.0 / EIGEN_PI << " deg off their mean: the surface curls inward";
-    }
-    else if (2.0 * radius <= par.sampling_gap_diameter * h) {
-      cavity.kind = CavityKind::SamplingGap;
-      why << "about " << 2.0 * radius / h << " local spacings across";
-    }
-    cavity.reason = why.str();
+      std::vector<double> spacing = loop.spacing;
+      std::nth_element(spacing.begin(), spacing.begin() + static_cast<std::ptrdiff_t>(spacing.size() / 2),
+                       spacing.end());
+      const double h = spacing[spacing.size() / 2];
+      // The surface's own axis over the loop: the mean of the rim normals. A mouth or a
+      // tube (normals facing each other across the void) has none; a fold has one even
+      // when the rim's best-fit plane is tilted against it.
+      constexpr bool oriented = pcl::traits::has_normal_v<PointT>;
+      Eigen::Vector3d z = plane.normal();
+      if (oriented) {
+        const Eigen::Vector3d resultant = loop.normal.rowwise().sum() / double(m);
+        z = resultant.norm() >= 0.5 ? resultant.normalized() : Eigen::Vector3d::Zero();
+      }
+      std::size_t aligned = 0;
+      const double cos_normal = std::cos(par.max_normal_angle);
+      // Without point normals the PCA normals have no orientation to compare.
+      for (Eigen::Index k = 0; k < m; ++k) {
+        const double c = loop.normal.col(k).dot(z);
+        if ((oriented ? c : std::abs(c)) >= cos_normal)
+          ++aligned;
+      }
+      const double aligned_share = double(aligned) / double(m);
+
+      std::ostringstream why;
+      why.precision(3);
+      if (!cavity.closed) {
+        cavity.kind = CavityKind::OpenFragment;
+        why << "the rim has " << ends << " end points and leaves a gap of " << centroid_gap / EIGEN_PI
+            << " pi around its centre";
+      }
+      else if (inward < 0.0) {
+        cavity.kind = CavityKind::OuterRim;
+        why << "the void lies outside the loop (mean cosine of the void directions to the centre "
+            << inward << ")";
+      }
+      else if (aligned_share < 0.9) {
+        cavity.kind = CavityKind::Opening;
+        why << 100.0 * (1.0 - aligned_share) << " % of the rim normals are more than "
+            << par.max_normal_angle * 180.0 / EIGEN_PI << " deg off their mean: the surface curls inward";
+      }
+      else if (2.0 * radius <= par.sampling_gap_diameter * h) {
+        cavity.kind = CavityKind::SamplingGap;
+        why << "about " << 2.0 * radius / h << " local spacings across";
+      }
+      cavity.reason = why.str();
+    });
   }
+  errors.rethrow();
 
   int next_id = 0;
   for (Cavity& loop : loops) {

@@ -2,6 +2,7 @@
 
 #include <crass/filters/impl/amd_estimation.hpp>
 #include <crass/filters/min_distance_simplification.h>
+#include <crass/filters/input_checks.h>
 #include <crass/filters/point_access.h>
 #include <crass/filters/search_factory.h>
 #include <crass/filters/threads.h>
@@ -19,6 +20,8 @@ MinDistanceSimplification<PointT>::applyFilter(pcl::Indices& indices)
   this->removed_indices_->clear();
   this->resolved_amd_ = 0.0;
   const auto& cloud = *this->input_;
+  if (!acceptInput(inputProblem(*this->input_, *this->indices_), this->getClassName()))
+    return;
   const pcl::Indices& query = *this->indices_;
   const pcl::Indices finite = finiteIndices(cloud);
   std::vector<unsigned char> kept(cloud.size(), 0);
@@ -33,23 +36,27 @@ MinDistanceSimplification<PointT>::applyFilter(pcl::Indices& indices)
     const int n = static_cast<int>(query.size());
     std::vector<pcl::Indices> near(query.size());
     if (distance > 0.0) {
+      ParallelErrors errors;
 #pragma omp parallel num_threads(resolveThreads(this->threads_))
       {
         std::vector<float> d2;
 #pragma omp for schedule(dynamic, 1024)
         for (int q = 0; q < n; ++q) {
-          const PointT& p = cloud[static_cast<std::size_t>(query[static_cast<std::size_t>(q)])];
-          if (!pcl::isXYZFinite(p))
-            continue;
-          pcl::Indices& list = near[static_cast<std::size_t>(q)];
-          search->radiusSearch(p, distance, list, d2);
-          std::size_t keep = 0; // strictly closer than the limit only
-          for (std::size_t k = 0; k < list.size(); ++k)
-            if (d2[k] < limit2)
-              list[keep++] = list[k];
-          list.resize(keep);
+          errors.run([&] {
+            const PointT& p = cloud[static_cast<std::size_t>(query[static_cast<std::size_t>(q)])];
+            if (!pcl::isXYZFinite(p))
+              return;
+            pcl::Indices& list = near[static_cast<std::size_t>(q)];
+            search->radiusSearch(p, distance, list, d2);
+            std::size_t keep = 0; // strictly closer than the limit only
+            for (std::size_t k = 0; k < list.size(); ++k)
+              if (d2[k] < limit2)
+                list[keep++] = list[k];
+            list.resize(keep);
+          });
         }
       }
+      errors.rethrow();
     }
     for (int q = 0; q < n; ++q) {
       const pcl::index_t i = query[static_cast<std::size_t>(q)];

@@ -4,6 +4,7 @@
 #include <crass/core/spanning_tree.h>
 #include <crass/filters/impl/amd_estimation.hpp>
 #include <crass/filters/normal_estimation.h>
+#include <crass/filters/input_checks.h>
 #include <crass/filters/point_access.h>
 #include <crass/filters/search_factory.h>
 #include <crass/filters/threads.h>
@@ -112,6 +113,8 @@ NormalEstimation<PointT>::estimate(PointCloud& output)
               this->getClassName().c_str());
     return;
   }
+  if (!acceptInput(inputProblem(*this->input_, *this->indices_), this->getClassName()))
+    return;
   const pcl::Indices finite = finiteIndices(cloud);
   if (finite.size() < 3) {
     PCL_ERROR("[crass::%s::applyFilter] Fewer than three finite points; output left "
@@ -159,6 +162,7 @@ NormalEstimation<PointT>::estimate(PointCloud& output)
       std::max(static_cast<std::size_t>(min_neighbours), this->parameters_.orient ? k : 0);
   std::vector<detail::LocalNormal> local(n);
   std::vector<std::int32_t> table(this->parameters_.orient ? n * k : 0, -1);
+  ParallelErrors errors;
 #pragma omp parallel num_threads(resolveThreads(this->threads_))
   {
     pcl::Indices nn, nearest;
@@ -167,49 +171,52 @@ NormalEstimation<PointT>::estimate(PointCloud& output)
     std::vector<std::pair<float, std::int32_t>> near;
 #pragma omp for schedule(dynamic, 512)
     for (std::ptrdiff_t v = 0; v < static_cast<std::ptrdiff_t>(n); ++v) {
-      const pcl::index_t idx = vertices[static_cast<std::size_t>(v)];
-      const PointT& pt = cloud[static_cast<std::size_t>(idx)];
-      search->radiusSearch(pt, radius, nn, d2);
-      const auto others =
-          nn.size() - static_cast<std::size_t>(std::count(nn.begin(), nn.end(), idx));
-      const bool radius_pca = others >= static_cast<std::size_t>(min_neighbours);
-      if (radius_pca)
-        local[static_cast<std::size_t>(v)] = detail::pcaNormalOf(cloud, idx, nn);
-      if (others < wanted) {
-        search->nearestKSearch(pt, static_cast<int>(wanted) + 1, nn, d2);
-        if (!radius_pca) {
-          // The min_neighbours nearest, by (distance, index): searches need not sort.
-          by_distance.clear();
-          for (std::size_t j = 0; j < nn.size(); ++j)
-            if (nn[j] != idx)
-              by_distance.emplace_back(d2[j], nn[j]);
-          const std::size_t take =
-              std::min(static_cast<std::size_t>(min_neighbours), by_distance.size());
-          std::partial_sort(by_distance.begin(),
-                            by_distance.begin() + static_cast<std::ptrdiff_t>(take),
-                            by_distance.end());
-          nearest.clear();
-          for (std::size_t j = 0; j < take; ++j)
-            nearest.push_back(by_distance[j].second);
-          local[static_cast<std::size_t>(v)] = detail::pcaNormalOf(cloud, idx, nearest);
+      errors.run([&] {
+        const pcl::index_t idx = vertices[static_cast<std::size_t>(v)];
+        const PointT& pt = cloud[static_cast<std::size_t>(idx)];
+        search->radiusSearch(pt, radius, nn, d2);
+        const auto others =
+            nn.size() - static_cast<std::size_t>(std::count(nn.begin(), nn.end(), idx));
+        const bool radius_pca = others >= static_cast<std::size_t>(min_neighbours);
+        if (radius_pca)
+          local[static_cast<std::size_t>(v)] = detail::pcaNormalOf(cloud, idx, nn);
+        if (others < wanted) {
+          search->nearestKSearch(pt, static_cast<int>(wanted) + 1, nn, d2);
+          if (!radius_pca) {
+            // The min_neighbours nearest, by (distance, index): searches need not sort.
+            by_distance.clear();
+            for (std::size_t j = 0; j < nn.size(); ++j)
+              if (nn[j] != idx)
+                by_distance.emplace_back(d2[j], nn[j]);
+            const std::size_t take =
+                std::min(static_cast<std::size_t>(min_neighbours), by_distance.size());
+            std::partial_sort(by_distance.begin(),
+                              by_distance.begin() + static_cast<std::ptrdiff_t>(take),
+                              by_distance.end());
+            nearest.clear();
+            for (std::size_t j = 0; j < take; ++j)
+              nearest.push_back(by_distance[j].second);
+            local[static_cast<std::size_t>(v)] = detail::pcaNormalOf(cloud, idx, nearest);
+          }
         }
-      }
-      if (table.empty())
-        continue;
-      // The k nearest queried neighbours, by (distance, vertex).
-      near.clear();
-      for (std::size_t j = 0; j < nn.size(); ++j) {
-        const std::int32_t u = vertex_of[static_cast<std::size_t>(nn[j])];
-        if (u >= 0 && u != v)
-          near.emplace_back(d2[j], u);
-      }
-      const std::size_t take = std::min(k, near.size());
-      std::partial_sort(
-          near.begin(), near.begin() + static_cast<std::ptrdiff_t>(take), near.end());
-      for (std::size_t j = 0; j < take; ++j)
-        table[static_cast<std::size_t>(v) * k + j] = near[j].second;
+        if (table.empty())
+          return;
+        // The k nearest queried neighbours, by (distance, vertex).
+        near.clear();
+        for (std::size_t j = 0; j < nn.size(); ++j) {
+          const std::int32_t u = vertex_of[static_cast<std::size_t>(nn[j])];
+          if (u >= 0 && u != v)
+            near.emplace_back(d2[j], u);
+        }
+        const std::size_t take = std::min(k, near.size());
+        std::partial_sort(
+            near.begin(), near.begin() + static_cast<std::ptrdiff_t>(take), near.end());
+        for (std::size_t j = 0; j < take; ++j)
+          table[static_cast<std::size_t>(v) * k + j] = near[j].second;
+      });
     }
   }
+  errors.rethrow();
 
   std::vector<Eigen::Vector3f> normals(n);
   for (std::size_t v = 0; v < n; ++v)

@@ -3,6 +3,7 @@
 #include <crass/core/plane_fit.h>
 #include <crass/filters/impl/amd_estimation.hpp>
 #include <crass/filters/plane_fit_smoothing.h>
+#include <crass/filters/input_checks.h>
 #include <crass/filters/point_access.h>
 #include <crass/filters/search_factory.h>
 #include <crass/filters/threads.h>
@@ -19,6 +20,8 @@ PlaneFitSmoothing<PointT>::applyFilter(PointCloud& output)
   const auto& cloud = *this->input_;
   output = cloud;
   this->resolved_amd_ = 0.0;
+  if (!acceptInput(inputProblem(*this->input_, *this->indices_), this->getClassName()))
+    return;
   const pcl::Indices finite = finiteIndices(cloud);
   if (finite.size() < 2) {
     PCL_ERROR("[crass::%s::applyFilter] Fewer than two finite points; output left "
@@ -38,40 +41,44 @@ PlaneFitSmoothing<PointT>::applyFilter(PointCloud& output)
   const pcl::Indices& query = *this->indices_;
   const int n = static_cast<int>(query.size());
 
+  ParallelErrors errors;
 #pragma omp parallel num_threads(resolveThreads(this->threads_))
   {
     pcl::Indices nn;
     std::vector<float> d2;
 #pragma omp for schedule(dynamic, 512)
     for (int q = 0; q < n; ++q) {
-      const auto idx = static_cast<std::size_t>(query[static_cast<std::size_t>(q)]);
-      const PointT& pt = cloud[idx];
-      if (!pcl::isXYZFinite(pt) || search->radiusSearch(pt, radius, nn, d2) < 3)
-        continue;
-      const Eigen::Vector3d p = positionOf(pt);
-      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-      Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
-      for (pcl::index_t j : nn) {
-        const Eigen::Vector3d d = positionOf(cloud[static_cast<std::size_t>(j)]) - p;
-        sum += d;
-        outer += d * d.transpose();
-      }
-      const Eigen::Vector3d mean = sum / double(nn.size());
-      const Plane plane = fitPlane(mean, outer / double(nn.size()) - mean * mean.transpose());
-      const Eigen::Vector3d normal = plane.normal();
-      const Eigen::Vector3d moved = p - normal * normal.dot(-mean); // (p - (p + mean)) . n
-      output[idx].getVector3fMap() = moved.cast<float>();
-      if constexpr (pcl::traits::has_normal_v<PointT>) {
-        if (this->parameters_.update_normals) {
-          const Eigen::Vector3d old = normalOf(pt);
-          const Eigen::Vector3d oriented = old.dot(normal) < 0.0 ? Eigen::Vector3d(-normal) : normal;
-          output[idx].normal_x = static_cast<float>(oriented.x());
-          output[idx].normal_y = static_cast<float>(oriented.y());
-          output[idx].normal_z = static_cast<float>(oriented.z());
+      errors.run([&] {
+        const auto idx = static_cast<std::size_t>(query[static_cast<std::size_t>(q)]);
+        const PointT& pt = cloud[idx];
+        if (!pcl::isXYZFinite(pt) || search->radiusSearch(pt, radius, nn, d2) < 3)
+          return;
+        const Eigen::Vector3d p = positionOf(pt);
+        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+        Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
+        for (pcl::index_t j : nn) {
+          const Eigen::Vector3d d = positionOf(cloud[static_cast<std::size_t>(j)]) - p;
+          sum += d;
+          outer += d * d.transpose();
         }
-      }
+        const Eigen::Vector3d mean = sum / double(nn.size());
+        const Plane plane = fitPlane(mean, outer / double(nn.size()) - mean * mean.transpose());
+        const Eigen::Vector3d normal = plane.normal();
+        const Eigen::Vector3d moved = p - normal * normal.dot(-mean); // (p - (p + mean)) . n
+        output[idx].getVector3fMap() = moved.cast<float>();
+        if constexpr (pcl::traits::has_normal_v<PointT>) {
+          if (this->parameters_.update_normals) {
+            const Eigen::Vector3d old = normalOf(pt);
+            const Eigen::Vector3d oriented = old.dot(normal) < 0.0 ? Eigen::Vector3d(-normal) : normal;
+            output[idx].normal_x = static_cast<float>(oriented.x());
+            output[idx].normal_y = static_cast<float>(oriented.y());
+            output[idx].normal_z = static_cast<float>(oriented.z());
+          }
+        }
+      });
     }
   }
+  errors.rethrow();
 }
 
 } // namespace crass

@@ -2,6 +2,7 @@
 
 #include <crass/core/plane_fit.h>
 #include <crass/core/tangent_gap.h>
+#include <crass/filters/input_checks.h>
 #include <crass/filters/point_access.h>
 #include <crass/filters/robust_boundary_selection.h>
 #include <crass/filters/search_factory.h>
@@ -96,6 +97,8 @@ RobustBoundarySelection<PointT>::applyFilter(pcl::Indices& indices)
     PCL_ERROR("[crass::%s::applyFilter] The input cloud is empty.\n", this->getClassName().c_str());
     return;
   }
+  if (!acceptInput(inputProblem(*this->input_, *this->indices_), this->getClassName()))
+    return;
   if (par.neighbours < 3 || par.spacing_neighbours < 0 || !(par.hysteresis_radius >= 0.0)) {
     PCL_ERROR("[crass::%s::applyFilter] Invalid parameters: neighbours must be >= 3, "
               "spacing_neighbours >= 0, hysteresis_radius >= 0.\n",
@@ -117,24 +120,28 @@ RobustBoundarySelection<PointT>::applyFilter(pcl::Indices& indices)
   // below (-1 pads short lists).
   std::vector<pcl::index_t> knn(query.size() * k, -1);
   std::vector<std::uint16_t> found(query.size(), 0);
+  ParallelErrors errors;
 #pragma omp parallel num_threads(threads)
   {
     pcl::Indices nn;
     std::vector<float> d2;
 #pragma omp for schedule(dynamic, 1024)
     for (int q = 0; q < n; ++q) {
-      const pcl::index_t idx = query[static_cast<std::size_t>(q)];
-      const PointT& pt = cloud[static_cast<std::size_t>(idx)];
-      if (!pcl::isXYZFinite(pt))
-        continue;
-      search->nearestKSearch(pt, static_cast<int>(k + 1), nn, d2);
-      std::size_t m = 0;
-      for (std::size_t j = 0; j < nn.size() && m < k; ++j)
-        if (nn[j] != idx)
-          knn[static_cast<std::size_t>(q) * k + m++] = nn[j];
-      found[static_cast<std::size_t>(q)] = static_cast<std::uint16_t>(m);
+      errors.run([&] {
+        const pcl::index_t idx = query[static_cast<std::size_t>(q)];
+        const PointT& pt = cloud[static_cast<std::size_t>(idx)];
+        if (!pcl::isXYZFinite(pt))
+          return;
+        search->nearestKSearch(pt, static_cast<int>(k + 1), nn, d2);
+        std::size_t m = 0;
+        for (std::size_t j = 0; j < nn.size() && m < k; ++j)
+          if (nn[j] != idx)
+            knn[static_cast<std::size_t>(q) * k + m++] = nn[j];
+        found[static_cast<std::size_t>(q)] = static_cast<std::uint16_t>(m);
+      });
     }
   }
+  errors.rethrow();
 
   // Pass 2: tangent-plane gap, void direction, empty circle and density spacing.
   std::vector<float> circle_length(cloud.size(), std::numeric_limits<float>::quiet_NaN());
@@ -145,19 +152,22 @@ RobustBoundarySelection<PointT>::applyFilter(pcl::Indices& indices)
     std::vector<double> scratch;
 #pragma omp for schedule(dynamic, 1024)
     for (int q = 0; q < n; ++q) {
-      const std::size_t qs = static_cast<std::size_t>(q);
-      const pcl::index_t idx = query[qs];
-      if (!pcl::isXYZFinite(cloud[static_cast<std::size_t>(idx)]))
-        continue;
-      const detail::RimMeasure m = detail::measureRim(cloud, idx, &knn[qs * k], found[qs], offsets, scratch);
-      const std::size_t i = static_cast<std::size_t>(idx);
-      maps.gap_angle[i] = static_cast<float>(m.gap);
-      maps.void_direction[i] = m.void_direction.cast<float>();
-      maps.surface_normal[i] = m.normal.cast<float>();
-      circle_length[i] = static_cast<float>(m.empty_circle);
-      raw_spacing[i] = static_cast<float>(m.density_spacing);
+      errors.run([&] {
+        const std::size_t qs = static_cast<std::size_t>(q);
+        const pcl::index_t idx = query[qs];
+        if (!pcl::isXYZFinite(cloud[static_cast<std::size_t>(idx)]))
+          return;
+        const detail::RimMeasure m = detail::measureRim(cloud, idx, &knn[qs * k], found[qs], offsets, scratch);
+        const std::size_t i = static_cast<std::size_t>(idx);
+        maps.gap_angle[i] = static_cast<float>(m.gap);
+        maps.void_direction[i] = m.void_direction.cast<float>();
+        maps.surface_normal[i] = m.normal.cast<float>();
+        circle_length[i] = static_cast<float>(m.empty_circle);
+        raw_spacing[i] = static_cast<float>(m.density_spacing);
+      });
     }
   }
+  errors.rethrow();
 
   // Pass 3: the local spacing h (median of the density spacings of the point and its
   // nearest neighbours), the empty circle in h, strong and weak points.
@@ -168,35 +178,38 @@ RobustBoundarySelection<PointT>::applyFilter(pcl::Indices& indices)
     std::vector<float> values;
 #pragma omp for schedule(dynamic, 1024)
     for (int q = 0; q < n; ++q) {
-      const std::size_t qs = static_cast<std::size_t>(q);
-      const std::size_t i = static_cast<std::size_t>(query[qs]);
-      if (!pcl::isXYZFinite(cloud[i]))
-        continue;
-      const std::size_t count = found[qs];
-      values.clear();
-      const auto add = [&](float v) {
-        if (v > 0.0f)
-          values.push_back(v);
-      };
-      add(raw_spacing[i]);
-      for (std::size_t j = 0; j < std::min(ks, count); ++j)
-        add(raw_spacing[static_cast<std::size_t>(knn[qs * k + j])]);
-      double h = 0.0;
-      if (!values.empty()) {
-        std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2),
-                         values.end());
-        h = values[values.size() / 2];
-      }
-      const double gap = maps.gap_angle[i];
-      const double circle = h > 0.0 ? double(circle_length[i]) / h : std::numeric_limits<double>::infinity();
-      maps.local_spacing[i] = static_cast<float>(h);
-      maps.empty_circle[i] = static_cast<float>(circle);
-      if (count < 3 || (gap >= par.strong_gap_angle && circle >= par.strong_empty_circle))
-        level[qs] = 2;
-      else if (gap >= par.weak_gap_angle && circle >= par.weak_empty_circle)
-        level[qs] = 1;
+      errors.run([&] {
+        const std::size_t qs = static_cast<std::size_t>(q);
+        const std::size_t i = static_cast<std::size_t>(query[qs]);
+        if (!pcl::isXYZFinite(cloud[i]))
+          return;
+        const std::size_t count = found[qs];
+        values.clear();
+        const auto add = [&](float v) {
+          if (v > 0.0f)
+            values.push_back(v);
+        };
+        add(raw_spacing[i]);
+        for (std::size_t j = 0; j < std::min(ks, count); ++j)
+          add(raw_spacing[static_cast<std::size_t>(knn[qs * k + j])]);
+        double h = 0.0;
+        if (!values.empty()) {
+          std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2),
+                           values.end());
+          h = values[values.size() / 2];
+        }
+        const double gap = maps.gap_angle[i];
+        const double circle = h > 0.0 ? double(circle_length[i]) / h : std::numeric_limits<double>::infinity();
+        maps.local_spacing[i] = static_cast<float>(h);
+        maps.empty_circle[i] = static_cast<float>(circle);
+        if (count < 3 || (gap >= par.strong_gap_angle && circle >= par.strong_empty_circle))
+          level[qs] = 2;
+        else if (gap >= par.weak_gap_angle && circle >= par.weak_empty_circle)
+          level[qs] = 1;
+      });
     }
   }
+  errors.rethrow();
 
   // Pass 3, hysteresis: weak points reached from a strong one through weak points
   // within hysteresis_radius h. The neighbour lists hold input indices; map them
