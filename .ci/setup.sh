@@ -4,7 +4,8 @@
 #   demo      generates a scan with cavities (no downloads) and fills it with `crass fill`,
 #   test      runs the whole test suite with ctest (including the out-of-tree consumer), or
 #   sanitize  builds in ./build-asan with -fsanitize=address,undefined (-O1, no viewer or
-#             bench) and runs the whole test suite there (docs/reliability.md).
+#             bench) and runs the whole test suite there (docs/reliability.md); .ci/run
+#             runs `test`, then `sanitize`.
 set -euo pipefail
 mode=${1:-demo}
 case $mode in demo|test|sanitize) ;; *) echo "usage: $0 demo|test|sanitize" >&2; exit 2 ;; esac
@@ -32,7 +33,10 @@ fi
 
 if [ "$mode" = sanitize ]; then
   build=${CRASS_ASAN_BUILD_DIR:-$root/build-asan}
-  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
+  # -O1 keeps the instrumented build and its tests fast; NDEBUG as in the release build,
+  # so the suite checks the code that ships (asserts of PCL and Eigen headers off).
+  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+        -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
         -DCRASS_WERROR=ON -DCRASS_SANITIZE=address,undefined -DCRASS_BUILD_VIEWER=OFF \
         -DCRASS_BUILD_BENCH=OFF "${launcher[@]}"
   cmake --build "$build" --parallel "$(nproc)"

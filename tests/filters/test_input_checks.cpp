@@ -220,3 +220,19 @@ TEST_CASE("an exception inside a parallel loop reaches the caller instead of abo
   Cloud smoothed;
   CHECK_THROWS_AS(smoothing.filter(smoothed), std::bad_alloc);
 }
+
+TEST_CASE("an absurd patch parameter gives no infinite sample to the k-d tree nor the output",
+          "[bad_input][input_checks]")
+{
+  const auto cloud = plane();
+  crass::CavityFilling<pcl::PointNormal> fill;
+  fill.setInputCloud(cloud);
+  fill.setPatchOverride([](const crass::Cavity&, const Eigen::Vector3d&, crass::PatchParameters& patch) {
+    patch.uv_margin = 1e300;
+  });
+  Cloud out;
+  crass::test::captureStderr([&] { fill.filter(out); });
+  REQUIRE(out.size() >= cloud->size());
+  for (const auto& p : out)
+    CHECK(std::isfinite(p.x + p.y + p.z));
+}

@@ -201,4 +201,6 @@ TEST_CASE("a cloud goes to standard output and comes back from standard input", 
   REQUIRE(back.cloud->size() == 20);
   CHECK(back.cloud->at(7).x == cloud[7].x);
   CHECK_THROWS_AS(crass::formatFromName("ply2"), crass::IoError);
+  CHECK(crass::formatFromName("XYZ") == crass::CloudFormat::Xyz);
+  CHECK(crass::formatFromName("pcd") == crass::CloudFormat::Pcd);
 }

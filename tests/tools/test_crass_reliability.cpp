@@ -127,11 +127,15 @@ TEST_CASE("- reads standard input and writes standard output with --format", "[c
   INFO(r.output);
   CHECK(r.status == 0);
   CHECK(box.exists("out.pcd"));
-  r = crass::test::runCommand("cd '" + box.path("") + "' && '" CRASS_BINARY
-                              "' fill scan.ply -o - --format xyz -q > stdout.xyz 2> stderr.txt");
+  // runCommand adds 2>&1 after the command: the braces keep stderr out of the cloud.
+  r = crass::test::runCommand("cd '" + box.path("") + "' && { '" CRASS_BINARY
+                              "' fill scan.ply -o - --format xyz > stdout.xyz 2> stderr.txt; }");
   CHECK(r.status == 0);
   const crass::LoadedCloud back = crass::loadCloud(box.path("stdout.xyz"));
   CHECK(back.cloud->size() > 8000);
+  std::ifstream summary(box.path("stderr.txt"));
+  const std::string line((std::istreambuf_iterator<char>(summary)), std::istreambuf_iterator<char>());
+  CHECK_THAT(line, Catch::Contains("scan.ply -> -"));
   CHECK(!box.exists("-"));
   CHECK(!box.exists("-_report.json"));
   CHECK(temporariesIn(box.path("")) == 0);

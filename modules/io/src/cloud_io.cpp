@@ -47,7 +47,7 @@ CloudFormat
 formatFromName(const std::string& name)
 {
   try {
-    return formatFromPath("." + name);
+    return formatFromPath("x." + name);
   }
   catch (const IoError&) {
     throw IoError("unknown point cloud format '" + name + "' (expected ply, pcd, obj or xyz)");

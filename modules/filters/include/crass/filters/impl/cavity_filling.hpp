@@ -195,7 +195,8 @@ CavityFilling<PointT>::surroundingPoints(const detail::CavityGeometry& g,
     const Eigen::Vector3d at = g.frame.toWorld(Eigen::Vector3d(border(0, k), border(1, k), 0.0));
     PointT query;
     query.getVector3fMap() = at.cast<float>();
-    if (search.nearestKSearch(query, 1, nn, d2) < 1)
+    // PCL's k-d tree asserts (and aborts) on a non-finite query.
+    if (!query.getVector3fMap().allFinite() || search.nearestKSearch(query, 1, nn, d2) < 1)
       continue;
     search.radiusSearch(query, std::sqrt(double(d2[0])) + 2.0 * amd, nn, d2);
     bool found = false;
@@ -512,6 +513,11 @@ CavityFilling<PointT>::fitPaper(const detail::CavityGeometry& g,
     domain.min = centre - half;
     domain.max = centre + half;
   }
+  if (!((domain.max - domain.min).maxCoeff() <= kMaxCoordinate)) {
+    r.status = CavityStatus::FitFailed;
+    r.detail = "the patch domain is not finite (uv_margin " + std::to_string(patch.uv_margin) + ")";
+    return false;
+  }
   const bool choose = patch.degree_u <= 0 || patch.degree_v <= 0;
   const int max_degree = std::clamp(patch.max_auto_degree, 1, kMaxBezierDegree);
   const int border_degree = choose ? max_degree : std::max(patch.degree_u, patch.degree_v);
@@ -664,6 +670,10 @@ CavityFilling<PointT>::siftSamples(const PatchSamples& samples,
     Sample s;
     s.position = p.cast<float>();
     s.normal = n.cast<float>();
+    // A patch blown up by extreme parameters (uv_margin 1e300) gives infinite samples:
+    // they never reach the k-d tree, whose FLANN backend asserts on them, nor the output.
+    if (!s.position.allFinite() || s.position.cwiseAbs().maxCoeff() > kMaxCoordinate)
+      continue;
     PointT query;
     query.getVector3fMap() = s.position;
     if (search.nearestKSearch(query, 1, nn, d2) < 1) {
