@@ -41,8 +41,9 @@ if [ "$mode" = sanitize ]; then
         -DCRASS_BUILD_BENCH=OFF "${launcher[@]}"
   cmake --build "$build" --parallel "$(nproc)"
   # detect_leaks=0: PCL and OpenMP keep process-lifetime allocations. The allocator
-  # limit bounds what a test may take, as RLIMIT_AS does in the release build.
-  export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:allocator_may_return_null=0:max_allocation_size_mb=4096
+  # limit bounds what a test may take, as RLIMIT_AS does in the release build; past it
+  # operator new throws std::bad_alloc, as it would without the sanitizer.
+  export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:allocator_may_return_null=1:max_allocation_size_mb=4096
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
   ctest --test-dir "$build" --output-on-failure --timeout 1500 -j "$(nproc)"
   exit 0
