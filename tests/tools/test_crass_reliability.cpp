@@ -119,7 +119,7 @@ TEST_CASE("crass run keeps two inputs of the same name apart and never overwrite
   CHECK(!box.exists("c_filled_filled.ply"));
 }
 
-TEST_CASE("- reads standard input and writes standard output with --format", "[cli][reliability]")
+TEST_CASE("a dash reads standard input and writes standard output with --format", "[cli][reliability]")
 {
   Sandbox box;
   crass::test::writeScan(box.path("scan.ply"), *crass::test::scanWithHoles(8000, 1, 10));
