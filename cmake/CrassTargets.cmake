@@ -6,6 +6,11 @@ function(crass_set_warnings target)
   if(CRASS_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
+  # GCC 12 with -fsanitize at -O1 reports libstdc++'s own std::regex / std::function
+  # moves as maybe-uninitialized (Catch2 includes <regex>); a false positive there.
+  if(CRASS_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+  endif()
 endfunction()
 
 # CRASS_SANITIZE (address, undefined, ...) on a library, PUBLIC so that whatever links
