@@ -26,7 +26,7 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 if(NOT TARGET MPI::MPI_C)
   add_library(MPI::MPI_C INTERFACE IMPORTED)
 endif()
-find_package(PCL 1.12 REQUIRED COMPONENTS common kdtree search filters features)
+find_package(PCL 1.12 REQUIRED COMPONENTS common kdtree search filters features surface)
 
 add_subdirectory(modules)
 if(CRASS_BUILD_TOOLS)

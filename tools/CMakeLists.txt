@@ -34,8 +34,14 @@ crass_set_warnings(crass)
 install(TARGETS crass RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The quality benchmark of issue 9 (docs/quality.md): `./build/tools/crass-quality`.
-add_executable(crass-quality crass_quality.cpp crass_quality_match.cpp)
-target_link_libraries(crass-quality PRIVATE crass::pipeline crass::assess crass::io)
+# Its loop matching and its Screened Poisson baseline (PCL's pcl::Poisson, issue 10)
+# sit in a static library, not installed, that the tool tests link too.
+add_library(crass_quality_support STATIC crass_quality_match.cpp crass_quality_poisson.cpp)
+target_include_directories(crass_quality_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(crass_quality_support PUBLIC crass::filters crass::assess PRIVATE pcl_surface)
+crass_set_warnings(crass_quality_support)
+add_executable(crass-quality crass_quality.cpp)
+target_link_libraries(crass-quality PRIVATE crass_quality_support crass::pipeline crass::assess crass::io)
 add_dependencies(crass-quality crass)
 target_compile_definitions(crass-quality PRIVATE
   CRASS_BINARY_PATH="$<TARGET_FILE:crass>"

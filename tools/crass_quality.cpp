@@ -1,15 +1,18 @@
-// crass-quality: the quality benchmark of issue 9. On every scan of the shared data
-// folder and on synthetic bodies in several samplings, cuts seeded cavities, fills
-// them with `crass fill`'s built-in defaults (the same runner), assesses the fill and
-// writes one row per scan to a Markdown file; real holes (mesh boundary loops, range
-// grids) are measured against the scan's own mesh. A benchmark, not a test: nothing
-// here asserts a quality.
+// crass-quality: the quality benchmark of issues 9 and 10. On every scan of the shared
+// data folder, on synthetic bodies in several samplings and on an analytic sphere and
+// cylinder, cuts seeded cavities, fills them with `crass fill`'s built-in defaults (the
+// same runner) and with Screened Poisson (PCL's pcl::Poisson on crops around each
+// cavity), assesses both the same way and writes one row per scan and method to a
+// Markdown file; real holes (mesh boundary loops, range grids) are measured against the
+// scan's own mesh. A benchmark, not a test: nothing here asserts a quality.
 
 #include "crass_quality_match.h"
+#include "crass_quality_poisson.h"
 
 #include <crass/assess/artificial_cavities.h>
 #include <crass/assess/assessment.h>
 #include <crass/assess/assessment_mesh.h>
+#include <crass/assess/synthetic.h>
 #include <crass/assess/synthetic_body.h>
 #include <crass/filters/amd_estimation.h>
 #include <crass/filters/point_access.h>
@@ -23,6 +26,8 @@
 
 #include <pcl/common/io.h>
 #include <pcl/common/point_tests.h>
+
+#include <Eigen/Geometry>
 
 #include <sys/utsname.h>
 #include <unistd.h>
@@ -62,7 +67,26 @@ struct Options {
   bool keep = false;
   /// Print every cut cavity's row (coverage, spill, off-surface) to stderr.
   bool details = false;
+  /// The Screened Poisson baseline: one run per depth (none: no baseline), on the
+  /// mesh's vertices instead of its triangles sampled at the scan's spacing.
+  std::vector<int> poisson_depths{10};
+  bool poisson_vertices = false;
+  bool analytic = true;
   std::string command;
+};
+
+/// One fill of one scan's cuts, measured (crass's, or a baseline's).
+struct MethodRow {
+  std::string method;
+  std::size_t new_points = 0;
+  std::size_t cavities = 0, cavities_with_points = 0;
+  double coverage = 0.0;
+  double shape_cavity_median = 0.0;
+  crass::Statistics shape;
+  double paper_mean = 0.0;
+  double density = 0.0;
+  double jump_median = 0.0;
+  double seconds = 0.0;
 };
 
 /// One row of the cut table.
@@ -76,6 +100,9 @@ struct CutRow {
   double coverage = 0.0, spill = 0.0, off_surface = 0.0;
   std::size_t new_points = 0, past_rim = 0;
   double fill_seconds = 0.0;
+  /// What the shape error is measured against, and crass's and the baselines' fills.
+  std::string shape_reference;
+  std::vector<MethodRow> methods;
 };
 
 /// One row of the real-holes table.
@@ -169,15 +196,21 @@ scanWithNormals(const std::string& path, bool& had_normals, unsigned threads)
   return toPointNormal(*state.cloud);
 }
 
+/// The bounding box of the cloud's finite points.
+Eigen::AlignedBox3d
+boundsOf(const Cloud& cloud)
+{
+  Eigen::AlignedBox3d box;
+  for (const auto& p : cloud)
+    if (pcl::isFinite(p))
+      box.extend(crass::positionOf(p));
+  return box;
+}
+
 double
 diagonal(const Cloud& cloud)
 {
-  Eigen::Vector3d low = Eigen::Vector3d::Constant(1e300), high = -low;
-  for (const auto& p : cloud) {
-    low = low.cwiseMin(crass::positionOf(p));
-    high = high.cwiseMax(crass::positionOf(p));
-  }
-  return (high - low).norm();
+  return boundsOf(cloud).diagonal().norm();
 }
 
 /// Adds cavities at `places` (in order) where they keep `gap` from every other.
@@ -289,7 +322,47 @@ meshRim(const ScanMesh& mesh)
   return rim;
 }
 
-/// Cuts, fills with the defaults, assesses and matches one scan.
+/// The measures of one fill that the method table shows.
+MethodRow
+methodRow(const std::string& method, const crass::Assessment& a, double seconds)
+{
+  MethodRow m;
+  m.method = method;
+  m.new_points = a.points.size();
+  m.cavities = a.cavities.size();
+  m.cavities_with_points = a.shape_cavities;
+  m.coverage = a.overall.coverage;
+  m.shape_cavity_median = a.shape_error_cavity_median;
+  m.shape = a.overall.shape_error;
+  m.paper_mean = a.overall.paper_error.mean;
+  m.density = a.overall.sampling_density;
+  m.jump_median = a.overall.normal_jump.median;
+  m.seconds = seconds;
+  return m;
+}
+
+/// Per cavity, on stderr: what --details shows.
+void
+printCavities(const std::string& name, const std::string& method, const crass::Assessment& a)
+{
+  for (const crass::CavityAssessment& c : a.cavities)
+    std::fprintf(stderr,
+                 "%s %s cavity %d %s at (%.4g, %.4g, %.4g): removed %zu new %zu cover %.1f %% spill %.1f %% off %.1f "
+                 "%% shape mean %.3f p95 %.3f density %.2f jump %.1f deg\n",
+                 name.c_str(), method.c_str(), c.id, c.shape.c_str(), c.frame.origin.x(), c.frame.origin.y(),
+                 c.frame.origin.z(), c.removed, c.new_points, 100.0 * c.coverage, 100.0 * c.spill_share,
+                 100.0 * c.off_surface_share, c.shape_error.mean, c.shape_error.p95, c.sampling_density,
+                 c.normal_jump.median);
+}
+
+/// The true surface of a scan, when better known than its removed points.
+struct TrueSurface {
+  crass::AnalyticSurface analytic;
+  crass::SurfaceMesh mesh;
+};
+
+/// Cuts, fills with the defaults and with the Poisson baseline, assesses and matches
+/// one scan.
 CutRow
 runCut(const std::string& name,
        const std::string& how,
@@ -298,7 +371,8 @@ runCut(const std::string& name,
        bool write_normals,
        std::vector<ArtificialCavity> cavities,
        const std::string& work,
-       const Options& options)
+       const Options& options,
+       const TrueSurface& surface = TrueSurface())
 {
   CutRow row;
   row.scan = name;
@@ -337,20 +411,50 @@ runCut(const std::string& name,
   in.truth = &cut.removed;
   in.truth_cavity = &cut.removed_cavity;
   in.cavities = &cut.cavities;
+  in.surface = surface.mesh;
   crass::AssessmentParameters p;
   p.amd = state.amd;
   p.threads = options.threads;
+  p.analytic = surface.analytic;
   const crass::Assessment a = crass::assessFill(in, p);
   row.coverage = a.overall.coverage;
   row.spill = a.overall.spill_share;
   row.off_surface = a.overall.off_surface_share;
   row.past_rim = a.overall.past_rim;
   row.new_points = a.points.size();
+  row.shape_reference = a.shape_reference;
+  row.methods.push_back(methodRow("crass", a, row.fill_seconds));
   if (options.details)
-    for (const crass::CavityAssessment& c : a.cavities)
-      std::fprintf(stderr, "%s cavity %d %s at (%.4g, %.4g, %.4g): removed %zu new %zu cover %.1f %% spill %.1f %% off %.1f %%\n",
-                   name.c_str(), c.id, c.shape.c_str(), c.frame.origin.x(), c.frame.origin.y(), c.frame.origin.z(),
-                   c.removed, c.new_points, 100.0 * c.coverage, 100.0 * c.spill_share, 100.0 * c.off_surface_share);
+    printCavities(name, "crass", a);
+
+  // The baseline sees the cut as the fill did: the same points, the same normals
+  // (estimated by the fill where the file has none; the filled cloud starts with them).
+  Cloud seen;
+  for (std::size_t i = 0; i < filled.size() && i < cut.kept.size(); ++i)
+    seen.push_back(filled[i]);
+  for (int depth : options.poisson_depths) {
+    crass::quality::PoissonParameters pp;
+    pp.depth = depth;
+    pp.threads = int(options.threads);
+    pp.vertices = options.poisson_vertices;
+    pp.scan_extent = boundsOf(complete).sizes().maxCoeff();
+    const crass::quality::PoissonFill fill = crass::quality::poissonFill(seen, cut.cavities, state.amd, pp);
+    Cloud poisson_filled = cut.kept;
+    poisson_filled += fill.points;
+    std::vector<int> labels(cut.kept.size(), -1);
+    labels.insert(labels.end(), fill.cavity.begin(), fill.cavity.end());
+    crass::AssessmentInput pin = in;
+    pin.filled = &poisson_filled;
+    pin.filled_labels = &labels;
+    const crass::Assessment pa = crass::assessFill(pin, p);
+    std::string method = "Poisson d" + std::to_string(depth) + (options.poisson_vertices ? " vertices" : "");
+    if (fill.reconstructed)
+      method += " (crops at " + std::to_string(fill.crop_depth_min) +
+                (fill.crop_depth_max > fill.crop_depth_min ? "-" + std::to_string(fill.crop_depth_max) : "") + ")";
+    row.methods.push_back(methodRow(method, pa, fill.seconds));
+    if (options.details)
+      printCavities(name, method, pa);
+  }
 
   std::vector<int> ids;
   for (const ArtificialCavity& c : cut.cavities)
@@ -448,6 +552,42 @@ bodyRows(const Options& o)
   return rows;
 }
 
+/// A synthetic scan whose true surface is analytic.
+struct AnalyticRow {
+  std::string label, how;
+  Cloud cloud;
+  /// `--analytic` spec of the surface; where 30 AMD cavities go; its open rims.
+  std::string surface;
+  std::vector<Eigen::Vector3d> places, rim;
+};
+
+std::vector<AnalyticRow>
+analyticRows(const Options& o)
+{
+  std::vector<AnalyticRow> rows;
+  const std::string k = std::to_string(o.scan_cavities);
+  AnalyticRow sphere;
+  sphere.label = "sphere";
+  sphere.how = "synth sphere (R 100, 500000 points); " + k + " random + 2 of 30 AMD at the poles";
+  sphere.cloud = crass::makeSphere(500000, 100.0);
+  sphere.surface = "sphere:0,0,0,100";
+  sphere.places = {{0.0, 0.0, 100.0}, {0.0, 0.0, -100.0}};
+  rows.push_back(sphere);
+  AnalyticRow cylinder;
+  cylinder.label = "cylinder";
+  cylinder.how = "synth cylinder (R 50, length 200, 300000 points); " + k + " random + 2 of 30 AMD on the side";
+  const double length = 200.0;
+  cylinder.cloud = crass::makeCylinder(300000, 50.0, length);
+  cylinder.surface = "cylinder:0,0,0,0,0,1,50";
+  cylinder.places = {{50.0, 0.0, 0.0}, {-50.0, 0.0, 40.0}};
+  // The two open rims: the first and last rings.
+  for (const pcl::PointNormal& q : cylinder.cloud)
+    if (std::abs(q.z) > 0.5 * length - 1.0)
+      cylinder.rim.push_back(crass::positionOf(q));
+  rows.push_back(cylinder);
+  return rows;
+}
+
 std::vector<ArtificialCavity>
 randomCavities(const Cloud& cloud, double amd, std::size_t count, double max_radius, std::uint64_t seed)
 {
@@ -495,6 +635,39 @@ cutTable(const std::vector<CutRow>& rows)
       << r.match.closed << ") | " << r.match.cut << " | " << r.match.found_count << " | " << r.match.filled_count
       << " | " << r.match.false_fills << " | " << percent(r.coverage) << " | " << percent(r.spill) << " | "
       << percent(r.off_surface) << " | " << r.past_rim << " | " << t << " |\n";
+  }
+  return s.str();
+}
+
+std::string
+fixed(double v, const char* format)
+{
+  if (!std::isfinite(v))
+    return "-";
+  char t[32];
+  std::snprintf(t, sizeof t, format, v);
+  return t;
+}
+
+std::string
+methodTable(const std::vector<CutRow>& rows)
+{
+  std::ostringstream s;
+  s << "| scan | shape error against | method | cavities with new points | coverage | shape error: per-cavity "
+       "median | mean | median | p95 | paper metric (mean) | density | normal jump at the rim (median) | new points | "
+       "time |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const CutRow& r : rows) {
+    if (!r.ok)
+      continue;
+    for (const MethodRow& m : r.methods) {
+      s << "| " << r.scan << " | " << r.shape_reference << " | " << m.method << " | " << m.cavities_with_points
+        << " / " << m.cavities << " | " << percent(m.coverage) << " | " << fixed(m.shape_cavity_median, "%.3f")
+        << " | " << fixed(m.shape.mean, "%.3f") << " | " << fixed(m.shape.median, "%.3f") << " | "
+        << fixed(m.shape.p95, "%.3f") << " | " << fixed(m.paper_mean, "%.3f") << " | " << fixed(m.density, "%.2f")
+        << " | " << fixed(m.jump_median, "%.1f\u00b0") << " | " << m.new_points << " | " << fixed(m.seconds, "%.1f s")
+        << " |\n";
+    }
   }
   return s.str();
 }
@@ -557,6 +730,10 @@ machine()
 
 const char* kDefinitions = R"(## Definitions
 
+- **Analytic scans**: `sphere`, the paper's test sphere (R 100, 500,000 points, Fibonacci
+  lattice, as `crass synth sphere`), and `cylinder`, the side of a cylinder (R 50,
+  length 200, 300,000 points, as `crass synth cylinder`); random cavities as below plus
+  two of radius 30 AMD at named places, kept 4 AMD from the cylinder's open ends.
 - **Cavities cut**: seeded cavities of `crass cut`'s library code (`randomArtificialCavities`,
   shapes cycling disc, ellipse, blob; mean radius 3 AMD to min(30 AMD, 6 % of the scan's
   bounding-box diagonal); outlines at least 12 AMD apart), plus cavities of radius 8 AMD
@@ -582,6 +759,50 @@ const char* kDefinitions = R"(## Definitions
 - **Spill**: share of new points farther than 2 AMD from every removed original.
 - **Off-surface**: share of new points farther than 1 AMD from the true surface, here
   the PCA plane of the 10 nearest removed originals (of the complete scan for spill).
+- **Shape error** (issue 10; `crass assess`, key `shape_error`): each new point's distance to
+  the true surface, in AMD: on the sphere and the cylinder the analytic surface, exact
+  (|‖p − c‖ − R|, and the same of the distance to the axis); on the scans with faces the
+  complete scan's mesh (distance to the nearest triangle incident to its 8 nearest
+  vertices); elsewhere the PCA plane of the 10 nearest removed originals (for spill, of
+  the complete scan). Per-cavity median: the median over the cut cavities with new
+  points of each one's mean; mean, median and p95 (95th percentile): over all new
+  points, spill included. Low coverage flatters them (a fill near the rim only scores
+  well): read them with the coverage.
+- **Paper metric**: the mean of the paper's relative error (Sec. 4.1) over the new
+  points: the original found in the point's tangent frame with the sqrt(5) xy privilege
+  (`paper_error`). It has a sampling floor of about 0.3-0.4 AMD (docs/accuracy.md).
+- **Density** (`sampling_density`): new points within 2 AMD of a removed original per
+  removed original with a new point within 1 AMD. The removed originals are the scan's
+  own sampling of the hole and the covered ones the part the fill reached, so a fill at
+  the scan's own sampling scores 1.0 whatever its coverage; a denser fill, or points
+  piled up at the seam, more.
+- **Normal jump at the rim** (`normal_jump`): the kept rim of a cavity is the cut points
+  within 2 AMD of one of its removed originals; for each new point within 2 AMD of a
+  rim point, the angle between its normal and the nearest rim point's (the cut file's
+  normal, else the one the fill estimated, else a PCA normal), unoriented (0-90°); the
+  median over all such points.
+- **Screened Poisson baseline** (`Poisson dN`): PCL's `pcl::Poisson` (Kazhdan's
+  reconstruction with screening; point weight 4, 1 sample per node, PCL's defaults;
+  `setThreads` with the run's threads) on each cut cavity separately, from the kept
+  points within the cavity's reach (its outline's largest distance from the centre) +
+  10 AMD of its centre, with the normals the fill saw. Depth N (`--poisson-depths`) is
+  meant as for a reconstruction of the whole scan: finest cells of 1.1 x the scan's
+  largest bounding-box side / 2^N; each crop runs at the depth that gives cells no
+  larger in its own cube (shown in brackets), so cropping saves time, not resolution
+  (and since the octree adapts to the samples, a depth finer than the sampling changes
+  little: compare d10 and d11 with `--poisson-depths 10,11`). The
+  closed surface it returns is cut to the hole: the part within reach + 2 AMD of the
+  cavity's axis and max(3 AMD, reach / 2) of its tangent plane (as `assess --mesh` finds
+  a hole's points). Its triangles are sampled on a fine barycentric grid and thinned in
+  triangle order so that no two samples, and no sample and kept point, lie closer than
+  0.8 AMD (the kept points seed the thinning; at 0.8 AMD greedy thinning matches the
+  density of a hexagonal lattice of step 1 AMD): a fill at about the scan's own
+  sampling that meets the rim like a fill should, normals from the triangles. These points are
+  assessed exactly as crass's (`--poisson-vertices`: the mesh's vertices instead,
+  unthinned, farther than 0.8 AMD from every kept point). The baseline knows where the
+  cut cavities are (crass must find them): its coverage is an upper bound of what
+  a Poisson fill of detected holes would reach. Time: crops, reconstructions and
+  sampling, against crass's whole fill of the scan.
 - **Past open rims**: new points farther than 2 AMD from every point of the complete
   scan (cut + removed) whose offset to the nearest one lies more in the local PCA plane
   (10 nearest) than along its normal: the surface was extended sideways where nothing
@@ -639,6 +860,18 @@ run(const Options& o)
     cut_rows.push_back(row);
   }
 
+  if (!o.smoke && o.analytic)
+    for (const AnalyticRow& r : analyticRows(o)) {
+      std::fprintf(stderr, "crass-quality: %s\n", r.label.c_str());
+      const double amd = estimateAmdOf(r.cloud);
+      std::vector<ArtificialCavity> cavities = randomCavities(r.cloud, amd, o.scan_cavities, 30.0 * amd, 7);
+      addPlacedCavities(r.cloud, r.places, 30.0 * amd, 12.0 * amd, 19, cavities);
+      keepAwayFrom(r.rim, amd, cavities);
+      TrueSurface truth;
+      truth.analytic = crass::parseAnalyticSurface(r.surface);
+      cut_rows.push_back(runCut(r.label, r.how, r.cloud, amd, true, cavities, work, o, truth));
+    }
+
   if (!o.smoke) {
     const std::string dir = sharedDataDir(o.data_dir);
     std::vector<fs::path> files;
@@ -669,7 +902,13 @@ run(const Options& o)
         keepAwayFrom(meshRim(mesh), amd, cavities);
         const std::string how = std::to_string(o.scan_cavities) + " random + 3 at folds" +
                                 (had_normals ? "" : ", normals estimated");
-        cut_rows.push_back(runCut(name, how, scan, amd, had_normals, cavities, work, o));
+        // Scans with faces: the shape error against the faces themselves.
+        TrueSurface truth;
+        if (!mesh.triangles.empty()) {
+          truth.mesh.vertices = &mesh.vertices;
+          truth.mesh.triangles = &mesh.triangles;
+        }
+        cut_rows.push_back(runCut(name, how, scan, amd, had_normals, cavities, work, o, truth));
         if (!mesh.triangles.empty())
           mesh_rows.push_back(runMesh(name, f.string(), mesh, o));
       }
@@ -689,12 +928,16 @@ run(const Options& o)
   char date[64];
   std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
   std::ostringstream md;
-  md << "# Quality benchmark (issue 9)\n\n"
+  md << "# Quality benchmark (issues 9 and 10)\n\n"
      << "Generated by `" << o.command << "` on " << date << ", " << machine() << "; " << o.threads
      << " threads, total " << std::lround(total) << " s. Every fill uses `crass fill`'s built-in defaults, no "
      << "tuning. Regenerate with `cmake --build build --target crass-quality crass && ./build/tools/crass-quality`.\n\n"
      << "## Cut cavities\n\n"
-     << cutTable(cut_rows) << "\n";
+     << cutTable(cut_rows) << "\n"
+     << "## Shape error, density and rim: crass against Screened Poisson on the same cuts\n\n"
+     << "Each scan's cuts of the table above, filled by crass's defaults and by the Screened Poisson baseline "
+     << "(definitions below), every fill assessed the same way.\n\n"
+     << methodTable(cut_rows) << "\n";
   if (!mesh_rows.empty())
     md << "## Real holes, against the scan's own mesh (`crass assess --mesh`)\n\n"
        << "Each scan uncut, filled with the defaults.\n\n"
@@ -740,14 +983,20 @@ main(int argc, char** argv)
       std::printf("usage: crass-quality [-o docs/quality.md] [--data DIR] [--crass PATH] [--points N]\n"
                   "                     [--big-points N] [--cavities K] [--big-cavities K]\n"
                   "                     [--scan-cavities K] [--threads T] [--smoke] [--keep]\n"
-                  "                     [--details]\n\n"
+                  "                     [--details] [--poisson-depths D[,D...]|none]\n"
+                  "                     [--poisson-vertices] [--no-analytic]\n\n"
                   "The quality benchmark of issue 9: cuts seeded cavities out of synthetic bodies\n"
                   "(crass synth body, N = 200000 points, one row of 1000000; --big-points 0 drops it)\n"
                   "and every scan of DIR (default ../shared/data or $CRASS_SHARED_DATA), fills them\n"
                   "with crass fill's built-in defaults, assesses, and writes one row per scan to\n"
                   "-o (default docs/quality.md) and stdout; scans with faces or a range grid also\n"
                   "get a real-holes row. --smoke: one small body only (for the test suite).\n"
-                  "--keep: keep the cut files; --details: every cut cavity's row on stderr.\n");
+                  "--keep: keep the cut files; --details: every cut cavity's row on stderr.\n"
+                  "Every cut is also filled by Screened Poisson (PCL's pcl::Poisson on crops around\n"
+                  "each cavity) at each of --poisson-depths (default 10; none: no baseline), sampled\n"
+                  "at the scan's spacing (--poisson-vertices: the mesh's own vertices), and assessed\n"
+                  "the same way. An analytic sphere and cylinder (shape error against the exact\n"
+                  "surface) come before the real scans; --no-analytic drops them.\n");
       return 0;
     }
     if (a == "-o")
@@ -774,12 +1023,31 @@ main(int argc, char** argv)
       o.keep = true;
     else if (a == "--details")
       o.details = true;
+    else if (a == "--poisson-vertices")
+      o.poisson_vertices = true;
+    else if (a == "--no-analytic")
+      o.analytic = false;
+    else if (a == "--poisson-depths") {
+      const std::string v = need(i);
+      o.poisson_depths.clear();
+      std::stringstream in(v);
+      for (std::string item; v != "none" && std::getline(in, item, ',');) {
+        char* end = nullptr;
+        const long d = std::strtol(item.c_str(), &end, 10);
+        if (item.empty() || *end != '\0' || d < 4 || d > 14) {
+          std::fprintf(stderr, "crass-quality: --poisson-depths needs depths 4 to 14 like 10,11 or none, got '%s'\n",
+                       v.c_str());
+          return 2;
+        }
+        o.poisson_depths.push_back(int(d));
+      }
+    }
     else {
       std::fprintf(stderr, "crass-quality: unknown argument '%s' (see --help)\n", a.c_str());
       return 2;
     }
     command += " " + a;
-    if (a != "--smoke" && a != "--keep" && a != "--details")
+    if (a != "--smoke" && a != "--keep" && a != "--details" && a != "--poisson-vertices" && a != "--no-analytic")
       command += std::string(" ") + argv[i];
   }
   o.command = command;

@@ -311,3 +311,240 @@ TEST_CASE("points beside an open plane's edge lie past its rim", "[assessment]")
   CHECK(a.overall.past_rim == outside); // 10 to 14 spacings beyond the edge
   CHECK(a.overall.off_surface == 0);
 }
+
+namespace {
+
+/// A hexagonal plane (spacing 1, normals +z) with a disc cavity of radius 8 at its
+/// middle, cut: the truth and the rim are known exactly.
+struct CutPlane {
+  Cloud complete;
+  ArtificialCut cut;
+};
+
+CutPlane
+cutPlane()
+{
+  CutPlane s;
+  s.complete = makeHexPlane(60.0, 60.0, 1.0);
+  ArtificialCavity c = cavityAt(s.complete, Eigen::Vector3d(30.0, 30.0, 0.0), CavityShape::Disc, 8.0, 0.0, 1);
+  c.id = 0;
+  s.cut = cutArtificialCavities(s.complete, {c});
+  return s;
+}
+
+Assessment
+assessPlane(const CutPlane& s, const Cloud& extra, AssessmentParameters p = AssessmentParameters(),
+            const SurfaceMesh& mesh = SurfaceMesh())
+{
+  Cloud filled = s.cut.kept;
+  filled += extra;
+  AssessmentInput in;
+  in.cut = &s.cut.kept;
+  in.filled = &filled;
+  in.truth = &s.cut.removed;
+  in.truth_cavity = &s.cut.removed_cavity;
+  in.cavities = &s.cut.cavities;
+  in.surface = mesh;
+  p.amd = 1.0;
+  return assessFill(in, p);
+}
+
+/// The removed originals moved along z by `dz` and their normals tilted by `tilt`
+/// radians about x.
+Cloud
+movedTruth(const CutPlane& s, double dz, double tilt)
+{
+  Cloud out = s.cut.removed;
+  for (pcl::PointNormal& p : out) {
+    p.z += static_cast<float>(dz);
+    p.normal_x = 0.0f;
+    p.normal_y = static_cast<float>(std::sin(tilt));
+    p.normal_z = static_cast<float>(std::cos(tilt));
+  }
+  return out;
+}
+
+} // namespace
+
+TEST_CASE("summarize: the 95th percentile interpolates between ranks", "[assessment]")
+{
+  std::vector<double> v;
+  for (int k = 0; k <= 100; ++k)
+    v.push_back(double(100 - k));
+  CHECK(summarize(v).p95 == Approx(95.0));
+  CHECK(summarize({1.0, 2.0}).p95 == Approx(1.95));
+  CHECK(summarize({7.0}).p95 == 7.0);
+  CHECK(std::isnan(summarize({}).p95));
+}
+
+TEST_CASE("parseAnalyticSurface: sphere with the radius last, cylinders", "[assessment]")
+{
+  const AnalyticSurface s = parseAnalyticSurface("sphere:1,2,3,50");
+  CHECK(s.kind == AnalyticSurface::Kind::Sphere);
+  CHECK(s.radius == 50.0);
+  CHECK(s.signedDistance(Eigen::Vector3d(1, 2, 63)) == Approx(10.0));
+
+  const AnalyticSurface z = parseAnalyticSurface("cylinder:10");
+  CHECK(z.kind == AnalyticSurface::Kind::Cylinder);
+  CHECK(z.signedDistance(Eigen::Vector3d(3, 4, 1000)) == Approx(-5.0));
+  CHECK(z.signedDistance(Eigen::Vector3d(0, 12, -7)) == Approx(2.0));
+  CHECK((z.normalAt(Eigen::Vector3d(0, 12, -7)) - Eigen::Vector3d(0, 1, 0)).norm() < 1e-12);
+
+  // Axis along x through (0, 5, 5): the distance ignores x.
+  const AnalyticSurface x = parseAnalyticSurface("cylinder:0,5,5,2,0,0,3");
+  CHECK(x.signedDistance(Eigen::Vector3d(42, 5, 9)) == Approx(1.0));
+  CHECK(x.axis.isApprox(Eigen::Vector3d::UnitX()));
+  const AnalyticSurface at = parseAnalyticSurface("cylinder:3@0,5,5,1,0,0");
+  CHECK(at.signedDistance(Eigen::Vector3d(-8, 5, 9)) == Approx(1.0));
+  CHECK(parseAnalyticSurface("cylinder:3@0,5,5").axis.isApprox(Eigen::Vector3d::UnitZ()));
+
+  CHECK_THROWS_AS(parseAnalyticSurface("cylinder:"), std::invalid_argument);
+  CHECK_THROWS_AS(parseAnalyticSurface("cylinder:1,2,3"), std::invalid_argument);
+  CHECK_THROWS_AS(parseAnalyticSurface("cylinder:0,0,0,0,0,0,3"), std::invalid_argument);
+  CHECK_THROWS_AS(parseAnalyticSurface("sphere:1,2,3,4,5"), std::invalid_argument);
+  CHECK_THROWS_AS(parseAnalyticSurface("sphere:0,0,0,-4"), std::invalid_argument);
+}
+
+TEST_CASE("shape error: a fill 0.5 AMD off the plane scores 0.5 by every reference", "[assessment]")
+{
+  const CutPlane s = cutPlane();
+  REQUIRE(s.cut.removed.size() > 150);
+  const Cloud fill = movedTruth(s, 0.5, 0.0);
+
+  AssessmentParameters analytic;
+  analytic.analytic = parseAnalyticSurface("plane:z=0");
+  // Two triangles covering the plane, wound so their normal is +z.
+  Cloud corners;
+  for (const auto& [x, y] : std::vector<std::pair<float, float>>{{-1, -1}, {61, -1}, {61, 61}, {-1, 61}}) {
+    pcl::PointNormal q;
+    q.x = x;
+    q.y = y;
+    q.z = 0.0f;
+    corners.push_back(q);
+  }
+  const std::vector<MeshTriangle> triangles{{0, 1, 2}, {0, 2, 3}};
+  SurfaceMesh mesh;
+  mesh.vertices = &corners;
+  mesh.triangles = &triangles;
+
+  const Assessment by_plane = assessPlane(s, fill, analytic);
+  const Assessment by_pca = assessPlane(s, fill);
+  const Assessment by_mesh = assessPlane(s, fill, AssessmentParameters(), mesh);
+  CHECK(by_mesh.shape_reference == "mesh of 2 triangles");
+  for (const Assessment* a : {&by_plane, &by_pca, &by_mesh}) {
+    INFO(a->shape_reference);
+    CHECK(a->overall.shape_error.mean == Approx(0.5).margin(1e-5));
+    CHECK(a->overall.shape_error.median == Approx(0.5).margin(1e-5));
+    CHECK(a->overall.shape_error.p95 == Approx(0.5).margin(1e-5));
+    CHECK(a->overall.shape_bias == Approx(0.5).margin(1e-5));
+    CHECK(a->shape_error_cavity_median == Approx(0.5).margin(1e-5));
+    CHECK(a->shape_cavities == 1);
+  }
+}
+
+TEST_CASE("shape error: the per-cavity median is over each cavity's mean", "[assessment]")
+{
+  // Three cavities filled 0.1, 0.2 and 0.6 AMD off the sphere.
+  const test::CutSphere s = test::cutSphere();
+  Cloud fill = s.cut.removed;
+  for (std::size_t i = 0; i < fill.size(); ++i) {
+    const double off = std::vector<double>{0.1, 0.2, 0.6}[std::size_t(s.cut.removed_cavity[i])];
+    const Eigen::Vector3f n = fill[i].getNormalVector3fMap();
+    fill[i].getVector3fMap() += float(off * s.spacing) * n;
+  }
+  AssessmentParameters p;
+  p.analytic = parseAnalyticSurface("sphere:0,0,0,100");
+  p.amd = s.spacing;
+  const Assessment a = test::assess(s, test::filledWith(s, fill), p);
+  REQUIRE(a.cavities.size() == 3);
+  CHECK(a.cavities[2].shape_error.mean == Approx(0.6).margin(1e-3));
+  CHECK(a.shape_cavities == 3);
+  CHECK(a.shape_error_cavity_median == Approx(0.2).margin(1e-3));
+}
+
+TEST_CASE("sampling density: 1 at the scan's own sampling, whatever the coverage", "[assessment]")
+{
+  const CutPlane s = cutPlane();
+  // The removed originals themselves: the scan's own sampling of the hole.
+  const Assessment own = assessPlane(s, s.cut.removed);
+  CHECK(own.overall.coverage == 1.0);
+  CHECK(own.overall.sampling_density == Approx(1.0));
+
+  // Half the hole at the same sampling: the count ratio halves, the density does not.
+  Cloud half;
+  for (const pcl::PointNormal& p : s.cut.removed)
+    if (p.x < 30.0f)
+      half.push_back(p);
+  const Assessment part = assessPlane(s, half);
+  CHECK(part.overall.coverage < 0.75);
+  CHECK(part.overall.density_ratio < 0.6);
+  // Not exactly 1: the covered removed originals reach 1 AMD past the fill's straight
+  // edge, a band of 16 of the half disc's 100 AMD^2.
+  CHECK(part.overall.sampling_density == Approx(1.0).margin(0.2));
+
+  // Twice as dense: the originals and the same moved by half a spacing.
+  Cloud twice = s.cut.removed;
+  for (pcl::PointNormal p : s.cut.removed) {
+    p.x += 0.5f;
+    twice.push_back(p);
+  }
+  CHECK(assessPlane(s, twice).overall.sampling_density == Approx(2.0).margin(0.1));
+  CHECK(assessPlane(s, Cloud()).overall.sampling_density == 0.0);
+}
+
+TEST_CASE("normal jump: normals tilted by 10 degrees jump 10 degrees at the rim", "[assessment]")
+{
+  const CutPlane s = cutPlane();
+  const double tilt = 10.0 * EIGEN_PI / 180.0;
+  const Assessment a = assessPlane(s, movedTruth(s, 0.0, tilt));
+  // The rim: a ring of kept points around the radius-8 disc, 2 AMD wide.
+  CHECK(a.overall.rim_points > 80);
+  CHECK(a.overall.rim_points < 160);
+  REQUIRE(a.overall.normal_jump.count > 30);
+  CHECK(a.overall.normal_jump.median == Approx(10.0).margin(1e-3));
+  CHECK(a.overall.normal_jump.max == Approx(10.0).margin(1e-3));
+  CHECK(a.normal_jump_cavity_median == Approx(10.0).margin(1e-3));
+  // Only points near the rim count: the middle of the disc is more than 2 AMD away.
+  CHECK(a.overall.normal_jump.count < a.points.size());
+  for (const NewPointError& e : a.points)
+    if ((e.position.head<2>() - Eigen::Vector2d(30.0, 30.0)).norm() < 4.0)
+      CHECK(std::isnan(e.normal_jump));
+
+  // Flipped normals are the same surface: the angle is unoriented.
+  const Assessment flipped = assessPlane(s, movedTruth(s, 0.0, EIGEN_PI - tilt));
+  CHECK(flipped.overall.normal_jump.median == Approx(10.0).margin(1e-3));
+  // Without normals in the cut, the rim's PCA normal (+z here) stands in.
+  CutPlane bare = s;
+  for (pcl::PointNormal& p : bare.cut.kept)
+    p.normal_x = p.normal_y = p.normal_z = std::numeric_limits<float>::quiet_NaN();
+  CHECK(assessPlane(bare, movedTruth(s, 0.0, tilt)).overall.normal_jump.median == Approx(10.0).margin(1e-3));
+}
+
+TEST_CASE("shape error against an analytic cylinder", "[assessment]")
+{
+  const Cloud complete = makeCylinder(40000, 20.0, 80.0);
+  // About the lattice's step: 40000 points on 2 pi 20 x 80 at sqrt(3)/2 d^2 each.
+  const double amd = std::sqrt(2.0 * EIGEN_PI * 20.0 * 80.0 / (40000.0 * std::sqrt(3.0) / 2.0));
+  ArtificialCavity c = cavityAt(complete, Eigen::Vector3d(20.0, 0.0, 0.0), CavityShape::Disc, 8.0 * amd, 0.0, 1);
+  c.id = 0;
+  const ArtificialCut cut = cutArtificialCavities(complete, {c});
+  REQUIRE(cut.removed.size() > 150);
+  // The truth pushed out radially by 0.25 AMD.
+  Cloud fill = cut.removed;
+  for (pcl::PointNormal& p : fill)
+    p.getVector3fMap() += float(0.25 * amd) * p.getNormalVector3fMap();
+  Cloud filled = cut.kept;
+  filled += fill;
+  AssessmentInput in;
+  in.cut = &cut.kept;
+  in.filled = &filled;
+  in.truth = &cut.removed;
+  in.truth_cavity = &cut.removed_cavity;
+  AssessmentParameters p;
+  p.amd = amd;
+  p.analytic = parseAnalyticSurface("cylinder:20");
+  const Assessment a = assessFill(in, p);
+  CHECK(a.overall.shape_error.mean == Approx(0.25).margin(1e-4));
+  CHECK(a.overall.shape_bias == Approx(0.25).margin(1e-4));
+  CHECK(a.overall.coverage == 1.0);
+}

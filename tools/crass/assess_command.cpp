@@ -34,20 +34,14 @@ writeReport(const Arguments& a, const Json& report, bool quiet)
 int
 assessMesh(const Arguments& a, double amd, unsigned threads)
 {
-  for (const char* other : {"--cut", "--truth", "--cavities", "--plots", "--analytic"})
+  for (const char* other : {"--cut", "--truth", "--cavities", "--plots", "--analytic", "--surface"})
     if (a.has(other))
       throw UsageError(std::string("--mesh measures against the scan's mesh and takes no ") + other);
   const std::string mesh_path = a.value("--mesh");
-  const LoadedMesh mesh = loadMesh(mesh_path);
-  const pcl::PointCloud<pcl::PointNormal> vertices = toPointNormal(*mesh.vertices.cloud);
-  std::vector<MeshTriangle> triangles = mesh.triangles;
-  std::string faces = "faces";
-  if (!mesh.grid.empty()) {
-    const std::vector<MeshTriangle> grid =
-        rangeGridTriangles(mesh.grid, mesh.grid_columns, mesh.grid_rows, vertices);
-    triangles.insert(triangles.end(), grid.begin(), grid.end());
-    faces = "range grid " + std::to_string(mesh.grid_columns) + " x " + std::to_string(mesh.grid_rows);
-  }
+  const ScanFaces mesh = loadScanFaces(mesh_path);
+  const pcl::PointCloud<pcl::PointNormal>& vertices = mesh.vertices;
+  const std::vector<MeshTriangle>& triangles = mesh.triangles;
+  const std::string& faces = mesh.faces;
   if (triangles.empty())
     throw UsageError(mesh_path + " has no faces and no range grid: nothing to find holes in");
   const LoadedCloud filled_file = loadCloud(a.value("--filled"));
@@ -82,18 +76,32 @@ assessMesh(const Arguments& a, double amd, unsigned threads)
   return kOk;
 }
 
+/// One line under the table: the shape error, density and rim figures of issue 10.
+void
+printShapeSummary(const Assessment& r)
+{
+  std::printf("shape error (AMD): per-cavity median %.3f over %zu cavities; overall mean %.3f, median %.3f, p95 "
+              "%.3f\n",
+              r.shape_error_cavity_median, r.shape_cavities, r.overall.shape_error.mean, r.overall.shape_error.median,
+              r.overall.shape_error.p95);
+  std::printf("sampling density %.3f (new points per covered removed original); normal jump at the rim %.1f deg "
+              "median (%zu points near %zu kept rim points), per-cavity median %.1f deg\n",
+              r.overall.sampling_density, r.overall.normal_jump.median, r.overall.normal_jump.count,
+              r.overall.rim_points, r.normal_jump_cavity_median);
+}
+
 } // namespace
 
 int
 assessCommand(const std::vector<std::string>& args)
 {
   const Arguments a(args, {"--cut", "--truth", "--cavities", "--filled", "--json", "--plots", "--analytic", "--amd",
-                           "--threads", "--mesh"},
+                           "--threads", "--mesh", "--surface"},
                     {"--quiet", "-q", "--help", "-h"});
   if (a.has("--help") || a.has("-h")) {
     std::printf(
         "usage: crass assess --cut CUT --truth TRUTH.ply [--cavities CAVITIES.json] --filled OUT\n"
-        "                    [--json REPORT.json] [--plots DIR] [--analytic sphere:R|plane:z=H|...]\n"
+        "                    [--json REPORT.json] [--plots DIR] [--analytic SURFACE | --surface MESH]\n"
         "                    [--amd A] [--threads T] [--quiet]\n"
         "       crass assess --mesh SCAN --filled OUT [--json REPORT.json] [--amd A] [--threads T]\n\n"
         "Measures a fill of artificial cavities against the removed points (TRUTH: x y z\n"
@@ -102,11 +110,22 @@ assessCommand(const std::vector<std::string>& args)
         "or those beyond CUT's count when it has no labels. Lengths are in AMD of CUT.\n"
         "  paper_error  the paper's relative error (Sec. 4.1): the original nearest in the new\n"
         "               point's tangent frame with the sqrt(5) xy privilege, distance / AMD\n"
-        "  shape_error  distance to the true surface: --analytic (sphere:R, sphere:R@x,y,z,\n"
-        "               plane:z=H, plane:nx,ny,nz,d), else the PCA plane of the 10 nearest\n"
-        "               removed originals\n"
+        "  shape_error  distance to the true surface: --analytic SURFACE, exact:\n"
+        "                 sphere:R, sphere:R@x,y,z or sphere:x,y,z,R (centre default 0,0,0)\n"
+        "                 cylinder:R, cylinder:R@x,y,z[,ax,ay,az] or cylinder:x,y,z,ax,ay,az,R\n"
+        "                   (a point on the axis, default the origin; the axis, default z)\n"
+        "                 plane:z=H or plane:nx,ny,nz,d\n"
+        "               else --surface MESH, the complete scan's faces or range grid (distance\n"
+        "               to the nearest triangle), else the PCA plane of the 10 nearest removed\n"
+        "               originals. Mean, median, p95 over the new points; cavity_median: the\n"
+        "               median over the cavities of each one's mean\n"
         "  coverage     removed originals with a new point within 1 AMD\n"
         "  density_ratio new points per removed original\n"
+        "  sampling_density new points per covered removed original: 1 at the scan's own\n"
+        "               sampling, whatever the coverage\n"
+        "  normal_jump  degrees between the normal of each new point within 2 AMD of a kept\n"
+        "               rim point (a CUT point within 2 AMD of a removed original) and that\n"
+        "               rim point's normal (CUT's, else OUT's, else PCA), unoriented\n"
         "  spill        new points farther than 2 AMD from every removed original\n"
         "  off_surface  new points with a shape error above 1 AMD (bulges, dents, bridges)\n"
         "  past_rim     new points farther than 2 AMD from every point of CUT + TRUTH and\n"
@@ -158,6 +177,14 @@ assessCommand(const std::vector<std::string>& args)
   }
   p.amd = amd;
   p.threads = a.count("--threads", 0);
+  if (a.has("--surface") && a.has("--analytic"))
+    throw UsageError("--surface and --analytic both give the true surface: choose one");
+  ScanFaces surface;
+  if (a.has("--surface")) {
+    surface = loadScanFaces(a.value("--surface"));
+    if (surface.triangles.empty())
+      throw UsageError(a.value("--surface") + " has no faces and no range grid: no surface to measure against");
+  }
 
   const LoadedCloud cut_file = loadCloud(a.value("--cut"));
   const LoadedCloud truth_file = loadCloud(a.value("--truth"));
@@ -178,6 +205,10 @@ assessCommand(const std::vector<std::string>& args)
   in.truth = &truth;
   in.truth_cavity = &truth_file.cavity;
   in.cavities = a.has("--cavities") ? &listed : nullptr;
+  if (a.has("--surface")) {
+    in.surface.vertices = &surface.vertices;
+    in.surface.triangles = &surface.triangles;
+  }
   Assessment result;
   try {
     result = assessFill(in, p);
@@ -199,11 +230,14 @@ assessCommand(const std::vector<std::string>& args)
                 100.0 * result.overall.spill_share, result.overall.off_surface,
                 100.0 * result.overall.off_surface_share, result.overall.past_rim, result.overall.originals_changed,
                 result.overall.originals_moved, result.overall.originals_missing);
+    printShapeSummary(result);
   }
   Json report = assessmentJson(result);
   report.set("cut", Json::string(a.value("--cut")));
   report.set("truth", Json::string(a.value("--truth")));
   report.set("filled", Json::string(a.value("--filled")));
+  if (a.has("--surface"))
+    report.set("surface", Json::string(a.value("--surface") + " (" + surface.faces + ")"));
   // The report is written even when the plots fail (no display, say).
   std::string plot_error;
 #if CRASS_HAVE_PLOTS

@@ -3,6 +3,7 @@
 #include "cli.h"
 
 #include <crass/io/atomic_file.h>
+#include <crass/io/mesh_io.h>
 
 #include <yaml-cpp/yaml.h>
 
@@ -72,6 +73,22 @@ toRgbNormal(const pcl::PointCloud<pcl::PointNormal>& cloud)
     out[i].r = out[i].g = out[i].b = out[i].a = 255;
   }
   out.is_dense = cloud.is_dense;
+  return out;
+}
+
+ScanFaces
+loadScanFaces(const std::string& path)
+{
+  const LoadedMesh mesh = loadMesh(path);
+  ScanFaces out;
+  out.vertices = toPointNormal(*mesh.vertices.cloud);
+  out.triangles = mesh.triangles;
+  out.faces = "faces";
+  if (!mesh.grid.empty()) {
+    const std::vector<MeshTriangle> grid = rangeGridTriangles(mesh.grid, mesh.grid_columns, mesh.grid_rows, out.vertices);
+    out.triangles.insert(out.triangles.end(), grid.begin(), grid.end());
+    out.faces = "range grid " + std::to_string(mesh.grid_columns) + " x " + std::to_string(mesh.grid_rows);
+  }
   return out;
 }
 
@@ -191,6 +208,7 @@ setStats(Json& o, const Statistics& s, bool zero_when_empty = false)
   o.set("max", Json::number(s.count ? s.max : z));
   o.set("mean", Json::number(s.count ? s.mean : z));
   o.set("median", Json::number(s.count ? s.median : z));
+  o.set("p95", Json::number(s.count ? s.p95 : z));
 }
 
 void
@@ -211,6 +229,22 @@ setMeasures(Json& o, const CavityAssessment& c)
   density.set("of", Json::string("new points over removed originals within 2 AMD of each removed original"));
   setStats(density, c.local_density);
   o.set("density_ratio", density);
+
+  Json sampling = Json::object();
+  sampling.set("value", Json::number(c.sampling_density));
+  sampling.set("new_points", Json::number(double(c.new_points)));
+  sampling.set("covered", Json::number(double(c.covered)));
+  sampling.set("of", Json::string("new points within 2 AMD of a removed original per removed original with a new "
+                                  "point within 1 AMD: 1 at the scan's own sampling, whatever the coverage"));
+  o.set("sampling_density", sampling);
+
+  Json jump = Json::object();
+  jump.set("count", Json::number(double(c.normal_jump.count)));
+  jump.set("rim_points", Json::number(double(c.rim_points)));
+  jump.set("of", Json::string("angle (degrees) between the normal of each new point within 2 AMD of a kept rim "
+                              "point (kept within 2 AMD of a removed original) and that rim point's normal"));
+  setStats(jump, c.normal_jump);
+  o.set("normal_jump", jump);
 
   Json spill = Json::object();
   spill.set("count", Json::number(double(c.spill)));
@@ -265,6 +299,14 @@ assessmentJson(const Assessment& a)
   root.set("new_points_from", Json::string(a.new_points_from));
   root.set("shape_reference", Json::string(a.shape_reference));
   setMeasures(root, a.overall);
+  // The per-cavity medians next to the overall figures (which low coverage flatters).
+  Json shape = root.at("shape_error");
+  shape.set("cavity_median", Json::number(a.shape_error_cavity_median));
+  shape.set("cavities", Json::number(double(a.shape_cavities)));
+  root.set("shape_error", shape);
+  Json jump = root.at("normal_jump");
+  jump.set("cavity_median", Json::number(a.normal_jump_cavity_median));
+  root.set("normal_jump", jump);
   Json cavities = Json::array();
   for (const CavityAssessment& c : a.cavities) {
     Json o = Json::object();

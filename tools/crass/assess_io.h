@@ -34,6 +34,16 @@ toPointNormal(const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud);
 pcl::PointCloud<pcl::PointXYZRGBNormal>
 toRgbNormal(const pcl::PointCloud<pcl::PointNormal>& cloud);
 
+/// A scan file's faces as triangles: its faces, or its range grid triangulated
+/// (crass::rangeGridTriangles); `faces` says which ("faces", "range grid C x R").
+struct ScanFaces {
+  pcl::PointCloud<pcl::PointNormal> vertices;
+  std::vector<MeshTriangle> triangles;
+  std::string faces;
+};
+ScanFaces
+loadScanFaces(const std::string& path);
+
 /// Writes the cavity list of `crass cut` atomically: {"source", "amd", "cavities": [{id,
 /// shape, centre, normal, axis, radii, harmonics, phases, points}]}.
 void

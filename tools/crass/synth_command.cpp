@@ -21,17 +21,22 @@ int
 synthCommand(const std::vector<std::string>& args)
 {
   const Arguments a(args,
-                    {"-o", "--points", "--noise", "--seed", "--radius", "--sampling", "--relax", "--line-spacing",
+                    {"-o", "--points", "--noise", "--seed", "--radius", "--length", "--sampling", "--relax", "--line-spacing",
                      "--contrast", "--threads"},
                     {"--quiet", "-q", "--help", "-h"});
   if (a.has("--help") || a.has("-h")) {
     std::printf(
-        "usage: crass synth sphere|body|plane -o OUT [--points N] [--noise SIGMA] [--seed S]\n"
-        "                   [--radius R] [--sampling MODE] [--relax ITERATIONS]\n"
+        "usage: crass synth sphere|cylinder|body|plane -o OUT [--points N] [--noise SIGMA]\n"
+        "                   [--seed S] [--radius R] [--length L] [--sampling MODE]\n"
+        "                   [--relax ITERATIONS]\n"
         "                   [--line-spacing R] [--contrast C] [--threads T] [--quiet]\n\n"
         "Writes a synthetic scan with exact normals (the format follows OUT's extension):\n"
         "  sphere  the paper's test sphere: a Fibonacci lattice, radius 100 (--radius),\n"
         "          500000 points (AMD about 0.5)\n"
+        "  cylinder  the side of a cylinder around the z axis, no caps (two open rims),\n"
+        "          radius 50 (--radius), length 200 (--length), rings of a near-hexagonal\n"
+        "          lattice, 300000 points (AMD about 0.45): an analytic curved surface that\n"
+        "          is no height field over a plane at large angles\n"
         "  body    a closed torso in millimetres with a navel-like dent, muscle-like bumps\n"
         "          and a neck, 1000000 points on about 0.62 m^2, sampled by --sampling\n"
         "          (nearest-neighbour distances on 1M points: std/mean, 1-99 %% range):\n"
@@ -56,7 +61,7 @@ synthCommand(const std::vector<std::string>& args)
     return kOk;
   }
   if (a.positional().size() != 1)
-    throw UsageError("synth needs one shape: sphere, body or plane");
+    throw UsageError("synth needs one shape: sphere, cylinder, body or plane");
   if (!a.has("-o"))
     throw UsageError("synth needs -o OUT");
   const std::string shape = a.positional()[0];
@@ -70,6 +75,10 @@ synthCommand(const std::vector<std::string>& args)
     for (const char* option : {"--sampling", "--relax", "--line-spacing", "--contrast"})
       if (a.has(option))
         throw UsageError(std::string(option) + " goes with synth body");
+  if (shape != "sphere" && shape != "cylinder" && a.has("--radius"))
+    throw UsageError("--radius goes with synth sphere or cylinder");
+  if (shape != "cylinder" && a.has("--length"))
+    throw UsageError("--length goes with synth cylinder");
 
   const auto start = std::chrono::steady_clock::now();
   pcl::PointCloud<pcl::PointNormal> cloud;
@@ -81,6 +90,14 @@ synthCommand(const std::vector<std::string>& args)
     if (n < 10 || !(radius > 0.0))
       throw UsageError("sphere needs --points >= 10 and a positive --radius");
     cloud = makeSphere(n, radius);
+  }
+  else if (shape == "cylinder") {
+    const std::size_t n = parseSize(a.value("--points", "300000"), "--points");
+    const double radius = parseNumber(a.value("--radius", "50"), "--radius");
+    const double length = parseNumber(a.value("--length", "200"), "--length");
+    if (n < 10 || !(radius > 0.0) || !(length > 0.0))
+      throw UsageError("cylinder needs --points >= 10 and a positive --radius and --length");
+    cloud = makeCylinder(n, radius, length);
   }
   else if (shape == "body") {
     BodyParameters p;
@@ -122,7 +139,7 @@ synthCommand(const std::vector<std::string>& args)
     cloud = makeHexPlane(side, side, 1.0);
   }
   else
-    throw UsageError("unknown shape '" + shape + "' (sphere, body or plane)");
+    throw UsageError("unknown shape '" + shape + "' (sphere, cylinder, body or plane)");
 
   const auto shared = cloud.makeShared();
   const pcl::Indices all = finiteIndices(cloud);

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -37,6 +38,11 @@ summarize(std::vector<double> values)
   s.mean = sum / double(values.size());
   const std::size_t h = values.size() / 2;
   s.median = values.size() % 2 ? values[h] : 0.5 * (values[h - 1] + values[h]);
+  const double rank = 0.95 * double(values.size() - 1);
+  const std::size_t low = static_cast<std::size_t>(rank);
+  const std::size_t high = std::min(low + 1, values.size() - 1);
+  const double t = rank - double(low);
+  s.p95 = t > 0.0 ? values[low] + t * (values[high] - values[low]) : values[low];
   return s;
 }
 
@@ -48,10 +54,30 @@ AnalyticSurface::signedDistance(const Eigen::Vector3d& p) const
     return (p - centre).norm() - radius;
   case Kind::Plane:
     return normal.dot(p) - offset;
+  case Kind::Cylinder: {
+    const Eigen::Vector3d d = p - centre;
+    return (d - d.dot(axis) * axis).norm() - radius;
+  }
   case Kind::None:
     break;
   }
   return 0.0;
+}
+
+Eigen::Vector3d
+AnalyticSurface::normalAt(const Eigen::Vector3d& p) const
+{
+  const Eigen::Vector3d d = p - centre;
+  switch (kind) {
+  case Kind::Sphere:
+    return d.normalized();
+  case Kind::Cylinder:
+    return (d - d.dot(axis) * axis).normalized();
+  case Kind::Plane:
+  case Kind::None:
+    break;
+  }
+  return normal;
 }
 
 std::string
@@ -66,6 +92,10 @@ AnalyticSurface::describe() const
   case Kind::Plane:
     std::snprintf(text, sizeof text, "analytic plane (%g, %g, %g) . x = %g", normal.x(), normal.y(), normal.z(),
                   offset);
+    return text;
+  case Kind::Cylinder:
+    std::snprintf(text, sizeof text, "analytic cylinder r=%g, axis (%g, %g, %g) through (%g, %g, %g)", radius,
+                  axis.x(), axis.y(), axis.z(), centre.x(), centre.y(), centre.z());
     return text;
   case Kind::None:
     break;
@@ -100,19 +130,43 @@ parseAnalyticSurface(const std::string& spec)
   const auto colon = spec.find(':');
   const std::string kind = spec.substr(0, colon);
   const std::string rest = colon == std::string::npos ? "" : spec.substr(colon + 1);
-  const std::string usage = " (sphere:R, sphere:R@x,y,z, plane:z=H or plane:nx,ny,nz,d)";
-  if (kind == "sphere") {
+  const std::string usage = " (sphere:R, sphere:R@x,y,z, sphere:x,y,z,R, cylinder:R, cylinder:R@x,y,z[,ax,ay,az], "
+                            "cylinder:x,y,z,ax,ay,az,R, plane:z=H or plane:nx,ny,nz,d)";
+  const auto fail = [&](const std::string& what) {
+    throw std::invalid_argument("analytic surface '" + spec + "' needs " + what + usage);
+  };
+  if (kind == "sphere" || kind == "cylinder") {
+    const bool cylinder = kind == "cylinder";
+    s.kind = cylinder ? AnalyticSurface::Kind::Cylinder : AnalyticSurface::Kind::Sphere;
+    // Either "R[@point[,axis]]" or all numbers with the radius last.
     const auto at = rest.find('@');
-    const std::vector<double> r = parseNumbers(rest.substr(0, at), spec);
-    if (r.size() != 1 || !(r[0] > 0.0))
-      throw std::invalid_argument("analytic surface '" + spec + "' needs one positive radius" + usage);
-    s.kind = AnalyticSurface::Kind::Sphere;
-    s.radius = r[0];
+    std::vector<double> place;
     if (at != std::string::npos) {
-      const std::vector<double> c = parseNumbers(rest.substr(at + 1), spec);
-      if (c.size() != 3)
-        throw std::invalid_argument("analytic surface '" + spec + "' needs a centre x,y,z" + usage);
-      s.centre = Eigen::Vector3d(c[0], c[1], c[2]);
+      const std::vector<double> r = parseNumbers(rest.substr(0, at), spec);
+      if (r.size() != 1)
+        fail("one radius before '@'");
+      s.radius = r[0];
+      place = parseNumbers(rest.substr(at + 1), spec);
+    }
+    else {
+      place = parseNumbers(rest, spec);
+      if (place.empty())
+        fail("a radius");
+      s.radius = place.back();
+      place.pop_back();
+    }
+    if (!(s.radius > 0.0))
+      fail("a positive radius");
+    const bool fits = place.empty() || place.size() == 3 || (cylinder && place.size() == 6);
+    if (!fits)
+      fail(cylinder ? "a point on the axis x,y,z and optionally the axis ax,ay,az" : "a centre x,y,z");
+    if (place.size() >= 3)
+      s.centre = Eigen::Vector3d(place[0], place[1], place[2]);
+    if (place.size() == 6) {
+      const Eigen::Vector3d axis(place[3], place[4], place[5]);
+      if (axis.norm() < 1e-12)
+        fail("a non-zero axis");
+      s.axis = axis.normalized();
     }
     return s;
   }
@@ -121,14 +175,14 @@ parseAnalyticSurface(const std::string& spec)
     if (rest.rfind("z=", 0) == 0) {
       const std::vector<double> h = parseNumbers(rest.substr(2), spec);
       if (h.size() != 1)
-        throw std::invalid_argument("analytic surface '" + spec + "' needs one height" + usage);
+        fail("one height");
       s.offset = h[0];
       return s;
     }
     const std::vector<double> v = parseNumbers(rest, spec);
     const Eigen::Vector3d n = v.size() == 4 ? Eigen::Vector3d(v[0], v[1], v[2]) : Eigen::Vector3d::Zero();
     if (v.size() != 4 || n.norm() < 1e-12)
-      throw std::invalid_argument("analytic surface '" + spec + "' needs a normal and an offset" + usage);
+      fail("a normal and an offset");
     s.normal = n.normalized();
     s.offset = v[3] / n.norm();
     return s;
@@ -218,6 +272,80 @@ samePosition(const pcl::PointNormal& a, const pcl::PointNormal& b, double tolera
   return moved <= tolerance;
 }
 
+int
+k_plane_of(const AssessmentParameters& parameters)
+{
+  return std::max(3, parameters.plane_neighbours);
+}
+
+/// A kept point on a cavity's rim, with the normal the scan has there.
+struct RimPoint {
+  Eigen::Vector3d position;
+  Eigen::Vector3d normal;
+  int cavity;
+};
+
+/// The cut points within `band` of a removed original, each once, in cut order, with
+/// the cavity of the nearest removed original and a unit normal: the cut file's, else
+/// the fill's (the filled cloud repeats the cut's points first, with the normals the
+/// fill estimated), else the PCA normal of its `k` nearest originals in `complete`.
+std::vector<RimPoint>
+keptRim(const Cloud& cut,
+        const Cloud& filled,
+        const Cloud& truth,
+        const std::vector<int>& truth_cav,
+        const Cloud& complete,
+        const pcl::search::Search<pcl::PointNormal>& complete_search,
+        double band,
+        int k,
+        int threads)
+{
+  // Per cut point, the nearest removed original within the band (complete = cut, then
+  // truth, so indices below cut.size() are cut points).
+  std::vector<double> best(cut.size(), std::numeric_limits<double>::infinity());
+  std::vector<int> cavity(cut.size(), -1);
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    if (!pcl::isFinite(truth[i]))
+      continue;
+    pcl::Indices nn;
+    std::vector<float> d2;
+    complete_search.radiusSearch(truth[i], band, nn, d2);
+    for (std::size_t j = 0; j < nn.size(); ++j) {
+      const std::size_t c = static_cast<std::size_t>(nn[j]);
+      if (c < cut.size() && d2[j] < best[c]) {
+        best[c] = d2[j];
+        cavity[c] = truth_cav[i];
+      }
+    }
+  }
+  std::vector<std::size_t> at;
+  for (std::size_t i = 0; i < cut.size(); ++i)
+    if (cavity[i] >= 0)
+      at.push_back(i);
+  std::vector<RimPoint> rim(at.size());
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 64)
+  for (std::ptrdiff_t s = 0; s < static_cast<std::ptrdiff_t>(at.size()); ++s) {
+    const std::size_t i = at[static_cast<std::size_t>(s)];
+    RimPoint& r = rim[static_cast<std::size_t>(s)];
+    r.position = positionOf(cut[i]);
+    r.cavity = cavity[i];
+    if (hasUsableNormal(cut[i]))
+      r.normal = normalOf(cut[i]).normalized();
+    else if (i < filled.size() && hasUsableNormal(filled[i]))
+      r.normal = normalOf(filled[i]).normalized();
+    else {
+      pcl::Indices nn;
+      std::vector<float> d2;
+      complete_search.nearestKSearch(cut[i], k, nn, d2);
+      Eigen::Matrix3Xd m(3, static_cast<Eigen::Index>(nn.size()));
+      for (std::size_t j = 0; j < nn.size(); ++j)
+        m.col(static_cast<Eigen::Index>(j)) = positionOf(complete[static_cast<std::size_t>(nn[j])]);
+      r.normal = nn.size() >= 3 ? fitPlane(m).normal() : Eigen::Vector3d::UnitZ();
+    }
+  }
+  return rim;
+}
+
 } // namespace
 
 Assessment
@@ -251,10 +379,22 @@ assessFill(const AssessmentInput& input, const AssessmentParameters& parameters)
     throw std::runtime_error("cannot estimate the AMD of the cut cloud (" + std::to_string(cut_finite.size()) +
                              " finite points)");
   a.amd = amd;
-  a.shape_reference = parameters.analytic.kind != AnalyticSurface::Kind::None
-                          ? parameters.analytic.describe()
-                          : "pca plane of the " + std::to_string(parameters.plane_neighbours) +
-                                " nearest removed originals";
+  const bool analytic = parameters.analytic.kind != AnalyticSurface::Kind::None;
+  std::unique_ptr<detail::MeshDistance> mesh;
+  if (!analytic && input.surface.vertices && input.surface.triangles && !input.surface.triangles->empty()) {
+    for (const MeshTriangle& t : *input.surface.triangles)
+      for (std::uint32_t v : t)
+        if (v >= input.surface.vertices->size())
+          throw std::invalid_argument("a triangle of the true surface names vertex " + std::to_string(v) + " of " +
+                                      std::to_string(input.surface.vertices->size()));
+    const pcl::Indices finite = finiteIndices(*input.surface.vertices);
+    if (!finite.empty())
+      mesh = std::make_unique<detail::MeshDistance>(*input.surface.vertices, *input.surface.triangles, finite);
+  }
+  a.shape_reference = analytic ? parameters.analytic.describe()
+                      : mesh   ? "mesh of " + std::to_string(input.surface.triangles->size()) + " triangles"
+                               : "pca plane of the " + std::to_string(parameters.plane_neighbours) +
+                                   " nearest removed originals";
 
   // Cavities: the list's first, then any other id of the truth.
   std::map<int, int> index_of;
@@ -339,9 +479,23 @@ assessFill(const AssessmentInput& input, const AssessmentParameters& parameters)
       fresh->empty() ? nullptr : makeSearch<pcl::PointNormal>(fresh, finiteIndices(*fresh));
   const Unroller unroll = makeUnroller(cut, truth);
 
+  // The kept rim of each cavity and its normals: the cut points within rim_band of a
+  // removed original (of the nearest one's cavity), found from the removed side.
+  const std::vector<RimPoint> rim = keptRim(cut, filled, truth, truth_cav, *complete, *complete_search,
+                                            parameters.rim_band * amd, k_plane_of(parameters), threads);
+  Cloud::Ptr rim_cloud(new Cloud);
+  for (const RimPoint& r : rim) {
+    pcl::PointNormal q;
+    q.getVector3fMap() = r.position.cast<float>();
+    rim_cloud->push_back(q);
+  }
+  const auto rim_search = rim.empty() ? nullptr : makeSearch<pcl::PointNormal>(rim_cloud, finiteIndices(*rim_cloud));
+  for (const RimPoint& r : rim)
+    ++a.cavities[static_cast<std::size_t>(r.cavity)].rim_points;
+
   // Per new point: nearest removed original, shape error, the paper's error.
   a.points.resize(fresh->size());
-  const int k_plane = std::max(3, parameters.plane_neighbours);
+  const int k_plane = k_plane_of(parameters);
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 64)
   for (std::ptrdiff_t s = 0; s < static_cast<std::ptrdiff_t>(fresh->size()); ++s) {
     const pcl::PointNormal& q = (*fresh)[static_cast<std::size_t>(s)];
@@ -369,17 +523,26 @@ assessFill(const AssessmentInput& input, const AssessmentParameters& parameters)
         if (hasUsableNormal(t))
           towards += normalOf(t);
       }
-      if (parameters.analytic.kind == AnalyticSurface::Kind::None) {
+      if (!analytic && !mesh) {
         const LocalFrame f = frameOf(fitPlane(m), towards);
         e.shape_signed = (e.position - f.origin).dot(f.axes.col(2)) / amd;
         surface_normal = f.axes.col(2);
       }
     }
-    if (parameters.analytic.kind != AnalyticSurface::Kind::None) {
+    if (analytic) {
       e.shape_signed = parameters.analytic.signedDistance(e.position) / amd;
-      surface_normal = parameters.analytic.kind == AnalyticSurface::Kind::Sphere
-                           ? (e.position - parameters.analytic.centre).normalized()
-                           : parameters.analytic.normal;
+      surface_normal = parameters.analytic.normalAt(e.position);
+    }
+    else if (mesh) {
+      const detail::MeshDistance::Result r = (*mesh)(e.position);
+      e.shape_signed = r.signed_distance / amd;
+      surface_normal = r.normal;
+    }
+    if (rim_search && hasUsableNormal(q) && rim_search->nearestKSearch(q, 1, nn, d2) > 0 &&
+        std::sqrt(double(d2[0])) <= parameters.normal_jump_band * amd) {
+      const Eigen::Vector3d mine = normalOf(q).normalized();
+      const double c = std::min(1.0, std::abs(mine.dot(rim[static_cast<std::size_t>(nn[0])].normal)));
+      e.normal_jump = std::acos(c) * 180.0 / EIGEN_PI;
     }
     e.shape_error = std::abs(e.shape_signed);
     e.off_surface = e.shape_error > parameters.off_surface_distance;
@@ -453,7 +616,7 @@ assessFill(const AssessmentInput& input, const AssessmentParameters& parameters)
   // Aggregate per cavity and overall.
   const auto fill = [&](CavityAssessment& c, const std::vector<std::size_t>& removed,
                         const std::vector<std::size_t>& news, const std::vector<const Changed*>& lost) {
-    std::vector<double> g, dens, spill_d, paper, shape, moved;
+    std::vector<double> g, dens, spill_d, paper, shape, moved, jump;
     double bias = 0.0;
     c.covered = 0;
     for (std::size_t i : removed) {
@@ -476,9 +639,12 @@ assessFill(const AssessmentInput& input, const AssessmentParameters& parameters)
       paper.push_back(e.paper_error);
       shape.push_back(e.shape_error);
       bias += e.shape_signed;
+      if (std::isfinite(e.normal_jump))
+        jump.push_back(e.normal_jump);
     }
     c.coverage = removed.empty() ? 0.0 : double(c.covered) / double(removed.size());
     c.density_ratio = removed.empty() ? 0.0 : double(c.new_points) / double(removed.size());
+    c.sampling_density = c.covered ? double(c.new_points) / double(c.covered) : 0.0;
     c.spill_share = news.empty() ? 0.0 : double(c.spill) / double(news.size());
     c.off_surface_share = news.empty() ? 0.0 : double(c.off_surface) / double(news.size());
     c.shape_bias = news.empty() ? 0.0 : bias / double(news.size());
@@ -498,6 +664,7 @@ assessFill(const AssessmentInput& input, const AssessmentParameters& parameters)
     c.paper_error = summarize(std::move(paper));
     c.shape_error = summarize(std::move(shape));
     c.displacement = summarize(std::move(moved));
+    c.normal_jump = summarize(std::move(jump));
   };
 
   std::vector<std::vector<std::size_t>> news_of(a.cavities.size());
@@ -527,6 +694,17 @@ assessFill(const AssessmentInput& input, const AssessmentParameters& parameters)
   fill(a.overall, all_removed, all_news, all_lost);
   a.overall.id = -1;
   a.overall.shape = "all";
+  a.overall.rim_points = rim.size();
+  std::vector<double> cavity_shape, cavity_jump;
+  for (const CavityAssessment& c : a.cavities) {
+    if (c.shape_error.count)
+      cavity_shape.push_back(c.shape_error.mean);
+    if (c.normal_jump.count)
+      cavity_jump.push_back(c.normal_jump.median);
+  }
+  a.shape_cavities = cavity_shape.size();
+  a.shape_error_cavity_median = summarize(std::move(cavity_shape)).median;
+  a.normal_jump_cavity_median = summarize(std::move(cavity_jump)).median;
   return a;
 }
 

@@ -1,9 +1,13 @@
 #pragma once
 
-// Internal: the footprint test shared by assessFill and assessMeshFill.
+// Internal: the footprint test and the distance to a mesh, shared by assessFill and
+// assessMeshFill.
 
+#include <crass/assess/assessment_mesh.h>
 #include <crass/core/plane_fit.h>
+#include <crass/core/triangle_distance.h>
 #include <crass/filters/point_access.h>
+#include <crass/filters/search_factory.h>
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -13,6 +17,8 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <vector>
 
 namespace crass::detail {
 
@@ -53,5 +59,79 @@ footprintTest(const pcl::PointCloud<pcl::PointNormal>& cloud,
   t.past_rim = (offset - offset.dot(n) * n).norm() > along;
   return t;
 }
+
+/// Distance to a triangle mesh: over the triangles incident to the `k` vertices
+/// nearest the query (exact where the mesh's triangles are no larger than the spacing
+/// of its vertices, an upper bound elsewhere). Thread-safe once built.
+class MeshDistance {
+public:
+  struct Result {
+    /// Unsigned distance (cloud units; infinite without a triangle nearby), the same
+    /// signed by the nearest triangle's winding, and that triangle's unit normal.
+    double distance = std::numeric_limits<double>::infinity();
+    double signed_distance = std::numeric_limits<double>::infinity();
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  };
+
+  /// `vertices` (finite indices searched) and `triangles` must outlive this.
+  MeshDistance(const pcl::PointCloud<pcl::PointNormal>& vertices,
+               const std::vector<MeshTriangle>& triangles,
+               const pcl::Indices& finite,
+               int k = 8)
+  : vertices_(vertices), triangles_(triangles), k_(k), first_(vertices.size() + 1, 0)
+  {
+    for (const MeshTriangle& t : triangles)
+      for (std::uint32_t v : t)
+        ++first_[v + 1];
+    for (std::size_t v = 0; v < vertices.size(); ++v)
+      first_[v + 1] += first_[v];
+    incident_.resize(first_.back());
+    std::vector<std::size_t> next(first_.begin(), first_.end() - 1);
+    for (std::size_t t = 0; t < triangles.size(); ++t)
+      for (std::uint32_t v : triangles[t])
+        incident_[next[v]++] = static_cast<std::uint32_t>(t);
+    search_ = makeSearch<pcl::PointNormal>(vertices.makeShared(), finite);
+  }
+
+  /// The search over the vertices (for callers that need their neighbours too).
+  const pcl::search::Search<pcl::PointNormal>&
+  search() const
+  {
+    return *search_;
+  }
+
+  Result
+  operator()(const Eigen::Vector3d& p) const
+  {
+    Result r;
+    pcl::PointNormal q;
+    q.getVector3fMap() = p.cast<float>();
+    pcl::Indices nn;
+    std::vector<float> d2;
+    if (search_->nearestKSearch(q, k_, nn, d2) <= 0)
+      return r;
+    for (pcl::index_t v : nn)
+      for (std::size_t k = first_[std::size_t(v)]; k < first_[std::size_t(v) + 1]; ++k) {
+        const MeshTriangle& t = triangles_[incident_[k]];
+        const Eigen::Vector3d a = positionOf(vertices_[t[0]]), b = positionOf(vertices_[t[1]]),
+                              c = positionOf(vertices_[t[2]]);
+        const double d = pointTriangleDistance(p, a, b, c);
+        if (d < r.distance) {
+          r.distance = d;
+          r.normal = (b - a).cross(c - a).normalized();
+          r.signed_distance = (p - a).dot(r.normal) < 0.0 ? -d : d;
+        }
+      }
+    return r;
+  }
+
+private:
+  const pcl::PointCloud<pcl::PointNormal>& vertices_;
+  const std::vector<MeshTriangle>& triangles_;
+  int k_;
+  std::vector<std::size_t> first_;
+  std::vector<std::uint32_t> incident_;
+  pcl::search::Search<pcl::PointNormal>::Ptr search_;
+};
 
 } // namespace crass::detail

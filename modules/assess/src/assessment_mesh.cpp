@@ -226,13 +226,13 @@ assessMeshFill(const MeshAssessmentInput& input, const MeshAssessmentParameters&
   m.triangles = input.triangles->size();
   m.new_points_from = labelled ? "cavity labels" : "order";
   const pcl::Indices finite = finiteIndices(vertices);
-  const Cloud::Ptr shared = vertices.makeShared();
   if (finite.size() < 3)
     throw std::runtime_error("the mesh has " + std::to_string(finite.size()) + " finite vertices");
-  const auto search = makeSearch<pcl::PointNormal>(shared, finite);
+  const detail::MeshDistance faceDistance(vertices, *input.triangles, finite);
+  const pcl::search::Search<pcl::PointNormal>& search = faceDistance.search();
   double amd = parameters.amd;
   if (!(amd > 0.0))
-    amd = estimateAmd(vertices, finite, *search);
+    amd = estimateAmd(vertices, finite, search);
   if (!(amd > 0.0))
     throw std::runtime_error("cannot estimate the AMD of the mesh's vertices");
   m.amd = amd;
@@ -273,35 +273,6 @@ assessMeshFill(const MeshAssessmentInput& input, const MeshAssessmentParameters&
     m.loops.push_back(l);
   }
 
-  // The triangles of each vertex, for distances to the surface.
-  std::vector<std::size_t> first(vertices.size() + 1, 0);
-  for (const MeshTriangle& t : *input.triangles)
-    for (std::uint32_t v : t)
-      ++first[v + 1];
-  for (std::size_t v = 0; v < vertices.size(); ++v)
-    first[v + 1] += first[v];
-  std::vector<std::uint32_t> incident(first.back());
-  {
-    std::vector<std::size_t> next(first.begin(), first.end() - 1);
-    for (std::size_t t = 0; t < input.triangles->size(); ++t)
-      for (std::uint32_t v : (*input.triangles)[t])
-        incident[next[v]++] = static_cast<std::uint32_t>(t);
-  }
-  const auto faceDistance = [&](const Eigen::Vector3d& p, pcl::Indices& nn, std::vector<float>& d2) {
-    pcl::PointNormal q;
-    q.getVector3fMap() = p.cast<float>();
-    double best = std::numeric_limits<double>::infinity();
-    if (search->nearestKSearch(q, 8, nn, d2) <= 0)
-      return best;
-    for (pcl::index_t v : nn)
-      for (std::size_t k = first[std::size_t(v)]; k < first[std::size_t(v) + 1]; ++k) {
-        const MeshTriangle& t = (*input.triangles)[incident[k]];
-        best = std::min(best, pointTriangleDistance(p, positionOf(vertices[t[0]]), positionOf(vertices[t[1]]),
-                                                    positionOf(vertices[t[2]])));
-      }
-    return best;
-  };
-
   // Each new point: the first hole it lies in, else on a face (a gap of the vertex
   // sampling filled on the surface), else a false fill (maybe past the rim).
   const double margin = parameters.hole_margin * amd;
@@ -327,11 +298,9 @@ assessMeshFill(const MeshAssessmentInput& input, const MeshAssessmentParameters&
     }
     if (hole_of[std::size_t(s)] >= 0)
       continue;
-    thread_local pcl::Indices nn;
-    thread_local std::vector<float> d2;
-    face[std::size_t(s)] = faceDistance(p, nn, d2) <= on_face;
+    face[std::size_t(s)] = faceDistance(p).distance <= on_face;
     if (!face[std::size_t(s)])
-      past[std::size_t(s)] = detail::footprintTest(vertices, *search, p, 10, amd, parameters.rim_distance).past_rim;
+      past[std::size_t(s)] = detail::footprintTest(vertices, search, p, 10, amd, parameters.rim_distance).past_rim;
   }
   for (std::size_t s = 0; s < fresh.size(); ++s) {
     if (hole_of[s] >= 0) {

@@ -30,6 +30,31 @@ makeSphere(std::size_t points, double radius)
   return cloud;
 }
 
+pcl::PointCloud<pcl::PointNormal>
+makeCylinder(std::size_t points, double radius, double length)
+{
+  // A hexagonal lattice of step d covers sqrt(3)/2 d^2 per point.
+  const double area = 2.0 * EIGEN_PI * radius * length;
+  const double step = std::sqrt(area / (double(std::max<std::size_t>(points, 1)) * std::sqrt(3.0) / 2.0));
+  const int per_ring = std::max(3, static_cast<int>(std::lround(2.0 * EIGEN_PI * radius / step)));
+  const double row_step = std::sqrt(3.0) / 2.0 * (2.0 * EIGEN_PI * radius / per_ring);
+  const int rings = std::max(1, static_cast<int>(std::floor(length / row_step)) + 1);
+  pcl::PointCloud<pcl::PointNormal> cloud;
+  cloud.reserve(static_cast<std::size_t>(rings) * static_cast<std::size_t>(per_ring));
+  const double z0 = -0.5 * double(rings - 1) * row_step;
+  for (int r = 0; r < rings; ++r)
+    for (int k = 0; k < per_ring; ++k) {
+      const double phi = 2.0 * EIGEN_PI * (double(k) + (r % 2 ? 0.5 : 0.0)) / double(per_ring);
+      const Eigen::Vector3d n(std::cos(phi), std::sin(phi), 0.0);
+      pcl::PointNormal p;
+      p.getVector3fMap() = (radius * n + Eigen::Vector3d(0.0, 0.0, z0 + r * row_step)).cast<float>();
+      p.getNormalVector3fMap() = n.cast<float>();
+      p.curvature = 0.0f;
+      cloud.push_back(p);
+    }
+  return cloud;
+}
+
 double
 sphereRadiusForSpacing(std::size_t points, double spacing)
 {

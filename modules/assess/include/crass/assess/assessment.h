@@ -1,6 +1,7 @@
 #pragma once
 
 #include <crass/assess/artificial_cavities.h>
+#include <crass/assess/assessment_mesh.h>
 #include <crass/core/bezier_patch.h>
 
 #include <pcl/point_cloud.h>
@@ -14,52 +15,75 @@
 
 namespace crass {
 
-/// min, max, mean, median of a set of values (NaN when the set is empty).
+/// min, max, mean, median and 95th percentile of a set of values (NaN when the set is
+/// empty).
 struct Statistics {
   std::size_t count = 0;
   double min = std::numeric_limits<double>::quiet_NaN();
   double max = std::numeric_limits<double>::quiet_NaN();
   double mean = std::numeric_limits<double>::quiet_NaN();
   double median = std::numeric_limits<double>::quiet_NaN();
+  double p95 = std::numeric_limits<double>::quiet_NaN();
 };
 
-/// The statistics of `values` (infinite values count in min/max/median, and make the
-/// mean infinite). For an even count the median is the mean of the middle two.
+/// The statistics of `values` (infinite values count in min/max/median/p95, and make
+/// the mean infinite). For an even count the median is the mean of the middle two; the
+/// 95th percentile interpolates linearly between the sorted values at rank 0.95 (n - 1).
 Statistics
 summarize(std::vector<double> values);
 
 /// A known true surface, for the shape error of synthetic scans.
 struct AnalyticSurface {
-  enum class Kind { None, Sphere, Plane };
+  enum class Kind { None, Sphere, Plane, Cylinder };
   Kind kind = Kind::None;
-  /// Sphere: centre and radius.
+  /// Sphere: centre and radius. Cylinder: a point on the axis, the unit axis and the
+  /// radius.
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   double radius = 0.0;
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
   /// Plane: points x with normal . x = offset.
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
   double offset = 0.0;
 
-  /// Signed distance of `p` (positive outside the sphere, or on the normal's side).
+  /// Signed distance of `p` (positive outside the sphere or cylinder, or on the
+  /// plane's normal side): |‖p − c‖ − R| for the sphere, the same of the distance to
+  /// the axis for the cylinder, exact.
   double
   signedDistance(const Eigen::Vector3d& p) const;
+  /// The unit outward normal of the surface nearest `p` (the plane's normal; radial
+  /// for sphere and cylinder).
+  Eigen::Vector3d
+  normalAt(const Eigen::Vector3d& p) const;
   /// "sphere r=100 at (0, 0, 0)" and the like; "" for None.
   std::string
   describe() const;
 };
 
-/// Parses "sphere:R", "sphere:R@x,y,z", "plane:z=H" or "plane:nx,ny,nz,d" (cloud
-/// units). Throws std::invalid_argument naming the spec otherwise.
+/// Parses an analytic surface (cloud units):
+///   sphere:R, sphere:R@x,y,z or sphere:x,y,z,R            centre (default origin)
+///   cylinder:R, cylinder:R@x,y,z, cylinder:R@x,y,z,ax,ay,az or cylinder:x,y,z,ax,ay,az,R
+///                                                         a point on the axis (default
+///                                                         origin), the axis (default z)
+///   plane:z=H or plane:nx,ny,nz,d                         normal . x = d
+/// Throws std::invalid_argument naming the spec otherwise.
 AnalyticSurface
 parseAnalyticSurface(const std::string& spec);
+
+/// A triangle mesh of the true surface, for the shape error of scans with faces.
+/// Pointers are not owned.
+struct SurfaceMesh {
+  const pcl::PointCloud<pcl::PointNormal>* vertices = nullptr;
+  const std::vector<MeshTriangle>* triangles = nullptr;
+};
 
 /// What assessFill measures with; lengths in AMD of the cut cloud.
 struct AssessmentParameters {
   /// The AMD in cloud units; 0 estimates it from the cut cloud (crass::estimateAmd,
   /// 5000 points, seed 5489, like `crass fill`).
   double amd = 0.0;
-  /// The true surface, when known; else the shape error uses the PCA plane of the
-  /// `plane_neighbours` nearest removed originals (for spill, the nearest originals of
-  /// the complete scan, cut + truth).
+  /// The true surface, when known (else AssessmentInput::surface, a mesh, when given);
+  /// else the shape error uses the PCA plane of the `plane_neighbours` nearest removed
+  /// originals (for spill, the nearest originals of the complete scan, cut + truth).
   AnalyticSurface analytic;
   int plane_neighbours = 10;
   /// A removed original is covered when a new point lies within this distance.
@@ -77,6 +101,12 @@ struct AssessmentParameters {
   /// truth), displaced more along the local tangent plane than along its normal, lies
   /// past an open rim (see NewPointError::past_rim).
   double rim_distance = 2.0;
+  /// The kept rim of a cavity: the points of the cut cloud within this distance of one
+  /// of its removed originals. A new point within `normal_jump_band` of a rim point
+  /// meets the rim: its normal jump is the angle between its normal and that rim
+  /// point's (NewPointError::normal_jump).
+  double rim_band = 2.0;
+  double normal_jump_band = 2.0;
   /// Threads (0: every core); the result does not depend on it.
   unsigned threads = 0;
 };
@@ -98,6 +128,11 @@ struct NewPointError {
   double shape_signed = 0.0;
   /// shape_error > off_surface_distance.
   bool off_surface = false;
+  /// Within normal_jump_band of a kept rim point: the unoriented angle (degrees, 0 to
+  /// 90) between this point's normal and the nearest rim point's (its file normal, or
+  /// the fill's estimate, else the PCA normal of its 10 nearest originals). NaN when
+  /// the point is not near the rim or has no normal.
+  double normal_jump = std::numeric_limits<double>::quiet_NaN();
   /// Distance to the nearest original of the complete scan, cut + truth (AMD).
   double nearest_original = 0.0;
   /// Outside the scan's footprint: nearest_original > rim_distance, and the offset to
@@ -135,6 +170,17 @@ struct CavityAssessment {
   /// each removed original, new points over removed originals within density_radius.
   double density_ratio = 0.0;
   Statistics local_density;
+  /// The fill's sampling density against the scan's: new points within spill_radius
+  /// per *covered* removed original (the removed originals are the scan's own sampling
+  /// of the hole, and the covered ones the part of it the fill reached). 1.0 for a fill
+  /// at the scan's own sampling whatever its coverage; above 1 for a denser fill or
+  /// points piled up at the seam. 0 when nothing is covered.
+  double sampling_density = 0.0;
+
+  /// Kept rim points (within rim_band of a removed original), and the normal jump of
+  /// the new points that meet them (degrees; see NewPointError::normal_jump).
+  std::size_t rim_points = 0;
+  Statistics normal_jump;
 
   /// New points farther than spill_radius from every removed original (assigned to the
   /// cavity of the nearest one) and their share of the new points; `spill_distance`
@@ -157,7 +203,7 @@ struct CavityAssessment {
   double off_surface_share = 0.0;
   std::size_t past_rim = 0;
 
-  /// Over the new points (AMD).
+  /// Over the new points (AMD), spill included.
   Statistics paper_error;
   Statistics shape_error;
   /// Mean signed shape error (AMD): negative when the fill lies inside the surface.
@@ -177,6 +223,12 @@ struct Assessment {
   CavityAssessment overall;
   std::vector<CavityAssessment> cavities;
   std::vector<NewPointError> points;
+  /// The median over the cavities with new points of each one's mean shape error
+  /// (AMD), and how many such cavities there are; the median over the cavities with a
+  /// normal jump of each one's median jump (degrees). NaN when there is none.
+  double shape_error_cavity_median = std::numeric_limits<double>::quiet_NaN();
+  std::size_t shape_cavities = 0;
+  double normal_jump_cavity_median = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// The clouds assessFill compares. Pointers are not owned.
@@ -194,6 +246,10 @@ struct AssessmentInput {
   /// The cavity list, when known (frames, shapes, and cavities that lost no point);
   /// else the cavities are the groups of `truth_cavity`.
   const std::vector<ArtificialCavity>* cavities = nullptr;
+  /// The complete scan's mesh, when it has one: the true surface of the shape error
+  /// (point-to-triangle distance, crass::pointTriangleDistance) unless
+  /// AssessmentParameters::analytic is set.
+  SurfaceMesh surface;
 };
 
 /// Measures a fill against the truth of its artificial cavities (paper Sec. 4.1, and

@@ -13,6 +13,13 @@ namespace crass {
 pcl::PointCloud<pcl::PointNormal>
 makeSphere(std::size_t points, double radius);
 
+/// Near-hexagonal points on the side of a cylinder (no caps: two open rims) around the
+/// z axis, z in [-length / 2, length / 2]: rings of equally spaced points, every other
+/// ring turned by half a step, rings sqrt(3)/2 of the in-ring step apart, about
+/// `points` in all; exact outward (radial) normals.
+pcl::PointCloud<pcl::PointNormal>
+makeCylinder(std::size_t points, double radius, double length);
+
 /// The sphere radius at which `points` lattice points lie about `spacing` apart.
 double
 sphereRadiusForSpacing(std::size_t points, double spacing);
