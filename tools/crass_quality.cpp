@@ -435,7 +435,6 @@ runCut(const std::string& name,
   for (int depth : options.poisson_depths) {
     crass::quality::PoissonParameters pp;
     pp.depth = depth;
-    pp.threads = int(options.threads);
     pp.vertices = options.poisson_vertices;
     pp.scan_extent = boundsOf(complete).sizes().maxCoeff();
     const crass::quality::PoissonFill fill = crass::quality::poissonFill(seen, cut.cavities, state.amd, pp);
@@ -783,7 +782,8 @@ const char* kDefinitions = R"(## Definitions
   median over all such points.
 - **Screened Poisson baseline** (`Poisson dN`): PCL's `pcl::Poisson` (Kazhdan's
   reconstruction with screening; point weight 4, 1 sample per node, PCL's defaults;
-  `setThreads` with the run's threads) on each cut cavity separately, from the kept
+  one thread: with two, its output depends on the thread count and it spends most of
+  its time waiting at OpenMP barriers) on each cut cavity separately, from the kept
   points within the cavity's reach (its outline's largest distance from the centre) +
   10 AMD of its centre, with the normals the fill saw. Depth N (`--poisson-depths`) is
   meant as for a reconstruction of the whole scan: finest cells of 1.1 x the scan's

@@ -50,7 +50,9 @@ struct PoissonParameters {
   bool vertices = false;
   /// Crops with fewer points are skipped.
   std::size_t min_crop_points = 50;
-  /// pcl::Poisson::setThreads.
+  /// pcl::Poisson::setThreads. One by default: with more, PCL 1.13's Poisson gives
+  /// results that depend on the thread count, and on small crops it spends most of its
+  /// time spinning at OpenMP barriers.
   int threads = 1;
 };
 

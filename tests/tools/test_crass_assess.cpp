@@ -11,12 +11,16 @@ namespace {
 void
 checkMeasures(const YAML::Node& node)
 {
-  for (const char* key : {"coverage", "density_ratio", "spill", "originals_changed", "paper_error", "shape_error"}) {
+  for (const char* key : {"coverage", "density_ratio", "spill", "originals_changed", "paper_error", "shape_error",
+                          "normal_jump"}) {
     INFO(key);
     REQUIRE(node[key]);
-    for (const char* stat : {"min", "max", "mean", "median"})
+    for (const char* stat : {"min", "max", "mean", "median", "p95"})
       CHECK(node[key][stat]);
   }
+  REQUIRE(node["sampling_density"]);
+  CHECK(node["sampling_density"]["value"].as<double>() >= 0.0);
+  CHECK(node["normal_jump"]["rim_points"].as<double>() >= 0.0);
   for (const char* key : {"off_surface", "past_rim"}) {
     INFO(key);
     REQUIRE(node[key]);
@@ -27,9 +31,10 @@ checkMeasures(const YAML::Node& node)
 }
 
 /// An ascii PLY mesh: an n x n vertex grid at spacing 1 in z = 0 with the vertices of
-/// [lo, hi]^2 (and their triangles) left out, and the cloud of those vertices.
+/// [lo, hi]^2 (and their triangles) left out, and the cloud of those vertices; with
+/// `normals`, each vertex has the normal +z.
 std::string
-gridMeshWithHole(int n, int lo, int hi, std::size_t& vertices)
+gridMeshWithHole(int n, int lo, int hi, std::size_t& vertices, bool normals = false)
 {
   std::vector<int> index(std::size_t(n * n), -1);
   std::string v, f;
@@ -38,7 +43,7 @@ gridMeshWithHole(int n, int lo, int hi, std::size_t& vertices)
     for (int i = 0; i < n; ++i)
       if (!(i >= lo && i <= hi && j >= lo && j <= hi)) {
         index[std::size_t(j * n + i)] = count++;
-        v += std::to_string(i) + " " + std::to_string(j) + " 0\n";
+        v += std::to_string(i) + " " + std::to_string(j) + (normals ? " 0 0 0 1\n" : " 0\n");
       }
   for (int j = 0; j + 1 < n; ++j)
     for (int i = 0; i + 1 < n; ++i) {
@@ -52,7 +57,9 @@ gridMeshWithHole(int n, int lo, int hi, std::size_t& vertices)
     }
   vertices = std::size_t(count);
   return "ply\nformat ascii 1.0\nelement vertex " + std::to_string(count) +
-         "\nproperty float x\nproperty float y\nproperty float z\nelement face " + std::to_string(faces) +
+         "\nproperty float x\nproperty float y\nproperty float z\n" +
+         (normals ? "property float nx\nproperty float ny\nproperty float nz\n" : "") + "element face " +
+         std::to_string(faces) +
          "\nproperty list uchar int vertex_indices\nend_header\n" + v + f;
 }
 
@@ -105,6 +112,23 @@ TEST_CASE("crass synth, cut, fill and assess chained on a small sphere", "[cli][
   CHECK(report["shape_error"]["mean"].as<double>() < 0.5);
   CHECK(report["originals_changed"]["count"].as<int>() == 0);
   CHECK(report["density_ratio"]["value"].as<double>() > 0.5);
+  CHECK(report["shape_error"]["cavities"].as<int>() == 3);
+  CHECK(report["shape_error"]["cavity_median"].as<double>() < 0.5);
+  CHECK(report["shape_error"]["p95"].as<double>() >= report["shape_error"]["median"].as<double>());
+  CHECK(report["sampling_density"]["value"].as<double>() > 0.5);
+  CHECK(report["sampling_density"]["value"].as<double>() < 2.0);
+  CHECK(report["normal_jump"]["count"].as<double>() > 0.0);
+  CHECK(report["normal_jump"]["median"].as<double>() < 10.0);
+  CHECK(report["normal_jump"]["cavity_median"].as<double>() < 10.0);
+  CHECK(r.output.find("per-cavity median") != std::string::npos);
+  CHECK(r.output.find("normal jump at the rim") != std::string::npos);
+
+  // The same centre and radius spelt with the radius last measure the same.
+  r = box.crass("assess --cut cut.ply --truth truth.ply --cavities cavities.json --filled filled.ply "
+                "--json last.json --analytic sphere:0,0,0,100 --quiet");
+  REQUIRE(r.status == 0);
+  CHECK(YAML::LoadFile(box.path("last.json"))["shape_error"]["mean"].as<double>() ==
+        report["shape_error"]["mean"].as<double>());
 
   // Without the cavity list the truth's groups are the cavities.
   r = box.crass("assess --cut cut.ply --truth truth.ply --filled filled.ply --json plain.json --quiet");
@@ -190,6 +214,66 @@ TEST_CASE("crass synth, cut and assess reject bad usage", "[cli][assess]")
   CHECK(r.status == 2);
   CHECK(r.output.find("cavity") != std::string::npos);
   CHECK(box.crass("assess --cut s.ply --truth s.ply --filled s.ply --analytic cone:3").status == 2);
+  CHECK(box.crass("assess --cut s.ply --truth s.ply --filled s.ply --analytic cylinder:1,2").status == 2);
+  const auto both = box.crass("assess --cut s.ply --truth s.ply --filled s.ply --analytic sphere:1 --surface s.ply");
+  CHECK(both.status == 2);
+  CHECK(both.output.find("choose one") != std::string::npos);
+  const auto faceless = box.crass("assess --cut s.ply --truth s.ply --filled s.ply --surface s.ply");
+  CHECK(faceless.status == 2);
+  CHECK(faceless.output.find("no faces") != std::string::npos);
+}
+
+TEST_CASE("crass synth cylinder, cut, fill and assess against the analytic cylinder", "[cli][assess]")
+{
+  Sandbox box;
+  auto r = box.crass("synth cylinder -o cyl.ply --points 40000 --radius 20 --length 80");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const crass::LoadedCloud cylinder = crass::loadCloud(box.path("cyl.ply"));
+  CHECK(cylinder.has_normals);
+  CHECK(std::abs(double(cylinder.cloud->size()) - 40000.0) < 1000.0);
+  for (const auto& p : *cylinder.cloud) {
+    CHECK(std::abs(std::hypot(p.x, p.y) - 20.0) < 1e-3);
+    CHECK(std::abs(p.z) <= 40.0 + 1e-3);
+  }
+  REQUIRE(box.crass("cut cyl.ply -o cut.ply --truth t.ply --cavities c.json --at 20,0,0:4 --quiet").status == 0);
+  REQUIRE(box.crass("fill cut.ply -o f.ply --quiet").status == 0);
+  r = box.crass("assess --cut cut.ply --truth t.ply --cavities c.json --filled f.ply --json r.json "
+                "--analytic cylinder:0,0,0,0,0,1,20 --quiet");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const YAML::Node report = YAML::LoadFile(box.path("r.json"));
+  CHECK(report["shape_reference"].as<std::string>().find("analytic cylinder r=20") == 0);
+  CHECK(report["shape_error"]["mean"].as<double>() < 0.5);
+  CHECK(box.crass("synth cylinder -o x.ply --length 0").status == 2);
+  CHECK(box.crass("synth plane -o x.ply --length 3").status == 2);
+}
+
+TEST_CASE("crass assess --surface measures the shape error against the scan's faces", "[cli][assess]")
+{
+  Sandbox box;
+  // A flat grid mesh (no hole), a disc cut out of its vertices, refilled 0.5 above.
+  std::size_t vertices = 0;
+  box.write("grid.ply", gridMeshWithHole(30, 100, 100, vertices, true));
+  REQUIRE(vertices == 900);
+  REQUIRE(box.crass("cut grid.ply -o cut.ply --truth t.ply --cavities c.json --at 15,15,0:5 --quiet").status == 0);
+  const crass::LoadedCloud truth = crass::loadCloud(box.path("t.ply"));
+  const crass::LoadedCloud cut = crass::loadCloud(box.path("cut.ply"));
+  std::string xyz;
+  for (const auto& p : *cut.cloud)
+    xyz += std::to_string(p.x) + " " + std::to_string(p.y) + " " + std::to_string(p.z) + "\n";
+  for (const auto& p : *truth.cloud)
+    xyz += std::to_string(p.x) + " " + std::to_string(p.y) + " " + std::to_string(p.z + 0.5f) + "\n";
+  box.write("filled.xyz", xyz);
+  const auto r = box.crass("assess --cut cut.ply --truth t.ply --filled filled.xyz --surface grid.ply --amd 1 "
+                           "--json r.json");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const YAML::Node report = YAML::LoadFile(box.path("r.json"));
+  CHECK(report["shape_reference"].as<std::string>() == "mesh of 1682 triangles");
+  CHECK(report["surface"].as<std::string>() == "grid.ply (faces)");
+  CHECK(report["shape_error"]["mean"].as<double>() == Approx(0.5).margin(1e-4));
+  CHECK(report["shape_error"]["cavity_median"].as<double>() == Approx(0.5).margin(1e-4));
 }
 
 TEST_CASE("crass assess --mesh measures a fill of a mesh's real hole", "[cli][assess]")

@@ -45,12 +45,18 @@ TEST_CASE("crass-quality --smoke writes the quality table", "[cli][quality]")
   REQUIRE(r.status == 0);
   std::ifstream in(box.path("q.md"));
   REQUIRE(in);
-  std::string line, header, row;
+  // The cut table's row first, then the method table's (crass, Poisson).
+  std::string line, header, row, method_header;
+  std::vector<std::string> method_rows;
   while (std::getline(in, line)) {
     if (line.rfind("| scan | cavities", 0) == 0)
       header = line;
-    else if (line.rfind("| body-smoke", 0) == 0)
+    else if (line.rfind("| scan | shape error against", 0) == 0)
+      method_header = line;
+    else if (line.rfind("| body-smoke", 0) == 0 && row.empty())
       row = line;
+    else if (line.rfind("| body-smoke", 0) == 0)
+      method_rows.push_back(line);
   }
   REQUIRE(!header.empty());
   REQUIRE(!row.empty());
@@ -79,4 +85,25 @@ TEST_CASE("crass-quality --smoke writes the quality table", "[cli][quality]")
   CHECK(std::stoi(at["past open rims"]) >= 0);
   CHECK(at["fill time"].find(" s") != std::string::npos);
   CHECK(std::stoul(at["points"]) == 20000);
+
+  // crass and the Poisson baseline side by side, on the same cuts.
+  REQUIRE(!method_header.empty());
+  REQUIRE(method_rows.size() == 2);
+  const std::vector<std::string> mh = cells(method_header);
+  for (std::size_t k = 0; k < method_rows.size(); ++k) {
+    const std::vector<std::string> mv = cells(method_rows[k]);
+    REQUIRE(mv.size() == mh.size());
+    std::map<std::string, std::string> m;
+    for (std::size_t j = 0; j < mh.size(); ++j)
+      m[mh[j]] = mv[j];
+    INFO(method_rows[k]);
+    CHECK(m["method"].rfind(k == 0 ? "crass" : "Poisson d10", 0) == 0);
+    CHECK(percentOf(m["coverage"]) >= 0.0);
+    CHECK(m["time"].find(" s") != std::string::npos);
+    for (const char* key : {"shape error: per-cavity median", "mean", "median", "p95", "density"})
+      CHECK(!m[key].empty());
+  }
+  // The baseline fills every cut cavity of this smooth body.
+  const std::vector<std::string> poisson = cells(method_rows[1]);
+  CHECK(poisson[3] == std::to_string(cut) + " / " + std::to_string(cut));
 }

@@ -30,7 +30,7 @@ TEST_CASE("the Poisson baseline fills cut sphere cavities near the sphere", "[qu
   crass::quality::PoissonParameters p;
   p.depth = 10;
   p.scan_extent = 2.0 * radius;
-  p.threads = 2;
+  p.threads = 1;
   const auto t0 = std::chrono::steady_clock::now();
   const crass::quality::PoissonFill fill = crass::quality::poissonFill(cut.kept, cut.cavities, amd, p);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
