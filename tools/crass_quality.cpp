@@ -420,6 +420,14 @@ runCut(const std::string& name,
   row.coverage = a.overall.coverage;
   row.spill = a.overall.spill_share;
   row.off_surface = a.overall.off_surface_share;
+  if (surface.mesh.triangles) {
+    // The cut table's off-surface share stays against the PCA plane, as before the
+    // mesh was the true surface (so that it compares across runs); the method table
+    // measures against the mesh.
+    crass::AssessmentInput plain = in;
+    plain.surface = crass::SurfaceMesh();
+    row.off_surface = crass::assessFill(plain, p).overall.off_surface_share;
+  }
   row.past_rim = a.overall.past_rim;
   row.new_points = a.points.size();
   row.shape_reference = a.shape_reference;
@@ -757,7 +765,9 @@ const char* kDefinitions = R"(## Definitions
 - **Coverage**: removed originals with a new point within 1 AMD (`crass assess`).
 - **Spill**: share of new points farther than 2 AMD from every removed original.
 - **Off-surface**: share of new points farther than 1 AMD from the true surface, here
-  the PCA plane of the 10 nearest removed originals (of the complete scan for spill).
+  the PCA plane of the 10 nearest removed originals (of the complete scan for spill),
+  on the scans with a mesh too (the shape error below uses the mesh), the analytic
+  surface on the sphere and the cylinder.
 - **Shape error** (issue 10; `crass assess`, key `shape_error`): each new point's distance to
   the true surface, in AMD: on the sphere and the cylinder the analytic surface, exact
   (|‖p − c‖ − R|, and the same of the distance to the axis); on the scans with faces the
