@@ -615,12 +615,21 @@ estimateAmdOf(const Cloud& cloud)
   return crass::estimateAmd(cloud, all, *crass::makeSearch<pcl::PointNormal>(shared, all));
 }
 
+/// `v` printed with `format`, "-" when it is not finite.
+std::string
+fixed(double v, const char* format)
+{
+  if (!std::isfinite(v))
+    return "-";
+  char t[32];
+  std::snprintf(t, sizeof t, format, v);
+  return t;
+}
+
 std::string
 percent(double v)
 {
-  char t[32];
-  std::snprintf(t, sizeof t, "%.1f %%", 100.0 * v);
-  return t;
+  return fixed(100.0 * v, "%.1f %%");
 }
 
 std::string
@@ -644,16 +653,6 @@ cutTable(const std::vector<CutRow>& rows)
       << percent(r.off_surface) << " | " << r.past_rim << " | " << t << " |\n";
   }
   return s.str();
-}
-
-std::string
-fixed(double v, const char* format)
-{
-  if (!std::isfinite(v))
-    return "-";
-  char t[32];
-  std::snprintf(t, sizeof t, format, v);
-  return t;
 }
 
 std::string

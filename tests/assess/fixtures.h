@@ -75,16 +75,28 @@ filledWith(const CutSphere& s, const Cloud& extra)
   return out;
 }
 
+/// `filled` (the cut's points, then the new ones) assessed against `cut`'s truth, and
+/// against `mesh` as the true surface when it has triangles.
+inline Assessment
+assessCut(const ArtificialCut& cut,
+          const Cloud& filled,
+          const AssessmentParameters& p = AssessmentParameters(),
+          const SurfaceMesh& mesh = SurfaceMesh())
+{
+  AssessmentInput in;
+  in.cut = &cut.kept;
+  in.filled = &filled;
+  in.truth = &cut.removed;
+  in.truth_cavity = &cut.removed_cavity;
+  in.cavities = &cut.cavities;
+  in.surface = mesh;
+  return assessFill(in, p);
+}
+
 inline Assessment
 assess(const CutSphere& s, const Cloud& filled, const AssessmentParameters& p = AssessmentParameters())
 {
-  AssessmentInput in;
-  in.cut = &s.cut.kept;
-  in.filled = &filled;
-  in.truth = &s.cut.removed;
-  in.truth_cavity = &s.cut.removed_cavity;
-  in.cavities = &s.cut.cavities;
-  return assessFill(in, p);
+  return assessCut(s.cut, filled, p);
 }
 
 } // namespace crass::test

@@ -338,15 +338,8 @@ assessPlane(const CutPlane& s, const Cloud& extra, AssessmentParameters p = Asse
 {
   Cloud filled = s.cut.kept;
   filled += extra;
-  AssessmentInput in;
-  in.cut = &s.cut.kept;
-  in.filled = &filled;
-  in.truth = &s.cut.removed;
-  in.truth_cavity = &s.cut.removed_cavity;
-  in.cavities = &s.cut.cavities;
-  in.surface = mesh;
   p.amd = 1.0;
-  return assessFill(in, p);
+  return test::assessCut(s.cut, filled, p, mesh);
 }
 
 /// The removed originals moved along z by `dz` and their normals tilted by `tilt`
