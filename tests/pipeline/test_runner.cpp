@@ -3,9 +3,24 @@
 #include <crass/io/cloud_io.h>
 #include <crass/pipeline/runner.h>
 
+#include "../support/temp_dir.h"
+
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+
+namespace {
+/// A 20k-point sphere scan with two disc cavities cut out, with normals.
+pcl::PointCloud<pcl::PointXYZRGBNormal>
+cutSphere(std::uint64_t seed)
+{
+  const auto sphere = crass::makeSphere(20000, crass::sphereRadiusForSpacing(20000, 1.0));
+  const auto cut = crass::cutCavities(sphere, crass::randomDiscCavities(sphere, 2, 4.0, 6.0, 14.0, seed));
+  pcl::PointCloud<pcl::PointXYZRGBNormal> scan;
+  pcl::copyPointCloud(cut.kept, scan);
+  return scan;
+}
+} // namespace
 
 TEST_CASE("output patterns expand the input's parts", "[runner]")
 {
@@ -19,10 +34,7 @@ TEST_CASE("runScan fills a scan, writes its outputs and reports failures", "[run
   namespace fs = std::filesystem;
   char pattern[] = "/tmp/crass_runner_XXXXXX";
   const fs::path dir = ::mkdtemp(pattern);
-  const auto sphere = crass::makeSphere(20000, crass::sphereRadiusForSpacing(20000, 1.0));
-  const auto cut = crass::cutCavities(sphere, crass::randomDiscCavities(sphere, 2, 4.0, 6.0, 14.0, 3));
-  pcl::PointCloud<pcl::PointXYZRGBNormal> scan;
-  pcl::copyPointCloud(cut.kept, scan);
+  const auto scan = cutSphere(3);
   crass::saveCloud((dir / "scan.pcd").string(), scan);
 
   crass::PipelineConfig config = crass::parseConfig(crass::defaultConfigText(), "default");
@@ -97,4 +109,48 @@ TEST_CASE("runScan refuses, before any stage, values the scan's AMD puts out of 
   CHECK(leaf.config_error);
   CHECK_THAT(leaf.error, Catch::Contains("v.yaml:3: stage 'voxel_grid': key 'leaf_size'"));
   fs::remove_all(dir);
+}
+
+TEST_CASE("runCloud on a cloud in memory gives what runScan writes for its file", "[runner]")
+{
+  const crass::test::TempDir dir("crass_runcloud");
+  const std::string input = dir.file("scan.ply");
+  crass::saveCloud(input, cutSphere(5));
+
+  const crass::PipelineConfig config = crass::parseConfig(crass::defaultConfigText(), "default");
+  crass::RunOptions options;
+  options.threads = 1;
+  options.cloud_path = dir.file("out.ply");
+  options.report_path = dir.file("out.json");
+  const crass::ScanSummary file_run = crass::runScan(config, input, options);
+  INFO(file_run.error);
+  REQUIRE(file_run.ok);
+  CHECK(!file_run.exception);
+
+  crass::LoadedCloud memory = crass::loadCloud(input);
+  memory.format = "memory";
+  const crass::CloudRun run = crass::runCloud(config, memory, "<memory>", options);
+  const crass::LoadedCloud written = crass::loadCloud(options.cloud_path);
+  REQUIRE(run.state.cloud->size() == written.cloud->size());
+  CHECK(run.state.labels == written.cavity);
+  for (std::size_t i = 0; i < written.cloud->size(); ++i) {
+    REQUIRE(run.state.cloud->at(i).getVector3fMap() == written.cloud->at(i).getVector3fMap());
+    REQUIRE(run.state.cloud->at(i).getNormalVector3fMap() == written.cloud->at(i).getNormalVector3fMap());
+  }
+  CHECK(run.summary.ok);
+  CHECK(run.summary.filled == file_run.filled);
+  CHECK(run.summary.added == file_run.added);
+  CHECK(run.report.at("input").at("path").asString() == "<memory>");
+  CHECK(run.report.at("input").at("format").asString() == "memory");
+  CHECK(run.report.at("cavities").dump() ==
+        crass::runCloud(config, crass::loadCloud(input), "x", options).report.at("cavities").dump());
+
+  // Too few points: RunError naming the input; a failed runScan keeps the exception.
+  crass::LoadedCloud tiny;
+  tiny.cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZRGBNormal>>();
+  tiny.cloud->resize(3);
+  CHECK_THROWS_WITH(crass::runCloud(config, tiny, "tiny"), Catch::Contains("tiny: 3 finite points"));
+  const crass::ScanSummary missing = crass::runScan(config, dir.file("nothere.ply"), options);
+  REQUIRE(missing.exception);
+  CHECK_THROWS_AS(std::rethrow_exception(missing.exception), crass::IoError);
 }

@@ -73,11 +73,10 @@ samePath(const std::string& a, const std::string& b)
   return !ea && !eb && pa == pb;
 }
 
-/// Loads the scan into a fresh run state (non-finite points dropped).
+/// Turns a loaded scan into a fresh run state (non-finite points dropped).
 RunState
-loadState(const std::string& input, LoadInfo& info)
+prepareState(LoadedCloud loaded, LoadInfo& info)
 {
-  LoadedCloud loaded = loadCloud(input); // throws IoError naming the file
   info.format = loaded.format;
   info.input_points = loaded.cloud->size();
   RunState state;
@@ -111,17 +110,14 @@ recordStage(RunState& state, const RunOptions& options, const std::string& stage
     options.stage_finished(stage, state.timings.back().second);
 }
 
-} // namespace
-
-RunState
-runStages(const PipelineConfig& config, const std::string& input, const RunOptions& options, LoadInfo& info)
+/// Everything after loading: the AMD, the normals when missing, the configured stages.
+void
+runConfiguredStages(const PipelineConfig& config, RunState& state, const std::string& input,
+                    const RunOptions& options, LoadInfo& info)
 {
-  auto t0 = Clock::now();
-  RunState state = loadState(input, info);
   const auto record = [&](const std::string& stage, Clock::time_point start) {
     recordStage(state, options, stage, start);
   };
-  record("load", t0);
   state.threads = options.threads;
   state.progress = options.progress;
   state.overrides = config.cavities;
@@ -129,7 +125,7 @@ runStages(const PipelineConfig& config, const std::string& input, const RunOptio
     throw RunError(input + ": " + std::to_string(state.cloud->size()) +
                    " finite points; at least 10 are needed");
 
-  t0 = Clock::now();
+  auto t0 = Clock::now();
   if (config.amd.value)
     state.amd = *config.amd.value;
   else {
@@ -159,7 +155,69 @@ runStages(const PipelineConfig& config, const std::string& input, const RunOptio
     findStage(sc.stage())->make(sc)->run(state);
     record(std::to_string(k + 1) + " " + sc.stage(), t0);
   }
+}
+
+/// The summary's counts from the final state of a run.
+void
+summarise(const RunState& state, const LoadInfo& info, ScanSummary& summary)
+{
+  summary.input_points = info.input_points;
+  summary.non_finite = info.non_finite;
+  summary.amd = state.amd;
+  summary.normals_estimated = !info.file_normals && state.has_normals;
+  summary.output_points = state.cloud->size();
+  for (int label : state.labels)
+    summary.added += label >= 0;
+  summary.cavities = state.cavities.size();
+  for (const CavityReport& c : state.cavities) {
+    if (c.status == CavityStatus::Filled)
+      ++summary.filled;
+    else
+      ++summary.skipped[toString(c.status)];
+  }
+}
+
+Json
+reportOf(const PipelineConfig& config, const RunState& state, const ScanSummary& summary, const LoadInfo& info)
+{
+  detail::ReportInput report;
+  report.config = &config;
+  report.state = &state;
+  report.summary = &summary;
+  report.format = info.format;
+  report.normals_source = info.file_normals ? "file" : "estimated";
+  return detail::buildReport(report);
+}
+
+} // namespace
+
+RunState
+runStages(const PipelineConfig& config, const std::string& input, const RunOptions& options, LoadInfo& info)
+{
+  const auto t0 = Clock::now();
+  RunState state = prepareState(loadCloud(input), info); // loadCloud throws IoError naming the file
+  recordStage(state, options, "load", t0);
+  runConfiguredStages(config, state, input, options, info);
   return state;
+}
+
+CloudRun
+runCloud(const PipelineConfig& config, LoadedCloud scan, const std::string& name, const RunOptions& options)
+{
+  const auto t0 = Clock::now();
+  if (!scan.cloud)
+    throw RunError(name + ": no cloud given");
+  CloudRun run;
+  run.summary.input = name;
+  LoadInfo info;
+  run.state = prepareState(std::move(scan), info);
+  recordStage(run.state, options, "load", t0);
+  runConfiguredStages(config, run.state, name, options, info);
+  summarise(run.state, info, run.summary);
+  run.summary.ok = true;
+  run.summary.seconds = since(t0);
+  run.report = reportOf(config, run.state, run.summary, info);
+  return run;
 }
 
 ScanSummary
@@ -185,30 +243,10 @@ runScan(const PipelineConfig& config, const std::string& input, const RunOptions
 
     LoadInfo info;
     RunState state = runStages(config, input, options, info);
-    const std::string& format = info.format;
-    const bool file_normals = info.file_normals;
-    summary.input_points = info.input_points;
-    summary.non_finite = info.non_finite;
-    summary.amd = state.amd;
-    const auto record = [&](const std::string& stage, Clock::time_point start) {
-      recordStage(state, options, stage, start);
-    };
-    auto t0 = Clock::now();
-    summary.normals_estimated = !file_normals && state.has_normals;
-
-    summary.output_points = state.cloud->size();
-    for (int label : state.labels)
-      summary.added += label >= 0;
-    summary.cavities = state.cavities.size();
-    for (const CavityReport& c : state.cavities) {
-      if (c.status == CavityStatus::Filled)
-        ++summary.filled;
-      else
-        ++summary.skipped[toString(c.status)];
-    }
+    summarise(state, info, summary);
 
     // Outputs, each atomic; the report last, so a report means the run succeeded.
-    t0 = Clock::now();
+    const auto t0 = Clock::now();
     SaveOptions save;
     save.normals = state.has_normals;
     save.colour = state.has_colour;
@@ -219,16 +257,10 @@ runScan(const PipelineConfig& config, const std::string& input, const RunOptions
       detail::writeMaps(summary.maps_path, state);
       maps_written = true;
     }
-    record("save", t0);
+    recordStage(state, options, "save", t0);
     summary.seconds = since(t_start);
 
-    detail::ReportInput report;
-    report.config = &config;
-    report.state = &state;
-    report.summary = &summary;
-    report.format = format;
-    report.normals_source = file_normals ? "file" : "estimated";
-    const std::string text = detail::buildReport(report).dump();
+    const std::string text = reportOf(config, state, summary, info).dump();
     writeFileAtomically(summary.report_path, [&](std::ostream& out) { out << text; });
     summary.ok = true;
   }
@@ -236,6 +268,7 @@ runScan(const PipelineConfig& config, const std::string& input, const RunOptions
     summary.ok = false;
     summary.error = printable(e.what());
     summary.config_error = dynamic_cast<const ConfigError*>(&e) != nullptr;
+    summary.exception = std::current_exception();
     // A failed run leaves no partial result: remove what this run already wrote.
     std::error_code ignored;
     if (cloud_written)

@@ -1,8 +1,10 @@
 #pragma once
 
+#include <crass/io/loaded_cloud.h>
 #include <crass/pipeline/config.h>
 #include <crass/pipeline/run_state.h>
 
+#include <exception>
 #include <map>
 #include <string>
 
@@ -37,6 +39,9 @@ struct ScanSummary {
   double amd = 0.0;
   double seconds = 0.0;
   bool normals_estimated = false;
+  /// The exception behind `error` (null when ok), for callers that rethrow it by
+  /// type (the Python module raises IoError, RunError or ConfigError from it).
+  std::exception_ptr exception;
 };
 
 /// What loading a scan found.
@@ -54,6 +59,33 @@ struct LoadInfo {
 /// IoError.
 RunState
 runStages(const PipelineConfig& config, const std::string& input, const RunOptions& options, LoadInfo& info);
+
+/// What runCloud gives: the final state, and the summary and report that runScan
+/// would write for a file (with no output paths).
+struct CloudRun {
+  RunState state;
+  ScanSummary summary;
+  Json report;
+};
+
+/// Runs the pipeline on a scan that is already in memory, as runScan runs it on a
+/// file once loaded, and writes nothing: `scan` stands for what loadCloud returns
+/// (its cloud is taken over; its `format` goes into the report), `name` for the
+/// input path in messages and the report. The same input gives the same points,
+/// labels and report (timings aside) as runScan on a file holding it. Throws
+/// RunError.
+///
+/// \code
+/// crass::LoadedCloud scan;
+/// scan.cloud = cloud;        // pcl::PointCloud<pcl::PointXYZRGBNormal>::Ptr
+/// scan.has_normals = true;
+/// scan.format = "memory";
+/// crass::CloudRun run = crass::runCloud(config, scan, "<memory>");
+/// std::string json = run.report.dump();
+/// \endcode
+CloudRun
+runCloud(const PipelineConfig& config, LoadedCloud scan, const std::string& name,
+         const RunOptions& options = RunOptions());
 
 /// Loads `input`, runs the configured stages and writes the filled cloud, the run
 /// report and (when configured) the maps. Never throws: failures are in the
