@@ -50,6 +50,14 @@ if(CRASS_BUILD_VIEWER)
 endif()
 if(CRASS_BUILD_TESTS)
   enable_testing()
+endif()
+# The Python package (python/, docs/python.md): off by default, on in CI and in
+# `pip install .` (pyproject.toml), which builds only it and the libraries it links.
+option(CRASS_BUILD_PYTHON "Build the Python module crass (needs Python and nanobind)" OFF)
+if(CRASS_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+if(CRASS_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
