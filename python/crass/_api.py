@@ -187,9 +187,9 @@ def boundary(points, normals=None, config=None, overrides=None, threads=0) -> Di
         method               "robust" or "paper"
         amd                  the AMD, cloud units
 
-    Arguments as for crass.fill (e.g. overrides={"boundary_selection.method":
-    "paper"}). Raises as crass.fill, and ConfigError when the pipeline has no
-    boundary_selection stage.
+    The arguments points, normals, config, overrides and threads are those of
+    crass.fill (e.g. overrides={"boundary_selection.method": "paper"}). Raises as
+    crass.fill, and ConfigError when the pipeline has no boundary_selection stage.
     """
     p, n = _clouds(points, normals)
     return _core.boundary(p, n, load(config, overrides), _threads(threads), "<numpy>")

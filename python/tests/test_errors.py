@@ -1,0 +1,187 @@
+"""Every error path: the right exception, the right one-line message, the CLI's
+message for the same mistake."""
+
+import pickle
+
+import numpy as np
+import pytest
+from conftest import run_cli
+
+import crass
+
+POINTS = np.random.default_rng(3).normal(size=(200, 3))
+
+
+@pytest.mark.parametrize("points, error, message", [
+    ("abc", TypeError, "points must be an (N, 3) float32 or float64 array: could not convert"),
+    ([[1, 2], [3, 4]], ValueError, "points must have shape (N, 3), got (2, 2)"),
+    (np.zeros((10, 3), dtype=np.int64), TypeError, "points must be float32 or float64, got int64"),
+    (np.zeros((10, 2)), ValueError, "points must have shape (N, 3), got (10, 2)"),
+    (np.zeros(30), ValueError, "points must have shape (N, 3), got (30,)"),
+    (np.zeros((2, 5, 3)), ValueError, "points must have shape (N, 3), got (2, 5, 3)"),
+    ([[0, 0, 0], [1, 2]], TypeError, "points must be an (N, 3) float32 or float64 array"),
+])
+def test_bad_arrays(points, error, message):
+    with pytest.raises(error) as e:
+        crass.fill(points)
+    assert message in str(e.value)
+
+
+@pytest.mark.parametrize("row, value, message", [
+    (7, np.nan, "points[7] = (nan, "),
+    (0, np.inf, "points[0] = (inf, "),
+    (199, 1e300, "points[199] = (1e+300, "),
+])
+def test_non_finite_points_name_the_row(row, value, message):
+    points = POINTS.copy()
+    points[row, 0] = value
+    for call in (crass.fill, crass.boundary, crass.amd):
+        with pytest.raises(ValueError) as e:
+            call(points)
+        assert str(e.value).startswith(message)
+        assert str(e.value).endswith("is not finite in float32" if value == 1e300 else "is not finite")
+
+
+def test_bad_normals():
+    with pytest.raises(ValueError, match=r"normals must have as many rows as points \(200\), got 10"):
+        crass.fill(POINTS, np.zeros((10, 3)))
+    with pytest.raises(TypeError, match="normals must be float32 or float64, got int32"):
+        crass.fill(POINTS, np.zeros((200, 3), dtype=np.int32))
+    normals = np.ones((200, 3))
+    normals[5, 2] = np.nan
+    with pytest.raises(ValueError, match=r"^normals\[5\] = \(1, 1, nan\) is not finite$"):
+        crass.fill(POINTS, normals)
+
+
+@pytest.mark.parametrize("threads, error", [(-1, ValueError), (5000, ValueError), (1.5, TypeError),
+                                            (True, ValueError), ("2", TypeError)])
+def test_bad_thread_counts(threads, error):
+    with pytest.raises(error, match="threads must be a whole number"):
+        crass.fill(POINTS, threads=threads)
+
+
+def test_runs_that_cannot_run():
+    with pytest.raises(crass.RunError, match=r"^<numpy>: 5 finite points; at least 10 are needed$"):
+        crass.fill(POINTS[:5])
+    with pytest.raises(crass.RunError, match="0 finite points"):
+        crass.fill(np.zeros((0, 3)))
+    with pytest.raises(crass.RunError, match="cannot estimate the average minimum distance"):
+        crass.fill(np.ones((50, 3)))
+    with pytest.raises(crass.RunError, match="cannot estimate the average minimum distance"):
+        crass.amd(np.ones((50, 3)))
+    with pytest.raises(ValueError, match="sample_size must be at least 1"):
+        crass.amd(POINTS, sample_size=0)
+
+
+BAD_CONFIGS = [
+    ("pipeline:\n  - stage: fil\n", "c.yaml:2: unknown stage 'fil'", 2, "fil", None),
+    ("pipeline:\n  - stage: fill\n    degre: 3\n", "c.yaml:3: stage 'fill': unknown key 'degre'", 3, "fill", "degre"),
+    ("pipeline:\n  - stage: fill\n    degree: 9\n", "c.yaml:3: stage 'fill': key 'degree':", 3, "fill", "degree"),
+    ("pipeline:\n  - stage: fill\n    sampling_step: 1 parsec\n", "c.yaml:3: stage 'fill': key 'sampling_step':",
+     3, "fill", "sampling_step"),
+    ("amd:\n  sample_size: 0\npipeline:\n  - stage: fill\n", "c.yaml: amd: key 'sample_size': must be at least 1",
+     None, "amd", "sample_size"),
+    ("colour: red\npipeline:\n  - stage: fill\n", "c.yaml:1: unknown section 'colour'", 1, None, "colour"),
+    ("pipeline: [\n", "c.yaml:2: not valid YAML", 2, None, None),
+    ("pipeline: []\n", "c.yaml:1: 'pipeline' must be a non-empty list of stages", 1, None, None),
+]
+
+
+@pytest.mark.parametrize("text, start, line, stage, key", BAD_CONFIGS, ids=[b[1].split(": ", 1)[1][:30]
+                                                                              for b in BAD_CONFIGS])
+def test_config_errors_are_the_clis(crass_binary, scan, tmp_path, text, start, line, stage, key):
+    path = tmp_path / "c.yaml"
+    path.write_text(text)
+    cli = run_cli(crass_binary, "fill", scan, "-o", tmp_path / "o.ply", "-c", path, check=False)
+    assert cli.returncode == 2
+    with pytest.raises(crass.ConfigError) as e:
+        crass.fill(POINTS, config=path)
+    message = str(e.value)
+    assert cli.stderr == f"crass fill: {message}\n"
+    assert message.startswith(str(tmp_path / start)) and "\n" not in message
+    assert (e.value.file, e.value.line, e.value.stage, e.value.key) == (str(path), line, stage, key)
+    assert isinstance(e.value, ValueError) and isinstance(e.value, crass.Error)
+    with pytest.raises(crass.ConfigError) as as_string:
+        crass.fill(POINTS, config=text)
+    assert str(as_string.value) == message.replace(str(path), "<string>")
+    assert as_string.value.file == "<string>"
+
+
+def test_dict_configs_and_overrides(crass_binary, scan, tmp_path):
+    with pytest.raises(crass.ConfigError) as e:
+        crass.fill(POINTS, config={"pipeline": [{"stage": "fill", "degree": 9}]})
+    assert str(e.value).startswith("<dict>: stage 'fill': key 'degree': ")
+    assert (e.value.file, e.value.line, e.value.stage, e.value.key) == ("<dict>", None, "fill", "degree")
+    with pytest.raises(TypeError, match="config: object values cannot go into a configuration"):
+        crass.fill(POINTS, config={"pipeline": [{"stage": "fill", "degree": object()}]})
+    with pytest.raises(TypeError, match="config must be None, a YAML path, a YAML string or a dict, got int"):
+        crass.fill(POINTS, config=3)
+
+    cli = run_cli(crass_binary, "fill", scan, "-o", tmp_path / "o.ply", "--set", "fill.degre=3", check=False)
+    with pytest.raises(crass.ConfigError) as e:
+        crass.fill(POINTS, overrides=["fill.degre=3"])
+    assert cli.stderr == f"crass fill: {e.value}\n"
+    assert (e.value.stage, e.value.key) == ("fill", "degre")
+    with pytest.raises(crass.ConfigError, match=r"^--set 'fill': expected stage.key=value$") as e:
+        crass.fill(POINTS, overrides=["fill"])
+    with pytest.raises(crass.ConfigError, match="unknown stage or section 'colour'") as e:
+        crass.fill(POINTS, overrides={"colour.x": 1})
+    assert (e.value.file, e.value.stage, e.value.key) == (None, "colour", "x")
+    with pytest.raises(TypeError, match="overrides must be a dict"):
+        crass.fill(POINTS, overrides="fill.degree=3")
+    with pytest.raises(TypeError, match="expected 'stage.key=value' strings"):
+        crass.fill(POINTS, overrides=[3])
+
+
+def test_missing_config_file(tmp_path):
+    with pytest.raises(crass.ConfigError, match=r"nothere.yaml: cannot read the configuration file$") as e:
+        crass.fill(POINTS, config=str(tmp_path / "nothere.yaml"))
+    assert e.value.file == str(tmp_path / "nothere.yaml")
+
+
+def test_boundary_needs_a_boundary_stage():
+    with pytest.raises(crass.ConfigError, match=r"^<dict>: the pipeline has no stage 'boundary_selection'"):
+        crass.boundary(POINTS, config={"pipeline": [{"stage": "fill"}]})
+
+
+def test_file_errors_are_the_clis(crass_binary, scan, tmp_path):
+    broken = tmp_path / "broken.ply"
+    broken.write_bytes(scan.read_bytes()[:2000])
+    empty = tmp_path / "empty.xyz"
+    empty.write_text("")
+    for path in (tmp_path / "nothere.ply", broken, empty, tmp_path / "scan.abc"):
+        cli = run_cli(crass_binary, "fill", path, "-o", tmp_path / "o.ply", check=False)
+        assert cli.returncode == 1
+        with pytest.raises(crass.IoError) as e:
+            crass.fill_file(path, tmp_path / "o.ply")
+        assert cli.stderr == f"crass fill: {e.value}\n"
+        assert e.value.file == str(path) and isinstance(e.value, OSError)
+        assert not (tmp_path / "o.ply").exists()
+    with pytest.raises(crass.IoError, match=r"\.abc"):
+        crass.fill_file(scan, tmp_path / "o.abc")
+    with pytest.raises(crass.IoError):
+        crass.fill_file(scan, tmp_path / "no" / "such" / "dir" / "o.ply")
+    with pytest.raises(crass.RunError, match="refusing to write an output over the input"):
+        crass.fill_file(scan, scan)
+    with pytest.raises(crass.IoError):
+        crass.read_cloud(tmp_path / "nothere.ply")
+
+
+def test_write_cloud_checks_its_arrays(tmp_path):
+    with pytest.raises(ValueError, match=r"cavity must have shape \(200,\), got \(3,\)"):
+        crass.write_cloud(tmp_path / "a.ply", POINTS, cavity=np.zeros(3, dtype=np.int32))
+    with pytest.raises(TypeError, match="cavity must be an integer array, got float64"):
+        crass.write_cloud(tmp_path / "a.ply", POINTS, cavity=np.zeros(200))
+    with pytest.raises(ValueError, match=r"cavity\[0\] does not fit in int32"):
+        crass.write_cloud(tmp_path / "a.ply", POINTS, cavity=np.full(200, 2**40))
+    with pytest.raises(crass.IoError):
+        crass.write_cloud(tmp_path / "a.abc", POINTS)
+
+
+def test_errors_survive_pickling():
+    """Dask sends a worker's exceptions back pickled."""
+    for error in (crass.ConfigError("c.yaml:3: stage 'fill': key 'degree': bad"), crass.IoError("a.ply: bad"),
+                  crass.RunError("a.ply: 3 finite points")):
+        back = pickle.loads(pickle.dumps(error))
+        assert type(back) is type(error) and str(back) == str(error)
+        assert vars(back) == vars(error)
