@@ -1,0 +1,113 @@
+"""Benchmark of the Python package (docs/benchmarks.md, "Python and Dask"):
+
+1. crass.fill on the 1M-point synthetic torso against `crass fill` on its file: the
+   overhead of the copy into PCL's layout and of the views out;
+2. crass.batch of N scans on a LocalCluster of 1 and of 2 workers.
+
+    PYTHONPATH=build/python .venv/bin/python python/bench/bench_python.py \\
+        --crass build/tools/crass [--points 1000000] [--runs 5] [--scans 8] [--scan-points 200000]
+
+Prints Markdown tables of medians over --runs runs.
+"""
+
+import argparse
+import os
+import platform
+import statistics
+import subprocess
+import tempfile
+import time
+from pathlib import Path
+
+import crass
+
+
+def median_time(runs, call):
+    times = []
+    for _ in range(runs):
+        start = time.perf_counter()
+        call()
+        times.append(time.perf_counter() - start)
+    return statistics.median(times)
+
+
+def run(binary, *args):
+    subprocess.run([binary, *map(str, args)], check=True, capture_output=True)
+
+
+def make_scan(binary, folder: Path, name: str, points: int, cavities: int, seed: int) -> Path:
+    body, cut = folder / f"{name}_body.ply", folder / f"{name}.ply"
+    run(binary, "synth", "body", "-o", body, "--points", points, "--seed", seed, "--quiet")
+    run(binary, "cut", body, "-o", cut, "--truth", folder / f"{name}_truth.ply", "--cavities",
+        folder / f"{name}.json", "--random", cavities, "--radius", "5amd:15amd", "--seed", seed, "--quiet")
+    return cut
+
+
+def stage_total(report):
+    return sum(v for k, v in report["timings_s"].items() if k != "total")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--crass", default="build/tools/crass", help="the crass command")
+    parser.add_argument("--points", type=int, default=1000000)
+    parser.add_argument("--cavities", type=int, default=30)
+    parser.add_argument("--runs", type=int, default=5)
+    parser.add_argument("--threads", type=int, default=0, help="threads of the single-scan rows (0: all cores)")
+    parser.add_argument("--scans", type=int, default=8, help="scans of the Dask batch")
+    parser.add_argument("--scan-points", type=int, default=200000, help="points per scan of the batch")
+    parser.add_argument("--batch-runs", type=int, default=3)
+    args = parser.parse_args()
+    load = os.getloadavg()[0]
+
+    with tempfile.TemporaryDirectory(prefix="crass_bench_py_") as tmp:
+        tmp = Path(tmp)
+        scan = make_scan(args.crass, tmp, "torso", args.points, args.cavities, 1)
+        cloud = crass.read_cloud(scan)
+        out = tmp / "cli.ply"
+        cli = median_time(args.runs, lambda: run(args.crass, "fill", scan, "-o", out, "--quiet",
+                                                  "--threads", args.threads))
+        cli_report = crass.fill_file(scan, out, threads=args.threads)
+        results = []
+        py = median_time(args.runs, lambda: results.append(crass.fill(cloud.points, cloud.normals,
+                                                                        threads=args.threads)))
+        f64 = cloud.points.astype("float64"), cloud.normals.astype("float64")
+        py64 = median_time(args.runs, lambda: crass.fill(*f64, threads=args.threads))
+        read = median_time(args.runs, lambda: crass.read_cloud(scan))
+        py_file = median_time(args.runs, lambda: crass.fill_file(scan, tmp / "py.ply", threads=args.threads))
+        inside = stage_total(results[-1].report)
+        print(f"## crass.fill against crass fill ({len(cloud.points)} points, {args.cavities} cavities cut, "
+              f"{results[-1].report['summary']['filled']} filled; threads {args.threads or os.cpu_count()}; "
+              f"median of {args.runs})\n")
+        print("| call | wall s | in the stages s | outside them s |")
+        print("|---|---:|---:|---:|")
+        print(f"| `crass fill scan.ply -o out.ply` (process, load, save) | {cli:.3f} | {stage_total(cli_report):.3f} "
+              f"| {cli - stage_total(cli_report):.3f} |")
+        print(f"| `crass.fill_file(scan, out)` | {py_file:.3f} | {stage_total(cli_report):.3f} | "
+              f"{py_file - stage_total(cli_report):.3f} |")
+        print(f"| `crass.fill(points, normals)` float32 | {py:.3f} | {inside:.3f} | {py - inside:.3f} |")
+        print(f"| `crass.fill(points, normals)` float64 | {py64:.3f} | {inside:.3f} | {py64 - inside:.3f} |")
+        print(f"| `crass.read_cloud(scan)` (for comparison) | {read:.3f} | | |")
+
+        folder = tmp / "batch"
+        folder.mkdir()
+        scans = [make_scan(args.crass, folder, f"scan{k:02d}", args.scan_points, 8, k + 1) for k in range(args.scans)]
+        print(f"\n## crass.batch of {args.scans} scans of {args.scan_points} points on a LocalCluster "
+              f"(one thread per worker and per scan; median of {args.batch_runs}, cluster start included)\n")
+        print("| workers | wall s | s per scan | speed-up |")
+        print("|---:|---:|---:|---:|")
+        base = None
+        for workers in (1, 2):
+            def go():
+                result = crass.batch(None, scans, tmp / f"out{workers}", workers=workers, overwrite=True,
+                                     progress=False)
+                assert result.ok, result.table()
+            wall = median_time(args.batch_runs, go)
+            base = base or wall
+            print(f"| {workers} | {wall:.2f} | {wall / args.scans:.2f} | {base / wall:.2f} |")
+    print(f"\nMachine: {platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}, "
+          f"crass {crass.__version__}; load average at the start {load:.1f}")
+
+
+if __name__ == "__main__":
+    main()
