@@ -11,6 +11,7 @@ Prints Markdown tables of medians over --runs runs.
 """
 
 import argparse
+import json
 import os
 import platform
 import statistics
@@ -44,7 +45,8 @@ def make_scan(binary, folder: Path, name: str, points: int, cavities: int, seed:
 
 
 def stage_total(report):
-    return sum(v for k, v in report["timings_s"].items() if k != "total")
+    """Seconds in the pipeline's stages; for the file rows, with "load" and "save"."""
+    return report["timings_s"]["total"]
 
 
 def main():
@@ -64,30 +66,40 @@ def main():
         tmp = Path(tmp)
         scan = make_scan(args.crass, tmp, "torso", args.points, args.cavities, 1)
         cloud = crass.read_cloud(scan)
-        out = tmp / "cli.ply"
-        cli = median_time(args.runs, lambda: run(args.crass, "fill", scan, "-o", out, "--quiet",
-                                                  "--threads", args.threads))
-        cli_report = crass.fill_file(scan, out, threads=args.threads)
-        results = []
-        py = median_time(args.runs, lambda: results.append(crass.fill(cloud.points, cloud.normals,
-                                                                        threads=args.threads)))
         f64 = cloud.points.astype("float64"), cloud.normals.astype("float64")
-        py64 = median_time(args.runs, lambda: crass.fill(*f64, threads=args.threads))
-        read = median_time(args.runs, lambda: crass.read_cloud(scan))
-        py_file = median_time(args.runs, lambda: crass.fill_file(scan, tmp / "py.ply", threads=args.threads))
-        inside = stage_total(results[-1].report)
-        print(f"## crass.fill against crass fill ({len(cloud.points)} points, {args.cavities} cavities cut, "
-              f"{results[-1].report['summary']['filled']} filled; threads {args.threads or os.cpu_count()}; "
-              f"median of {args.runs})\n")
-        print("| call | wall s | in the stages s | outside them s |")
+        threads = args.threads
+
+        def cli():
+            run(args.crass, "fill", scan, "-o", tmp / "cli.ply", "--quiet", "--threads", threads)
+            with open(tmp / "cli_report.json") as f:
+                return json.load(f)
+
+        rows = [
+            ("`crass fill scan.ply -o out.ply` (a process: load, fill, save)", cli),
+            ("`crass.fill_file(scan, out)` (load, fill, save)",
+             lambda: crass.fill_file(scan, tmp / "py.ply", threads=threads)),
+            ("`crass.fill(points, normals)`, float32 arrays", lambda: crass.fill(cloud.points, cloud.normals,
+                                                                                   threads=threads).report),
+            ("`crass.fill(points, normals)`, float64 arrays", lambda: crass.fill(*f64, threads=threads).report),
+        ]
+        print(f"## crass.fill against crass fill ({len(cloud.points)} points, {args.cavities} cavities cut; "
+              f"threads {threads or os.cpu_count()}; medians of {args.runs} runs)\n")
+        print("| call | wall s | pipeline stages s | outside the stages s |")
         print("|---|---:|---:|---:|")
-        print(f"| `crass fill scan.ply -o out.ply` (process, load, save) | {cli:.3f} | {stage_total(cli_report):.3f} "
-              f"| {cli - stage_total(cli_report):.3f} |")
-        print(f"| `crass.fill_file(scan, out)` | {py_file:.3f} | {stage_total(cli_report):.3f} | "
-              f"{py_file - stage_total(cli_report):.3f} |")
-        print(f"| `crass.fill(points, normals)` float32 | {py:.3f} | {inside:.3f} | {py - inside:.3f} |")
-        print(f"| `crass.fill(points, normals)` float64 | {py64:.3f} | {inside:.3f} | {py64 - inside:.3f} |")
-        print(f"| `crass.read_cloud(scan)` (for comparison) | {read:.3f} | | |")
+        for name, call in rows:
+            walls, inside = [], []
+            for _ in range(args.runs):
+                start = time.perf_counter()
+                report = call()
+                walls.append(time.perf_counter() - start)
+                inside.append(stage_total(report))
+            outside = [w - i for w, i in zip(walls, inside)]
+            print(f"| {name} | {statistics.median(walls):.3f} | {statistics.median(inside):.3f} | "
+                  f"{statistics.median(outside):.3f} |")
+        read = median_time(args.runs, lambda: crass.read_cloud(scan))
+        print(f"| `crass.read_cloud(scan)`, for comparison | {read:.3f} | | |")
+        print("\n(The stages of the in-memory rows exclude loading and saving; \"load\" there is the")
+        print("check of the finite points, and the copy into PCL's layout is outside the stages.)\n")
 
         folder = tmp / "batch"
         folder.mkdir()

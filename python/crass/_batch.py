@@ -59,6 +59,8 @@ def plan_outputs(inputs: Sequence[str], output_dir, output_format: str = "ply") 
     outputs would still be one file, or an output would be an input."""
     output_dir = os.path.abspath(os.fspath(output_dir))
     output_format = output_format.lstrip(".").lower()
+    if "." + output_format not in SCAN_SUFFIXES:
+        raise ValueError(f"output format {output_format!r}: expected one of ply, pcd, xyz, obj")
     if not inputs:
         return []
     root = os.path.commonpath([os.path.dirname(p) for p in inputs])
@@ -178,6 +180,15 @@ def _connect(scheduler, workers: Optional[int]):
     return client, [client]
 
 
+def _serves_dashboard(scheduler) -> bool:
+    """A LocalCluster serves its dashboard only with bokeh installed; a remote
+    scheduler is taken to serve one."""
+    if scheduler not in (None, "local"):
+        return True
+    import importlib.util
+    return importlib.util.find_spec("bokeh") is not None
+
+
 def _write_json(path: str, document: Dict[str, Any]) -> None:
     """Atomically: a reader never sees half a summary."""
     temporary = f"{path}.tmp{os.getpid()}"
@@ -228,6 +239,8 @@ def batch(config, inputs, output_dir, *, overrides=None, scheduler="local", work
     started = time.perf_counter()
     source, _ = resolve(config, overrides)
     threads = _threads(threads)
+    if workers is not None and not (isinstance(workers, int) and workers >= 1):
+        raise ValueError(f"workers must be a whole number of at least 1, got {workers!r}")
     paths = expand_inputs(inputs)
     if not paths:
         raise ValueError("batch: no inputs")
@@ -257,7 +270,7 @@ def batch(config, inputs, output_dir, *, overrides=None, scheduler="local", work
                                  key=[f"crass-fill-{k}-{os.path.basename(plans[k].input)}" for k in todo])
             index = {f.key: k for f, k in zip(futures, todo)}
             interactive = progress and sys.stderr.isatty()
-            if progress and getattr(client, "dashboard_link", None):
+            if progress and _serves_dashboard(scheduler) and getattr(client, "dashboard_link", None):
                 print(f"crass batch: {len(todo)} scans on {address}, dashboard {client.dashboard_link}",
                       file=sys.stderr)
             if interactive:

@@ -126,6 +126,10 @@ def test_batch_refuses_a_bad_configuration_before_submitting(inputs, tmp_path):
     assert done.returncode == 2 and "cannot read the configuration file" in done.stderr
     with pytest.raises(ValueError, match="no inputs"):
         crass.batch(None, [], tmp_path / "o")
+    with pytest.raises(ValueError, match="output format 'abc'"):
+        crass.batch(None, [files["a/scan"]], tmp_path / "o", output_format="abc")
+    with pytest.raises(ValueError, match="workers must be a whole number of at least 1"):
+        crass.batch(None, [files["a/scan"]], tmp_path / "o", workers=0)
     assert not (tmp_path / "o").exists()
 
 
