@@ -115,6 +115,14 @@ def test_batch_function_skips_existing_outputs(inputs, tmp_path):
             redo = crass.batch(None, scans[:1], out, scheduler=client, overwrite=True, progress=False,
                                summary=str(tmp_path / "s.json"))
         assert redo.ok and redo.rows[0]["status"] == "ok" and (tmp_path / "s.json").is_file()
+        # An error that is not crass's (here: the output folder is a file) is raised in
+        # the task, retried by Dask, then reported.
+        (tmp_path / "blocked").mkdir()
+        (tmp_path / "blocked" / "a").write_text("")
+        lost = crass.batch(None, [files["a/scan"], files["b/scan"]], tmp_path / "blocked", retries=1,
+                           scheduler=cluster.scheduler_address, progress=False)
+        assert [r["status"] for r in lost.rows] == ["failed", "ok"]
+        assert lost.rows[0]["error"].startswith(("FileExistsError", "NotADirectoryError"))
 
 
 def test_batch_refuses_a_bad_configuration_before_submitting(inputs, tmp_path):
