@@ -69,8 +69,14 @@ def main():
         f64 = cloud.points.astype("float64"), cloud.normals.astype("float64")
         threads = args.threads
 
+        peak = [0.0]
+
         def cli():
-            run(args.crass, "fill", scan, "-o", tmp / "cli.ply", "--quiet", "--threads", threads)
+            child = subprocess.Popen([args.crass, "fill", str(scan), "-o", str(tmp / "cli.ply"), "--quiet",
+                                      "--threads", str(threads)])
+            _, status, usage = os.wait4(child.pid, 0)
+            assert os.waitstatus_to_exitcode(status) == 0
+            peak[0] = max(peak[0], usage.ru_maxrss / 1024)
             with open(tmp / "cli_report.json") as f:
                 return json.load(f)
 
@@ -98,6 +104,7 @@ def main():
                   f"{statistics.median(outside):.3f} |")
         read = median_time(args.runs, lambda: crass.read_cloud(scan))
         print(f"| `crass.read_cloud(scan)`, for comparison | {read:.3f} | | |")
+        print(f"\nPeak resident memory of `crass fill` on this scan: {peak[0]:.0f} MB.")
         print("\n(The stages of the in-memory rows exclude loading and saving; \"load\" there is the")
         print("check of the finite points, and the copy into PCL's layout is outside the stages.)\n")
 
