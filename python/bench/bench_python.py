@@ -73,7 +73,7 @@ def main():
 
         def cli():
             child = subprocess.Popen([args.crass, "fill", str(scan), "-o", str(tmp / "cli.ply"), "--quiet",
-                                      "--threads", str(threads)])
+                                      "--threads", str(threads)], stdout=subprocess.DEVNULL)
             _, status, usage = os.wait4(child.pid, 0)
             assert os.waitstatus_to_exitcode(status) == 0
             peak[0] = max(peak[0], usage.ru_maxrss / 1024)
