@@ -214,8 +214,9 @@ def amd(points, sample_size: int = 5000, seed: int = 5489) -> float:
 
 def stages() -> List[Dict[str, Any]]:
     """The built-in stages and every key, as `crass stages` lists them: a list of
-    {"name", "doc", "keys"}, each key {"name", "type", "default", "unit",
-    "reference", "doc"}, the last entry the keys of per-cavity overrides
+    {"name", "doc", "keys"}, each key {"name", "type", "default", "unit", "range"
+    (admissible values, e.g. "(0, 20] amd"; None for text and booleans), "choices",
+    "symbol" (the paper's), "reference" (the reference range), "doc"}, the last entry the keys of per-cavity overrides
     ("cavities")."""
     return _core.stages()
 

@@ -24,7 +24,6 @@
 #include <algorithm>
 #include <limits>
 #include <optional>
-#include <regex>
 
 namespace crass::python {
 
@@ -202,7 +201,6 @@ unitOf(KeyType type)
 nb::list
 keyTable(const std::vector<KeySpec>& keys)
 {
-  static const std::regex reference("reference ([^;]+)");
   nb::list out;
   for (const KeySpec& k : keys) {
     nb::dict key;
@@ -210,8 +208,10 @@ keyTable(const std::vector<KeySpec>& keys)
     key["type"] = toString(k.type);
     key["default"] = k.default_value;
     key["unit"] = unitOf(k.type);
-    std::smatch m;
-    key["reference"] = std::regex_search(k.doc, m, reference) ? nb::cast(m[1].str()) : nb::none();
+    key["range"] = k.range ? nb::cast(k.range->describe(k.type)) : nb::none();
+    key["choices"] = k.choices;
+    key["symbol"] = k.symbol.empty() ? nb::none() : nb::cast(k.symbol);
+    key["reference"] = k.reference.empty() ? nb::none() : nb::cast(k.reference);
     key["doc"] = k.doc;
     out.append(key);
   }

@@ -119,9 +119,10 @@ def test_stages_is_the_parameter_table(crass_binary):
         assert stage["doc"] and stage["keys"]
         assert stage["name"] in listed
         for key in stage["keys"]:
-            assert set(key) == {"name", "type", "default", "unit", "reference", "doc"}
+            assert set(key) == {"name", "type", "default", "unit", "range", "choices", "symbol", "reference", "doc"}
             assert f" {key['name']} " in listed
     fill = {k["name"]: k for k in table[names.index("fill")]["keys"]}
     assert fill["sampling_step"]["default"] == "1 amd" and fill["sampling_step"]["type"] == "length"
     assert "amd" in fill["sampling_step"]["unit"]
-    assert fill["max_extension_distance"]["reference"] == "> 2.95 amd"
+    assert fill["sampling_step"]["range"] and fill["max_extension_distance"]["symbol"] == "d_maxExtnd"
+    assert all(k["range"] for k in fill.values() if k["type"] in ("length", "angle", "integer", "number"))
