@@ -126,6 +126,28 @@ onMeasuredSurface(const pcl::PointCloud<PointT>& cloud,
   return largestTangentGap(offsets, angles).angle < 0.5 * EIGEN_PI;
 }
 
+/// The median of `values` (reordered); `values` must not be empty.
+inline double
+median(std::vector<double>& values)
+{
+  const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), mid, values.end());
+  return *mid;
+}
+
+/// The fit-residual gate of the robust method: false (report set) when `residual`
+/// (the `what` of the fit's residuals) exceeds `limit`.
+inline bool
+followsRim(double residual, double limit, double amd, const char* what, CavityReport& r)
+{
+  if (residual <= limit)
+    return true;
+  r.status = CavityStatus::FitFailed;
+  r.detail = std::string(what) + " " + std::to_string(residual / amd) + " AMD above " +
+             std::to_string(limit / amd) + " AMD: the patch does not follow the rim";
+  return false;
+}
+
 } // namespace detail
 
 template <typename PointT>
@@ -274,11 +296,8 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
     for (pcl::index_t i : g.indices)
       if (static_cast<std::size_t>(i) < maps->size() && maps->local_spacing[static_cast<std::size_t>(i)] > 0.0f)
         spacing.push_back(maps->local_spacing[static_cast<std::size_t>(i)]);
-    if (!spacing.empty()) {
-      const auto mid = spacing.begin() + static_cast<std::ptrdiff_t>(spacing.size() / 2);
-      std::nth_element(spacing.begin(), mid, spacing.end());
-      h = *mid;
-    }
+    if (!spacing.empty())
+      h = detail::median(spacing);
   }
 
   // Round a hole the surface goes on across it. Where the rim normals turn far from
@@ -296,11 +315,8 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
         tilt.push_back(std::acos(std::min(1.0, std::abs(double(
             maps->surface_normal[static_cast<std::size_t>(i)].template cast<double>().dot(g.frame.axes.col(2)))))));
     }
-    if (!tilt.empty()) {
-      const auto mid = tilt.begin() + static_cast<std::ptrdiff_t>(tilt.size() / 2);
-      std::nth_element(tilt.begin(), mid, tilt.end());
-      wraps = *mid > this->parameters_.max_rim_tilt;
-    }
+    if (!tilt.empty())
+      wraps = detail::median(tilt) > this->parameters_.max_rim_tilt;
   }
 
   // The band: measured points within rim_band of a boundary point.
@@ -482,14 +498,8 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
   r.downweighted_points = fit.downweighted;
   r.rms_residual_amd = fit.rms_residual / amd;
   r.detail = fit.note;
-  const double limit = this->parameters_.max_fit_residual.resolve(amd);
-  if (fit.robust_scale > limit) {
-    r.status = CavityStatus::FitFailed;
-    r.detail = "residual scale " + std::to_string(fit.robust_scale / amd) + " AMD above " +
-               std::to_string(limit / amd) + " AMD: the patch does not follow the rim";
-    return false;
-  }
-  return true;
+  return detail::followsRim(fit.robust_scale, this->parameters_.max_fit_residual.resolve(amd), amd,
+                            "residual scale", r);
 }
 
 template <typename PointT>
@@ -568,16 +578,9 @@ CavityFilling<PointT>::fitPaper(const detail::CavityGeometry& g,
   fitted.frame = g.frame;
   fitted.step = patch.sampling_step.resolve(amd);
   r.rms_residual_amd = fit.rms_residual / amd;
-  if (this->parameters_.method == BoundaryMethod::Robust) {
-    const double limit = this->parameters_.max_fit_residual.resolve(amd);
-    if (fit.rms_residual > limit) {
-      r.status = CavityStatus::FitFailed;
-      r.detail = "RMS residual " + std::to_string(fit.rms_residual / amd) + " AMD above " +
-                 std::to_string(limit / amd) + " AMD: the patch does not follow the rim";
-      return false;
-    }
-  }
-  return true;
+  return this->parameters_.method != BoundaryMethod::Robust ||
+         detail::followsRim(fit.rms_residual, this->parameters_.max_fit_residual.resolve(amd), amd,
+                            "RMS residual", r);
 }
 
 template <typename PointT>
@@ -602,11 +605,7 @@ CavityFilling<PointT>::rimNormalJump(const detail::CavityGeometry& g, const Fitt
     const double c = std::min(1.0, std::abs(normal.dot(normalOf(p).normalized())));
     angles.push_back(std::acos(c) * 180.0 / double(EIGEN_PI));
   }
-  if (angles.empty())
-    return std::numeric_limits<double>::quiet_NaN();
-  const auto mid = angles.begin() + static_cast<std::ptrdiff_t>(angles.size() / 2);
-  std::nth_element(angles.begin(), mid, angles.end());
-  return *mid;
+  return angles.empty() ? std::numeric_limits<double>::quiet_NaN() : detail::median(angles);
 }
 
 template <typename PointT>
