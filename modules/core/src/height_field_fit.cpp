@@ -209,6 +209,26 @@ median(std::vector<double> values)
   return *mid;
 }
 
+/// The height rows of one fold (the held-out part) and the normal equations of all
+/// its rows, height and slope.
+struct FoldSystem {
+  Eigen::MatrixXd gram;
+  Eigen::VectorXd rhs;
+  Eigen::MatrixXd rows;    // the fold's height rows
+  Eigen::VectorXd values;  // their heights
+  Eigen::VectorXd weights; // their weights
+};
+
+/// One degree's normal equations, whole and per fold, for the weights of the
+/// candidates' competition: each candidate smoothing then costs a solve per fold.
+struct FoldSystems {
+  Degrees degree;
+  const DegreeSystem* system = nullptr;
+  Eigen::MatrixXd gram;
+  Eigen::VectorXd rhs;
+  std::vector<FoldSystem> folds; // the non-empty folds
+};
+
 /// The fitter of one data set: the rows of each degree, the weights of the rows.
 class Fitter {
 public:
@@ -231,6 +251,49 @@ public:
         return s;
     systems_.push_back(buildSystem(data_, uv_, domain_, degree.u, degree.v));
     return systems_.back();
+  }
+
+  const FoldSystems&
+  foldSystems(const Degrees& degree)
+  {
+    for (const FoldSystems& f : fold_systems_)
+      if (f.degree.u == degree.u && f.degree.v == degree.v)
+        return f;
+    const DegreeSystem& s = system(degree);
+    const Eigen::VectorXd w = rowWeights(s);
+    const std::size_t rows = static_cast<std::size_t>(s.rows.rows());
+    FoldSystems out;
+    out.degree = degree;
+    out.system = &s;
+    const std::vector<char> all(rows, 1);
+    normalEquations(s, w, all, out.gram, out.rhs);
+    for (int f = 0; f < options_.folds; ++f) {
+      std::vector<char> held(rows, 0);
+      std::vector<Eigen::Index> heights;
+      for (std::size_t r = 0; r < rows; ++r)
+        if (data_.fold[static_cast<std::size_t>(s.point[r])] == f) {
+          held[r] = 1;
+          if (!s.slope[r])
+            heights.push_back(static_cast<Eigen::Index>(r));
+        }
+      if (heights.empty())
+        continue;
+      FoldSystem fold;
+      normalEquations(s, w, held, fold.gram, fold.rhs);
+      const Eigen::Index count = static_cast<Eigen::Index>(heights.size());
+      fold.rows.resize(count, s.rows.cols());
+      fold.values.resize(count);
+      fold.weights.resize(count);
+      for (Eigen::Index j = 0; j < count; ++j) {
+        const Eigen::Index r = heights[static_cast<std::size_t>(j)];
+        fold.rows.row(j) = s.rows.row(r);
+        fold.values(j) = s.rhs(r);
+        fold.weights(j) = w(r);
+      }
+      out.folds.push_back(std::move(fold));
+    }
+    fold_systems_.push_back(std::move(out));
+    return fold_systems_.back();
   }
 
   double
@@ -286,6 +349,7 @@ public:
       const double r = residual[static_cast<std::size_t>(k)];
       robust_(k) = r <= threshold ? 1.0 : threshold / r;
     }
+    fold_systems_.clear();
   }
 
   /// Held-out RMS of (degree, smoothing), the robust weights held fixed; infinity
@@ -293,37 +357,17 @@ public:
   double
   crossValidate(const Degrees& degree, double smoothing)
   {
-    const DegreeSystem& s = system(degree);
-    const Eigen::VectorXd w = rowWeights(s);
-    const std::size_t rows = static_cast<std::size_t>(s.rows.rows());
-    std::vector<char> all(rows, 1);
-    Eigen::MatrixXd gram;
-    Eigen::VectorXd rhs;
-    normalEquations(s, w, all, gram, rhs);
+    const FoldSystems& folds = foldSystems(degree);
+    const DegreeSystem& s = *folds.system;
     double sum = 0.0;
     double weight = 0.0;
-    for (int f = 0; f < options_.folds; ++f) {
-      std::vector<char> held(rows, 0);
-      bool any = false;
-      for (std::size_t r = 0; r < rows; ++r)
-        if (data_.fold[static_cast<std::size_t>(s.point[r])] == f) {
-          held[r] = 1;
-          any = true;
-        }
-      if (!any)
-        continue;
-      Eigen::MatrixXd gram_f;
-      Eigen::VectorXd rhs_f;
-      normalEquations(s, w, held, gram_f, rhs_f);
+    for (const FoldSystem& f : folds.folds) {
       Eigen::VectorXd heights;
-      if (!solvePenalised(gram - gram_f, rhs - rhs_f, s.bending, lambda(smoothing), heights))
+      if (!solvePenalised(folds.gram - f.gram, folds.rhs - f.rhs, s.bending, lambda(smoothing), heights))
         return std::numeric_limits<double>::infinity();
-      for (std::size_t r = 0; r < rows; ++r)
-        if (held[r] && !s.slope[r]) {
-          const double e = s.rows.row(static_cast<Eigen::Index>(r)).dot(heights) - s.rhs(static_cast<Eigen::Index>(r));
-          sum += w(static_cast<Eigen::Index>(r)) * e * e;
-          weight += w(static_cast<Eigen::Index>(r));
-        }
+      const Eigen::VectorXd e = f.rows * heights - f.values;
+      sum += f.weights.dot(e.cwiseAbs2());
+      weight += f.weights.sum();
     }
     return weight > 0.0 ? std::sqrt(sum / weight) : std::numeric_limits<double>::infinity();
   }
@@ -355,6 +399,7 @@ private:
   double mean_weight_ = 1.0;
   double scale_ = 0.0;
   std::deque<DegreeSystem> systems_; // references to its elements stay valid
+  std::deque<FoldSystems> fold_systems_; // for the robust weights of the competition
 };
 
 } // namespace
