@@ -1,6 +1,7 @@
 crass_add_module(core
   SOURCES
     src/plane_fit.cpp
+    src/normal_cone.cpp
     src/wedge_angle.cpp
     src/tangent_gap.cpp
     src/bernstein.cpp

@@ -136,6 +136,13 @@ struct CavityFillingParameters {
   /// hole of radius r in a sphere of radius R has asin(r / R): 17 degrees for a
   /// 30 mm hole in a 100 mm torso curve).
   double max_rim_tilt = 30.0 / 180.0 * EIGEN_PI;
+  /// Band fit, where the rim normals turn more than max_rim_tilt and the band wraps
+  /// round no cylinder (a fold, a crease, a cavity across a bend): the patch is still a
+  /// height field over the plane the rim normals turn least from, when 90 % of them
+  /// lie within this angle of its normal (the narrowest cone round them). Default 45
+  /// degrees (slopes up to 1 at the rim; at 50-57 degrees the 56-103 AMD cavities
+  /// where neck and shoulder meet were filled off the body); 0 refuses such cavities.
+  double max_height_field_tilt = 45.0 / 180.0 * EIGEN_PI;
   /// Emptiness gate: at least this fraction of the patch samples must lie in a gap of
   /// the scan (no input point within 1 AMD, nor within the nearest point's own
   /// nearest-neighbour distance, so sparsely sampled regions are no gaps), or the
@@ -348,6 +355,27 @@ private:
           double amd,
           FittedPatch& fitted,
           CavityReport& report) const;
+
+  /// Band fit, rim normals past max_rim_tilt: sets `fitted`'s cylinder chart when the
+  /// band (`band`, with `normals`, zero where unknown) wraps round a cylinder and the
+  /// rim faces out of it; else false with the reason in `why`.
+  bool
+  wrapCylinder(const pcl::Indices& band,
+               const std::vector<Eigen::Vector3d>& normals,
+               const detail::CavityGeometry& geometry,
+               FittedPatch& fitted,
+               std::string& why) const;
+
+  /// Band fit, no cylinder: sets `fitted`'s frame to the plane that the rim normals
+  /// turn least from (the narrowest cone round them) when 90 % of them lie within
+  /// max_height_field_tilt of its normal (`half_angle`: their largest angle to it);
+  /// else false, `why` extended.
+  bool
+  steepPlane(const detail::CavityGeometry& geometry,
+             const std::vector<Eigen::Vector3d>& rim_normals,
+             FittedPatch& fitted,
+             std::string& why,
+             double& half_angle) const;
 
   /// The paper's fit (`FitMethod::Paper`); false (report set) when it fails.
   bool

@@ -5,6 +5,7 @@
 #include <crass/core/degree_selection.h>
 #include <crass/core/height_field_fit.h>
 #include <crass/core/patch_fit.h>
+#include <crass/core/normal_cone.h>
 #include <crass/core/patch_sampling.h>
 #include <crass/core/plane_fit.h>
 #include <crass/core/point_in_polygon.h>
@@ -20,6 +21,8 @@
 #include <crass/filters/point_access.h>
 #include <crass/filters/search_factory.h>
 #include <crass/filters/threads.h>
+
+#include <Eigen/Eigenvalues>
 
 #include <pcl/common/point_tests.h>
 #include <pcl/console/print.h>
@@ -279,6 +282,109 @@ CavityFilling<PointT>::FittedPatch::toWorld(const Eigen::Vector3d& local,
 
 template <typename PointT>
 bool
+CavityFilling<PointT>::wrapCylinder(const pcl::Indices& band,
+                                    const std::vector<Eigen::Vector3d>& normals,
+                                    const detail::CavityGeometry& g,
+                                    FittedPatch& fitted,
+                                    std::string& why) const
+{
+  const auto& cloud = *this->input_;
+  Eigen::Matrix3Xd wp(3, static_cast<Eigen::Index>(band.size()));
+  Eigen::Matrix3Xd wn(3, static_cast<Eigen::Index>(band.size()));
+  Eigen::Index m = 0;
+  for (std::size_t k = 0; k < band.size(); ++k)
+    if (normals[k].squaredNorm() > 0.0) {
+      wp.col(m) = positionOf(cloud[static_cast<std::size_t>(band[k])]);
+      wn.col(m) = normals[k];
+      ++m;
+    }
+  CylinderChart chart;
+  if (!fitCylinderChart(wp.leftCols(m), wn.leftCols(m), g.frame.origin, chart)) {
+    why = "the rim normals turn more than max_rim_tilt from the cavity plane's normal, the band wraps round "
+          "no cylinder";
+    return false;
+  }
+  double outward = 0.0;
+  for (Eigen::Index k = 0; k < m; ++k) {
+    const Eigen::Vector3d q = wp.col(k) - chart.origin;
+    outward += wn.col(k).dot(q - q.dot(chart.axis) * chart.axis);
+  }
+  const double side = outward < 0.0 ? -1.0 : 1.0;
+  // In the chart the rim must face outward as a height field does: a dome or a saddle
+  // that the cylinder does not describe is no cylinder's.
+  std::size_t usable = 0, steep = 0;
+  const double cos_tilt = std::cos(this->parameters_.max_rim_tilt);
+  for (pcl::index_t i : g.indices) {
+    const auto at = std::lower_bound(band.begin(), band.end(), i);
+    if (at == band.end() || *at != i)
+      continue;
+    const Eigen::Vector3d& n = normals[static_cast<std::size_t>(at - band.begin())];
+    if (!(n.squaredNorm() > 0.0))
+      continue;
+    const Eigen::Vector3d q = positionOf(cloud[static_cast<std::size_t>(i)]) - chart.origin;
+    const Eigen::Vector3d radial = (q - q.dot(chart.axis) * chart.axis).normalized();
+    const bool own = hasUsableNormal(cloud[static_cast<std::size_t>(i)]);
+    const double along = own ? n.dot(radial) * side : std::abs(n.dot(radial));
+    ++usable;
+    steep += along < cos_tilt ? 1 : 0;
+  }
+  if (2 * steep > usable) {
+    why = "the rim normals turn more than max_rim_tilt from the cavity plane's normal and from the cylinder "
+          "the band wraps round";
+    return false;
+  }
+  fitted.cylinder = chart;
+  fitted.side = side;
+  return true;
+}
+
+template <typename PointT>
+bool
+CavityFilling<PointT>::steepPlane(const detail::CavityGeometry& g,
+                                  const std::vector<Eigen::Vector3d>& rim_normals,
+                                  FittedPatch& fitted,
+                                  std::string& why,
+                                  double& half_angle) const
+{
+  Eigen::Matrix3Xd n(3, static_cast<Eigen::Index>(rim_normals.size()));
+  for (std::size_t k = 0; k < rim_normals.size(); ++k)
+    n.col(static_cast<Eigen::Index>(k)) = rim_normals[k];
+  const NormalCone cone = narrowestNormalCone(n, 0.1);
+  const double limit = this->parameters_.max_height_field_tilt;
+  half_angle = cone.half_angle;
+  if (!cone.ok || !(cone.half_angle <= limit)) {
+    why += "; 90 % of them lie within " +
+           (cone.ok ? std::to_string(cone.half_angle * 180.0 / EIGEN_PI) + " deg" : std::string("no cone")) +
+           " of one axis, more than max_height_field_tilt (" + std::to_string(limit * 180.0 / EIGEN_PI) +
+           " deg): the surface curves away across the cavity";
+    return false;
+  }
+  // z along the cone's axis; x along the direction the normals tilt most, so that the
+  // patch's slope lies along x (the sampling follows its length there).
+  const Eigen::Vector3d z = cone.axis;
+  Eigen::Matrix2d spread = Eigen::Matrix2d::Zero();
+  const Eigen::Vector3d u0 = (g.frame.axes.col(0) - g.frame.axes.col(0).dot(z) * z).norm() > 1e-6
+                                 ? (g.frame.axes.col(0) - g.frame.axes.col(0).dot(z) * z).normalized()
+                                 : z.unitOrthogonal();
+  const Eigen::Vector3d v0 = z.cross(u0);
+  for (Eigen::Index k = 0; k < n.cols(); ++k) {
+    const Eigen::Vector2d t(n.col(k).dot(u0), n.col(k).dot(v0));
+    spread += t * t.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(spread);
+  const Eigen::Vector2d major = eig.eigenvectors().col(1);
+  const Eigen::Vector3d x = (major.x() * u0 + major.y() * v0).normalized();
+  fitted.frame.origin = g.frame.origin;
+  fitted.frame.axes.col(0) = x;
+  fitted.frame.axes.col(1) = z.cross(x);
+  fitted.frame.axes.col(2) = z;
+  fitted.cylinder.reset();
+  fitted.side = 1.0;
+  return true;
+}
+
+template <typename PointT>
+bool
 CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
                                const PatchParameters& patch,
                                const pcl::search::Search<PointT>& search,
@@ -305,15 +411,25 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
   // tube's end) a height field over one plane cannot continue it: the patch is then a
   // height field over the unrolled cylinder the band wraps round, if there is one.
   bool wraps = false;
+  double steep_cone = 0.0; // the half-angle of steepPlane's cone
+  std::vector<Eigen::Vector3d> rim_normals; // turned to the cavity plane's side
   {
     std::vector<double> tilt;
+    const Eigen::Vector3d z = g.frame.axes.col(2);
     for (pcl::index_t i : g.indices) {
       const PointT& p = cloud[static_cast<std::size_t>(i)];
+      Eigen::Vector3d n = Eigen::Vector3d::Zero();
       if (hasUsableNormal(p))
-        tilt.push_back(std::acos(std::clamp(normalOf(p).normalized().dot(g.frame.axes.col(2)), -1.0, 1.0)));
-      else if (maps && static_cast<std::size_t>(i) < maps->size())
-        tilt.push_back(std::acos(std::min(1.0, std::abs(double(
-            maps->surface_normal[static_cast<std::size_t>(i)].template cast<double>().dot(g.frame.axes.col(2)))))));
+        n = normalOf(p).normalized();
+      else if (maps && static_cast<std::size_t>(i) < maps->size()) {
+        n = maps->surface_normal[static_cast<std::size_t>(i)].template cast<double>();
+        if (n.dot(z) < 0.0)
+          n = -n; // a tangent plane's normal has no side
+      }
+      if (!(n.squaredNorm() > 0.5))
+        continue;
+      tilt.push_back(std::acos(std::clamp(n.dot(z), -1.0, 1.0)));
+      rim_normals.push_back(n);
     }
     if (!tilt.empty())
       wraps = detail::median(tilt) > this->parameters_.max_rim_tilt;
@@ -360,41 +476,24 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
   fitted.cylinder.reset();
   fitted.side = 1.0;
   if (wraps) {
-    Eigen::Matrix3Xd wp(3, static_cast<Eigen::Index>(kept_ids.size()));
-    Eigen::Matrix3Xd wn(3, static_cast<Eigen::Index>(kept_ids.size()));
-    Eigen::Index m = 0;
-    for (std::size_t k = 0; k < kept_ids.size(); ++k)
-      if (normals[k].squaredNorm() > 0.0) {
-        wp.col(m) = positionOf(cloud[static_cast<std::size_t>(kept_ids[k])]);
-        wn.col(m) = normals[k];
-        ++m;
-      }
-    CylinderChart chart;
-    if (!fitCylinderChart(wp.leftCols(m), wn.leftCols(m), g.frame.origin, chart)) {
+    std::string why;
+    if (!wrapCylinder(kept_ids, normals, g, fitted, why) &&
+        !steepPlane(g, rim_normals, fitted, why, steep_cone)) {
       r.status = CavityStatus::NotHeightField;
-      r.detail = "the rim normals turn more than max_rim_tilt from the cavity plane's normal and the band "
-                 "wraps round no cylinder: the surface curves away across the cavity";
+      r.detail = why;
       return false;
     }
-    fitted.cylinder = chart;
-    double outward = 0.0;
-    for (Eigen::Index k = 0; k < m; ++k) {
-      const Eigen::Vector3d q = wp.col(k) - chart.origin;
-      outward += wn.col(k).dot(q - q.dot(chart.axis) * chart.axis);
-    }
-    fitted.side = outward < 0.0 ? -1.0 : 1.0;
   }
 
   // Positions and weights in patch coordinates, slopes from the normals, folds of
   // 30-degree sectors round the centre.
-  const Eigen::Matrix3d to_local = g.frame.axes.transpose();
+  const Eigen::Matrix3d to_local = fitted.frame.axes.transpose();
   const double cos_slope = 0.5; // slopes only where the surface is within 60 degrees of the plane
   const double cos_steep = std::cos(this->parameters_.max_boundary_normal_angle);
   HeightFieldData data;
   std::vector<Eigen::Vector3d> points;
   std::vector<double> weights, slope_weights;
   std::vector<Eigen::Vector2d> slopes;
-  std::size_t usable_rim = 0, steep_rim = 0;
   for (std::size_t k = 0; k < kept_ids.size(); ++k) {
     const pcl::index_t i = kept_ids[k];
     const Eigen::Vector3d& n = normals[k];
@@ -425,10 +524,6 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
       }
       if (!own_normal[k])
         along = std::abs(along);
-      if (boundary) {
-        ++usable_rim;
-        steep_rim += along < std::cos(this->parameters_.max_rim_tilt) ? 1 : 0;
-      }
       if (along < cos_steep)
         continue;
     }
@@ -437,14 +532,6 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
     const bool use_slope = has_slope && patch.normal_weight > 0.0;
     slopes.push_back(use_slope ? slope : Eigen::Vector2d::Zero());
     slope_weights.push_back(use_slope ? patch.normal_weight * h * h * w : 0.0);
-  }
-  // In the chart the rim must face outward as a height field does: a dome or a saddle
-  // that the cylinder does not describe stays refused.
-  if (fitted.cylinder && 2 * steep_rim > usable_rim) {
-    r.status = CavityStatus::NotHeightField;
-    r.detail = "the rim normals turn more than max_rim_tilt from the cavity plane's normal and from the "
-               "cylinder the band wraps round";
-    return false;
   }
   const auto count = static_cast<Eigen::Index>(points.size());
   r.fit_points = points.size();
@@ -498,6 +585,9 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
   r.downweighted_points = fit.downweighted;
   r.rms_residual_amd = fit.rms_residual / amd;
   r.detail = fit.note;
+  if (wraps && !fitted.cylinder)
+    r.detail += std::string(r.detail.empty() ? "" : "; ") + "height field over the plane of the rim normals' " +
+                "narrowest cone (" + std::to_string(steep_cone * 180.0 / EIGEN_PI) + " deg)";
   return detail::followsRim(fit.robust_scale, this->parameters_.max_fit_residual.resolve(amd), amd,
                             "residual scale", r);
 }
