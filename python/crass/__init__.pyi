@@ -22,6 +22,8 @@ class ConfigError(Error, ValueError):
     line: Optional[int]
     stage: Optional[str]
     key: Optional[str]
+    def __init__(self, message: str, file: Optional[str] = None, line: Optional[int] = None,
+                 stage: Optional[str] = None, key: Optional[str] = None) -> None: ...
 
 class IoError(Error, OSError):
     file: str

@@ -2,7 +2,7 @@
 arrive as these classes (crass._core translates them), with the library's one-line
 message unchanged."""
 
-import re
+from typing import Optional
 
 __all__ = ["Error", "ConfigError", "IoError", "RunError"]
 
@@ -15,49 +15,24 @@ class Error(Exception):
         self.message = message
 
 
-_SET = re.compile(r"--set '(?P<name>[^'=]*)(=[^']*)?'")
-_LINE = re.compile(r"(?P<file>.*):(?P<line>[0-9]+)")
-_STAGE = re.compile(r"\bstage '(?P<name>[^']*)'")
-_SECTION = re.compile(r"(?P<name>amd|outputs|inputs|cavities)\b")
-_KEY = re.compile(r"\b(?:key|section) '(?P<name>[^']*)'")
-
-
-def _where(message: str):
-    """(file, line, stage, key) named by a configuration message, None where absent.
-
-    Messages read "FILE:LINE: stage 'S': key 'K': what", "FILE: amd: key 'K': what",
-    "FILE:LINE: unknown section 'K' ..." or "--set 'S.K=V': what"."""
-    file = line = stage = key = None
-    rest = message
-    override = _SET.match(message)
-    if override:
-        name = override["name"]
-        stage, _, key = name.partition(".")
-        return None, None, stage or None, key or None
-    head, sep, tail = message.partition(": ")
-    if sep:
-        located = _LINE.fullmatch(head)
-        file, line = (located["file"], int(located["line"])) if located else (head, None)
-        rest = tail
-    found = _STAGE.search(rest) or _SECTION.match(rest)
-    if found:
-        stage = found["name"]
-    found = _KEY.search(rest)
-    if found:
-        key = found["name"]
-    return file, line, stage, key
-
-
 class ConfigError(Error, ValueError):
     """A configuration mistake: an unknown stage or key, a wrong type, a bad unit, an
-    unreadable file. The message is the one line `crass fill` prints, and the
-    attributes `file`, `line`, `stage` and `key` hold what it names (None where it
-    names nothing). A configuration given as a dict has no line numbers: `file` is
-    "<dict>"; one given as a YAML string is "<string>"."""
+    unreadable file. The message is the one line `crass fill` prints; the attributes
+    hold what it names, as the C++ library's error carries it (None where it names
+    nothing):
 
-    def __init__(self, message: str):
-        file, line, stage, key = _where(message)
-        if file == "<dict>" and line is not None:  # lines of the JSON text crass made
+        file   the configuration: its path, "<string>" for a YAML string, "<dict>"
+               for a dict, "built-in default"; None for most errors of an override
+        line   the 1-based line in that file (never for a dict, whose lines would
+               be those of the text crass makes of it, nor for an override)
+        stage  the stage ("fill") or section ("amd", "outputs", "inputs",
+               "cavities" for a per-cavity override)
+        key    the key; at the top level, the section ("unknown section 'colour'")
+    """
+
+    def __init__(self, message: str, file: Optional[str] = None, line: Optional[int] = None,
+                 stage: Optional[str] = None, key: Optional[str] = None):
+        if file == "<dict>" and line is not None:  # a line of the JSON text crass made of the dict
             message = message.replace(f"<dict>:{line}: ", "<dict>: ", 1)
             line = None
         super().__init__(message)

@@ -38,6 +38,23 @@ struct ErrorTypes {
   PyObject* run = nullptr;
 };
 
+/// Raises `type` (crass._errors.ConfigError) for `e`: its message and, as the
+/// attributes file, line, stage and key, its place (None where it names none).
+void
+raiseConfigError(PyObject* type, const ConfigError& e)
+{
+  const ConfigPlace& p = e.place();
+  const auto text = [](const std::string& s) { return s.empty() ? nb::none() : nb::cast(s); };
+  try {
+    const nb::object error = nb::handle(type)(e.what(), text(p.file), p.line > 0 ? nb::cast(p.line) : nb::none(),
+                                              text(p.stage), text(p.key));
+    PyErr_SetObject(type, error.ptr());
+  }
+  catch (nb::python_error& failed) { // building the exception failed: raise that
+    failed.restore();
+  }
+}
+
 void
 registerErrors()
 {
@@ -53,7 +70,7 @@ registerErrors()
           std::rethrow_exception(failure);
         }
         catch (const ConfigError& e) {
-          PyErr_SetString(t->config, e.what());
+          raiseConfigError(t->config, e);
         }
         catch (const IoError& e) {
           PyErr_SetString(t->io, e.what());
@@ -127,7 +144,8 @@ boundary(const InputArray& points, const std::optional<InputArray>& normals, con
                                       [](const StageConfig& s) { return s.stage() == "boundary_selection"; });
   if (selection == until.stages.end())
     throw ConfigError(config.file + ": the pipeline has no stage 'boundary_selection' (boundary() runs the "
-                                    "pipeline up to it)");
+                                    "pipeline up to it)",
+                      ConfigPlace{config.file, 0, "boundary_selection", ""});
   until.stages.erase(selection + 1, until.stages.end());
 
   RunState state;

@@ -84,6 +84,18 @@ BAD_CONFIGS = [
     ("colour: red\npipeline:\n  - stage: fill\n", "c.yaml:1: unknown section 'colour'", 1, None, "colour"),
     ("pipeline: [\n", "c.yaml:2: not valid YAML", 2, None, None),
     ("pipeline: []\n", "c.yaml:1: 'pipeline' must be a non-empty list of stages", 1, None, None),
+    ("- 1\n", "c.yaml: the configuration must be a map", None, None, None),
+    ("inputs: {a: 1}\npipeline:\n  - stage: fill\n", "c.yaml:1: inputs: expected a path", 1, "inputs", None),
+    ("pipeline:\n  - stage: fill\n    deg'ree: 3\n", "c.yaml:3: stage 'fill': unknown key 'deg'ree'", 3, "fill",
+     "deg'ree"),
+    ("pipeline:\n  - stage: fill\n    degree: 2\n    degree: 3\n", "c.yaml:4: stage 'fill': key 'degree' given twice",
+     4, "fill", "degree"),
+    ("pipeline:\n  - stage: fill\ncavities:\n  - id: 2\n    degree: 9\n", "c.yaml:5: cavities entry: key 'degree':",
+     5, "cavities", "degree"),
+    ("pipeline:\n  - stage: fill\ncavities:\n  - sphere: {centre: [0, 0, 0], radius: -1}\n",
+     "c.yaml:4: cavities entry sphere: key 'radius': a length cannot be negative", 4, "cavities", "radius"),
+    ("pipeline:\n  - stage: fill\ncavities:\n  - degree: 3\n",
+     "c.yaml:4: cavities entry: needs exactly one of 'id', 'sphere' or 'box'", 4, "cavities", None),
 ]
 
 
@@ -104,7 +116,44 @@ def test_config_errors_are_the_clis(crass_binary, scan, tmp_path, text, start, l
     with pytest.raises(crass.ConfigError) as as_string:
         crass.fill(POINTS, config=text)
     assert str(as_string.value) == message.replace(str(path), "<string>")
-    assert as_string.value.file == "<string>"
+    assert (as_string.value.file, as_string.value.line, as_string.value.stage, as_string.value.key) == (
+        "<string>", line, stage, key)
+
+
+def test_config_error_attributes_are_the_librarys_not_parsed_from_the_message(tmp_path):
+    """A path with ": " in it and a key with a quote: the attributes are what the C++
+    error carries, whatever the message looks like."""
+    path = tmp_path / "odd: name 'x'.yaml"
+    path.write_text("pipeline:\n  - stage: fill\n    max_degree: 7\n")
+    with pytest.raises(crass.ConfigError) as e:
+        crass.fill(POINTS, config=path)
+    assert str(e.value).startswith(f"{path}:3: stage 'fill': key 'max_degree': '7' is out of range")
+    assert (e.value.file, e.value.line, e.value.stage, e.value.key) == (str(path), 3, "fill", "max_degree")
+
+
+def test_a_length_out_of_range_for_the_scans_amd_names_its_place():
+    """Checked once the AMD is known, inside the run: the place still comes along."""
+    config = "pipeline:\n  - stage: voxel_grid\n    leaf_size: 0\n  - stage: fill\n"
+    with pytest.raises(crass.ConfigError, match=r"^<string>:3: stage 'voxel_grid': key 'leaf_size': 0 \(0 amd") as e:
+        crass.fill(POINTS, config=config)
+    assert (e.value.file, e.value.line, e.value.stage, e.value.key) == ("<string>", 3, "voxel_grid", "leaf_size")
+
+
+@pytest.mark.parametrize("overrides, start, place", [
+    (["fill.degre=3"], "--set 'fill.degre=3': stage 'fill': unknown key 'degre'", (None, None, "fill", "degre")),
+    ({"amd.seed": -1}, "--set 'amd.seed=-1': amd: key 'seed': '-1' is out of range", (None, None, "amd", "seed")),
+    (["fill.degree=[2"], "--set 'fill.degree=[2': the value is not valid YAML", (None, None, "fill", "degree")),
+    ({"fill.degree": 9}, "--set 'fill.degree=9': stage 'fill': key 'degree':", (None, None, "fill", "degree")),
+    (["fill"], "--set 'fill': expected stage.key=value", (None, None, None, None)),
+    ({"colour.x": 1}, "--set 'colour.x=1': unknown stage or section 'colour'", (None, None, "colour", "x")),
+    (["voxel_grid.leaf_size=1"], "--set 'voxel_grid.leaf_size=1': the pipeline of built-in default has no stage",
+     ("built-in default", None, "voxel_grid", "leaf_size")),
+])
+def test_override_errors_name_stage_and_key(overrides, start, place):
+    with pytest.raises(crass.ConfigError) as e:
+        crass.fill(POINTS, overrides=overrides)
+    assert str(e.value).startswith(start)
+    assert (e.value.file, e.value.line, e.value.stage, e.value.key) == place
 
 
 def test_dict_configs_and_overrides(crass_binary, scan, tmp_path):
@@ -112,6 +161,10 @@ def test_dict_configs_and_overrides(crass_binary, scan, tmp_path):
         crass.fill(POINTS, config={"pipeline": [{"stage": "fill", "degree": 9}]})
     assert str(e.value).startswith("<dict>: stage 'fill': key 'degree': ")
     assert (e.value.file, e.value.line, e.value.stage, e.value.key) == ("<dict>", None, "fill", "degree")
+    with pytest.raises(crass.ConfigError) as e:
+        crass.fill(POINTS, config={"pipeline": [{"stage": "fill"}], "cavities": [{"id": 1, "sampling_step": "-1 amd"}]})
+    assert str(e.value).startswith("<dict>: cavities entry: key 'sampling_step': a length cannot be negative")
+    assert (e.value.file, e.value.line, e.value.stage, e.value.key) == ("<dict>", None, "cavities", "sampling_step")
     with pytest.raises(TypeError, match="config: object values cannot go into a configuration"):
         crass.fill(POINTS, config={"pipeline": [{"stage": "fill", "degree": object()}]})
     with pytest.raises(TypeError, match="config must be None, a YAML path, a YAML string or a dict, got int"):
@@ -122,11 +175,6 @@ def test_dict_configs_and_overrides(crass_binary, scan, tmp_path):
         crass.fill(POINTS, overrides=["fill.degre=3"])
     assert cli.stderr == f"crass fill: {e.value}\n"
     assert (e.value.stage, e.value.key) == ("fill", "degre")
-    with pytest.raises(crass.ConfigError, match=r"^--set 'fill': expected stage.key=value$") as e:
-        crass.fill(POINTS, overrides=["fill"])
-    with pytest.raises(crass.ConfigError, match="unknown stage or section 'colour'") as e:
-        crass.fill(POINTS, overrides={"colour.x": 1})
-    assert (e.value.file, e.value.stage, e.value.key) == (None, "colour", "x")
     with pytest.raises(TypeError, match="overrides must be a dict"):
         crass.fill(POINTS, overrides="fill.degree=3")
     with pytest.raises(TypeError, match="expected 'stage.key=value' strings"):
@@ -136,12 +184,14 @@ def test_dict_configs_and_overrides(crass_binary, scan, tmp_path):
 def test_missing_config_file(tmp_path):
     with pytest.raises(crass.ConfigError, match=r"nothere.yaml: cannot read the configuration file$") as e:
         crass.fill(POINTS, config=str(tmp_path / "nothere.yaml"))
-    assert e.value.file == str(tmp_path / "nothere.yaml")
+    assert (e.value.file, e.value.line, e.value.stage, e.value.key) == (str(tmp_path / "nothere.yaml"), None, None,
+                                                                        None)
 
 
 def test_boundary_needs_a_boundary_stage():
-    with pytest.raises(crass.ConfigError, match=r"^<dict>: the pipeline has no stage 'boundary_selection'"):
+    with pytest.raises(crass.ConfigError, match=r"^<dict>: the pipeline has no stage 'boundary_selection'") as e:
         crass.boundary(POINTS, config={"pipeline": [{"stage": "fill"}]})
+    assert (e.value.file, e.value.line, e.value.stage, e.value.key) == ("<dict>", None, "boundary_selection", None)
 
 
 def test_file_errors_are_the_clis(crass_binary, scan, tmp_path):
@@ -180,7 +230,8 @@ def test_write_cloud_checks_its_arrays(tmp_path):
 
 def test_errors_survive_pickling():
     """Dask sends a worker's exceptions back pickled."""
-    for error in (crass.ConfigError("c.yaml:3: stage 'fill': key 'degree': bad"), crass.IoError("a.ply: bad"),
+    for error in (crass.ConfigError("c.yaml:3: stage 'fill': key 'degree': bad", "c.yaml", 3, "fill", "degree"),
+                  crass.ConfigError("--set 'fill': expected stage.key=value"), crass.IoError("a.ply: bad"),
                   crass.RunError("a.ply: 3 finite points")):
         back = pickle.loads(pickle.dumps(error))
         assert type(back) is type(error) and str(back) == str(error)

@@ -250,7 +250,7 @@ TEST_CASE("errors of --set overrides name the override, not a line of the file",
   // An override is applied after the file: it wins, and a valid one passes.
   const auto c = crass::parseConfig(fillWith("uv_margin: 0.2"), "x.yaml", {"fill.uv_margin=0.3"});
   CHECK(c.stages[0].number("uv_margin") == Approx(0.3));
-  CHECK(c.stages[0].get("uv_margin").where.find("--set") == 0);
+  CHECK(c.stages[0].get("uv_margin").where.text.find("--set") == 0);
   CHECK(crass::parseConfig(crass::defaultConfigText(), "d", {"outputs.maps="}).outputs.maps.empty());
 }
 
@@ -276,4 +276,49 @@ TEST_CASE("control bytes from a file or an override are escaped in messages", "[
   catch (const crass::ConfigError& e) {
     clean(e.what());
   }
+}
+
+namespace {
+
+/// "FILE|LINE|STAGE|KEY" of the ConfigError of parsing `yaml` as x.yaml with `sets`,
+/// or of the AMD-dependent checks for `amd` > 0 ("" when none is thrown).
+std::string
+placeOf(const std::string& yaml, const std::vector<std::string>& sets = {}, double amd = 0.0)
+{
+  try {
+    const crass::PipelineConfig c = crass::parseConfig(yaml, "x.yaml", sets);
+    if (amd > 0.0)
+      crass::checkForAmd(c, amd);
+  }
+  catch (const crass::ConfigError& e) {
+    const crass::ConfigPlace& p = e.place();
+    return p.file + "|" + std::to_string(p.line) + "|" + p.stage + "|" + p.key;
+  }
+  return "";
+}
+
+} // namespace
+
+TEST_CASE("a ConfigError carries the file, line, stage and key its message names", "[config]")
+{
+  CHECK(placeOf(fillWith("degre: 3")) == "x.yaml|3|fill|degre");
+  CHECK(placeOf(fillWith("uv_margin: 1e300")) == "x.yaml|3|fill|uv_margin");
+  CHECK(placeOf(stageWith("fil", "a: 1")) == "x.yaml|2|fil|");
+  CHECK(placeOf("amd:\n  seed: -1\npipeline:\n  - stage: fill\n") == "x.yaml|2|amd|seed");
+  CHECK(placeOf("colour: red\npipeline:\n  - stage: fill\n") == "x.yaml|1||colour");
+  CHECK(placeOf("pipeline: [\n") == "x.yaml|2||");
+  CHECK(placeOf("- 1\n") == "x.yaml|0||");
+  CHECK(placeOf("inputs: {a: 1}\npipeline:\n  - stage: fill\n") == "x.yaml|1|inputs|");
+  CHECK(placeOf(fillWith("degree: 3") + "cavities:\n  - id: 2\n    degree: 9\n") == "x.yaml|6|cavities|degree");
+  CHECK(placeOf(fillWith("degree: 3") + "cavities:\n  - sphere: {centre: [0, 0, 0], radius: -1}\n") ==
+        "x.yaml|5|cavities|radius");
+  CHECK(placeOf(fillWith("degree: 3") + "cavities:\n  - degree: 3\n") == "x.yaml|5|cavities|");
+  CHECK(placeOf(stageWith("voxel_grid", "leaf_size: 0"), {}, 2.0) == "x.yaml|3|voxel_grid|leaf_size");
+  // Overrides name no line; a missing stage names the file whose pipeline lacks it.
+  CHECK(placeOf(fillWith("degree: 3"), {"fill.degre=3"}) == "|0|fill|degre");
+  CHECK(placeOf(fillWith("degree: 3"), {"amd.seed=-1"}) == "|0|amd|seed");
+  CHECK(placeOf(fillWith("degree: 3"), {"fill.degree=[2"}) == "|0|fill|degree");
+  CHECK(placeOf(fillWith("degree: 3"), {"colour.x=1"}) == "|0|colour|x");
+  CHECK(placeOf(fillWith("degree: 3"), {"voxel_grid.leaf_size=1"}) == "x.yaml|0|voxel_grid|leaf_size");
+  CHECK(placeOf(fillWith("degree: 3"), {"fill"}) == "|0||");
 }

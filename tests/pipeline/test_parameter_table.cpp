@@ -112,7 +112,7 @@ TEST_CASE("config/default.yaml gives every key of its stages at the table's defa
       INFO(stage.stage() << "." << k.name);
       const Value& v = stage.get(k.name);
       if (stage.stage() != "normals") // the normals entry gives only what it explains
-        CHECK(v.where.rfind("default.yaml:", 0) == 0);
+        CHECK(v.where.text.rfind("default.yaml:", 0) == 0);
       CHECK(sameValue(v, crass::defaultValue(k)));
     }
   }

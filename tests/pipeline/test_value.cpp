@@ -7,11 +7,13 @@ using crass::KeySpec;
 using crass::KeyType;
 
 namespace {
+const crass::Where kAt{"t.yaml:1", crass::ConfigPlace{"t.yaml", 1, "", ""}};
+
 crass::Value
 parse(const std::string& yaml, KeyType type)
 {
   const KeySpec spec{"k", type, "", ""};
-  return crass::parseValue(YAML::Load(yaml), spec, "test.yaml:1");
+  return crass::parseValue(YAML::Load(yaml), spec, kAt);
 }
 } // namespace
 
@@ -63,26 +65,26 @@ TEST_CASE("ranges are checked before any conversion; enums list their choices", 
 {
   KeySpec count{"n", KeyType::Integer, "", ""};
   count.in(crass::Range::closed(1, 100));
-  CHECK(crass::parseValue(YAML::Load("100"), count, "t.yaml:1").number == 100);
-  CHECK_THROWS_WITH(crass::parseValue(YAML::Load("1e300"), count, "t.yaml:1"),
+  CHECK(crass::parseValue(YAML::Load("100"), count, kAt).number == 100);
+  CHECK_THROWS_WITH(crass::parseValue(YAML::Load("1e300"), count, kAt),
                     "t.yaml:1: key 'n': '1e300' is out of range [1, 100]");
-  CHECK_THROWS_WITH(crass::parseValue(YAML::Load("-1"), count, "t.yaml:1"), Catch::Contains("[1, 100]"));
-  CHECK_THROWS_WITH(crass::parseValue(YAML::Load(".nan"), count, "t.yaml:1"), Catch::Contains("expected an"));
+  CHECK_THROWS_WITH(crass::parseValue(YAML::Load("-1"), count, kAt), Catch::Contains("[1, 100]"));
+  CHECK_THROWS_WITH(crass::parseValue(YAML::Load(".nan"), count, kAt), Catch::Contains("expected an"));
 
   KeySpec radius{"r", KeyType::Length, "", ""};
   radius.in(crass::Range::above(0, 20));
-  CHECK_THROWS_WITH(crass::parseValue(YAML::Load("\"0 amd\""), radius, "t.yaml:1"),
+  CHECK_THROWS_WITH(crass::parseValue(YAML::Load("\"0 amd\""), radius, kAt),
                     Catch::Contains("'0 amd' is out of range (0, 20] amd"));
-  CHECK_THROWS_WITH(crass::parseValue(YAML::Load("0"), radius, "t.yaml:1"), Catch::Contains("(0, 20] amd"));
-  const crass::Value cloud = crass::parseValue(YAML::Load("50"), radius, "t.yaml:1"); // in cloud units
+  CHECK_THROWS_WITH(crass::parseValue(YAML::Load("0"), radius, kAt), Catch::Contains("(0, 20] amd"));
+  const crass::Value cloud = crass::parseValue(YAML::Load("50"), radius, kAt); // in cloud units
   CHECK_NOTHROW(crass::checkLength(cloud, radius, 10.0));                            // 5 amd
   CHECK_THROWS_WITH(crass::checkLength(cloud, radius, 1.0),
                     "t.yaml:1: key 'r': 50 (50 amd for this scan's AMD 1) is out of range (0, 20] amd");
 
   KeySpec method{"method", KeyType::Enum, "", ""};
   method.oneOf({"robust", "paper"});
-  CHECK(crass::parseValue(YAML::Load("paper"), method, "t.yaml:1").text == "paper");
-  CHECK_THROWS_WITH(crass::parseValue(YAML::Load("papr"), method, "t.yaml:1"),
+  CHECK(crass::parseValue(YAML::Load("paper"), method, kAt).text == "paper");
+  CHECK_THROWS_WITH(crass::parseValue(YAML::Load("papr"), method, kAt),
                     "t.yaml:1: key 'method': expected one of robust, paper, got 'papr'");
 }
 
@@ -90,13 +92,14 @@ TEST_CASE("forEachKey refuses duplicate and non-scalar keys", "[value]")
 {
   const auto visit = [](const std::string& yaml) {
     std::vector<std::string> keys;
-    crass::forEachKey(YAML::Load(yaml), "t.yaml", "amd",
-                      [&](const std::string& key, const YAML::Node&, const YAML::Node&, const std::string& at) {
-                        keys.push_back(key + "@" + at);
+    crass::forEachKey(YAML::Load(yaml), "t.yaml", "amd", "amd",
+                      [&](const std::string& key, const YAML::Node&, const YAML::Node&, const crass::Where& at) {
+                        CHECK((at.place.file == "t.yaml" && at.place.stage == "amd" && at.place.key.empty()));
+                        keys.push_back(key + "@" + at.text + "@" + std::to_string(at.place.line));
                       });
     return keys;
   };
-  CHECK(visit("a: 1\nb: 2\n") == std::vector<std::string>{"a@t.yaml:1: amd", "b@t.yaml:2: amd"});
+  CHECK(visit("a: 1\nb: 2\n") == std::vector<std::string>{"a@t.yaml:1: amd@1", "b@t.yaml:2: amd@2"});
   CHECK_THROWS_WITH(visit("a: 1\nb: 2\na: 3\n"), "t.yaml:3: amd: key 'a' given twice (first on line 1)");
   CHECK_THROWS_WITH(visit("[x]: 1\n"), "t.yaml:1: amd: a key must be a plain name, got a list");
 }

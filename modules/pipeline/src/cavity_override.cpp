@@ -86,17 +86,17 @@ parseCavityOverrides(const YAML::Node& node, const std::string& file)
   if (!node || node.IsNull())
     return out;
   if (!node.IsSequence())
-    throw ConfigError(locationOf(file, node) + ": 'cavities' must be a list of entries");
+    throw locationOf(file, node).within("", "cavities").error("'cavities' must be a list of entries");
   const std::vector<KeySpec>& selectors_keys = cavitySelectorKeys();
   for (const YAML::Node& entry : node) {
-    const std::string where = locationOf(file, entry) + ": cavities entry";
+    const Where where = locationOf(file, entry).within("cavities entry", "cavities");
     if (!entry.IsMap())
-      throw ConfigError(where + ": expected a map with id, sphere or box and the keys to override");
+      throw where.error("expected a map with id, sphere or box and the keys to override");
     CavityOverride o;
-    o.where = locationOf(file, entry);
+    o.where = locationOf(file, entry).text;
     int selectors = 0;
-    forEachKey(entry, file, "cavities entry",
-               [&](const std::string& key, const YAML::Node&, const YAML::Node& value, const std::string& at) {
+    forEachKey(entry, file, "cavities entry", "cavities",
+               [&](const std::string& key, const YAML::Node&, const YAML::Node& value, const Where& at) {
                  if (key == "id") {
                    o.selector = CavityOverride::Selector::Id;
                    o.id = static_cast<int>(parseValue(value, *findKey(selectors_keys, "id"), at).number);
@@ -111,9 +111,9 @@ parseCavityOverrides(const YAML::Node& node, const std::string& file)
                    const KeySpec& a = *findKey(selectors_keys, sphere ? "centre" : "min");
                    const KeySpec& b = *findKey(selectors_keys, sphere ? "radius" : "max");
                    std::optional<Value> va, vb;
-                   forEachKey(value, file, "cavities entry " + key,
+                   forEachKey(value, file, "cavities entry " + key, "cavities",
                               [&](const std::string& inner, const YAML::Node&, const YAML::Node& v,
-                                  const std::string& inner_at) {
+                                  const Where& inner_at) {
                                 if (inner == a.name)
                                   va = parseValue(v, a, inner_at);
                                 else if (inner == b.name)
@@ -137,11 +137,11 @@ parseCavityOverrides(const YAML::Node& node, const std::string& file)
                  }
                  const KeySpec* spec = findKey(cavityOverrideKeys(), key);
                  if (!spec)
-                   throw ConfigError(at + ": unknown key '" + printable(key) + "' (allowed keys: " + allowed() + ")");
+                   throw at.error("unknown key '" + printable(key) + "' (allowed keys: " + allowed() + ")", key);
                  o.values[key] = parseValue(value, *spec, at);
                });
     if (selectors != 1)
-      throw ConfigError(where + ": needs exactly one of 'id', 'sphere' or 'box'");
+      throw where.error("needs exactly one of 'id', 'sphere' or 'box'");
     out.push_back(std::move(o));
   }
   return out;

@@ -72,25 +72,25 @@ struct SetOverride {
   std::string section, key;
   YAML::Node value;
   /// "--set 'fill.degree=3'", as its errors begin.
-  std::string label;
+  Where label;
 };
 
 SetOverride
 parseSet(const std::string& set)
 {
   SetOverride o;
-  o.label = "--set '" + printable(set) + "'";
+  o.label.text = "--set '" + printable(set) + "'";
   const std::size_t eq = set.find('=');
   const std::size_t dot = set.find('.');
   if (eq == std::string::npos || dot == std::string::npos || dot > eq || dot == 0 || dot + 1 == eq)
-    throw ConfigError(o.label + ": expected stage.key=value");
+    throw o.label.error("expected stage.key=value");
   o.section = set.substr(0, dot);
   o.key = set.substr(dot + 1, eq - dot - 1);
   try {
     o.value = YAML::Load(set.substr(eq + 1));
   }
   catch (const YAML::Exception& e) {
-    throw ConfigError(o.label + ": the value is not valid YAML: " + printable(e.msg));
+    throw o.label.within("", o.section).error("the value is not valid YAML: " + printable(e.msg), o.key);
   }
   return o;
 }
@@ -106,23 +106,25 @@ parseSection(const YAML::Node& node,
              S& out)
 {
   const std::vector<KeySpec> keys = specsOf(table);
-  const auto store = [&](const std::string& key, const YAML::Node& value, const std::string& at) {
+  const auto store = [&](const std::string& key, const YAML::Node& value, const Where& at) {
     for (const Parameter<S>& row : table)
       if (row.spec.name == key) {
         row.store(out, parseValue(value, row.spec, at));
         return;
       }
-    throw ConfigError(at + ": unknown key '" + printable(key) + "' (allowed keys: " + keyNames(keys) + ")");
+    throw at.error("unknown key '" + printable(key) + "' (allowed keys: " + keyNames(keys) + ")", key);
   };
   if (node && !node.IsNull()) {
     if (!node.IsMap())
-      throw ConfigError(locationOf(file, node) + ": '" + name + "' must be a map");
-    forEachKey(node, file, name, [&](const std::string& key, const YAML::Node&, const YAML::Node& value,
-                                     const std::string& at) { store(key, value, at); });
+      throw locationOf(file, node).within("", name).error("'" + name + "' must be a map");
+    forEachKey(node, file, name, name,
+               [&](const std::string& key, const YAML::Node&, const YAML::Node& value, const Where& at) {
+                 store(key, value, at);
+               });
   }
   for (const SetOverride& set : sets)
     if (set.section == name)
-      store(set.key, set.value, set.label + ": " + name);
+      store(set.key, set.value, set.label.within(name, name));
 }
 
 /// Applies the --set overrides of stages to the first stage of each name.
@@ -138,14 +140,19 @@ applyStageSets(PipelineConfig& config, const std::vector<SetOverride>& sets, con
         target = &stage;
     const StageInfo* info = findStage(set.section);
     if (!info)
-      throw ConfigError(set.label + ": unknown stage or section '" + printable(set.section) +
-                        "' (--set takes amd.KEY, outputs.KEY or STAGE.KEY)");
-    if (!target)
-      throw ConfigError(set.label + ": the pipeline of " + printable(file) + " has no stage '" + set.section + "'");
-    const std::string at = set.label + ": stage '" + set.section + "'";
+      throw set.label.within("", set.section)
+          .error("unknown stage or section '" + printable(set.section) +
+                     "' (--set takes amd.KEY, outputs.KEY or STAGE.KEY)",
+                 set.key);
+    if (!target) {
+      Where in_file = set.label.within("", set.section);
+      in_file.place.file = file; // the message names it
+      throw in_file.error("the pipeline of " + printable(file) + " has no stage '" + set.section + "'", set.key);
+    }
+    const Where at = set.label.within("stage '" + set.section + "'", set.section);
     const KeySpec* spec = findKey(info->keys, set.key);
     if (!spec)
-      throw ConfigError(at + ": unknown key '" + printable(set.key) + "' (allowed keys: " + keyNames(info->keys) + ")");
+      throw at.error("unknown key '" + printable(set.key) + "' (allowed keys: " + keyNames(info->keys) + ")", set.key);
     target->set(set.key, parseValue(set.value, *spec, at));
   }
 }
@@ -305,26 +312,26 @@ parseConfig(const std::string& yaml_text, const std::string& file, const std::ve
     root = YAML::Load(yaml_text);
   }
   catch (const YAML::Exception& e) {
-    throw ConfigError(printable(file) + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " +
-                      printable(e.msg));
+    const Where at{printable(file) + ":" + std::to_string(e.mark.line + 1), ConfigPlace{file, e.mark.line + 1, "", ""}};
+    throw at.error("not valid YAML: " + printable(e.msg));
   }
   if (root.IsNull())
     root = YAML::Node(YAML::NodeType::Map);
   if (!root.IsMap())
-    throw ConfigError(printable(file) + ": the configuration must be a map with " + joined(configSections()));
+    throw locationOf(file, YAML::Mark::null_mark()).error("the configuration must be a map with " +
+                                                          joined(configSections()));
   std::vector<SetOverride> sets;
   for (const std::string& text : set_texts)
     sets.push_back(parseSet(text));
 
   PipelineConfig config;
   config.file = file;
-  forEachKey(root, file, "", [&](const std::string& key, const YAML::Node&, const YAML::Node&, const std::string& at) {
+  forEachKey(root, file, "", "", [&](const std::string& key, const YAML::Node&, const YAML::Node&, const Where& at) {
     bool known = false;
     for (const std::string& s : configSections())
       known = known || s == key;
     if (!known)
-      throw ConfigError(at + ": unknown section '" + printable(key) + "' (allowed keys: " + joined(configSections()) +
-                        ")");
+      throw at.error("unknown section '" + printable(key) + "' (allowed keys: " + joined(configSections()) + ")", key);
   });
 
   const YAML::Node& croot = root; // const lookups never insert keys
@@ -337,38 +344,40 @@ parseConfig(const std::string& yaml_text, const std::string& file, const std::ve
     else if (inputs.IsSequence())
       for (const YAML::Node& n : inputs) {
         if (!n.IsScalar())
-          throw ConfigError(locationOf(file, n) + ": inputs: expected a path or glob pattern");
+          throw locationOf(file, n).within("inputs", "inputs").error("expected a path or glob pattern");
         config.inputs.push_back(n.Scalar());
       }
     else
-      throw ConfigError(locationOf(file, inputs) + ": inputs: expected a path, a pattern or a list of them");
+      throw locationOf(file, inputs).within("inputs", "inputs").error("expected a path, a pattern or a list of them");
   }
 
   const YAML::Node pipeline = croot["pipeline"];
   if (!pipeline || !pipeline.IsSequence() || pipeline.size() == 0)
-    throw ConfigError((pipeline ? locationOf(file, pipeline) : printable(file)) +
-                      ": 'pipeline' must be a non-empty list of stages");
+    throw locationOf(file, pipeline ? pipeline.Mark() : YAML::Mark::null_mark())
+        .error("'pipeline' must be a non-empty list of stages");
   bool filled = false;
   for (const YAML::Node& entry : pipeline) {
     if (!entry.IsMap() || !entry["stage"] || !entry["stage"].IsScalar())
-      throw ConfigError(locationOf(file, entry) + ": each pipeline entry needs 'stage: NAME'");
+      throw locationOf(file, entry).error("each pipeline entry needs 'stage: NAME'");
     const std::string name = entry["stage"].Scalar();
     const StageInfo* info = findStage(name);
     if (!info) {
       std::vector<std::string> names;
       for (const StageInfo& s : builtinStages())
         names.push_back(s.name);
-      throw ConfigError(locationOf(file, entry["stage"]) + ": unknown stage '" + printable(name) +
-                        "' (stages: " + joined(names) + ")");
+      throw locationOf(file, entry["stage"])
+          .within("", name)
+          .error("unknown stage '" + printable(name) + "' (stages: " + joined(names) + ")");
     }
     if (name == "fill") {
       if (filled)
-        throw ConfigError(locationOf(file, entry) + ": stage 'fill': only one fill stage per pipeline");
+        throw locationOf(file, entry).within("stage 'fill'", "fill").error("only one fill stage per pipeline");
       filled = true;
     }
     if (name == "voxel_grid" && filled)
-      throw ConfigError(locationOf(file, entry) +
-                        ": stage 'voxel_grid': after fill it would merge measured and patch points");
+      throw locationOf(file, entry)
+          .within("stage 'voxel_grid'", "voxel_grid")
+          .error("after fill it would merge measured and patch points");
     config.stages.push_back(parseStageConfig(*info, entry, file));
   }
   applyStageSets(config, sets, file);
@@ -386,7 +395,7 @@ loadConfig(const std::string& path, const std::vector<std::string>& sets)
 {
   std::ifstream in(path, std::ios::binary);
   if (!in)
-    throw ConfigError(printable(path) + ": cannot read the configuration file");
+    throw locationOf(path, YAML::Mark::null_mark()).error("cannot read the configuration file");
   std::ostringstream text;
   text << in.rdbuf();
   return parseConfig(text.str(), path, sets);

@@ -60,21 +60,21 @@ StageConfig
 parseStageConfig(const StageInfo& info, const YAML::Node& entry, const std::string& file)
 {
   const std::string context = "stage '" + info.name + "'";
-  const std::string where = locationOf(file, entry) + ": " + context;
+  const Where where = locationOf(file, entry).within(context, info.name);
   std::map<std::string, Value> values;
   for (const KeySpec& spec : info.keys)
     values[spec.name] = defaultValue(spec);
-  forEachKey(entry, file, context,
-             [&](const std::string& key, const YAML::Node&, const YAML::Node& value, const std::string& at) {
+  forEachKey(entry, file, context, info.name,
+             [&](const std::string& key, const YAML::Node&, const YAML::Node& value, const Where& at) {
                if (key == "stage")
                  return;
                const KeySpec* spec = findKey(info.keys, key);
                if (!spec)
-                 throw ConfigError(at + ": unknown key '" + printable(key) +
-                                   "' (allowed keys: " + keyNames(info.keys) + ")");
+                 throw at.error("unknown key '" + printable(key) + "' (allowed keys: " + keyNames(info.keys) + ")",
+                                key);
                values[key] = parseValue(value, *spec, at);
              });
-  return StageConfig(info.name, where, std::move(values));
+  return StageConfig(info.name, where.text, std::move(values));
 }
 
 } // namespace crass

@@ -68,19 +68,42 @@ Range::describe(KeyType type) const
   return out;
 }
 
-std::string
-locationOf(const std::string& file, const YAML::Node& node)
+Where
+Where::within(const std::string& context, const std::string& stage) const
 {
-  const YAML::Mark mark = node.Mark();
-  if (mark.line < 0)
-    return printable(file);
-  return printable(file) + ":" + std::to_string(mark.line + 1);
+  Where inner = *this;
+  if (!context.empty())
+    inner.text += ": " + context;
+  inner.place.stage = stage;
+  return inner;
 }
 
 ConfigError
-keyError(const std::string& where, const std::string& key, const std::string& what)
+Where::error(const std::string& what, const std::string& key) const
 {
-  return ConfigError(where + ": key '" + printable(key) + "': " + what);
+  ConfigPlace at = place;
+  at.key = key;
+  return ConfigError(text + ": " + what, std::move(at));
+}
+
+Where
+locationOf(const std::string& file, const YAML::Mark& mark)
+{
+  if (mark.line < 0)
+    return Where{printable(file), ConfigPlace{file, 0, "", ""}};
+  return Where{printable(file) + ":" + std::to_string(mark.line + 1), ConfigPlace{file, mark.line + 1, "", ""}};
+}
+
+Where
+locationOf(const std::string& file, const YAML::Node& node)
+{
+  return locationOf(file, node.Mark());
+}
+
+ConfigError
+keyError(const Where& where, const std::string& key, const std::string& what)
+{
+  return where.error("key '" + printable(key) + "': " + what, key);
 }
 
 const KeySpec*
@@ -105,21 +128,22 @@ void
 forEachKey(const YAML::Node& node,
            const std::string& file,
            const std::string& context,
-           const std::function<void(const std::string&, const YAML::Node&, const YAML::Node&, const std::string&)>&
-               visit)
+           const std::string& stage,
+           const std::function<void(const std::string&, const YAML::Node&, const YAML::Node&, const Where&)>& visit)
 {
   std::map<std::string, int> seen; // key -> line of its first occurrence
   for (const auto& item : node) {
-    const std::string at = locationOf(file, item.first) + (context.empty() ? "" : ": " + context);
+    const Where at = locationOf(file, item.first).within(context, stage);
     if (!item.first.IsScalar())
-      throw ConfigError(at + ": a key must be a plain name, got a " +
-                        (item.first.IsSequence() ? "list" : item.first.IsMap() ? "map" : "null") +
-                        (context.empty() ? " as a section name" : ""));
+      throw at.error(std::string("a key must be a plain name, got a ") +
+                     (item.first.IsSequence() ? "list" : item.first.IsMap() ? "map" : "null") +
+                     (context.empty() ? " as a section name" : ""));
     const std::string key = item.first.Scalar();
     const auto [first, fresh] = seen.emplace(key, item.first.Mark().line + 1);
     if (!fresh)
-      throw ConfigError(at + ": " + (context.empty() ? "section '" : "key '") + printable(key) +
-                        "' given twice (first on line " + std::to_string(first->second) + ")");
+      throw at.error((context.empty() ? "section '" : "key '") + printable(key) + "' given twice (first on line " +
+                         std::to_string(first->second) + ")",
+                     key);
     visit(key, item.first, item.second, at);
   }
 }
@@ -127,7 +151,7 @@ forEachKey(const YAML::Node& node,
 namespace {
 
 [[noreturn]] void
-fail(const std::string& where, const KeySpec& spec, const std::string& what)
+fail(const Where& where, const KeySpec& spec, const std::string& what)
 {
   throw keyError(where, spec.name, what);
 }
@@ -176,7 +200,7 @@ shownNode(const YAML::Node& node)
 }
 
 void
-checkRange(double x, const KeySpec& spec, const std::string& where, const std::string& shown)
+checkRange(double x, const KeySpec& spec, const Where& where, const std::string& shown)
 {
   if (spec.range && !spec.range->contains(x))
     fail(where, spec, shown + " is out of range " + spec.range->describe(spec.type));
@@ -185,7 +209,7 @@ checkRange(double x, const KeySpec& spec, const std::string& where, const std::s
 } // namespace
 
 Value
-parseValue(const YAML::Node& node, const KeySpec& spec, const std::string& where)
+parseValue(const YAML::Node& node, const KeySpec& spec, const Where& where)
 {
   Value v;
   v.type = spec.type;
@@ -318,14 +342,15 @@ checkLength(const Value& value, const KeySpec& spec, double amd)
 Value
 defaultValue(const KeySpec& spec)
 {
+  static const Where builtIn{"built-in default", ConfigPlace{"built-in default", 0, "", ""}};
   if (spec.type == KeyType::Text) { // patterns like {stem}_x.ply are no YAML scalars
     Value v;
     v.type = KeyType::Text;
     v.text = spec.default_value;
-    v.where = "built-in default";
+    v.where = builtIn;
     return v;
   }
-  return parseValue(YAML::Load(spec.default_value), spec, "built-in default");
+  return parseValue(YAML::Load(spec.default_value), spec, builtIn);
 }
 
 std::string

@@ -61,6 +61,22 @@ struct Range {
   describe(KeyType type) const;
 };
 
+/// Where a key or value is given: the text its error messages start with ("FILE:LINE:
+/// stage 'fill'", "--set 'fill.degree=3': stage 'fill'", "built-in default") and the
+/// same as data (the key left empty: errors name it).
+struct Where {
+  std::string text;
+  ConfigPlace place;
+
+  /// "TEXT: CONTEXT" (TEXT alone for an empty context), in the stage or section `stage`.
+  Where
+  within(const std::string& context, const std::string& stage) const;
+
+  /// The ConfigError "TEXT: WHAT", naming `key` (empty: none).
+  ConfigError
+  error(const std::string& what, const std::string& key = std::string()) const;
+};
+
 /// A parsed key value. Only the member matching `type` is meaningful.
 struct Value {
   KeyType type = KeyType::Number;
@@ -72,7 +88,7 @@ struct Value {
   Eigen::Vector3d point = Eigen::Vector3d::Zero();
   /// Where the value was given, as error messages start ("FILE:LINE: stage 'fill'",
   /// "--set 'fill.degree=3': stage 'fill'", "built-in default").
-  std::string where;
+  Where where;
 };
 
 /// One key of a stage (or of a config section): the one place that states its name,
@@ -140,7 +156,7 @@ struct KeySpec {
 /// key name in the message when the node does not fit. A null node is empty text for
 /// Text keys.
 Value
-parseValue(const YAML::Node& node, const KeySpec& spec, const std::string& where);
+parseValue(const YAML::Node& node, const KeySpec& spec, const Where& where);
 
 /// Checks a length given in cloud units against the spec's range (in AMD) for a scan
 /// whose AMD is `amd`. Throws ConfigError naming `value.where`, the key and the range.
@@ -161,25 +177,31 @@ std::string
 writtenValue(const Value& value);
 
 /// "FILE:LINE" of a node (LINE 1-based; just FILE when the node has no mark).
-std::string
+Where
 locationOf(const std::string& file, const YAML::Node& node);
+
+/// "FILE:LINE" of a mark (just FILE for YAML::Mark::null_mark()).
+Where
+locationOf(const std::string& file, const YAML::Mark& mark);
 
 /// The ConfigError "WHERE: key 'KEY': WHAT" (the key escaped for printing).
 ConfigError
-keyError(const std::string& where, const std::string& key, const std::string& what);
+keyError(const Where& where, const std::string& key, const std::string& what);
 
 /// Visits the entries of the map `node` in order as visit(key, key_node, value_node,
-/// at), `at` being "FILE:LINE: CONTEXT" of the key. Throws ConfigError naming the file
-/// and line for a key that is not text and for a key given twice (YAML maps have
-/// unique keys; yaml-cpp would silently keep one).
+/// at), `at` being "FILE:LINE: CONTEXT" of the key in the stage or section `stage`
+/// (empty at the top level). Throws ConfigError naming the file and line for a key
+/// that is not text and for a key given twice (YAML maps have unique keys; yaml-cpp
+/// would silently keep one).
 void
 forEachKey(const YAML::Node& node,
            const std::string& file,
            const std::string& context,
+           const std::string& stage,
            const std::function<void(const std::string& key,
                                     const YAML::Node& key_node,
                                     const YAML::Node& value,
-                                    const std::string& at)>& visit);
+                                    const Where& at)>& visit);
 
 /// The spec named `name` in `keys`, or null.
 const KeySpec*
