@@ -49,6 +49,6 @@ if(CRASS_BUILD_TESTS)
                      ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${suite}.py)
     set_tests_properties(python.${suite} PROPERTIES ENVIRONMENT "${crass_pytest_env}")
   endforeach()
-  # Timing: two threads against one, on an otherwise idle machine.
+  # Timing: two threads against two processes, with no other suite of this run beside it.
   set_tests_properties(python.gil PROPERTIES RUN_SERIAL TRUE)
 endif()

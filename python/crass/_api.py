@@ -197,9 +197,15 @@ def boundary(points, normals=None, config=None, overrides=None, threads=0) -> Di
 
 def amd(points, sample_size: int = 5000, seed: int = 5489) -> float:
     """The average minimum distance (AMD) of a cloud: the mean nearest-neighbour
-    distance over a seeded sample of `sample_size` points (paper Sec. 4.2),
-    duplicates skipped, in cloud units. The same as `crass amd` and the AMD a fill
-    resolves every "amd" length against.
+    distance over a sample of points (paper Sec. 4.2), duplicates skipped, in cloud
+    units. The same as `crass amd` and the AMD a fill resolves every "amd" length
+    against.
+
+    Args:
+        points: (N, 3) float32/float64 array, as for crass.fill.
+        sample_size: points sampled (all of them when there are fewer); at least 1.
+        seed: seed of the sample: the same seed gives the same AMD (the built-in
+            default 5489 is the one `crass fill` uses unless amd.seed is set).
 
     Raises RunError when it cannot be estimated (all points duplicated)."""
     p = _rows(points, "points")
@@ -227,15 +233,29 @@ def default_config() -> str:
 
 
 def read_cloud(path) -> Cloud:
-    """Reads a cloud with crass's readers (PLY, PCD, OBJ, XYZ), keeping the per-point
-    `cavity` field of a filled cloud. Raises IoError."""
+    """Reads a cloud with crass's readers, keeping the per-point `cavity` field of a
+    filled cloud.
+
+    Args:
+        path: a .ply (ascii or binary), .pcd, .obj or .xyz/.txt/.pts file; str or
+            os.PathLike.
+
+    Returns a Cloud (points, normals or None, cavity or None, format). Raises IoError."""
     data = _core.read_cloud(os.fspath(path))
     return Cloud(data["points"], data["normals"], data["cavity"], data["format"])
 
 
 def write_cloud(path, points, normals=None, cavity=None, binary: bool = True) -> None:
-    """Writes a cloud with crass's writers, atomically; the extension picks the
-    format, and PLY, PCD and XYZ keep `cavity` ((N,) integers, e.g. a FillResult's).
+    """Writes a cloud with crass's writers, atomically.
+
+    Args:
+        path: the file; its extension picks the format (.ply, .pcd, .obj, .xyz).
+        points: (N, 3) float32/float64 array.
+        normals: (N, 3) array or None (no normals written).
+        cavity: (N,) int32/int64 labels (e.g. a FillResult's) or None; PLY, PCD and
+            XYZ keep them as a `cavity` field, OBJ has no place for them.
+        binary: PLY and PCD binary (True) or ascii (False).
+
     Raises IoError, TypeError or ValueError."""
     p, n = _clouds(points, normals)
     labels = None

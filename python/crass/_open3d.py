@@ -34,13 +34,18 @@ def from_open3d(pcd) -> Tuple[np.ndarray, Optional[np.ndarray]]:
 
 
 def to_open3d(result, legacy: bool = False):
-    """An Open3D point cloud of a crass.fill result (or any object with points,
-    normals and cavity arrays, such as crass.read_cloud's).
+    """An Open3D point cloud of a crass.fill result.
 
-    By default an open3d.t.geometry.PointCloud with the attributes positions,
-    normals and cavity (Int32, shape (N, 1)), which open3d.t.io.write_point_cloud
-    stores as a PLY property. legacy=True gives an open3d.geometry.PointCloud
-    (float64 points and normals), which has no place for the cavity labels.
+    Args:
+        result: a FillResult, or any object with points, normals and cavity arrays
+            (normals and cavity may be None or missing), such as crass.read_cloud's.
+        legacy: False (default) gives an open3d.t.geometry.PointCloud with the
+            attributes positions, normals and cavity (Int32, shape (N, 1)), which
+            open3d.t.io.write_point_cloud stores as a PLY property; True gives an
+            open3d.geometry.PointCloud (float64 points and normals), which has no
+            place for the cavity labels.
+
+    The strided rows of a result are copied once into contiguous tensors.
     """
     o3d = _open3d()
     normals = getattr(result, "normals", None)

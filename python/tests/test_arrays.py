@@ -2,6 +2,7 @@
 are referenced; read_cloud / write_cloud keep the cavity labels."""
 
 import gc
+import tracemalloc
 
 import numpy as np
 
@@ -38,3 +39,20 @@ def test_write_and_read_keep_the_labels(scan, tmp_path):
     crass.write_cloud(tmp_path / "plain.obj", result.points)
     assert crass.read_cloud(tmp_path / "plain.obj").cavity is None
     assert crass.read_cloud(tmp_path / "plain.obj").points.shape == result.points.shape
+
+
+def test_no_copy_of_the_input_in_python():
+    """The arrays reach C++ as they are: neither crass nor nanobind makes a numpy copy
+    (float32 or float64, a strided slice or Fortran order); the one copy is into PCL's
+    layout, in C++. numpy's allocations are what tracemalloc sees."""
+    wide = np.random.default_rng(5).normal(size=(300000, 6))
+    for points in (wide[:, :3], np.asfortranarray(wide[:, 3:]), wide[:, :3].astype(np.float32)):
+        tracemalloc.start()
+        try:
+            crass.amd(points)
+            small = points[:20000]
+            crass.fill(small, small)
+            peak = tracemalloc.get_traced_memory()[1]
+        finally:
+            tracemalloc.stop()
+        assert peak < small.nbytes / 4, f"{peak} bytes allocated in Python for {points.strides}-strided input"

@@ -1,6 +1,7 @@
-"""crass.from_open3d / to_open3d: against a stand-in module with Open3D's API
-(always), and against Open3D itself when it is installed."""
+"""crass.from_open3d / to_open3d: against a stand-in module with Open3D's API and
+against Open3D itself (open3d-cpu 0.20, in python/requirements.txt)."""
 
+import subprocess
 import sys
 import types
 
@@ -93,8 +94,17 @@ def test_without_open3d(monkeypatch, result):
         crass.from_open3d(object())
 
 
+def test_open3d_is_imported_only_when_called(scan):
+    """`import crass` and a fill leave Open3D out; the first helper call brings it in."""
+    code = ("import sys, crass; cloud = crass.read_cloud(sys.argv[1]); r = crass.fill(cloud.points); "
+            "print('open3d' in sys.modules); crass.to_open3d(r); print('open3d' in sys.modules)")
+    done = subprocess.run([sys.executable, "-c", code, str(scan)], capture_output=True, text=True, check=True)
+    assert done.stdout.split() == ["False", "True"], done.stderr
+
+
 def test_with_open3d(result, tmp_path):
-    o3d = pytest.importorskip("open3d")
+    import open3d as o3d  # python/requirements.txt installs it (open3d-cpu)
+
     pcd = crass.to_open3d(result)
     assert isinstance(pcd, o3d.t.geometry.PointCloud)
     o3d.t.io.write_point_cloud(str(tmp_path / "filled.ply"), pcd)
