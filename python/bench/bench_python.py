@@ -7,7 +7,10 @@
     PYTHONPATH=build/python .venv/bin/python python/bench/bench_python.py \\
         --crass build/tools/crass [--points 1000000] [--runs 5] [--scans 8] [--scan-points 200000]
 
-Prints Markdown tables of medians over --runs runs.
+Prints Markdown tables of medians over --runs runs (the rows of a table interleaved
+run by run, so a change of the machine's load falls on all of them), each with its
+ratio to the baseline row (`crass fill`; one worker), and the machine with its load
+average before and after.
 """
 
 import argparse
@@ -49,6 +52,22 @@ def stage_total(report):
     return report["timings_s"]["total"]
 
 
+def machine() -> str:
+    model = "?"
+    with open("/proc/cpuinfo") as f:
+        for line in f:
+            if line.startswith("model name"):
+                model = line.split(":", 1)[1].strip()
+                break
+    memory = os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES") / 2**30
+    return (f"{model}, {os.cpu_count()} CPUs, {memory:.0f} GiB, {platform.system()} {platform.release()}, "
+            f"Python {platform.python_version()}, crass {crass.__version__}")
+
+
+def load() -> str:
+    return "load average " + " ".join(f"{x:.2f}" for x in os.getloadavg()) + " (1, 5, 15 min)"
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--crass", default="build/tools/crass", help="the crass command")
@@ -60,7 +79,7 @@ def main():
     parser.add_argument("--scan-points", type=int, default=200000, help="points per scan of the batch")
     parser.add_argument("--batch-runs", type=int, default=3)
     args = parser.parse_args()
-    load = os.getloadavg()[0]
+    print(f"Machine: {machine()}\nAt the start: {load()}\n")
 
     with tempfile.TemporaryDirectory(prefix="crass_bench_py_") as tmp:
         tmp = Path(tmp)
@@ -90,20 +109,24 @@ def main():
         ]
         print(f"## crass.fill against crass fill ({len(cloud.points)} points, {args.cavities} cavities cut; "
               f"threads {threads or os.cpu_count()}; medians of {args.runs} runs)\n")
-        print("| call | wall s | pipeline stages s | outside the stages s |")
-        print("|---|---:|---:|---:|")
-        for name, call in rows:
-            walls, inside = [], []
-            for _ in range(args.runs):
+        print("| call | wall s | ratio to `crass fill` | pipeline stages s | outside the stages s |")
+        print("|---|---:|---:|---:|---:|")
+        walls = {name: [] for name, _ in rows}
+        inside = {name: [] for name, _ in rows}
+        for _ in range(args.runs):
+            for name, call in rows:
                 start = time.perf_counter()
                 report = call()
-                walls.append(time.perf_counter() - start)
-                inside.append(stage_total(report))
-            outside = [w - i for w, i in zip(walls, inside)]
-            print(f"| {name} | {statistics.median(walls):.3f} | {statistics.median(inside):.3f} | "
-                  f"{statistics.median(outside):.3f} |")
+                walls[name].append(time.perf_counter() - start)
+                inside[name].append(stage_total(report))
+        base = statistics.median(walls[rows[0][0]])
+        for name, _ in rows:
+            wall = statistics.median(walls[name])
+            outside = statistics.median(w - i for w, i in zip(walls[name], inside[name]))
+            print(f"| {name} | {wall:.3f} | {wall / base:.3f} | {statistics.median(inside[name]):.3f} | "
+                  f"{outside:.3f} |")
         read = median_time(args.runs, lambda: crass.read_cloud(scan))
-        print(f"| `crass.read_cloud(scan)`, for comparison | {read:.3f} | | |")
+        print(f"| `crass.read_cloud(scan)`, for comparison | {read:.3f} | {read / base:.3f} | | |")
         print(f"\nPeak resident memory of `crass fill` on this scan: {peak[0]:.0f} MB.")
         print("\n(The stages of the in-memory rows exclude loading and saving; \"load\" there is the")
         print("check of the finite points, and the copy into PCL's layout is outside the stages.)\n")
@@ -113,19 +136,21 @@ def main():
         scans = [make_scan(args.crass, folder, f"scan{k:02d}", args.scan_points, 8, k + 1) for k in range(args.scans)]
         print(f"\n## crass.batch of {args.scans} scans of {args.scan_points} points on a LocalCluster "
               f"(one thread per worker and per scan; median of {args.batch_runs}, cluster start included)\n")
-        print("| workers | wall s | s per scan | speed-up |")
-        print("|---:|---:|---:|---:|")
-        base = None
-        for workers in (1, 2):
-            def go():
+        print("| workers | wall s | s per scan | ratio to 1 worker | speed-up |")
+        print("|---:|---:|---:|---:|---:|")
+        times = {1: [], 2: []}
+        for _ in range(args.batch_runs):
+            for workers in times:
+                start = time.perf_counter()
                 result = crass.batch(None, scans, tmp / f"out{workers}", workers=workers, overwrite=True,
                                      progress=False)
+                times[workers].append(time.perf_counter() - start)
                 assert result.ok, result.table()
-            wall = median_time(args.batch_runs, go)
-            base = base or wall
-            print(f"| {workers} | {wall:.2f} | {wall / args.scans:.2f} | {base / wall:.2f} |")
-    print(f"\nMachine: {platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}, "
-          f"crass {crass.__version__}; load average at the start {load:.1f}")
+        base = statistics.median(times[1])
+        for workers, runs in times.items():
+            wall = statistics.median(runs)
+            print(f"| {workers} | {wall:.2f} | {wall / args.scans:.2f} | {wall / base:.2f} | {base / wall:.2f} |")
+    print(f"\nAt the end: {load()}")
 
 
 if __name__ == "__main__":
