@@ -25,7 +25,8 @@ def find_binary():
 def crass_binary():
     binary = find_binary()
     if binary is None:
-        pytest.skip("the crass command is not built (CRASS_BINARY, build/tools/crass or PATH)")
+        pytest.fail("the crass command is not built (CRASS_BINARY, build/tools/crass or PATH): the tests compare "
+                    "with it and make their scans with it")
     return binary
 
 

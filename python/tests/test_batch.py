@@ -5,13 +5,12 @@ import os
 import subprocess
 import sys
 
+import distributed  # python/requirements.txt: dask[distributed]
 import pytest
 from conftest import make_scan
 
 import crass
 from crass._batch import expand_inputs, plan_outputs
-
-distributed = pytest.importorskip("distributed")
 
 
 @pytest.fixture(scope="module")

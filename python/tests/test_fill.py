@@ -5,6 +5,7 @@ import json
 
 import numpy as np
 import pytest
+import yaml
 from conftest import read_binary_ply, run_cli, without_run_details
 
 import crass
@@ -71,7 +72,7 @@ def test_config_forms_match_the_cli(crass_binary, scan, tmp_path):
     points, normals = crass.read_cloud(scan).points, crass.read_cloud(scan).normals
     sets = ["fill.sampling_step=0.8 amd", "amd.seed=7"]
     as_dict = {"fill.sampling_step": "0.8 amd", "amd.seed": 7}
-    config_dict = pytest.importorskip("yaml").safe_load(yaml_text)  # PyYAML comes with dask
+    config_dict = yaml.safe_load(yaml_text)  # PyYAML comes with dask
     for config, overrides in ((tmp_path / "c.yaml", sets), (str(tmp_path / "c.yaml"), as_dict),
                               (yaml_text, sets), (config_dict, as_dict)):
         result = crass.fill(points, normals, config=config, overrides=overrides)
