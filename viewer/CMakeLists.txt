@@ -12,7 +12,6 @@ add_library(crass_viewer STATIC
   src/palette.cpp
   src/layers.cpp
   src/camera.cpp
-  src/maps_file.cpp
   src/run_report.cpp
   src/cavity_labels.cpp
   src/viewer_data.cpp

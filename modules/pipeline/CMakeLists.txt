@@ -19,6 +19,7 @@ crass_add_module(pipeline
     src/runner.cpp
     src/output_plan.cpp
     src/report.cpp
+    src/maps_file.cpp
     src/maps_writer.cpp
     src/stages/normals_stage.cpp
     src/stages/pcl_adapters.cpp

@@ -7,6 +7,7 @@ add_executable(test_io
   test_obj_io.cpp
   test_pcd_reader.cpp
   test_pcd_writer.cpp
+  test_ply_columns.cpp
   test_ply_reader.cpp
   test_ply_writer.cpp
   test_shared_data.cpp

@@ -1,5 +1,5 @@
 add_executable(test_pipeline main.cpp test_value.cpp test_json.cpp test_config.cpp test_cavity_override.cpp
-               test_runner.cpp test_output_plan.cpp test_mutation_fuzz.cpp
+               test_runner.cpp test_output_plan.cpp test_mutation_fuzz.cpp test_maps_file.cpp
                test_parameter_table.cpp)
 target_link_libraries(test_pipeline PRIVATE crass::pipeline crass::assess Catch2::Catch2)
 crass_set_warnings(test_pipeline)

@@ -1,6 +1,6 @@
 #include "viewer_fixture.h"
 
-#include <crass/viewer/maps_file.h>
+#include <crass/pipeline/maps_file.h>
 #include <crass/viewer/viewer_data.h>
 
 #include <crass/pipeline/errors.h>
@@ -261,7 +261,7 @@ TEST_CASE("the maps mode carries the robust test's maps and the cavities' kinds"
   for (std::size_t i = 0; i < partial.size(); i += 10)
     partial.local_spacing[i] = std::numeric_limits<float>::quiet_NaN();
   in.maps = dir.file("partial_maps.ply");
-  crass::test::writeMapsPly(in.maps, partial);
+  crass::saveMaps(in.maps, partial.points, partial);
   const crass::ViewerData some = crass::loadViewerData(in);
   CHECK(std::isnan(some.local_spacing[0]));
   CHECK(some.local_spacing[1] == robust.maps.local_spacing[1]);
@@ -273,4 +273,36 @@ TEST_CASE("the maps mode carries the robust test's maps and the cavities' kinds"
   for (const std::string& note : some.notes)
     noted = noted || note.find(expected) == 0;
   CHECK(noted);
+}
+
+TEST_CASE("loadMaps reads the maps PLY that crass writes", "[maps_file]")
+{
+  const crass::test::DemoFiles& demo = crass::test::demoFiles();
+  const crass::PointMaps maps = crass::loadMaps(demo.maps);
+  REQUIRE(maps.size() == demo.points);
+  CHECK(maps.has_normals);
+  REQUIRE(maps.alpha_max.size() == maps.size());
+  REQUIRE(maps.cavity.size() == maps.size());
+
+  const crass::LoadedCloud scan = crass::loadCloud(demo.scan);
+  std::size_t boundary = 0, in_cavity = 0, finite_alpha = 0;
+  for (std::size_t i = 0; i < maps.size(); ++i) {
+    // Same points, in the same order, as the scan the selection ran on.
+    REQUIRE(maps.points[i].getVector3fMap() == scan.cloud->at(i).getVector3fMap());
+    boundary += maps.boundary[i];
+    finite_alpha += std::isfinite(maps.alpha_max[i]);
+    if (maps.cavity[i] >= 0) {
+      ++in_cavity;
+      CHECK(maps.boundary[i] == 1); // only boundary points belong to cavities
+    }
+    CHECK(std::abs(maps.points[i].getNormalVector3fMap().norm() - 1.0f) < 1e-4f);
+  }
+  CHECK(finite_alpha == maps.size()); // all_wedge_angles was set
+  // The robust test's maps: absent, or one entry per point once crass writes them.
+  for (std::size_t size :
+       {maps.empty_circle.size(), maps.local_spacing.size(), maps.strength.size()})
+    CHECK((size == 0 || size == maps.size()));
+  CHECK(boundary > 0);
+  CHECK(in_cavity > 0);
+  CHECK(in_cavity <= boundary);
 }

@@ -10,7 +10,7 @@
 #include <crass/assess/synthetic.h>
 #include <crass/io/cloud_io.h>
 #include <crass/pipeline/runner.h>
-#include <crass/viewer/maps_file.h>
+#include <crass/pipeline/maps_file.h>
 
 #include <pcl/common/io.h>
 
@@ -77,65 +77,6 @@ demoFiles()
   return files;
 }
 
-/// Writes `maps` as a maps PLY the way crass writes it (binary little endian; or
-/// ascii), with the optional properties empty_circle, local_spacing and strength after
-/// the others when `maps` has them: a stand-in for the maps writer of the robust
-/// boundary test, so the viewer can be tested on the format before the pipeline writes
-/// it.
-inline void
-writeMapsPly(const std::string& path, const PointMaps& maps, bool ascii = false)
-{
-  const std::size_t n = maps.size();
-  const bool circle = !maps.empty_circle.empty(), spacing = !maps.local_spacing.empty(),
-             strength = !maps.strength.empty();
-  std::string out = std::string("ply\nformat ") +
-                    (ascii ? "ascii" : "binary_little_endian") +
-                    " 1.0\nelement vertex " + std::to_string(n) + "\n";
-  for (const char* name : {"x", "y", "z", "nx", "ny", "nz", "alpha_max",
-                           "centroid_offset"})
-    out += std::string("property float ") + name + "\n";
-  out += "property uchar boundary\nproperty int cavity\n";
-  if (circle)
-    out += "property float empty_circle\n";
-  if (spacing)
-    out += "property float local_spacing\n";
-  if (strength)
-    out += "property uchar strength\n";
-  out += "end_header\n";
-  const auto put = [&](const auto value) {
-    if (ascii) {
-      char text[48];
-      if constexpr (std::is_floating_point_v<decltype(value)>)
-        std::snprintf(text, sizeof text, "%.9g ", double(value));
-      else
-        std::snprintf(text, sizeof text, "%d ", int(value));
-      out += text;
-    }
-    else {
-      char raw[sizeof value];
-      std::memcpy(raw, &value, sizeof value); // the test hosts are little endian
-      out.append(raw, sizeof value);
-    }
-  };
-  for (std::size_t i = 0; i < n; ++i) {
-    const pcl::PointNormal& p = maps.points[i];
-    for (float v : {p.x, p.y, p.z, p.normal_x, p.normal_y, p.normal_z,
-                    maps.alpha_max[i], maps.centroid_offset[i]})
-      put(v);
-    put(std::uint8_t(maps.boundary[i]));
-    put(std::int32_t(maps.cavity[i]));
-    if (circle)
-      put(maps.empty_circle[i]);
-    if (spacing)
-      put(maps.local_spacing[i]);
-    if (strength)
-      put(std::uint8_t(maps.strength[i]));
-    if (ascii)
-      out.back() = '\n';
-  }
-  std::ofstream(path, std::ios::binary) << out;
-}
-
 /// The demo's maps with made-up values for the robust test's maps, whose answer the
 /// tests know: empty_circle = 2 alpha_max / pi local spacings (large on the rims, NaN
 /// where alpha_max is), local_spacing rising linearly with x from 0.5 to 1.5 (cloud
@@ -171,7 +112,7 @@ demoRobustMaps()
                                                                           : 0;
     }
     r.path = (demo.dir / "demo_maps_robust.ply").string();
-    writeMapsPly(r.path, r.maps);
+    saveMaps(r.path, r.maps.points, r.maps);
     return r;
   }();
   return robust;

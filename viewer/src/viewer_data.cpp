@@ -1,6 +1,6 @@
 #include <crass/viewer/viewer_data.h>
 
-#include <crass/viewer/maps_file.h>
+#include <crass/pipeline/maps_file.h>
 #include <crass/viewer/run_report.h>
 
 #include <crass/filters/amd_estimation.h>
@@ -220,13 +220,7 @@ loadViewerData(const ViewerInputs& inputs)
   data.cloud->width = static_cast<std::uint32_t>(data.cloud->size());
   data.cloud->height = 1;
 
-  data.alpha_max = maps.alpha_max;
-  data.centroid_offset = maps.centroid_offset;
-  data.boundary = maps.boundary;
-  data.cavity = maps.cavity;
-  data.empty_circle = maps.empty_circle;
-  data.local_spacing = maps.local_spacing;
-  data.strength = maps.strength;
+  static_cast<MapsValues&>(data) = maps;
   noteNotComputed(data, "alpha_max", data.alpha_max,
                   "; fill with --set boundary_selection.all_wedge_angles=true for the "
                   "whole map");
@@ -353,19 +347,11 @@ runViewerPipeline(const std::string& cloud_path,
     const PipelinePoint& src = (*state.maps_cloud)[i];
     (*data.cloud)[i] = toPointNormal(src);
   }
-  const std::size_t n = data.cloud->size();
-  const float nan = std::numeric_limits<float>::quiet_NaN();
-  data.alpha_max = state.wedge_angles;
-  data.alpha_max.resize(n, nan);
-  data.centroid_offset = state.centroid_offsets;
-  data.centroid_offset.resize(n, nan);
-  data.boundary.assign(n, 0);
-  for (pcl::index_t i : state.boundary)
-    data.boundary[static_cast<std::size_t>(i)] = 1;
-  data.cavity.assign(n, -1);
-  for (const Cavity& c : state.cavity_sets)
-    for (pcl::index_t i : c.boundary)
-      data.cavity[static_cast<std::size_t>(i)] = c.id;
+  static_cast<MapsValues&>(data) = mapsOf(state);
+  // The pipeline mode shows the paper's maps only (viewer/README.md).
+  data.empty_circle.clear();
+  data.local_spacing.clear();
+  data.strength.clear();
   for (const CavityReport& c : state.cavities) {
     ViewerCavity v;
     v.report = c;

@@ -5,6 +5,7 @@
 #include "text_scan.h"
 
 #include <crass/io/atomic_file.h>
+#include <crass/io/ply_columns.h>
 #include <crass/io/ply_reader.h>
 
 #include <algorithm>
@@ -347,6 +348,41 @@ private:
   const std::string& path_;
 };
 
+/// Walks the vertex records from `pos`: `visit(i, record, offsets)` gets vertex i's
+/// first byte and the offset of each property in it. Returns the position just after
+/// the vertex element.
+template <typename Visit>
+std::size_t
+forEachBinaryVertex(const BinaryData& data,
+                    std::size_t pos,
+                    const PlyElement& vertex,
+                    const std::string& path,
+                    Visit&& visit)
+{
+  std::vector<std::size_t> offsets(vertex.properties.size());
+  const std::size_t count = static_cast<std::size_t>(vertex.count);
+  if (const std::size_t fixed = BinaryData::fixedSize(vertex)) {
+    if (vertex.count > data.left(pos) / fixed)
+      fail(path,
+           "truncated: the header declares " + std::to_string(vertex.count) +
+               " vertices of " + std::to_string(fixed) + " bytes, but only " +
+               std::to_string(data.left(pos)) + " bytes follow it");
+    for (std::size_t k = 1; k < offsets.size(); ++k)
+      offsets[k] = offsets[k - 1] + detail::scalarSize(vertex.properties[k - 1].type);
+    const char* record = data.at(pos);
+    for (std::size_t i = 0; i < count; ++i, record += fixed)
+      visit(i, record, offsets);
+    return pos + count * fixed;
+  }
+  // Vertices with list properties: each record's layout is found by walking it.
+  for (std::size_t i = 0; i < count; ++i) {
+    const char* record = data.at(pos);
+    pos += data.instanceSize(vertex, pos, i, offsets.data());
+    visit(i, record, offsets);
+  }
+  return pos;
+}
+
 /// Returns the position just after the vertex element.
 std::size_t
 readBinaryVertices(const BinaryData& data,
@@ -367,53 +403,36 @@ readBinaryVertices(const BinaryData& data,
     offset += detail::scalarSize(vertex.properties[k].type); // only used when fixed
   }
   const std::size_t fixed = BinaryData::fixedSize(vertex);
-  if (fixed != 0 && vertex.count > data.left(pos) / fixed)
-    fail(path,
-         "truncated: the header declares " + std::to_string(vertex.count) +
-             " vertices of " + std::to_string(fixed) + " bytes, but only " +
-             std::to_string(data.left(pos)) + " bytes follow it");
-  const std::size_t count = static_cast<std::size_t>(vertex.count);
   auto& points = out.cloud->points;
-  points.reserve(fixed != 0 ? count : std::min<std::size_t>(count, data.left(pos)));
+  // A lying count cannot reserve more than the data can hold.
+  points.reserve(std::min<std::size_t>(static_cast<std::size_t>(vertex.count),
+                                       data.left(pos) / std::max<std::size_t>(fixed, 1)));
   if (layout.has_cavity)
     out.cavity.reserve(points.capacity());
   const Point start = detail::defaultPoint();
   const bool swap = data.swap();
-  if (fixed != 0) {
-    const detail::RecordDecoder decoder(slots, swap);
-    const char* record = data.at(pos);
-    for (std::size_t i = 0; i < count; ++i, record += fixed) {
-      Point p = start;
-      int cavity = 0;
-      if (!decoder.decode(record, p, cavity))
-        fail(path,
-             "vertex " + std::to_string(i) +
-                 ": the cavity value is not an integer that fits an int");
-      points.push_back(p);
-      if (layout.has_cavity)
-        out.cavity.push_back(cavity);
-    }
-    return pos + count * fixed;
-  }
-  // Vertices with list properties: each record's layout is found by walking it.
-  std::vector<std::size_t> property_offsets(vertex.properties.size());
-  for (std::size_t i = 0; i < count; ++i) {
-    const char* record = data.at(pos);
-    pos += data.instanceSize(vertex, pos, i, property_offsets.data());
-    for (std::size_t s = 0; s < slots.size(); ++s)
-      slots[s].offset = property_offsets[slot_property[s]];
-    Point p = start;
-    int cavity = 0;
-    for (const BinarySlot& slot : slots)
-      if (!detail::decodeBinary(record, slot, swap, p, cavity))
-        fail(path,
-             "vertex " + std::to_string(i) +
-                 ": the cavity value is not an integer that fits an int");
-    points.push_back(p);
-    if (layout.has_cavity)
-      out.cavity.push_back(cavity);
-  }
-  return pos;
+  const detail::RecordDecoder decoder(slots, swap); // fixed records only
+  return forEachBinaryVertex(
+      data, pos, vertex, path,
+      [&](std::size_t i, const char* record, const std::vector<std::size_t>& offsets) {
+        Point p = start;
+        int cavity = 0;
+        bool ok = true;
+        if (fixed != 0)
+          ok = decoder.decode(record, p, cavity);
+        else
+          for (std::size_t s = 0; s < slots.size() && ok; ++s) {
+            slots[s].offset = offsets[slot_property[s]];
+            ok = detail::decodeBinary(record, slots[s], swap, p, cavity);
+          }
+        if (!ok)
+          fail(path,
+               "vertex " + std::to_string(i) +
+                   ": the cavity value is not an integer that fits an int");
+        points.push_back(p);
+        if (layout.has_cavity)
+          out.cavity.push_back(cavity);
+      });
 }
 
 // --- ascii -----------------------------------------------------------------------
@@ -461,24 +480,19 @@ private:
   const std::string& path_;
 };
 
+/// Walks the vertex lines: `take(k, token)` gets the text of each scalar property k
+/// (false: not a valid value), `done(i)` follows the last property of vertex i.
+template <typename Take, typename Done>
 void
-readAsciiVertices(AsciiData& text,
-                  const PlyElement& vertex,
-                  const FieldLayout& layout,
-                  LoadedCloud& out,
-                  std::size_t bytes_left,
-                  const std::string& path)
+forEachAsciiVertex(AsciiData& text,
+                   const PlyElement& vertex,
+                   const std::string& path,
+                   Take&& take,
+                   Done&& done)
 {
-  auto& points = out.cloud->points;
-  // Each vertex takes at least two characters, so a lying count cannot reserve more.
-  points.reserve(static_cast<std::size_t>(
-      std::min<std::uint64_t>(vertex.count, bytes_left / 2 + 1)));
-  const Point start = detail::defaultPoint();
   for (std::uint64_t i = 0; i < vertex.count; ++i) {
     Tokens tokens(text.next(vertex, i));
     const std::size_t line = text.lineNumber();
-    Point p = start;
-    int cavity = 0;
     std::string_view token;
     for (std::size_t k = 0; k < vertex.properties.size(); ++k) {
       const PlyProperty& property = vertex.properties[k];
@@ -500,8 +514,7 @@ readAsciiVertices(AsciiData& text,
                 path, line, "list '" + property.name + "' is shorter than its length");
         continue;
       }
-      if (layout.field_of[k] &&
-          !detail::decodeText(token, *layout.field_of[k], property.type, p, cavity))
+      if (!take(k, token))
         failAt(path,
                line,
                "bad value " + detail::quoted(token) + " for property '" +
@@ -512,10 +525,39 @@ readAsciiVertices(AsciiData& text,
              line,
              "vertex " + std::to_string(i) + " has more values than the header's " +
                  std::to_string(vertex.properties.size()) + " properties");
-    points.push_back(p);
-    if (layout.has_cavity)
-      out.cavity.push_back(cavity);
+    done(static_cast<std::size_t>(i));
   }
+}
+
+void
+readAsciiVertices(AsciiData& text,
+                  const PlyElement& vertex,
+                  const FieldLayout& layout,
+                  LoadedCloud& out,
+                  std::size_t bytes_left,
+                  const std::string& path)
+{
+  auto& points = out.cloud->points;
+  // Each vertex takes at least two characters, so a lying count cannot reserve more.
+  points.reserve(static_cast<std::size_t>(
+      std::min<std::uint64_t>(vertex.count, bytes_left / 2 + 1)));
+  const Point start = detail::defaultPoint();
+  Point p = start;
+  int cavity = 0;
+  forEachAsciiVertex(
+      text, vertex, path,
+      [&](std::size_t k, std::string_view token) {
+        return !layout.field_of[k] ||
+               detail::decodeText(token, *layout.field_of[k], vertex.properties[k].type, p,
+                                  cavity);
+      },
+      [&](std::size_t) {
+        points.push_back(p);
+        if (layout.has_cavity)
+          out.cavity.push_back(cavity);
+        p = start;
+        cavity = 0;
+      });
 }
 
 // --- faces (loadMesh) -----------------------------------------------------------
@@ -724,6 +766,56 @@ readBinaryLists(const BinaryData& data,
   return pos;
 }
 
+/// The index of the vertex element; fails when there is none.
+std::size_t
+vertexElement(const PlyHeader& header, const std::string& path)
+{
+  const auto vertex_it =
+      std::find_if(header.elements.begin(),
+                   header.elements.end(),
+                   [](const PlyElement& e) { return e.name == "vertex"; });
+  if (vertex_it == header.elements.end())
+    fail(path, "the PLY header has no vertex element");
+  return static_cast<std::size_t>(vertex_it - header.elements.begin());
+}
+
+/// Walks the elements before `last` in file order: the vertex element through
+/// `ascii_vertices(text)` or `binary_vertices(binary, pos)` (which returns the position
+/// after it), the others through the list readers into `sink` (or skipped when null).
+template <typename AsciiVertices, typename BinaryVertices>
+void
+walkElements(std::string_view data,
+             const PlyHeader& header,
+             std::size_t vertex_index,
+             std::size_t last,
+             MeshLists* sink,
+             const std::string& path,
+             AsciiVertices&& ascii_vertices,
+             BinaryVertices&& binary_vertices)
+{
+  if (header.encoding == Encoding::Ascii) {
+    AsciiData text(data.substr(header.data_offset), header.data_line, path);
+    for (std::size_t e = 0; e < last; ++e) {
+      if (e == vertex_index)
+        ascii_vertices(text);
+      else
+        readAsciiLists(text, header.elements[e], sink, path);
+    }
+    if (last == header.elements.size())
+      text.expectEnd(header.elements.back());
+    return;
+  }
+  const bool little = header.encoding == Encoding::BinaryLittle;
+  const BinaryData binary(data, little != detail::host_is_little_endian, path);
+  std::size_t pos = header.data_offset;
+  for (std::size_t e = 0; e < last; ++e) {
+    if (e == vertex_index)
+      pos = binary_vertices(binary, pos);
+    else
+      pos = readBinaryLists(binary, pos, header.elements[e], sink, path);
+  }
+}
+
 /// Reads the vertices and, when `mesh` is given, the faces too.
 LoadedCloud
 readPly(const std::string& path, LoadedMesh* mesh = nullptr)
@@ -731,21 +823,12 @@ readPly(const std::string& path, LoadedMesh* mesh = nullptr)
   const detail::FileBuffer file(path);
   const std::string_view data = file.view();
   const PlyHeader header = parseHeader(data, path);
-
-  const auto vertex_it =
-      std::find_if(header.elements.begin(),
-                   header.elements.end(),
-                   [](const PlyElement& e) { return e.name == "vertex"; });
-  if (vertex_it == header.elements.end())
-    fail(path, "the PLY header has no vertex element");
-  const std::size_t vertex_index =
-      static_cast<std::size_t>(vertex_it - header.elements.begin());
-  const PlyElement& vertex = *vertex_it;
+  const std::size_t vertex_index = vertexElement(header, path);
+  const PlyElement& vertex = header.elements[vertex_index];
   const FieldLayout layout = vertexLayout(vertex, path);
   std::optional<MeshLists> lists;
   if (mesh)
     lists.emplace(path);
-  MeshLists* sink = lists ? &*lists : nullptr;
   // Without a mesh wanted, the elements after the vertices are not read at all.
   const std::size_t last = mesh ? header.elements.size() : vertex_index + 1;
 
@@ -753,37 +836,82 @@ readPly(const std::string& path, LoadedMesh* mesh = nullptr)
   out.cloud.reset(new pcl::PointCloud<Point>);
   out.has_normals = layout.has_normals;
   out.has_colour = layout.has_colour;
-
-  if (header.encoding == Encoding::Ascii) {
-    out.format = "ply ascii";
-    AsciiData text(data.substr(header.data_offset), header.data_line, path);
-    for (std::size_t e = 0; e < last; ++e) {
-      if (e == vertex_index)
-        readAsciiVertices(
-            text, vertex, layout, out, data.size() - header.data_offset, path);
-      else
-        readAsciiLists(text, header.elements[e], sink, path);
-    }
-    if (last == header.elements.size())
-      text.expectEnd(header.elements.back());
-  }
-  else {
-    const bool little = header.encoding == Encoding::BinaryLittle;
-    out.format = little ? "ply binary_little_endian" : "ply binary_big_endian";
-    const BinaryData binary(data, little != detail::host_is_little_endian, path);
-    std::size_t pos = header.data_offset;
-    for (std::size_t e = 0; e < last; ++e) {
-      if (e == vertex_index)
-        pos = readBinaryVertices(binary, pos, vertex, layout, out, path);
-      else
-        pos = readBinaryLists(binary, pos, header.elements[e], sink, path);
-    }
-  }
+  out.format = header.encoding == Encoding::Ascii          ? "ply ascii"
+               : header.encoding == Encoding::BinaryLittle ? "ply binary_little_endian"
+                                                           : "ply binary_big_endian";
+  walkElements(
+      data, header, vertex_index, last, lists ? &*lists : nullptr, path,
+      [&](AsciiData& text) {
+        readAsciiVertices(text, vertex, layout, out, data.size() - header.data_offset, path);
+      },
+      [&](const BinaryData& binary, std::size_t pos) {
+        return readBinaryVertices(binary, pos, vertex, layout, out, path);
+      });
   detail::finishCloud(*out.cloud, static_cast<std::uint32_t>(out.cloud->size()), 1);
   if (mesh) {
     mesh->vertices = out;
     lists->finish(header, *mesh);
   }
+  return out;
+}
+
+/// readPlyColumns without the guard.
+PlyColumns
+readColumns(const std::string& path, const std::vector<std::string>& names)
+{
+  const detail::FileBuffer file(path);
+  const std::string_view data = file.view();
+  const PlyHeader header = parseHeader(data, path);
+  const std::size_t vertex_index = vertexElement(header, path);
+  const PlyElement& vertex = header.elements[vertex_index];
+
+  // The column each property feeds, if it was asked for.
+  std::vector<std::vector<double>*> column_of(vertex.properties.size(), nullptr);
+  PlyColumns out;
+  out.count = static_cast<std::size_t>(vertex.count);
+  out.values.resize(names.size());
+  for (std::size_t c = 0; c < names.size(); ++c)
+    for (std::size_t k = 0; k < vertex.properties.size(); ++k) {
+      const PlyProperty& property = vertex.properties[k];
+      if (property.name != names[c] || column_of[k])
+        continue;
+      if (property.is_list)
+        fail(path, "vertex property '" + property.name + "' is a list, not a scalar");
+      out.values[c].emplace();
+      column_of[k] = &*out.values[c];
+      break;
+    }
+  // A lying count cannot reserve more than the data can hold (a value takes a byte).
+  for (auto& column : out.values)
+    if (column)
+      column->reserve(std::min<std::size_t>(out.count, data.size() - header.data_offset));
+  const auto keep = [&](std::size_t k, double value) { column_of[k]->push_back(value); };
+  walkElements(
+      data, header, vertex_index, vertex_index + 1, nullptr, path,
+      [&](AsciiData& text) {
+        forEachAsciiVertex(
+            text, vertex, path,
+            [&](std::size_t k, std::string_view token) {
+              double value = 0.0;
+              if (!column_of[k])
+                return true;
+              if (!detail::parseNumber(token, value))
+                return false;
+              keep(k, value);
+              return true;
+            },
+            [](std::size_t) {});
+      },
+      [&](const BinaryData& binary, std::size_t pos) {
+        return forEachBinaryVertex(
+            binary, pos, vertex, path,
+            [&](std::size_t, const char* record, const std::vector<std::size_t>& offsets) {
+              for (std::size_t k = 0; k < column_of.size(); ++k)
+                if (column_of[k])
+                  keep(k, detail::loadDouble(record + offsets[k], vertex.properties[k].type,
+                                             binary.swap()));
+            });
+      });
   return out;
 }
 
@@ -793,6 +921,12 @@ LoadedCloud
 loadPly(const std::string& path)
 {
   return detail::guarded(path, [&] { return readPly(path); });
+}
+
+PlyColumns
+readPlyColumns(const std::string& path, const std::vector<std::string>& names)
+{
+  return detail::guarded(path, [&] { return readColumns(path, names); });
 }
 
 LoadedMesh

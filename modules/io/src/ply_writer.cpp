@@ -3,6 +3,7 @@
 #include "text_scan.h"
 
 #include <crass/io/atomic_file.h>
+#include <crass/io/ply_columns.h>
 #include <crass/io/ply_writer.h>
 
 #include <pcl/type_traits.h>
@@ -15,8 +16,151 @@ namespace crass {
 
 namespace {
 
-/// What goes into the file; `normals` and `colour` are only honoured when the point
-/// type has them.
+// Vertices are packed into a buffer per block: no per-vertex stream call.
+constexpr std::size_t block_points = 65536;
+
+detail::ScalarType
+scalarOf(PlyType type)
+{
+  switch (type) {
+  case PlyType::Int8:
+    return detail::ScalarType::Int8;
+  case PlyType::UInt8:
+    return detail::ScalarType::UInt8;
+  case PlyType::Int16:
+    return detail::ScalarType::Int16;
+  case PlyType::UInt16:
+    return detail::ScalarType::UInt16;
+  case PlyType::Int32:
+    return detail::ScalarType::Int32;
+  case PlyType::UInt32:
+    return detail::ScalarType::UInt32;
+  case PlyType::Float32:
+    return detail::ScalarType::Float32;
+  case PlyType::Float64:
+    return detail::ScalarType::Float64;
+  }
+  return detail::ScalarType::Float32;
+}
+
+std::size_t
+sizeOf(PlyType type)
+{
+  return detail::scalarSize(scalarOf(type));
+}
+
+const char*
+typeName(PlyType type)
+{
+  switch (type) {
+  case PlyType::Int8:
+    return "char";
+  case PlyType::UInt8:
+    return "uchar";
+  case PlyType::Int16:
+    return "short";
+  case PlyType::UInt16:
+    return "ushort";
+  case PlyType::Int32:
+    return "int";
+  case PlyType::UInt32:
+    return "uint";
+  case PlyType::Float32:
+    return "float";
+  case PlyType::Float64:
+    return "double";
+  }
+  return "float";
+}
+
+/// Appends value `i` of `column` as the shortest text that reads back to it.
+void
+appendValue(std::string& text, const PlyColumn& column, std::size_t i)
+{
+  const char* at = static_cast<const char*>(column.data) + i * column.stride;
+  if (column.type == PlyType::Float32)
+    return detail::appendNumber(text, detail::loadRaw<float>(at, false));
+  if (column.type == PlyType::Float64)
+    return detail::appendNumber(text, detail::loadRaw<double>(at, false));
+  long long value = 0;
+  detail::loadInteger(at, scalarOf(column.type), false, value);
+  detail::appendNumber(text, value);
+}
+
+void
+writeBinaryBody(std::ostream& out, std::size_t count, const std::vector<PlyColumn>& columns)
+{
+  std::size_t width = 0;
+  for (const PlyColumn& column : columns)
+    width += sizeOf(column.type);
+  std::vector<char> buffer(std::min(block_points, count) * width);
+  for (std::size_t first = 0; first < count; first += block_points) {
+    const std::size_t rows = std::min(block_points, count - first);
+    char* w = buffer.data();
+    for (std::size_t i = first; i < first + rows; ++i)
+      for (const PlyColumn& column : columns) {
+        const std::size_t size = sizeOf(column.type);
+        std::memcpy(w, static_cast<const char*>(column.data) + i * column.stride, size);
+        w += size;
+      }
+    out.write(buffer.data(), static_cast<std::streamsize>(rows * width));
+  }
+}
+
+void
+writeAsciiBody(std::ostream& out, std::size_t count, const std::vector<PlyColumn>& columns)
+{
+  std::string text;
+  for (std::size_t first = 0; first < count; first += block_points) {
+    text.clear();
+    const std::size_t rows = std::min(block_points, count - first);
+    for (std::size_t i = first; i < first + rows; ++i) {
+      for (const PlyColumn& column : columns) {
+        appendValue(text, column, i);
+        text += ' ';
+      }
+      if (columns.empty())
+        text += '\n';
+      else
+        text.back() = '\n';
+    }
+    out.write(text.data(), static_cast<std::streamsize>(text.size()));
+  }
+}
+
+void
+writeColumns(const std::string& path,
+             std::size_t count,
+             const std::vector<PlyColumn>& columns,
+             const PlyWriteOptions& options)
+{
+  for (const PlyColumn& column : columns)
+    if (count > 0 && !column.data)
+      throw IoError(path + ": the property '" + column.name + "' has no values");
+  // Binary data go out in host order, which the format line then names (little
+  // endian on every host crass supports).
+  const char* encoding = !options.binary                 ? "ascii"
+                         : detail::host_is_little_endian ? "binary_little_endian"
+                                                         : "binary_big_endian";
+  std::ostringstream header;
+  header << "ply\nformat " << encoding << " 1.0\ncomment " << options.comment
+         << "\nelement vertex " << count << "\n";
+  for (const PlyColumn& column : columns)
+    header << "property " << typeName(column.type) << " " << column.name << "\n";
+  header << "end_header\n";
+
+  writeFileAtomically(path, [&](std::ostream& out) {
+    const std::string text = header.str();
+    out.write(text.data(), static_cast<std::streamsize>(text.size()));
+    if (options.binary)
+      writeBinaryBody(out, count, columns);
+    else
+      writeAsciiBody(out, count, columns);
+  });
+}
+
+/// What goes into a cloud's file; `normals` and `colour` are only honoured when the
+/// point type has them.
 struct PlyLayout {
   bool normals = false;
   bool colour = false;
@@ -24,131 +168,49 @@ struct PlyLayout {
   bool binary = true;
 };
 
-// Points are packed into a buffer per block: no per-point stream call.
-constexpr std::size_t block_points = 65536;
-
-template <typename PointT>
-void
-writeBinaryBody(std::ostream& out,
-                const pcl::PointCloud<PointT>& cloud,
-                const PlyLayout& layout)
-{
-  const std::size_t width = 12 + (layout.normals ? 12 : 0) + (layout.colour ? 3 : 0) +
-                            (layout.cavity ? 4 : 0);
-  std::vector<char> buffer(std::min(block_points, cloud.size()) * width);
-  for (std::size_t first = 0; first < cloud.size(); first += block_points) {
-    const std::size_t count = std::min(block_points, cloud.size() - first);
-    char* w = buffer.data();
-    for (std::size_t i = first; i < first + count; ++i) {
-      const PointT& p = cloud[i];
-      std::memcpy(w, &p.x, 4);
-      std::memcpy(w + 4, &p.y, 4);
-      std::memcpy(w + 8, &p.z, 4);
-      w += 12;
-      if constexpr (pcl::traits::has_normal_v<PointT>) {
-        if (layout.normals) {
-          std::memcpy(w, &p.normal_x, 4);
-          std::memcpy(w + 4, &p.normal_y, 4);
-          std::memcpy(w + 8, &p.normal_z, 4);
-          w += 12;
-        }
-      }
-      if constexpr (pcl::traits::has_color_v<PointT>) {
-        if (layout.colour) {
-          w[0] = static_cast<char>(p.r);
-          w[1] = static_cast<char>(p.g);
-          w[2] = static_cast<char>(p.b);
-          w += 3;
-        }
-      }
-      if (layout.cavity) {
-        std::memcpy(w, &(*layout.cavity)[i], 4);
-        w += 4;
-      }
-    }
-    out.write(buffer.data(), static_cast<std::streamsize>(count * width));
-  }
-}
-
-template <typename PointT>
-void
-writeAsciiBody(std::ostream& out,
-               const pcl::PointCloud<PointT>& cloud,
-               const PlyLayout& layout)
-{
-  std::string text;
-  for (std::size_t first = 0; first < cloud.size(); first += block_points) {
-    text.clear();
-    const std::size_t count = std::min(block_points, cloud.size() - first);
-    for (std::size_t i = first; i < first + count; ++i) {
-      const PointT& p = cloud[i];
-      for (float v : {p.x, p.y, p.z}) {
-        detail::appendNumber(text, v);
-        text += ' ';
-      }
-      if constexpr (pcl::traits::has_normal_v<PointT>) {
-        if (layout.normals)
-          for (float v : {p.normal_x, p.normal_y, p.normal_z}) {
-            detail::appendNumber(text, v);
-            text += ' ';
-          }
-      }
-      if constexpr (pcl::traits::has_color_v<PointT>) {
-        if (layout.colour)
-          for (std::uint8_t v : {p.r, p.g, p.b}) {
-            detail::appendNumber(text, static_cast<long long>(v));
-            text += ' ';
-          }
-      }
-      if (layout.cavity) {
-        detail::appendNumber(text, static_cast<long long>((*layout.cavity)[i]));
-        text += ' ';
-      }
-      text.back() = '\n';
-    }
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-  }
-}
-
 template <typename PointT>
 void
 writePlyFile(const std::string& path,
              const pcl::PointCloud<PointT>& cloud,
-             PlyLayout layout)
+             const PlyLayout& layout)
 {
-  layout.normals = layout.normals && pcl::traits::has_normal_v<PointT>;
-  layout.colour = layout.colour && pcl::traits::has_color_v<PointT>;
   if (layout.cavity && layout.cavity->size() != cloud.size())
     throw IoError(path + ": " + std::to_string(layout.cavity->size()) +
                   " cavity labels for " + std::to_string(cloud.size()) + " points");
-  // Binary data go out in host order, which the format line then names (little
-  // endian on every host crass supports).
-  const char* encoding = !layout.binary                  ? "ascii"
-                         : detail::host_is_little_endian ? "binary_little_endian"
-                                                         : "binary_big_endian";
-  std::ostringstream header;
-  header << "ply\nformat " << encoding
-         << " 1.0\ncomment written by crass\nelement vertex " << cloud.size()
-         << "\nproperty float x\nproperty float y\nproperty float z\n";
-  if (layout.normals)
-    header << "property float nx\nproperty float ny\nproperty float nz\n";
-  if (layout.colour)
-    header << "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+  std::vector<PlyColumn> columns = {plyColumn("x", cloud, &PointT::x),
+                                    plyColumn("y", cloud, &PointT::y),
+                                    plyColumn("z", cloud, &PointT::z)};
+  if constexpr (pcl::traits::has_normal_v<PointT>) {
+    if (layout.normals) {
+      columns.push_back(plyColumn("nx", cloud, &PointT::normal_x));
+      columns.push_back(plyColumn("ny", cloud, &PointT::normal_y));
+      columns.push_back(plyColumn("nz", cloud, &PointT::normal_z));
+    }
+  }
+  if constexpr (pcl::traits::has_color_v<PointT>) {
+    if (layout.colour) {
+      columns.push_back(plyColumn("red", cloud, &PointT::r));
+      columns.push_back(plyColumn("green", cloud, &PointT::g));
+      columns.push_back(plyColumn("blue", cloud, &PointT::b));
+    }
+  }
   if (layout.cavity)
-    header << "property int cavity\n";
-  header << "end_header\n";
-
-  writeFileAtomically(path, [&](std::ostream& out) {
-    const std::string text = header.str();
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    if (layout.binary)
-      writeBinaryBody(out, cloud, layout);
-    else
-      writeAsciiBody(out, cloud, layout);
-  });
+    columns.push_back(plyColumn("cavity", *layout.cavity));
+  PlyWriteOptions options;
+  options.binary = layout.binary;
+  writeColumns(path, cloud.size(), columns, options);
 }
 
 } // namespace
+
+void
+writePlyColumns(const std::string& path,
+                std::size_t count,
+                const std::vector<PlyColumn>& columns,
+                const PlyWriteOptions& options)
+{
+  detail::guarded(path, [&] { writeColumns(path, count, columns, options); });
+}
 
 template <typename PointT>
 void

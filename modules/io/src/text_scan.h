@@ -207,6 +207,14 @@ appendNumber(std::string& out, float value)
 }
 
 inline void
+appendNumber(std::string& out, double value)
+{
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  out.append(buffer, result.ptr);
+}
+
+inline void
 appendNumber(std::string& out, long long value)
 {
   char buffer[24];

@@ -19,7 +19,8 @@ Json
 buildReport(const ReportInput& in);
 
 /// Writes the maps of `state` (alpha_max, centroid offset, boundary flag, cavity of
-/// boundary points) for its `maps_cloud` as a binary PLY, atomically.
+/// boundary points, the robust test's maps when it ran) for its `maps_cloud` with
+/// saveMaps (crass/pipeline/maps_file.h).
 void
 writeMaps(const std::string& path, const RunState& state);
 

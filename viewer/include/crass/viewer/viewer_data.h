@@ -2,6 +2,7 @@
 
 #include <crass/filters/cavity.h>
 #include <crass/pipeline/config.h>
+#include <crass/pipeline/maps_file.h>
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -44,24 +45,12 @@ struct ViewerCavity {
 
 /// Everything `crass-view` shows, gathered from the files or from its own pipeline run.
 /// No VTK here.
-struct ViewerData {
+/// The maps (MapsValues, crass/pipeline/maps_file.h) are per point of `cloud`, all
+/// empty when there are none; the robust test's maps are empty also in the pipeline
+/// mode.
+struct ViewerData : MapsValues {
   /// The points the maps refer to, with normals (never null after loading).
   pcl::PointCloud<pcl::PointNormal>::Ptr cloud;
-  /// Per point of `cloud` (empty when there are no maps): alpha_max in radians and
-  /// the centroid offset in cloud units (NaN where not computed), boundary flag,
-  /// cavity id of boundary points (-1 elsewhere).
-  std::vector<float> alpha_max;
-  std::vector<float> centroid_offset;
-  std::vector<std::uint8_t> boundary;
-  std::vector<int> cavity;
-  /// The maps of the robust boundary test, per point of `cloud`, each empty when the
-  /// maps file does not have it (maps written before that test; the pipeline mode):
-  /// the empty-circle radius in local spacings and the local spacing h in cloud units
-  /// (NaN where not computed), the boundary strength (0 none, 1 weak, 2 strong; see
-  /// palette.h).
-  std::vector<float> empty_circle;
-  std::vector<float> local_spacing;
-  std::vector<std::uint8_t> strength;
   /// Cavities by increasing id.
   std::vector<ViewerCavity> cavities;
   /// The cavities' statuses are known (a report was read, or the pipeline ran fill).

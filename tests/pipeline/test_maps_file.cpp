@@ -1,6 +1,7 @@
-#include "viewer_fixture.h"
+#include <crass/io/atomic_file.h>
+#include <crass/pipeline/maps_file.h>
 
-#include <crass/viewer/maps_file.h>
+#include "../support/temp_dir.h"
 
 #include <catch2/catch.hpp>
 
@@ -8,38 +9,6 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
-
-TEST_CASE("loadMaps reads the maps PLY that crass writes", "[maps_file]")
-{
-  const crass::test::DemoFiles& demo = crass::test::demoFiles();
-  const crass::PointMaps maps = crass::loadMaps(demo.maps);
-  REQUIRE(maps.size() == demo.points);
-  CHECK(maps.has_normals);
-  REQUIRE(maps.alpha_max.size() == maps.size());
-  REQUIRE(maps.cavity.size() == maps.size());
-
-  const crass::LoadedCloud scan = crass::loadCloud(demo.scan);
-  std::size_t boundary = 0, in_cavity = 0, finite_alpha = 0;
-  for (std::size_t i = 0; i < maps.size(); ++i) {
-    // Same points, in the same order, as the scan the selection ran on.
-    REQUIRE(maps.points[i].getVector3fMap() == scan.cloud->at(i).getVector3fMap());
-    boundary += maps.boundary[i];
-    finite_alpha += std::isfinite(maps.alpha_max[i]);
-    if (maps.cavity[i] >= 0) {
-      ++in_cavity;
-      CHECK(maps.boundary[i] == 1); // only boundary points belong to cavities
-    }
-    CHECK(std::abs(maps.points[i].getNormalVector3fMap().norm() - 1.0f) < 1e-4f);
-  }
-  CHECK(finite_alpha == maps.size()); // all_wedge_angles was set
-  // The robust test's maps: absent, or one entry per point once crass writes them.
-  for (std::size_t size :
-       {maps.empty_circle.size(), maps.local_spacing.size(), maps.strength.size()})
-    CHECK((size == 0 || size == maps.size()));
-  CHECK(boundary > 0);
-  CHECK(in_cavity > 0);
-  CHECK(in_cavity <= boundary);
-}
 
 namespace {
 
@@ -132,17 +101,17 @@ TEST_CASE("loadMaps refuses bad files with one line naming the file", "[maps_fil
           "end_header\n1 2 3\n",
           "alpha_max, centroid_offset, boundary, cavity");
   refused("short.ply", std::string(kAsciiHeader) + "1 2 3 0.5 0.1 1 4 9\n",
-          "ends early");
+          "unexpected end of file");
   refused("word.ply",
           std::string(kAsciiHeader) + "1 2 3 0.5 0.1 1 4 9\n1 2 x 0.5 0.1 1 4 9\n",
-          "not a number");
+          "bad value 'x'");
   std::string truncated = kAsciiHeader;
   truncated.replace(truncated.find("ascii"), 5, "binary_little_endian");
   refused("truncated.ply", truncated + std::string(10, '\0'), "truncated");
   refused("list.ply",
           "ply\nformat ascii 1.0\nelement vertex 0\nproperty list uchar int "
           "x\nend_header\n",
-          "list property");
+          "'x' is a list");
 }
 
 TEST_CASE("loadMaps reads the robust test's maps where the file has them",
@@ -171,7 +140,7 @@ TEST_CASE("loadMaps reads the robust test's maps where the file has them",
   for (const bool ascii : {false, true}) {
     INFO((ascii ? "ascii" : "binary"));
     const std::string path = dir.file(ascii ? "robust_a.ply" : "robust_b.ply");
-    crass::test::writeMapsPly(path, written, ascii);
+    crass::saveMaps(path, written.points, written, !ascii);
     const crass::PointMaps m = crass::loadMaps(path);
     REQUIRE(m.size() == 4);
     REQUIRE(m.empty_circle.size() == 4);
@@ -202,7 +171,7 @@ TEST_CASE("loadMaps reads the robust test's maps where the file has them",
   old.empty_circle.clear();
   old.local_spacing.clear();
   old.strength.clear();
-  crass::test::writeMapsPly(dir.file("old.ply"), old);
+  crass::saveMaps(dir.file("old.ply"), old.points, old);
   const crass::PointMaps o = crass::loadMaps(dir.file("old.ply"));
   REQUIRE(o.size() == 4);
   CHECK(o.empty_circle.empty());
@@ -221,4 +190,67 @@ TEST_CASE("loadMaps reads the robust test's maps where the file has them",
   CHECK(some.empty_circle.empty());
   CHECK(some.local_spacing.empty());
   CHECK(some.strength == std::vector<std::uint8_t>{2, 255, 255});
+}
+
+TEST_CASE("saveMaps and loadMaps agree on every property", "[maps_file]")
+{
+  crass::test::TempDir dir;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  pcl::PointCloud<pcl::PointXYZRGBNormal> points;
+  points.resize(3);
+  for (std::size_t i = 0; i < 3; ++i) {
+    points[i].x = 0.1f * float(i);
+    points[i].y = -3.0f;
+    points[i].z = 1e-7f * float(i + 1);
+    points[i].normal_x = 1.0f;
+    points[i].normal_y = points[i].normal_z = 0.0f;
+    points[i].r = 7; // not written
+  }
+  crass::MapsValues values;
+  values.alpha_max = {0.25f, nan, 3.0f};
+  values.centroid_offset = {nan, 0.5f, 0.125f};
+  values.boundary = {1, 0, 1};
+  values.cavity = {2, -1, -1};
+
+  for (const bool binary : {true, false}) {
+    INFO((binary ? "binary" : "ascii"));
+    const std::string path = dir.file(binary ? "b.ply" : "a.ply");
+    crass::saveMaps(path, points, values, binary);
+    const crass::PointMaps m = crass::loadMaps(path);
+    REQUIRE(m.size() == 3);
+    CHECK(m.has_normals);
+    CHECK(m.empty_circle.empty()); // no robust maps given, none written
+    CHECK(m.strength.empty());
+    for (std::size_t i = 0; i < 3; ++i) {
+      CHECK(m.points[i].x == points[i].x);
+      CHECK(m.points[i].z == points[i].z);
+      CHECK(m.points[i].normal_x == 1.0f);
+      CHECK(std::isnan(m.alpha_max[i]) == std::isnan(values.alpha_max[i]));
+      CHECK(std::isnan(m.centroid_offset[i]) == std::isnan(values.centroid_offset[i]));
+    }
+    CHECK(m.alpha_max[2] == 3.0f);
+    CHECK(m.centroid_offset[2] == 0.125f);
+    CHECK(m.boundary == values.boundary);
+    CHECK(m.cavity == values.cavity);
+  }
+
+  // The comment names the units of what the file holds, the robust maps only when
+  // written.
+  std::ifstream in(dir.file("b.ply"), std::ios::binary);
+  std::string header, line;
+  while (std::getline(in, line) && line != "end_header")
+    header += line + "\n";
+  CHECK(header.find("comment crass maps: alpha_max (radians), centroid_offset (cloud "
+                    "units), boundary (0/1), cavity (-1 or the cavity id of a boundary "
+                    "point)\n") != std::string::npos);
+  CHECK(header.find("strength") == std::string::npos);
+
+  // A value vector that does not match the points is refused, naming the file.
+  crass::MapsValues short_values = values;
+  short_values.cavity.pop_back();
+  CHECK_THROWS_WITH(crass::saveMaps(dir.file("c.ply"), points, short_values),
+                    Catch::Contains(dir.file("c.ply")) && Catch::Contains("cavity"));
+  crass::MapsValues half_robust = values;
+  half_robust.strength = {0, 1, 2}; // without empty_circle and local_spacing
+  CHECK_THROWS_AS(crass::saveMaps(dir.file("d.ply"), points, half_robust), crass::IoError);
 }
