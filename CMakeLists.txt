@@ -50,7 +50,7 @@ if(CRASS_BUILD_VIEWER)
                RenderingFreeType InteractionStyle IOImage)
   find_package(X11 QUIET)
   if(TARGET VTK::RenderingOpenGL2 AND TARGET VTK::RenderingAnnotation AND TARGET VTK::InteractionStyle
-     AND TARGET VTK::IOImage AND TARGET X11::X11 AND TARGET crass::pipeline)
+     AND TARGET VTK::IOImage AND TARGET crass::x_display AND TARGET crass::pipeline)
     add_subdirectory(viewer)
   else()
     message(STATUS "crass-view not built: VTK 9 (RenderingOpenGL2, RenderingAnnotation, "

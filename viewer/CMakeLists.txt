@@ -17,14 +17,13 @@ add_library(crass_viewer STATIC
   src/viewer_data.cpp
   src/viewer_options.cpp
   src/point_picking.cpp
-  src/display.cpp
   src/viewer_scene.cpp)
 add_library(crass::viewer ALIAS crass_viewer)
 target_include_directories(crass_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(crass_viewer PUBLIC cxx_std_17)
 target_link_libraries(crass_viewer
-  PUBLIC crass::pipeline crass::filters crass::io pcl_kdtree pcl_search
-  PRIVATE yaml-cpp ${CRASS_VIEWER_VTK_TARGETS} X11::X11)
+  PUBLIC crass::pipeline crass::filters crass::io crass::x_display pcl_kdtree pcl_search
+  PRIVATE yaml-cpp ${CRASS_VIEWER_VTK_TARGETS})
 crass_set_warnings(crass_viewer)
 # VTK's object factories (OpenGL2 render window, FreeType text) register from the
 # translation units that include the VTK headers.

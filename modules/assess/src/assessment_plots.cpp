@@ -1,6 +1,5 @@
-#include "x_display.h"
-
 #include <crass/assess/assessment_plots.h>
+#include <crass/assess/x_display.h>
 
 #include <vtkAxis.h>
 #include <vtkChartLegend.h>

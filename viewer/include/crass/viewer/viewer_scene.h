@@ -1,5 +1,6 @@
 #pragma once
 
+#include <crass/assess/x_display.h> // displayAvailable
 #include <crass/viewer/camera.h>
 #include <crass/viewer/layers.h>
 #include <crass/viewer/point_picking.h>
@@ -34,13 +35,6 @@ struct SceneOptions {
   /// window.
   bool offscreen = true;
 };
-
-/// Whether a render window can be made. Debian 12's VTK 9.1 renders through X and
-/// GLX only (no OSMesa, no EGL), even offscreen, and aborts the process when it
-/// cannot open the display; so this opens the display first (XOpenDisplay, the GLX
-/// extension) and says why not in `reason`.
-bool
-displayAvailable(std::string* reason = nullptr);
 
 /// The VTK scene of crass-view: one actor per layer, the scalar bars and the strength
 /// legend, the cavity labels (only those of LabelMode), the help and status texts,
