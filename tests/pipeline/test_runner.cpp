@@ -140,8 +140,8 @@ TEST_CASE("runCloud on a cloud in memory gives what runScan writes for its file"
   CHECK(run.summary.ok);
   CHECK(run.summary.filled == file_run.filled);
   CHECK(run.summary.added == file_run.added);
-  CHECK(run.report.at("input").at("path").asString() == "<memory>");
-  CHECK(run.report.at("input").at("format").asString() == "memory");
+  CHECK(run.report.at("input").at("path").dump() == "\"<memory>\"\n");
+  CHECK(run.report.at("input").at("format").dump() == "\"memory\"\n");
   CHECK(run.report.at("cavities").dump() ==
         crass::runCloud(config, crass::loadCloud(input), "x", options).report.at("cavities").dump());
 

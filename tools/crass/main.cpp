@@ -89,11 +89,7 @@ main(int argc, char** argv)
     std::fprintf(stderr, "crass %s: %s\n", command.c_str(), crass::printable(e.what()).c_str());
     return kUsage;
   }
-  catch (const crass::IoError& e) {
-    std::fprintf(stderr, "crass %s: %s\n", command.c_str(), crass::printable(e.what()).c_str());
-    return kFailed;
-  }
-  catch (const std::exception& e) {
+  catch (const std::exception& e) { // IoError and the rest
     std::fprintf(stderr, "crass %s: %s\n", command.c_str(), crass::printable(e.what()).c_str());
     return kFailed;
   }

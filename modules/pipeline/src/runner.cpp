@@ -276,7 +276,6 @@ runScan(const PipelineConfig& config, const std::string& input, const RunOptions
       maps_written = true;
     }
     recordStage(state, options, "save", t0);
-    summary.seconds = since(t_start);
 
     const std::string text = reportOf(config, state, summary, info).dump();
     if (!summary.report_path.empty())

@@ -203,15 +203,6 @@ public:
     given_maps_ = std::move(maps);
   }
 
-  /// Back to running selection and extraction.
-  void
-  clearCavities()
-  {
-    given_cavities_.reset();
-    given_boundary_.reset();
-    given_maps_.reset();
-  }
-
   void
   setPatchOverride(PatchOverride override_function)
   {

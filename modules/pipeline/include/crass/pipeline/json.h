@@ -40,18 +40,6 @@ public:
     return kind_;
   }
 
-  double
-  asNumber() const
-  {
-    return number_;
-  }
-
-  const std::string&
-  asString() const
-  {
-    return text_;
-  }
-
   const std::vector<Json>&
   items() const
   {
