@@ -1,4 +1,5 @@
 #include "fixtures.h"
+#include "samplings.h"
 
 #include <crass/filters/cavity_filling.h>
 
@@ -159,4 +160,109 @@ TEST_CASE("a disc cavity on the sphere is filled close to the sphere", "[cavity_
     }
   WARN("sphere: AMD " << amd << "; (2,2) mean " << s22.mean_error << ", (4,4) mean " << s44.mean_error
                       << ", band fit, degree chosen: " << chosen.mean_error);
+}
+
+namespace {
+
+/// A rounded cone (a dome whose flanks slope at `slope`, like a shoulder): z = -slope * sqrt(r^2 + w^2) round (30, 30), lifted from a Poisson-disk
+/// sampling of [0, 60]^2, with exact outward normals; the points within 12 of the
+/// apex (in xy) are the cavity.
+struct DomeCase {
+  pcl::PointCloud<pcl::PointNormal>::Ptr cut{new pcl::PointCloud<pcl::PointNormal>};
+  pcl::PointCloud<pcl::PointNormal> removed;
+  double slope = 0.0;
+  double w = 12.0; // the rounding: as wide as the hole, so the rim sees the dome's curve
+
+  double
+  height(double x, double y) const
+  {
+    return -slope * std::sqrt((x - 30.0) * (x - 30.0) + (y - 30.0) * (y - 30.0) + w * w);
+  }
+};
+
+DomeCase
+domeCase(double slope)
+{
+  DomeCase d;
+  d.slope = slope;
+  const auto flat = crass::test::samplePlane(crass::test::Sampling::Poisson, 60.0, 60.0, {});
+  for (pcl::PointNormal p : *flat) {
+    const double dx = p.x - 30.0, dy = p.y - 30.0;
+    const double s = std::sqrt(dx * dx + dy * dy + d.w * d.w);
+    p.z = float(d.height(p.x, p.y));
+    // grad z = -slope (dx, dy) / s; the upward normal is (-z_x, -z_y, 1).
+    const Eigen::Vector3d n = Eigen::Vector3d(slope * dx / s, slope * dy / s, 1.0).normalized();
+    p.normal_x = float(n.x());
+    p.normal_y = float(n.y());
+    p.normal_z = float(n.z());
+    if (dx * dx + dy * dy < 12.0 * 12.0)
+      d.removed.push_back(p);
+    else
+      d.cut->push_back(p);
+  }
+  return d;
+}
+
+} // namespace
+
+TEST_CASE("a cavity on a steep dome is a height field over the rim normals' cone axis", "[cavity_filling][steep]")
+{
+  // Flanks at 46 degrees far out: the rim normals tilt 36 degrees from the cavity
+  // plane's normal (past max_rim_tilt), spread round every azimuth (no cylinder).
+  const DomeCase d = domeCase(std::tan(46.0 * kPi / 180.0));
+  crass::CavityFilling<pcl::PointNormal> fill;
+  fill.setInputCloud(d.cut);
+  pcl::PointCloud<pcl::PointNormal> out;
+  fill.filter(out);
+  const double amd = fill.getResolvedAmd();
+  REQUIRE(amd > 0.0);
+  REQUIRE(originalsUntouched(*d.cut, out));
+  // The hole's loop (the square's border, centred there too, is the outer rim).
+  const auto isHole = [](const crass::CavityReport& r) {
+    return (r.centroid.head<2>() - Eigen::Vector2d(30.0, 30.0)).norm() < 3.0 && r.diameter < 30.0;
+  };
+  const crass::CavityReport* dome = nullptr;
+  for (const auto& r : fill.getReport())
+    if (isHole(r))
+      dome = &r;
+  REQUIRE(dome != nullptr);
+  INFO(crass::toString(dome->status) << ": " << dome->detail);
+  REQUIRE(dome->status == crass::CavityStatus::Filled);
+  CHECK(dome->detail.find("narrowest cone") != std::string::npos);
+
+  // On the dome, covering the hole, at the scan's density, meeting the rim smoothly.
+  const auto& added = fill.getAddedIndices();
+  REQUIRE(added.size() == dome->points_added);
+  double error = 0.0;
+  for (auto i : added) {
+    const auto& p = out[static_cast<std::size_t>(i)];
+    error += std::abs(p.z - d.height(p.x, p.y)) / amd;
+    CHECK(std::hypot(p.x - 30.0, p.y - 30.0) <= 12.0 + 2.0 * amd);
+  }
+  error /= double(added.size());
+  const FillScore covered = score(out, added, d.removed, amd);
+  INFO("mean height error " << error << " AMD, coverage " << covered.coverage << ", "
+                            << added.size() << " new for " << d.removed.size() << " removed");
+  CHECK(error <= 0.08); // 0.03 measured
+  CHECK(covered.coverage >= 0.97);
+  const double density = double(added.size()) / double(d.removed.size());
+  CHECK(density >= 0.85);
+  CHECK(density <= 1.2);
+  CHECK(dome->rim_normal_jump_deg <= 5.0);
+
+  // Refused when the option says so, and the cloud left as it was.
+  auto parameters = fill.getParameters();
+  parameters.max_height_field_tilt = 0.0;
+  fill.setParameters(parameters);
+  pcl::PointCloud<pcl::PointNormal> refused;
+  fill.filter(refused);
+  std::size_t holes = 0;
+  for (const auto& r : fill.getReport())
+    if (isHole(r)) {
+      ++holes;
+      CHECK(r.status == crass::CavityStatus::NotHeightField);
+      CHECK(r.detail.find("max_height_field_tilt") != std::string::npos);
+    }
+  CHECK(holes == 1);
+  CHECK(refused.size() == d.cut->size());
 }
