@@ -222,9 +222,11 @@ TEST_CASE("a cavity on a steep dome is a height field over the rim normals' cone
     return (r.centroid.head<2>() - Eigen::Vector2d(30.0, 30.0)).norm() < 3.0 && r.diameter < 30.0;
   };
   const crass::CavityReport* dome = nullptr;
-  for (const auto& r : fill.getReport())
+  for (const auto& r : fill.getReport()) {
+    CHECK(r.status != crass::CavityStatus::NotAssessed); // every loop gets a decision
     if (isHole(r))
       dome = &r;
+  }
   REQUIRE(dome != nullptr);
   INFO(crass::toString(dome->status) << ": " << dome->detail);
   REQUIRE(dome->status == crass::CavityStatus::Filled);

@@ -42,11 +42,11 @@ TEST_CASE("loadRunReport reads the report crass writes", "[run_report]")
 TEST_CASE("status names round-trip, bad reports are refused naming the file",
           "[run_report]")
 {
-  for (crass::CavityStatus s :
-       {crass::CavityStatus::Filled, crass::CavityStatus::Open,
-        crass::CavityStatus::TooLarge, crass::CavityStatus::Covered,
-        crass::CavityStatus::Skipped})
+  // Every status, the outer rim and the opening of the robust method included.
+  for (crass::CavityStatus s : crass::kCavityStatuses)
     CHECK(crass::cavityStatusFromString(crass::toString(s)) == s);
+  CHECK(crass::cavityStatusFromString("outer_rim") == crass::CavityStatus::OuterRim);
+  CHECK(crass::cavityStatusFromString("opening") == crass::CavityStatus::Opening);
   CHECK(!crass::cavityStatusFromString("bogus"));
 
   crass::test::TempDir dir;

@@ -12,10 +12,7 @@ namespace crass {
 std::optional<CavityStatus>
 cavityStatusFromString(const std::string& name)
 {
-  for (CavityStatus s :
-       {CavityStatus::Filled, CavityStatus::Open, CavityStatus::TooLarge,
-        CavityStatus::NotHeightField, CavityStatus::Covered, CavityStatus::TooFewPoints,
-        CavityStatus::FitFailed, CavityStatus::NoSamples, CavityStatus::Skipped})
+  for (CavityStatus s : kCavityStatuses)
     if (name == toString(s))
       return s;
   return std::nullopt;

@@ -30,6 +30,7 @@ toString(CavityStatus status)
   case CavityStatus::FitFailed: return "fit_failed";
   case CavityStatus::NoSamples: return "no_samples";
   case CavityStatus::Skipped: return "skipped";
+  case CavityStatus::NotAssessed: return "not_assessed";
   }
   return "unknown";
 }

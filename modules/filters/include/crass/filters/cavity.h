@@ -63,7 +63,14 @@ enum class CavityStatus {
   FitFailed,      ///< the least-squares system was rank deficient
   NoSamples,      ///< no patch sample fell inside the outline
   Skipped,        ///< skipped on request (per-cavity override)
+  NotAssessed,    ///< not (yet) looked at: a report row's state before CavityFilling decides
 };
+
+/// Every status, in the enum's order (for parsing the names back).
+inline constexpr CavityStatus kCavityStatuses[] = {
+    CavityStatus::Filled,       CavityStatus::Open,      CavityStatus::OuterRim,   CavityStatus::Opening,
+    CavityStatus::TooLarge,     CavityStatus::NotHeightField, CavityStatus::Covered, CavityStatus::TooFewPoints,
+    CavityStatus::FitFailed,    CavityStatus::NoSamples, CavityStatus::Skipped,    CavityStatus::NotAssessed};
 
 /// Stable lower-case name of a status, as written in reports ("filled", "open", ...).
 const char*
@@ -98,7 +105,7 @@ struct CavityReport {
   /// degrees (NaN without normals or without a patch).
   double rim_normal_jump_deg = std::numeric_limits<double>::quiet_NaN();
   std::size_t points_added = 0;
-  CavityStatus status = CavityStatus::Filled;
+  CavityStatus status = CavityStatus::NotAssessed;
   /// Human-readable reason for a skipped cavity; for a filled one, a note on the fit
   /// when it had to fall back (a singular degree), else empty.
   std::string detail;
