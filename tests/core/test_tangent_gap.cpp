@@ -2,7 +2,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
+#include <vector>
 
 namespace {
 
@@ -95,5 +98,43 @@ TEST_CASE("tangent gaps are accurate to 2e-5 rad in every octant", "[tangent_gap
       const Eigen::Vector2d away(std::cos(a + 0.5 * w + EIGEN_PI), std::sin(a + 0.5 * w + EIGEN_PI));
       CHECK(gap.bisector.dot(away) > 1.0 - 1e-8);
     }
+  }
+}
+
+TEST_CASE("largestTangentGap without a sort agrees with the sorted scan", "[tangent_gap]")
+{
+  // The reference: every direction's angle, sorted, the widest consecutive gap.
+  const auto reference = [](const Eigen::Matrix2Xd& offsets) {
+    std::vector<double> a;
+    for (Eigen::Index k = 0; k < offsets.cols(); ++k)
+      if (offsets(0, k) != 0.0 || offsets(1, k) != 0.0) {
+        double t = std::atan2(offsets(1, k), offsets(0, k));
+        a.push_back(t < 0.0 ? t + 2.0 * EIGEN_PI : t);
+      }
+    std::sort(a.begin(), a.end());
+    double best = a.front() + 2.0 * EIGEN_PI - a.back();
+    for (std::size_t k = 1; k < a.size(); ++k)
+      best = std::max(best, a[k] - a[k - 1]);
+    return best;
+  };
+  std::mt19937 rng(11);
+  std::normal_distribution<double> normal;
+  std::uniform_int_distribution<int> count(2, 90); // both sides of the 64 without a sort
+  std::vector<double> scratch;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const int n = count(rng);
+    Eigen::Matrix2Xd offsets(2, n);
+    for (int k = 0; k < n; ++k)
+      offsets.col(k) << normal(rng), normal(rng);
+    if (trial % 3 == 0) // a half-plane of neighbours: a rim point
+      offsets.row(1) = offsets.row(1).cwiseAbs();
+    if (trial % 5 == 0 && n > 4) { // repeated directions
+      offsets.col(1) = 2.0 * offsets.col(0);
+      offsets.col(3) = offsets.col(2);
+    }
+    const crass::TangentGap gap = crass::largestTangentGap(offsets, scratch);
+    INFO("trial " << trial << ", " << n << " offsets");
+    CHECK(gap.angle == Approx(reference(offsets)).margin(1e-4));
+    CHECK(gap.bisector.norm() == Approx(1.0));
   }
 }

@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace crass {
 
 namespace {
 constexpr double kTwoPi = 2.0 * EIGEN_PI;
+constexpr std::size_t kMaxBuckets = 64; // directions per call without a sort
 
 /// Polar angle of (x, y) in [0, 2 pi), not both zero, to within 2e-5 rad: a minimax
 /// polynomial for atan on [0, 1] and octant symmetry. The robust boundary test calls
@@ -55,15 +57,56 @@ largestTangentGap(const Eigen::Ref<const Eigen::Matrix2Xd>& offsets, std::vector
   }
   if (scratch.empty())
     return gap;
-  std::sort(scratch.begin(), scratch.end());
-  // Start with the wrap-around gap, which opens at the last direction.
-  double start = scratch.back();
-  gap.angle = scratch.front() + kTwoPi - scratch.back();
-  for (std::size_t k = 1; k < scratch.size(); ++k) {
-    const double width = scratch[k] - scratch[k - 1];
-    if (width > gap.angle) {
-      gap.angle = width;
-      start = scratch[k - 1];
+  double start = 0.0;
+  const std::size_t n = scratch.size();
+  if (n > kMaxBuckets) {
+    std::sort(scratch.begin(), scratch.end());
+    // Start with the wrap-around gap, which opens at the last direction.
+    start = scratch.back();
+    gap.angle = scratch.front() + kTwoPi - scratch.back();
+    for (std::size_t k = 1; k < n; ++k) {
+      const double width = scratch[k] - scratch[k - 1];
+      if (width > gap.angle) {
+        gap.angle = width;
+        start = scratch[k - 1];
+      }
+    }
+  }
+  else {
+    // No sort: n directions leave a gap of at least 2 pi / n, and two directions in
+    // one of n buckets of that width are closer, so the largest gap runs between the
+    // largest direction of a bucket and the smallest of the next non-empty one (the
+    // maximum-gap argument). Same gaps in the same order as the sorted scan, so the
+    // same result, ties included.
+    double lo[kMaxBuckets], hi[kMaxBuckets];
+    for (std::size_t b = 0; b < n; ++b) {
+      lo[b] = std::numeric_limits<double>::infinity();
+      hi[b] = -std::numeric_limits<double>::infinity();
+    }
+    const double scale = double(n) / kTwoPi;
+    for (double a : scratch) {
+      const std::size_t b = std::min(n - 1, static_cast<std::size_t>(a * scale));
+      lo[b] = std::min(lo[b], a);
+      hi[b] = std::max(hi[b], a);
+    }
+    std::size_t first = 0;
+    while (!(lo[first] <= hi[first]))
+      ++first;
+    std::size_t last = n - 1;
+    while (!(lo[last] <= hi[last]))
+      --last;
+    start = hi[last];
+    gap.angle = lo[first] + kTwoPi - hi[last];
+    double previous = hi[first];
+    for (std::size_t b = first + 1; b <= last; ++b) {
+      if (!(lo[b] <= hi[b]))
+        continue;
+      const double width = lo[b] - previous;
+      if (width > gap.angle) {
+        gap.angle = width;
+        start = previous;
+      }
+      previous = hi[b];
     }
   }
   const double middle = start + 0.5 * gap.angle;
