@@ -1,5 +1,4 @@
 add_executable(test_filters
-  main.cpp
   test_boundary_selection.cpp
   test_robust_boundary_selection.cpp
   test_loop_extraction.cpp
@@ -9,6 +8,6 @@ add_executable(test_filters
   test_bad_input.cpp
   test_pre_post_processing.cpp
   test_normal_estimation.cpp)
-target_link_libraries(test_filters PRIVATE crass::filters crass::assess Catch2::Catch2)
+target_link_libraries(test_filters PRIVATE crass::filters crass::assess crass_test_main)
 crass_set_warnings(test_filters)
 catch_discover_tests(test_filters)

@@ -1,9 +1,9 @@
 # End-to-end tests of the `crass` command: they run the built binary on generated
 # clouds in a temporary directory.
-add_executable(test_tools main.cpp test_crass_fill.cpp test_crass_run.cpp test_crass_config.cpp
+add_executable(test_tools test_crass_fill.cpp test_crass_run.cpp test_crass_config.cpp
   test_crass_assess.cpp test_crass_quality.cpp test_crass_synth.cpp test_end_to_end_body.cpp
   test_end_to_end_real.cpp test_crass_reliability.cpp test_quality_poisson.cpp)
-target_link_libraries(test_tools PRIVATE crass_quality_support crass::io crass::assess yaml-cpp Catch2::Catch2)
+target_link_libraries(test_tools PRIVATE crass_quality_support crass::io crass::assess yaml-cpp crass_test_main)
 target_compile_definitions(test_tools PRIVATE
   CRASS_BINARY="$<TARGET_FILE:crass>"
   CRASS_QUALITY_BINARY="$<TARGET_FILE:crass-quality>"
