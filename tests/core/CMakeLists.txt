@@ -1,5 +1,4 @@
 add_executable(test_core
-  main.cpp
   test_bernstein.cpp
   test_wedge_angle.cpp
   test_tangent_gap.cpp
@@ -17,7 +16,8 @@ add_executable(test_core
   test_patch_sampling.cpp
   test_random.cpp
   test_spanning_tree.cpp
-  test_printable.cpp)
-target_link_libraries(test_core PRIVATE crass::core Catch2::Catch2)
+  test_printable.cpp
+  test_eigen_allocator.cpp)
+target_link_libraries(test_core PRIVATE crass::core crass_test_main)
 crass_set_warnings(test_core)
 catch_discover_tests(test_core)
