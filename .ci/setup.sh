@@ -4,8 +4,9 @@
 #   demo      generates a scan with cavities (no downloads) and fills it with `crass fill`,
 #   test      checks that `pip install .` works, then runs the whole test suite with ctest
 #             (including the out-of-tree consumer and the Python package's pytest suites), or
-#   sanitize  builds in ./build-asan with -fsanitize=address,undefined (-O1, no viewer or
-#             bench) and runs the C++ test suite there (docs/reliability.md).
+#   sanitize  builds in ./build-asan with -fsanitize=address,undefined (-O1, no viewer,
+#             bench or Python) and runs the C++ test suite there, the consumer included;
+#             a sanitizer report of any process fails it (docs/reliability.md).
 # The Python package is built inside the same CMake build (python/), in a venv of
 # Debian's python3 ($CRASS_VENV, default ./.venv) with python/requirements.txt from pip.
 set -euo pipefail
@@ -35,6 +36,7 @@ fi
 
 if [ "$mode" = sanitize ]; then
   build=${CRASS_ASAN_BUILD_DIR:-$root/build-asan}
+  start=$SECONDS
   # -O1 keeps the instrumented build and its tests fast; NDEBUG as in the release build,
   # so the suite checks the code that ships (asserts of PCL and Eigen headers off).
   cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
@@ -42,13 +44,29 @@ if [ "$mode" = sanitize ]; then
         -DCRASS_WERROR=ON -DCRASS_SANITIZE=address,undefined -DCRASS_BUILD_VIEWER=OFF \
         -DCRASS_BUILD_BENCH=OFF "${launcher[@]}"
   cmake --build "$build" --parallel "$(nproc)"
+  echo "sanitize: build: $((SECONDS - start)) s"
+  start=$SECONDS
+  # Every report of every process (the tests and the crass binaries they run, whose
+  # stderr a test may capture and whose exit status it may expect to be non-zero) goes
+  # to a file here; any error report fails the stage, even when every test passed.
+  logs=$build/sanitizer-reports
+  rm -rf "$logs" && mkdir -p "$logs"
   # detect_leaks=0: PCL and OpenMP keep process-lifetime allocations. The allocator
   # limit bounds what a test may take, as RLIMIT_AS does in the release build; past it
   # operator new throws std::bad_alloc, as it would without the sanitizer.
-  export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:allocator_may_return_null=1:max_allocation_size_mb=4096
-  export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-  ctest --test-dir "$build" --output-on-failure --timeout 1500 -j "$(nproc)"
-  exit 0
+  export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:allocator_may_return_null=1:max_allocation_size_mb=4096:log_path=$logs/asan
+  export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:log_path=$logs/ubsan
+  status=0
+  ctest --test-dir "$build" --output-on-failure --timeout 1500 -j "$(nproc)" || status=$?
+  echo "sanitize: tests: $((SECONDS - start)) s"
+  for f in "$logs"/*; do
+    [ -e "$f" ] && { echo "== $f" >&2; cat "$f" >&2; }
+  done
+  if grep -q -r -e "ERROR: " -e "runtime error: " "$logs"; then
+    echo "sanitize: the sanitizer reports above fail the stage" >&2
+    exit 1
+  fi
+  exit "$status"
 fi
 
 # Debian's python3, not whatever python3 comes first on PATH (pyenv, conda).
