@@ -14,6 +14,9 @@ mode=${1:-demo}
 case $mode in demo|test|sanitize) ;; *) echo "usage: $0 demo|test|sanitize" >&2; exit 2 ;; esac
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${CRASS_BUILD_DIR:-$root/build}
+# lap NAME: prints the seconds since the previous lap (or the start) as "MODE: NAME: N s".
+lap_start=$SECONDS
+lap() { echo "$mode: $1: $((SECONDS - lap_start)) s"; lap_start=$SECONDS; }
 
 packages=(g++ cmake ninja-build pkg-config libpcl-dev libeigen3-dev libflann-dev libboost-dev
           libyaml-cpp-dev catch2 xvfb xauth libgl1-mesa-dri python3 python3-venv python3-dev ccache)
@@ -33,10 +36,10 @@ launcher=()
 if command -v ccache > /dev/null; then
   launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 fi
+lap packages
 
 if [ "$mode" = sanitize ]; then
   build=${CRASS_ASAN_BUILD_DIR:-$root/build-asan}
-  start=$SECONDS
   # -O1 keeps the instrumented build and its tests fast; NDEBUG as in the release build,
   # so the suite checks the code that ships (asserts of PCL and Eigen headers off).
   cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
@@ -44,8 +47,7 @@ if [ "$mode" = sanitize ]; then
         -DCRASS_WERROR=ON -DCRASS_SANITIZE=address,undefined -DCRASS_BUILD_VIEWER=OFF \
         -DCRASS_BUILD_BENCH=OFF "${launcher[@]}"
   cmake --build "$build" --parallel "$(nproc)"
-  echo "sanitize: build: $((SECONDS - start)) s"
-  start=$SECONDS
+  lap build
   # Every report of every process (the tests and the crass binaries they run, whose
   # stderr a test may capture and whose exit status it may expect to be non-zero) goes
   # to a file here; any error report fails the stage, even when every test passed.
@@ -58,7 +60,7 @@ if [ "$mode" = sanitize ]; then
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:log_path=$logs/ubsan
   status=0
   ctest --test-dir "$build" --output-on-failure --timeout 1500 -j "$(nproc)" || status=$?
-  echo "sanitize: tests: $((SECONDS - start)) s"
+  lap tests
   for f in "$logs"/*; do
     [ -e "$f" ] && { echo "== $f" >&2; cat "$f" >&2; }
   done
@@ -77,6 +79,7 @@ venv=${CRASS_VENV:-$root/.venv}
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCRASS_WERROR=ON "${launcher[@]}" \
       -DCRASS_BUILD_PYTHON=ON -DPython_EXECUTABLE="$venv/bin/python"
 cmake --build "$build" --parallel "$(nproc)"
+lap build
 
 if [ "$mode" = demo ]; then
   cd "$build"
@@ -84,5 +87,7 @@ if [ "$mode" = demo ]; then
   ./tools/crass fill demo_scan.ply -o demo_filled.ply
 else
   bash "$root/python/tests/pip_install_check.sh" "$venv/bin/python" "$root" "$build"
+  lap "pip install check"
   ctest --test-dir "$build" --output-on-failure --timeout 900
+  lap tests
 fi
