@@ -48,24 +48,29 @@ if [ "$mode" = sanitize ]; then
         -DCRASS_BUILD_BENCH=OFF "${launcher[@]}"
   cmake --build "$build" --parallel "$(nproc)"
   lap build
-  # Every report of every process (the tests and the crass binaries they run, whose
-  # stderr a test may capture and whose exit status it may expect to be non-zero) goes
-  # to a file here; any error report fails the stage, even when every test passed.
+  # A report of any process (the tests and the crass binaries they run, whose stderr a
+  # test may capture and whose exit status it may expect to be non-zero) fails the
+  # stage, even when every test passed: ASan writes its reports to files here, and UBSan
+  # aborts (exit 1 would look like a handled failure to a test that expects one); what
+  # reaches a test's output is in ctest's log. (GCC 12's UBSan ignores log_path when it
+  # runs inside the ASan runtime, hence the log.)
   logs=$build/sanitizer-reports
   rm -rf "$logs" && mkdir -p "$logs"
   # detect_leaks=0: PCL and OpenMP keep process-lifetime allocations. The allocator
   # limit bounds what a test may take, as RLIMIT_AS does in the release build; past it
   # operator new throws std::bad_alloc, as it would without the sanitizer.
   export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:allocator_may_return_null=1:max_allocation_size_mb=4096:log_path=$logs/asan
-  export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:log_path=$logs/ubsan
+  export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:abort_on_error=1
   status=0
   ctest --test-dir "$build" --output-on-failure --timeout 1500 -j "$(nproc)" || status=$?
   lap tests
   for f in "$logs"/*; do
     [ -e "$f" ] && { echo "== $f" >&2; cat "$f" >&2; }
   done
-  if grep -q -r -e "ERROR: " -e "runtime error: " "$logs"; then
-    echo "sanitize: the sanitizer reports above fail the stage" >&2
+  pattern='ERROR: AddressSanitizer|ERROR: UndefinedBehaviorSanitizer|runtime error: '
+  if grep -q -r -E "$pattern" "$logs" "$build/Testing/Temporary/LastTest.log"; then
+    grep -E "$pattern" "$build/Testing/Temporary/LastTest.log" >&2 || true
+    echo "sanitize: sanitizer reports (above) fail the stage" >&2
     exit 1
   fi
   exit "$status"
