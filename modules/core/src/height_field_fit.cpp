@@ -269,23 +269,23 @@ public:
     normalEquations(s, w, all, out.gram, out.rhs);
     for (int f = 0; f < options_.folds; ++f) {
       std::vector<char> held(rows, 0);
-      std::vector<Eigen::Index> heights;
+      std::vector<Eigen::Index> height_rows;
       for (std::size_t r = 0; r < rows; ++r)
         if (data_.fold[static_cast<std::size_t>(s.point[r])] == f) {
           held[r] = 1;
           if (!s.slope[r])
-            heights.push_back(static_cast<Eigen::Index>(r));
+            height_rows.push_back(static_cast<Eigen::Index>(r));
         }
-      if (heights.empty())
+      if (height_rows.empty())
         continue;
       FoldSystem fold;
       normalEquations(s, w, held, fold.gram, fold.rhs);
-      const Eigen::Index count = static_cast<Eigen::Index>(heights.size());
+      const Eigen::Index count = static_cast<Eigen::Index>(height_rows.size());
       fold.rows.resize(count, s.rows.cols());
       fold.values.resize(count);
       fold.weights.resize(count);
       for (Eigen::Index j = 0; j < count; ++j) {
-        const Eigen::Index r = heights[static_cast<std::size_t>(j)];
+        const Eigen::Index r = height_rows[static_cast<std::size_t>(j)];
         fold.rows.row(j) = s.rows.row(r);
         fold.values(j) = s.rhs(r);
         fold.weights(j) = w(r);

@@ -363,9 +363,8 @@ CavityFilling<PointT>::steepPlane(const detail::CavityGeometry& g,
   // patch's slope lies along x (the sampling follows its length there).
   const Eigen::Vector3d z = cone.axis;
   Eigen::Matrix2d spread = Eigen::Matrix2d::Zero();
-  const Eigen::Vector3d u0 = (g.frame.axes.col(0) - g.frame.axes.col(0).dot(z) * z).norm() > 1e-6
-                                 ? (g.frame.axes.col(0) - g.frame.axes.col(0).dot(z) * z).normalized()
-                                 : z.unitOrthogonal();
+  const Eigen::Vector3d x0 = g.frame.axes.col(0) - g.frame.axes.col(0).dot(z) * z;
+  const Eigen::Vector3d u0 = x0.norm() > 1e-6 ? Eigen::Vector3d(x0.normalized()) : z.unitOrthogonal();
   const Eigen::Vector3d v0 = z.cross(u0);
   for (Eigen::Index k = 0; k < n.cols(); ++k) {
     const Eigen::Vector2d t(n.col(k).dot(u0), n.col(k).dot(v0));
