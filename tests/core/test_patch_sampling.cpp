@@ -266,36 +266,3 @@ TEST_CASE("rectangleBorderPoints lie evenly on the border", "[patch_sampling]")
     CHECK(crass::rectangleBorderPoints(domain, -3).cols() == 0);
   }
 }
-
-TEST_CASE("samplePatchInPolygon keeps one sample per step^2 of surface on steep patches", "[patch_sampling]")
-{
-  const crass::UvDomain domain = domain10();
-  Eigen::Matrix2Xd square(2, 4);
-  square << 0, 10, 10, 0, 0, 0, 10, 10;
-  const double step = 0.25;
-  // Planes tilted 0 to 70 degrees along x, along y and along the diagonal: the surface
-  // area of the square is 100 / cos(tilt); the sample count must follow it.
-  for (double tilt_deg : {0.0, 20.0, 35.0, 50.0, 60.0, 70.0})
-    for (const Eigen::Vector2d& direction :
-         {Eigen::Vector2d(1.0, 0.0), Eigen::Vector2d(0.0, 1.0), Eigen::Vector2d(1.0, 1.0).normalized()}) {
-      const double g = std::tan(tilt_deg * EIGEN_PI / 180.0);
-      const crass::BezierPatch patch = planarPatch(domain, 1, 0.0, g * direction.x(), g * direction.y());
-      const crass::PatchSamples s = crass::samplePatchInPolygon(patch, domain, square, step);
-      const double area = 100.0 * std::sqrt(1.0 + g * g);
-      const double per_area = double(s.positions.cols()) * step * step / area;
-      INFO("tilt " << tilt_deg << " direction " << direction.transpose() << ": " << per_area);
-      // Along an axis the counts follow the length exactly; along the diagonal the
-      // two axes' lengths overcount the area by at most 1 + g^2 / 2 against sqrt(1 + g^2).
-      const bool diagonal = direction.x() > 0.0 && direction.y() > 0.0;
-      const double high = diagonal ? (1.0 + 0.5 * g * g) / std::sqrt(1.0 + g * g) : 1.0;
-      CHECK(per_area >= 0.97);
-      CHECK(per_area <= high * 1.03);
-      // Every sample lies on the plane and inside the square.
-      for (Eigen::Index k = 0; k < s.positions.cols(); ++k) {
-        const Eigen::Vector3d p = s.positions.col(k);
-        CHECK(p.z() == Approx(g * (direction.x() * p.x() + direction.y() * p.y())).margin(1e-9));
-        CHECK(p.x() >= 0.0);
-        CHECK(p.x() <= 10.0);
-      }
-    }
-}

@@ -15,10 +15,7 @@ struct PatchSamples {
 };
 
 /// Samples `patch` on a regular grid of the local xy plane over `domain`, with a
-/// spacing of at most `step` (the grid is centred in the domain; a cell where the
-/// patch is steep, its surface longer than the cell along x or y, gets a sub-grid of
-/// as many samples as the surface is long: the density stays one per step^2 of
-/// surface up to a slope of 4 along an axis), and keeps the
+/// spacing of at most `step` (the grid is centred in the domain), and keeps the
 /// samples whose evaluated local xy lies inside `polygon` (2 x k, the clip of paper
 /// Sec. 3.7: the convex hull of the projected boundary, or an ordered outline) or
 /// within `border_tolerance` of its border.
