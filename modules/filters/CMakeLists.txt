@@ -11,4 +11,5 @@ crass_add_module(filters
     src/plane_fit_smoothing.cpp
     src/min_distance_simplification.cpp
     src/normal_estimation.cpp
+    src/grid_search.cpp
   PUBLIC_DEPS crass::core pcl_common pcl_kdtree pcl_search pcl_filters OpenMP::OpenMP_CXX)

@@ -18,6 +18,7 @@ add_executable(test_core
   test_random.cpp
   test_spanning_tree.cpp
   test_printable.cpp
+  test_point_grid.cpp
   test_eigen_allocator.cpp)
 target_link_libraries(test_core PRIVATE crass::core crass_test_main)
 crass_set_warnings(test_core)

@@ -3,6 +3,7 @@
 #include <crass/core/plane_fit.h>
 #include <crass/core/tangent_gap.h>
 #include <crass/filters/input_checks.h>
+#include <crass/filters/neighbour_table.h>
 #include <crass/filters/point_access.h>
 #include <crass/filters/robust_boundary_selection.h>
 #include <crass/filters/search_factory.h>
@@ -118,30 +119,10 @@ RobustBoundarySelection<PointT>::applyFilter(pcl::Indices& indices)
   const int threads = resolveThreads(this->threads_);
   // Pass 1: the k nearest other points of every query point, kept for the passes
   // below (-1 pads short lists).
-  std::vector<pcl::index_t> knn(query.size() * k, -1);
-  std::vector<std::uint16_t> found(query.size(), 0);
+  const NeighbourTable table = nearestNeighbourTable(cloud, query, *search, k, threads);
+  const std::vector<pcl::index_t>& knn = table.index;
+  const std::vector<std::uint32_t>& found = table.count;
   ParallelErrors errors;
-#pragma omp parallel num_threads(threads)
-  {
-    pcl::Indices nn;
-    std::vector<float> d2;
-#pragma omp for schedule(dynamic, 1024)
-    for (int q = 0; q < n; ++q) {
-      errors.run([&] {
-        const pcl::index_t idx = query[static_cast<std::size_t>(q)];
-        const PointT& pt = cloud[static_cast<std::size_t>(idx)];
-        if (!pcl::isXYZFinite(pt))
-          return;
-        search->nearestKSearch(pt, static_cast<int>(k + 1), nn, d2);
-        std::size_t m = 0;
-        for (std::size_t j = 0; j < nn.size() && m < k; ++j)
-          if (nn[j] != idx)
-            knn[static_cast<std::size_t>(q) * k + m++] = nn[j];
-        found[static_cast<std::size_t>(q)] = static_cast<std::uint16_t>(m);
-      });
-    }
-  }
-  errors.rethrow();
 
   // Pass 2: tangent-plane gap, void direction, empty circle and density spacing.
   std::vector<float> circle_length(cloud.size(), std::numeric_limits<float>::quiet_NaN());

@@ -1,0 +1,104 @@
+#pragma once
+
+#include <crass/filters/grid_search.h>
+#include <crass/filters/threads.h>
+
+#include <pcl/common/point_tests.h>
+#include <pcl/point_cloud.h>
+#include <pcl/search/search.h>
+
+#include <cstdint>
+#include <type_traits>
+#include <vector>
+
+namespace crass {
+
+/// The k nearest other points of each of a list of query points, row by row: the
+/// neighbour pass that the rim test, normal estimation and loop work share.
+struct NeighbourTable {
+  std::size_t k = 0;
+  std::vector<pcl::index_t> index; ///< row q: index[q * k ...], -1 pads short rows
+  std::vector<std::uint32_t> count; ///< neighbours found for query q
+
+  const pcl::index_t*
+  row(std::size_t q) const
+  {
+    return index.data() + q * k;
+  }
+};
+
+/// The `k` nearest points of `search` to each of `queries` (indices into `cloud`),
+/// the query point itself left out, nearest first. With a `GridSearch` over `cloud` the
+/// queries are answered cell by cell (several times faster than one search per point);
+/// any other search is asked point by point. Non-finite query points get empty rows.
+/// The table does not depend on `threads`.
+template <typename PointT>
+NeighbourTable
+nearestNeighbourTable(const pcl::PointCloud<PointT>& cloud,
+                      const pcl::Indices& queries,
+                      const pcl::search::Search<PointT>& search,
+                      std::size_t k,
+                      int threads)
+{
+  NeighbourTable table;
+  table.k = k;
+  table.index.assign(queries.size() * k, -1);
+  table.count.assign(queries.size(), 0);
+  if (k == 0 || queries.empty())
+    return table;
+  // Ask for one more: the query point is its own nearest when the search holds it.
+  const std::size_t asked = k + 1;
+  const auto keep = [&](std::size_t q, const pcl::index_t* found, std::size_t n) {
+    const pcl::index_t self = queries[q];
+    std::size_t m = 0;
+    for (std::size_t j = 0; j < n && m < k; ++j)
+      if (found[j] != self)
+        table.index[q * k + m++] = found[j];
+    table.count[q] = static_cast<std::uint32_t>(m);
+  };
+  ParallelErrors errors;
+  const auto* grid = dynamic_cast<const GridSearch<PointT>*>(&search);
+  if (grid && grid->getInputCloud().get() == &cloud) {
+    std::vector<Eigen::Vector3f> positions(queries.size());
+    for (std::size_t q = 0; q < queries.size(); ++q)
+      positions[q] = cloud[static_cast<std::size_t>(queries[q])].getVector3fMap();
+    const PointGrid::QueryGroups groups = grid->grid().group(positions);
+    static_assert(std::is_same_v<pcl::index_t, std::int32_t>, "PointGrid ids are 32 bits");
+    std::vector<std::int32_t> ids(queries.size() * asked, -1);
+    std::vector<std::uint32_t> counts(queries.size(), 0);
+    const auto group_count = static_cast<std::ptrdiff_t>(groups.cell.size());
+#pragma omp parallel num_threads(threads)
+    {
+      PointGrid::Scratch scratch;
+#pragma omp for schedule(dynamic, 256)
+      for (std::ptrdiff_t g = 0; g < group_count; ++g)
+        errors.run([&] {
+          grid->grid().nearestInGroup(groups, static_cast<std::size_t>(g), positions, asked,
+                                      ids.data(), counts.data(), scratch);
+        });
+    }
+    errors.rethrow();
+    for (std::size_t q = 0; q < queries.size(); ++q)
+      keep(q, ids.data() + q * asked, counts[q]);
+    return table;
+  }
+  const auto n = static_cast<std::ptrdiff_t>(queries.size());
+#pragma omp parallel num_threads(threads)
+  {
+    pcl::Indices nn;
+    std::vector<float> d2;
+#pragma omp for schedule(dynamic, 1024)
+    for (std::ptrdiff_t q = 0; q < n; ++q)
+      errors.run([&] {
+        const PointT& p = cloud[static_cast<std::size_t>(queries[static_cast<std::size_t>(q)])];
+        if (!pcl::isXYZFinite(p))
+          return;
+        search.nearestKSearch(p, static_cast<int>(asked), nn, d2);
+        keep(static_cast<std::size_t>(q), nn.data(), nn.size());
+      });
+  }
+  errors.rethrow();
+  return table;
+}
+
+} // namespace crass
