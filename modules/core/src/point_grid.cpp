@@ -281,7 +281,8 @@ PointGrid::nearestInGroup(const QueryGroups& groups,
                           std::size_t k,
                           std::int32_t* ids,
                           std::uint32_t* counts,
-                          Scratch& scratch) const
+                          Scratch& scratch,
+                          float* squared_distances) const
 {
   const std::size_t want = std::min(k, positions_.size());
   if (want == 0) {
@@ -356,6 +357,9 @@ PointGrid::nearestInGroup(const QueryGroups& groups,
     std::int32_t* row = ids + std::size_t(q) * k;
     for (std::size_t m = 0; m < k; ++m)
       row[m] = m < found.size() ? found[m].id : -1;
+    if (squared_distances)
+      for (std::size_t m = 0; m < found.size(); ++m)
+        squared_distances[std::size_t(q) * k + m] = found[m].squared_distance;
     counts[q] = std::uint32_t(found.size());
   }
 }

@@ -16,6 +16,15 @@ RunState::search()
 }
 
 void
+RunState::replaceNormals(PipelineCloud::Ptr next)
+{
+  if (search_ && search_cloud_ == cloud)
+    search_cloud_ = next;
+  cloud = std::move(next);
+  boundary_current = false;
+}
+
+void
 RunState::keepPoints(const pcl::Indices& kept)
 {
   auto next = std::make_shared<PipelineCloud>();

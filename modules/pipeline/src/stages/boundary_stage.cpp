@@ -108,7 +108,11 @@ public:
       select.setNumberOfThreads(state.threads);
       select.setInputCloud(state.cloud);
       select.setSearchMethod(state.search());
+      if (state.neighbours && state.neighbours_cloud == state.cloud)
+        select.setNeighbourTable(state.neighbours, state.neighbour_queries);
       select.filter(state.boundary);
+      state.neighbours.reset(); // its memory (k indices per point) is not needed again
+      state.neighbour_queries.clear();
       state.rim_maps = select.getMaps();
       state.wedge_angles = state.rim_maps->gap_angle;
     }

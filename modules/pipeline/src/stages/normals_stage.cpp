@@ -56,9 +56,11 @@ public:
     // On bad input the filter returns its input unchanged and finds no component.
     if (out->size() != state.cloud->size() || estimation.getComponentCount() == 0)
       throw RunError("normal estimation failed (too few points with neighbours?)");
-    state.cloud = out;
+    state.replaceNormals(out);
     state.has_normals = true;
-    state.boundary_current = false;
+    state.neighbours = estimation.getNeighbourTable();
+    state.neighbour_queries = estimation.getNeighbourQueries();
+    state.neighbours_cloud = state.cloud;
     state.notes.push_back("normals estimated (PCA radius " + std::to_string(parameters_.radius.resolve(state.amd)) +
                           ", " + (parameters_.orient ? "oriented consistently" : "not propagated") + ")");
   }

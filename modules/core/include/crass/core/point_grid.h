@@ -90,7 +90,8 @@ public:
 
   /// The `k` nearest points of every query of group `g`, as `nearest` gives them,
   /// written to `ids[q * k ...]` (-1 pads short lists) with the count in `counts[q]`
-  /// for each query number q of the group. The points around the group's cell are
+  /// for each query number q of the group, and their squared distances to
+  /// `squared_distances[q * k ...]` when it is not null. The points around the group's cell are
   /// gathered once for all its queries; a query whose k nearest may lie beyond them
   /// falls back to `nearest`. Groups are independent: run them on several threads.
   /// Queries should lie on or near the sampled surface (every point of a cloud, say):
@@ -102,7 +103,8 @@ public:
                  std::size_t k,
                  std::int32_t* ids,
                  std::uint32_t* counts,
-                 Scratch& scratch) const;
+                 Scratch& scratch,
+                 float* squared_distances = nullptr) const;
 
   std::size_t
   size() const

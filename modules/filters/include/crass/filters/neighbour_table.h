@@ -8,6 +8,7 @@
 #include <pcl/search/search.h>
 
 #include <cstdint>
+#include <limits>
 #include <type_traits>
 #include <vector>
 
@@ -17,13 +18,20 @@ namespace crass {
 /// neighbour pass that the rim test, normal estimation and loop work share.
 struct NeighbourTable {
   std::size_t k = 0;
-  std::vector<pcl::index_t> index; ///< row q: index[q * k ...], -1 pads short rows
-  std::vector<std::uint32_t> count; ///< neighbours found for query q
+  std::vector<pcl::index_t> index;    ///< row q: index[q * k ...], -1 pads short rows
+  std::vector<std::uint32_t> count;   ///< neighbours found for query q
+  std::vector<float> squared_distance; ///< like `index`, when asked for (else empty)
 
   const pcl::index_t*
   row(std::size_t q) const
   {
     return index.data() + q * k;
+  }
+
+  const float*
+  distanceRow(std::size_t q) const
+  {
+    return squared_distance.data() + q * k;
   }
 };
 
@@ -31,29 +39,36 @@ struct NeighbourTable {
 /// the query point itself left out, nearest first. With a `GridSearch` over `cloud` the
 /// queries are answered cell by cell (several times faster than one search per point);
 /// any other search is asked point by point. Non-finite query points get empty rows.
-/// The table does not depend on `threads`.
+/// The table does not depend on `threads`. `with_distances` also keeps the squared
+/// distances (as the search computed them, in float).
 template <typename PointT>
 NeighbourTable
 nearestNeighbourTable(const pcl::PointCloud<PointT>& cloud,
                       const pcl::Indices& queries,
                       const pcl::search::Search<PointT>& search,
                       std::size_t k,
-                      int threads)
+                      int threads,
+                      bool with_distances = false)
 {
   NeighbourTable table;
   table.k = k;
   table.index.assign(queries.size() * k, -1);
   table.count.assign(queries.size(), 0);
+  if (with_distances)
+    table.squared_distance.assign(queries.size() * k, std::numeric_limits<float>::quiet_NaN());
   if (k == 0 || queries.empty())
     return table;
   // Ask for one more: the query point is its own nearest when the search holds it.
   const std::size_t asked = k + 1;
-  const auto keep = [&](std::size_t q, const pcl::index_t* found, std::size_t n) {
+  const auto keep = [&](std::size_t q, const pcl::index_t* found, const float* d2, std::size_t n) {
     const pcl::index_t self = queries[q];
     std::size_t m = 0;
     for (std::size_t j = 0; j < n && m < k; ++j)
-      if (found[j] != self)
+      if (found[j] != self) {
+        if (with_distances)
+          table.squared_distance[q * k + m] = d2[j];
         table.index[q * k + m++] = found[j];
+      }
     table.count[q] = static_cast<std::uint32_t>(m);
   };
   ParallelErrors errors;
@@ -65,6 +80,7 @@ nearestNeighbourTable(const pcl::PointCloud<PointT>& cloud,
     const PointGrid::QueryGroups groups = grid->grid().group(positions);
     static_assert(std::is_same_v<pcl::index_t, std::int32_t>, "PointGrid ids are 32 bits");
     std::vector<std::int32_t> ids(queries.size() * asked, -1);
+    std::vector<float> distances(with_distances ? queries.size() * asked : 0);
     std::vector<std::uint32_t> counts(queries.size(), 0);
     const auto group_count = static_cast<std::ptrdiff_t>(groups.cell.size());
 #pragma omp parallel num_threads(threads)
@@ -73,13 +89,13 @@ nearestNeighbourTable(const pcl::PointCloud<PointT>& cloud,
 #pragma omp for schedule(dynamic, 256)
       for (std::ptrdiff_t g = 0; g < group_count; ++g)
         errors.run([&] {
-          grid->grid().nearestInGroup(groups, static_cast<std::size_t>(g), positions, asked,
-                                      ids.data(), counts.data(), scratch);
+          grid->grid().nearestInGroup(groups, static_cast<std::size_t>(g), positions, asked, ids.data(),
+                                      counts.data(), scratch, with_distances ? distances.data() : nullptr);
         });
     }
     errors.rethrow();
     for (std::size_t q = 0; q < queries.size(); ++q)
-      keep(q, ids.data() + q * asked, counts[q]);
+      keep(q, ids.data() + q * asked, with_distances ? distances.data() + q * asked : nullptr, counts[q]);
     return table;
   }
   const auto n = static_cast<std::ptrdiff_t>(queries.size());
@@ -94,7 +110,7 @@ nearestNeighbourTable(const pcl::PointCloud<PointT>& cloud,
         if (!pcl::isXYZFinite(p))
           return;
         search.nearestKSearch(p, static_cast<int>(asked), nn, d2);
-        keep(static_cast<std::size_t>(q), nn.data(), nn.size());
+        keep(static_cast<std::size_t>(q), nn.data(), d2.data(), nn.size());
       });
   }
   errors.rethrow();

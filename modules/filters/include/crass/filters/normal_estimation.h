@@ -3,6 +3,7 @@
 #include <crass/core/length.h>
 #include <crass/filters/amd_estimation.h>
 #include <crass/filters/filter_settings.h>
+#include <crass/filters/neighbour_table.h>
 
 #include <pcl/filters/filter.h>
 #include <pcl/search/search.h>
@@ -138,6 +139,34 @@ public:
     return component_count_;
   }
 
+  /// Width of the neighbour table (see getNeighbourTable): at least this many nearest
+  /// points per point, default 24, the rim test's `neighbours`. The normals do not
+  /// depend on it; a table wide enough to hold the PCA radius saves the radius
+  /// searches, and one as wide as the rim test's saves that test its own search.
+  void
+  setNeighbourTableWidth(std::size_t width)
+  {
+    table_width_ = width;
+  }
+
+  /// The nearest points of every finite queried point (queried order, the point itself
+  /// left out) found by the last `filter` call, null when it found none. Its rows hold
+  /// max(min_neighbours, graph_neighbours, table width) points; the rim test can take them instead of
+  /// searching again (`RobustBoundarySelection::setNeighbourTable`): positions do not
+  /// move when normals are estimated.
+  std::shared_ptr<const NeighbourTable>
+  getNeighbourTable() const
+  {
+    return neighbours_;
+  }
+
+  /// The finite queried points the rows of getNeighbourTable() belong to, in order.
+  const pcl::Indices&
+  getNeighbourQueries() const
+  {
+    return neighbour_queries_;
+  }
+
 protected:
   using pcl::Filter<PointT>::applyFilter;
   void
@@ -150,6 +179,9 @@ private:
 
   std::vector<int> component_labels_;
   std::size_t component_count_ = 0;
+  std::size_t table_width_ = 24;
+  std::shared_ptr<NeighbourTable> neighbours_;
+  pcl::Indices neighbour_queries_;
 };
 
 } // namespace crass

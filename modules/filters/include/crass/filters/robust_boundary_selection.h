@@ -1,6 +1,7 @@
 #pragma once
 
 #include <crass/filters/filter_settings.h>
+#include <crass/filters/neighbour_table.h>
 #include <crass/filters/rim_maps.h>
 
 #include <pcl/filters/filter_indices.h>
@@ -88,6 +89,17 @@ public:
     return maps_;
   }
 
+  /// Neighbour lists an earlier pass found over the same positions
+  /// (`NormalEstimation::getNeighbourTable`, with its `getNeighbourQueries`): taken
+  /// instead of a search when `queries` are exactly this filter's indices and the rows
+  /// hold at least `neighbours` points, else ignored. The result is the same either way.
+  void
+  setNeighbourTable(std::shared_ptr<const NeighbourTable> table, const pcl::Indices& queries)
+  {
+    table_ = std::move(table);
+    table_queries_ = queries;
+  }
+
 protected:
   using pcl::FilterIndices<PointT>::applyFilter;
   void
@@ -95,6 +107,8 @@ protected:
 
 private:
   std::shared_ptr<RimMaps> maps_;
+  std::shared_ptr<const NeighbourTable> table_;
+  pcl::Indices table_queries_;
 };
 
 } // namespace crass

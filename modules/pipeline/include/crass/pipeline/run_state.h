@@ -2,6 +2,7 @@
 
 #include <crass/filters/cavity.h>
 #include <crass/filters/cavity_filling.h>
+#include <crass/filters/neighbour_table.h>
 #include <crass/filters/rim_maps.h>
 #include <crass/pipeline/cavity_override.h>
 #include <crass/pipeline/json.h>
@@ -60,6 +61,13 @@ struct RunState {
   std::vector<std::pair<std::string, double>> timings;
   std::vector<std::string> notes;
 
+  /// The nearest-neighbour table of the last normal estimation (rows for
+  /// `neighbour_queries`) and the cloud it was found in: the rim test takes it while
+  /// `cloud` is still that cloud, instead of searching again.
+  std::shared_ptr<const NeighbourTable> neighbours;
+  pcl::Indices neighbour_queries;
+  PipelineCloud::ConstPtr neighbours_cloud;
+
   /// A search structure over the finite points of `cloud`, built on first use and
   /// shared by every stage until the cloud changes.
   pcl::search::Search<PipelinePoint>::Ptr
@@ -69,6 +77,11 @@ struct RunState {
   /// referring to `maps_cloud`; the boundary is no longer current.
   void
   keepPoints(const pcl::Indices& kept);
+
+  /// Installs `next`, which holds the points of `cloud` at the same positions in the
+  /// same order with other normals, as the cloud: the search structure stays valid.
+  void
+  replaceNormals(PipelineCloud::Ptr next);
 
 private:
   pcl::search::Search<PipelinePoint>::Ptr search_;

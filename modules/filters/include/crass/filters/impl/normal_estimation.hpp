@@ -5,6 +5,7 @@
 #include <crass/filters/impl/amd_estimation.hpp>
 #include <crass/filters/normal_estimation.h>
 #include <crass/filters/input_checks.h>
+#include <crass/filters/neighbour_table.h>
 #include <crass/filters/point_access.h>
 #include <crass/filters/search_factory.h>
 #include <crass/filters/threads.h>
@@ -96,6 +97,8 @@ NormalEstimation<PointT>::applyFilter(PointCloud& output)
     output = *this->input_;
     component_labels_.assign(this->input_->size(), -1);
     component_count_ = 0;
+    neighbours_.reset();
+    neighbour_queries_.clear();
   }
 }
 
@@ -108,6 +111,8 @@ NormalEstimation<PointT>::estimate(PointCloud& output)
   this->resolved_amd_ = 0.0;
   component_labels_.assign(cloud.size(), -1);
   component_count_ = 0;
+  neighbours_.reset();
+  neighbour_queries_.clear();
   if (cloud.empty()) {
     PCL_ERROR("[crass::%s::applyFilter] The input cloud is empty.\n",
               this->getClassName().c_str());
@@ -154,69 +159,67 @@ NormalEstimation<PointT>::estimate(PointCloud& output)
   const std::size_t n = vertices.size();
 
   // Directions, in parallel, and each vertex's k nearest queried neighbours for the
-  // orientation graph. One radius search serves both where the radius holds enough
-  // points (evenly sampled scans); elsewhere a k-NN search supplies the PCA fallback
-  // and the graph edges, so the graph is a true k-NN graph (Hoppe's) and bridges gaps
-  // wider than the radius that would otherwise split off small patches.
-  const std::size_t wanted =
-      std::max(static_cast<std::size_t>(min_neighbours), this->parameters_.orient ? k : 0);
+  // orientation graph, from one table of the `wanted` nearest points of every vertex
+  // (at least the table width; shared with the rim test through getNeighbourTable). Where the radius ball holds
+  // no more than the table's row (evenly sampled scans), the PCA takes the row's
+  // points inside the radius, which is the radius search's answer; elsewhere a radius
+  // search supplies them. With too few inside, the PCA takes the min_neighbours nearest.
+  // The graph is a true k-NN graph (Hoppe's), which bridges gaps wider than the
+  // radius that would otherwise split off small patches.
+  const std::size_t wanted = std::max(
+      {static_cast<std::size_t>(min_neighbours), this->parameters_.orient ? k : 0, table_width_});
+  neighbours_ = std::make_shared<NeighbourTable>(
+      nearestNeighbourTable(cloud, vertices, *search, wanted, resolveThreads(this->threads_), true));
+  neighbour_queries_ = vertices;
+  const NeighbourTable& rows = *neighbours_;
+  // As PCL's radius searches count: strictly inside, in float.
+  const float inside = static_cast<float>(radius * radius);
   std::vector<detail::LocalNormal> local(n);
   std::vector<std::int32_t> table(this->parameters_.orient ? n * k : 0, -1);
   ParallelErrors errors;
 #pragma omp parallel num_threads(resolveThreads(this->threads_))
   {
-    pcl::Indices nn, nearest;
+    pcl::Indices nn;
     std::vector<float> d2;
-    std::vector<std::pair<float, pcl::index_t>> by_distance;
-    std::vector<std::pair<float, std::int32_t>> near;
 #pragma omp for schedule(dynamic, 512)
     for (std::ptrdiff_t v = 0; v < static_cast<std::ptrdiff_t>(n); ++v) {
       errors.run([&] {
-        const pcl::index_t idx = vertices[static_cast<std::size_t>(v)];
-        const PointT& pt = cloud[static_cast<std::size_t>(idx)];
-        search->radiusSearch(pt, radius, nn, d2);
-        const auto others =
-            nn.size() - static_cast<std::size_t>(std::count(nn.begin(), nn.end(), idx));
-        const bool radius_pca = others >= static_cast<std::size_t>(min_neighbours);
-        if (radius_pca)
-          local[static_cast<std::size_t>(v)] = detail::pcaNormalOf(cloud, idx, nn);
-        if (others < wanted) {
-          search->nearestKSearch(pt, static_cast<int>(wanted) + 1, nn, d2);
-          if (!radius_pca) {
-            // The min_neighbours nearest, by (distance, index): searches need not sort.
-            by_distance.clear();
-            for (std::size_t j = 0; j < nn.size(); ++j)
-              if (nn[j] != idx)
-                by_distance.emplace_back(d2[j], nn[j]);
-            const std::size_t take =
-                std::min(static_cast<std::size_t>(min_neighbours), by_distance.size());
-            std::partial_sort(by_distance.begin(),
-                              by_distance.begin() + static_cast<std::ptrdiff_t>(take),
-                              by_distance.end());
-            nearest.clear();
-            for (std::size_t j = 0; j < take; ++j)
-              nearest.push_back(by_distance[j].second);
-            local[static_cast<std::size_t>(v)] = detail::pcaNormalOf(cloud, idx, nearest);
-          }
+        const std::size_t vs = static_cast<std::size_t>(v);
+        const pcl::index_t idx = vertices[vs];
+        const std::size_t count = rows.count[vs];
+        const pcl::index_t* row = rows.row(vs);
+        const float* row_d2 = rows.distanceRow(vs);
+        const bool row_holds_ball = count < wanted || !(row_d2[count - 1] < inside);
+        nn.clear();
+        if (row_holds_ball) {
+          for (std::size_t j = 0; j < count && row_d2[j] < inside; ++j)
+            nn.push_back(row[j]);
+        }
+        else {
+          search->radiusSearch(cloud[static_cast<std::size_t>(idx)], radius, nn, d2);
+          nn.erase(std::remove(nn.begin(), nn.end(), idx), nn.end());
+        }
+        if (nn.size() >= static_cast<std::size_t>(min_neighbours))
+          local[vs] = detail::pcaNormalOf(cloud, idx, nn);
+        else {
+          // The min_neighbours nearest, by (distance, index).
+          nn.assign(row, row + std::min(count, static_cast<std::size_t>(min_neighbours)));
+          local[vs] = detail::pcaNormalOf(cloud, idx, nn);
         }
         if (table.empty())
           return;
         // The k nearest queried neighbours, by (distance, vertex).
-        near.clear();
-        for (std::size_t j = 0; j < nn.size(); ++j) {
-          const std::int32_t u = vertex_of[static_cast<std::size_t>(nn[j])];
+        std::size_t m = 0;
+        for (std::size_t j = 0; j < count && m < k; ++j) {
+          const std::int32_t u = vertex_of[static_cast<std::size_t>(row[j])];
           if (u >= 0 && u != v)
-            near.emplace_back(d2[j], u);
+            table[vs * k + m++] = u;
         }
-        const std::size_t take = std::min(k, near.size());
-        std::partial_sort(
-            near.begin(), near.begin() + static_cast<std::ptrdiff_t>(take), near.end());
-        for (std::size_t j = 0; j < take; ++j)
-          table[static_cast<std::size_t>(v) * k + j] = near[j].second;
       });
     }
   }
   errors.rethrow();
+  std::vector<float>().swap(neighbours_->squared_distance); // only the indices are shared
 
   std::vector<Eigen::Vector3f> normals(n);
   for (std::size_t v = 0; v < n; ++v)

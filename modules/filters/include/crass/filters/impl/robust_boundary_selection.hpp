@@ -109,19 +109,25 @@ RobustBoundarySelection<PointT>::applyFilter(pcl::Indices& indices)
       indices = *this->indices_;
     return;
   }
-  SearchPtr search = this->search_;
-  if (!search)
-    search = makeSearch<PointT>(this->input_, finiteIndices(cloud));
-
   const pcl::Indices& query = *this->indices_;
   const std::size_t k = static_cast<std::size_t>(par.neighbours);
   const int n = static_cast<int>(query.size());
   const int threads = resolveThreads(this->threads_);
   // Pass 1: the k nearest other points of every query point, kept for the passes
-  // below (-1 pads short lists).
-  const NeighbourTable table = nearestNeighbourTable(cloud, query, *search, k, threads);
-  const std::vector<pcl::index_t>& knn = table.index;
-  const std::vector<std::uint32_t>& found = table.count;
+  // below (-1 pads short lists); a table handed in (from normal estimation) serves
+  // when it covers these queries.
+  std::shared_ptr<const NeighbourTable> table = table_;
+  if (!table || table->k < k || table_queries_ != query) {
+    SearchPtr search = this->search_;
+    if (!search)
+      search = makeSearch<PointT>(this->input_, finiteIndices(cloud));
+    table = std::make_shared<NeighbourTable>(nearestNeighbourTable(cloud, query, *search, k, threads));
+  }
+  const std::size_t stride = table->k;
+  const std::vector<pcl::index_t>& knn = table->index;
+  std::vector<std::uint32_t> found(query.size());
+  for (std::size_t q = 0; q < query.size(); ++q)
+    found[q] = std::min<std::uint32_t>(table->count[q], static_cast<std::uint32_t>(k));
   ParallelErrors errors;
 
   // Pass 2: tangent-plane gap, void direction, empty circle and density spacing.
@@ -138,7 +144,7 @@ RobustBoundarySelection<PointT>::applyFilter(pcl::Indices& indices)
         const pcl::index_t idx = query[qs];
         if (!pcl::isXYZFinite(cloud[static_cast<std::size_t>(idx)]))
           return;
-        const detail::RimMeasure m = detail::measureRim(cloud, idx, &knn[qs * k], found[qs], offsets, scratch);
+        const detail::RimMeasure m = detail::measureRim(cloud, idx, &knn[qs * stride], found[qs], offsets, scratch);
         const std::size_t i = static_cast<std::size_t>(idx);
         maps.gap_angle[i] = static_cast<float>(m.gap);
         maps.void_direction[i] = m.void_direction.cast<float>();
@@ -172,7 +178,7 @@ RobustBoundarySelection<PointT>::applyFilter(pcl::Indices& indices)
         };
         add(raw_spacing[i]);
         for (std::size_t j = 0; j < std::min(ks, count); ++j)
-          add(raw_spacing[static_cast<std::size_t>(knn[qs * k + j])]);
+          add(raw_spacing[static_cast<std::size_t>(knn[qs * stride + j])]);
         double h = 0.0;
         if (!values.empty()) {
           std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2),
@@ -212,7 +218,7 @@ RobustBoundarySelection<PointT>::applyFilter(pcl::Indices& indices)
     const Eigen::Vector3d p = positionOf(cloud[i]);
     const double reach = par.hysteresis_radius * double(maps.local_spacing[i]);
     for (std::size_t j = 0; j < found[q]; ++j) {
-      const pcl::index_t nb = knn[q * k + j];
+      const pcl::index_t nb = knn[q * stride + j];
       const pcl::index_t s = slot[static_cast<std::size_t>(nb)];
       if (s < 0 || kept[static_cast<std::size_t>(s)] || level[static_cast<std::size_t>(s)] != 1)
         continue;
