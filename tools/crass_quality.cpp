@@ -466,9 +466,11 @@ runCut(const std::string& name,
   std::vector<int> ids;
   for (const ArtificialCavity& c : cut.cavities)
     ids.push_back(c.id);
-  const Cloud scan = state.maps_cloud ? toPointNormal(*state.maps_cloud) : cut.kept;
-  row.match = crass::quality::matchLoops(cut.kept, cut.removed, cut.removed_cavity, ids, scan, state.cavity_sets,
-                                         state.cavities, state.amd);
+  const std::vector<crass::Cavity> no_loops;
+  const Cloud scan = state.selection ? toPointNormal(*state.selection->cloud) : cut.kept;
+  const std::vector<crass::Cavity>& loops = state.selection ? state.selection->loops : no_loops;
+  row.match = crass::quality::matchLoops(cut.kept, cut.removed, cut.removed_cavity, ids, scan, loops,
+                                         state.cavity_reports, state.amd);
   row.ok = true;
   if (!options.keep)
     fs::remove(cut_path);

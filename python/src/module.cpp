@@ -153,20 +153,21 @@ boundary(const InputArray& points, const std::optional<InputArray>& normals, con
     nb::gil_scoped_release unlocked;
     state = runCloud(until, toScan(points, normals), name, runOptions(threads)).state;
   }
-  const std::size_t n = state.maps_cloud->size();
+  SelectionResult& result = *state.selection; // the run ended with the selection stage
+  const std::size_t n = result.cloud->size();
   auto mask = std::make_shared<std::vector<std::uint8_t>>(n, 0);
-  for (pcl::index_t i : state.boundary)
+  for (pcl::index_t i : result.boundary)
     (*mask)[static_cast<std::size_t>(i)] = 1;
 
   nb::dict maps;
-  maps["method"] = state.boundary_method == BoundaryMethod::Robust ? "robust" : "paper";
+  maps["method"] = result.method == BoundaryMethod::Robust ? "robust" : "paper";
   maps["amd"] = state.amd;
-  maps["points"] = cloudRows(state.maps_cloud, false);
-  maps["normals"] = cloudRows(state.maps_cloud, true);
+  maps["points"] = cloudRows(result.cloud, false);
+  maps["normals"] = cloudRows(result.cloud, true);
   maps["boundary"] = arrayView(reinterpret_cast<const bool*>(mask->data()), {n}, {1}, mask);
-  maps["alpha_max"] = floatMap(std::move(state.wedge_angles), n);
-  maps["centroid_offset"] = floatMap(std::move(state.centroid_offsets), n);
-  if (const auto& rim = state.rim_maps; rim && rim->size() == n) {
+  maps["alpha_max"] = floatMap(std::move(result.wedge_angles), n);
+  maps["centroid_offset"] = floatMap(std::move(result.centroid_offsets), n);
+  if (const auto& rim = result.rim_maps; rim && rim->size() == n) {
     maps["empty_circle"] = arrayView(rim->empty_circle.data(), {n}, {1}, rim);
     maps["local_spacing"] = arrayView(rim->local_spacing.data(), {n}, {1}, rim);
     maps["strength"] = arrayView(rim->strength.data(), {n}, {1}, rim);

@@ -336,15 +336,16 @@ runViewerPipeline(const std::string& cloud_path,
   ViewerData data;
   if (!info.file_normals)
     data.notes.push_back(cloud_path + " has no normals: estimated as crass fill does");
-  if (!state.maps_cloud)
+  if (!state.selection)
     throw RunError(cloud_path + ": the pipeline ran no boundary selection");
+  const PipelineCloud& selection_cloud = *state.selection->cloud;
 
   data.source = "pipeline " + config.file;
   data.amd = state.amd;
   data.cloud = emptyCloud();
-  data.cloud->resize(state.maps_cloud->size());
-  for (std::size_t i = 0; i < state.maps_cloud->size(); ++i) {
-    const PipelinePoint& src = (*state.maps_cloud)[i];
+  data.cloud->resize(selection_cloud.size());
+  for (std::size_t i = 0; i < selection_cloud.size(); ++i) {
+    const PipelinePoint& src = selection_cloud[i];
     (*data.cloud)[i] = toPointNormal(src);
   }
   static_cast<MapsValues&>(data) = mapsOf(state);
@@ -352,7 +353,7 @@ runViewerPipeline(const std::string& cloud_path,
   data.empty_circle.clear();
   data.local_spacing.clear();
   data.strength.clear();
-  for (const CavityReport& c : state.cavities) {
+  for (const CavityReport& c : state.cavity_reports) {
     ViewerCavity v;
     v.report = c;
     data.cavities.push_back(v);

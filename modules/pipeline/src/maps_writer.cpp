@@ -28,21 +28,24 @@ perPoint(const std::vector<float>& map, std::size_t n)
 MapsValues
 mapsOf(const RunState& state)
 {
-  const std::size_t n = state.maps_cloud ? state.maps_cloud->size() : 0;
   MapsValues values;
-  values.alpha_max = perPoint(state.wedge_angles, n);
-  values.centroid_offset = perPoint(state.centroid_offsets, n);
+  if (!state.selection)
+    return values;
+  const SelectionResult& selection = *state.selection;
+  const std::size_t n = selection.cloud->size();
+  values.alpha_max = perPoint(selection.wedge_angles, n);
+  values.centroid_offset = perPoint(selection.centroid_offsets, n);
   values.boundary.assign(n, 0);
-  for (pcl::index_t i : state.boundary)
+  for (pcl::index_t i : selection.boundary)
     values.boundary[static_cast<std::size_t>(i)] = 1;
   values.cavity.assign(n, -1);
-  for (const Cavity& c : state.cavity_sets)
+  for (const Cavity& c : selection.loops)
     for (pcl::index_t i : c.boundary)
       values.cavity[static_cast<std::size_t>(i)] = c.id;
-  if (state.rim_maps && state.rim_maps->size() == n) {
-    values.empty_circle = state.rim_maps->empty_circle;
-    values.local_spacing = state.rim_maps->local_spacing;
-    values.strength = state.rim_maps->strength;
+  if (selection.rim_maps && selection.rim_maps->size() == n) {
+    values.empty_circle = selection.rim_maps->empty_circle;
+    values.local_spacing = selection.rim_maps->local_spacing;
+    values.strength = selection.rim_maps->strength;
   }
   return values;
 }
@@ -50,9 +53,9 @@ mapsOf(const RunState& state)
 void
 detail::writeMaps(const std::string& path, const RunState& state)
 {
-  if (!state.maps_cloud)
+  if (!state.selection)
     throw IoError(path + ": no boundary selection ran, so there are no maps to write");
-  saveMaps(path, *state.maps_cloud, mapsOf(state));
+  saveMaps(path, *state.selection->cloud, mapsOf(state));
 }
 
 } // namespace crass

@@ -74,7 +74,7 @@ buildReport(const ReportInput& in)
   report.set("summary", summary);
 
   Json cavities = Json::array();
-  for (const CavityReport& c : state.cavities) {
+  for (const CavityReport& c : state.cavity_reports) {
     Json row = Json::object();
     row.set("id", Json::number(c.id));
     row.set("status", Json::string(toString(c.status)));

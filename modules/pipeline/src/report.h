@@ -19,7 +19,7 @@ Json
 buildReport(const ReportInput& in);
 
 /// Writes the maps of `state` (alpha_max, centroid offset, boundary flag, cavity of
-/// boundary points, the robust test's maps when it ran) for its `maps_cloud` with
+/// boundary points, the robust test's maps when it ran) for the cloud of its selection with
 /// saveMaps (crass/pipeline/maps_file.h).
 void
 writeMaps(const std::string& path, const RunState& state);

@@ -29,7 +29,12 @@ RunState::keepPoints(const pcl::Indices& kept)
   next->header = cloud->header;
   cloud = next;
   labels = std::move(next_labels);
-  boundary_current = false;
+}
+
+const SelectionResult*
+RunState::currentSelection() const
+{
+  return selection && selection->cloud == cloud ? &*selection : nullptr;
 }
 
 } // namespace crass

@@ -171,8 +171,8 @@ summarise(const RunState& state, const LoadInfo& info, ScanSummary& summary)
   summary.output_points = state.cloud->size();
   for (int label : state.labels)
     summary.added += label >= 0;
-  summary.cavities = state.cavities.size();
-  for (const CavityReport& c : state.cavities) {
+  summary.cavities = state.cavity_reports.size();
+  for (const CavityReport& c : state.cavity_reports) {
     if (c.status == CavityStatus::Filled)
       ++summary.filled;
     else

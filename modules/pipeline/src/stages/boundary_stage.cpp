@@ -99,33 +99,26 @@ public:
   void
   run(RunState& state) const override
   {
-    state.rim_maps.reset();
-    state.wedge_angles.clear();
-    state.centroid_offsets.clear();
+    SelectionResult result;
+    result.cloud = state.cloud;
+    result.method = p_.method;
     if (p_.method == BoundaryMethod::Robust) {
       RobustBoundarySelection<PipelinePoint> select;
       select.setParameters(p_.robust);
-      select.setNumberOfThreads(state.threads);
-      select.setInputCloud(state.cloud);
-      select.setSearchMethod(state.search());
-      select.filter(state.boundary);
-      state.rim_maps = select.getMaps();
-      state.wedge_angles = state.rim_maps->gap_angle;
+      configureFromState(select, state);
+      select.filter(result.boundary);
+      result.rim_maps = select.getMaps();
+      result.wedge_angles = result.rim_maps->gap_angle;
     }
     else {
       BoundarySelection<PipelinePoint> select;
       select.setParameters(p_.paper);
-      select.setAmd(state.amd);
-      select.setNumberOfThreads(state.threads);
-      select.setInputCloud(state.cloud);
-      select.setSearchMethod(state.search());
-      select.filter(state.boundary);
-      state.wedge_angles = select.getWedgeAngles();
-      state.centroid_offsets = select.getCentroidOffsets();
+      configureFromState(select, state);
+      select.filter(result.boundary);
+      result.wedge_angles = select.getWedgeAngles();
+      result.centroid_offsets = select.getCentroidOffsets();
     }
-    state.boundary_method = p_.method;
-    state.maps_cloud = state.cloud;
-    state.boundary_current = true;
+    state.selection = std::move(result);
   }
 
 private:

@@ -221,18 +221,16 @@ public:
   {
     CavityFilling<PipelinePoint> fill;
     fill.setParameters(parameters_);
-    fill.setAmd(state.amd);
-    fill.setNumberOfThreads(state.threads);
-    fill.setInputCloud(state.cloud);
-    fill.setSearchMethod(state.search());
+    configureFromState(fill, state);
     fill.setProgressCallback([&state](std::size_t done, std::size_t total) {
       reportProgress(state, "fill", total ? double(done) / double(total) : 1.0);
     });
-    if (state.boundary_current) {
+    const SelectionResult* current = state.currentSelection();
+    if (current) {
       CavityFillingParameters p = parameters_;
-      p.method = state.boundary_method;
+      p.method = current->method;
       fill.setParameters(p);
-      fill.setBoundaryIndices(state.boundary, state.rim_maps);
+      fill.setBoundaryIndices(current->boundary, current->rim_maps);
     }
     const std::vector<CavityOverride>* overrides = &state.overrides;
     const double amd = state.amd;
@@ -246,24 +244,31 @@ public:
     const std::size_t before = state.cloud->size();
     auto out = std::make_shared<PipelineCloud>();
     fill.filter(*out);
-    if (!state.boundary_current) {
-      state.wedge_angles = fill.getWedgeAngles();
-      state.centroid_offsets = fill.getCentroidOffsets();
-      state.rim_maps = fill.getRimMaps();
-      state.boundary_method = parameters_.method;
-      state.boundary = fill.getBoundaryIndices();
-      state.maps_cloud = state.cloud;
-    }
-    state.cavity_sets = fill.getCavities();
+    if (!current)
+      state.selection = ownSelection(fill, state.cloud);
+    state.selection->loops = fill.getCavities();
     state.labels.resize(before, -1);
     const auto& labels = fill.getCavityLabels();
     state.labels.insert(state.labels.end(), labels.begin() + static_cast<std::ptrdiff_t>(before), labels.end());
     state.cloud = out;
-    state.cavities = fill.getReport();
-    state.boundary_current = false;
+    state.cavity_reports = fill.getReport();
   }
 
 private:
+  /// The selection the fill ran itself on `cloud` (no current one was given).
+  SelectionResult
+  ownSelection(const CavityFilling<PipelinePoint>& fill, const PipelineCloud::ConstPtr& cloud) const
+  {
+    SelectionResult result;
+    result.cloud = cloud;
+    result.method = parameters_.method;
+    result.boundary = fill.getBoundaryIndices();
+    result.wedge_angles = fill.getWedgeAngles();
+    result.centroid_offsets = fill.getCentroidOffsets();
+    result.rim_maps = fill.getRimMaps();
+    return result;
+  }
+
   CavityFillingParameters parameters_;
 };
 

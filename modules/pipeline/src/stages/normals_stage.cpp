@@ -47,10 +47,7 @@ public:
       return;
     NormalEstimation<PipelinePoint> estimation;
     estimation.setParameters(parameters_);
-    estimation.setAmd(state.amd);
-    estimation.setNumberOfThreads(state.threads);
-    estimation.setInputCloud(state.cloud);
-    estimation.setSearchMethod(state.search());
+    configureFromState(estimation, state);
     auto out = std::make_shared<PipelineCloud>();
     estimation.filter(*out);
     // On bad input the filter returns its input unchanged and finds no component.
@@ -58,7 +55,6 @@ public:
       throw RunError("normal estimation failed (too few points with neighbours?)");
     state.cloud = out;
     state.has_normals = true;
-    state.boundary_current = false;
     state.notes.push_back("normals estimated (PCA radius " + std::to_string(parameters_.radius.resolve(state.amd)) +
                           ", " + (parameters_.orient ? "oriented consistently" : "not propagated") + ")");
   }

@@ -78,7 +78,6 @@ public:
       }
     state.cloud = out;
     state.labels.assign(out->size(), -1);
-    state.boundary_current = false;
     state.notes.push_back("voxel_grid replaced the measured points by voxel centroids");
   }
 

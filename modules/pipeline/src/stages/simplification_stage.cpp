@@ -35,10 +35,7 @@ public:
   {
     MinDistanceSimplification<PipelinePoint> simplify;
     simplify.setParameters(parameters_);
-    simplify.setAmd(state.amd);
-    simplify.setNumberOfThreads(state.threads);
-    simplify.setInputCloud(state.cloud);
-    simplify.setSearchMethod(state.search());
+    configureFromState(simplify, state);
     pcl::Indices kept;
     simplify.filter(kept);
     if (patches_only_) {

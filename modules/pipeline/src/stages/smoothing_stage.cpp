@@ -40,17 +40,13 @@ public:
     PlaneFitSmoothingParameters p = parameters_;
     p.update_normals = state.has_normals;
     smooth.setParameters(p);
-    smooth.setAmd(state.amd);
-    smooth.setNumberOfThreads(state.threads);
-    smooth.setInputCloud(state.cloud);
-    smooth.setSearchMethod(state.search());
+    configureFromState(smooth, state);
     const double band = near_patches_.resolve(state.amd);
     if (band > 0.0)
       smooth.setIndices(bandAroundPatches(state, band));
     auto out = std::make_shared<PipelineCloud>();
     smooth.filter(*out);
     state.cloud = out;
-    state.boundary_current = false;
   }
 
 private:

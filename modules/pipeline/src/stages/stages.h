@@ -39,6 +39,18 @@ fitMethods();
 const ParameterTable<PatchParameters>&
 patchTable();
 
+/// Gives a crass filter (any `FilterSettings` subclass) what every stage shares: the
+/// run's AMD and thread count, and the current cloud with the search shared over it.
+template <typename FilterT>
+void
+configureFromState(FilterT& filter, RunState& state)
+{
+  filter.setAmd(state.amd);
+  filter.setNumberOfThreads(state.threads);
+  filter.setInputCloud(state.cloud);
+  filter.setSearchMethod(state.search());
+}
+
 /// Reports progress of `stage` when the state has a callback.
 void
 reportProgress(const RunState& state, const std::string& stage, double fraction);

@@ -91,4 +91,31 @@ acceptInput(const std::string& problem, const std::string& filter)
   return false;
 }
 
+/// The checks every filter starts with (`filter` is its class name, for the
+/// PCL_ERROR): false when `cloud` is empty or `inputProblem` refuses it with the
+/// queried `indices`.
+template <typename PointT>
+bool
+acceptCloud(const pcl::PointCloud<PointT>& cloud, const pcl::Indices& indices, const std::string& filter)
+{
+  if (cloud.empty()) {
+    PCL_ERROR("[crass::%s::applyFilter] The input cloud is empty.\n", filter.c_str());
+    return false;
+  }
+  return acceptInput(inputProblem(cloud, indices), filter);
+}
+
+/// Logs the filter's PCL_ERROR and returns false when fewer than `needed` of the points
+/// (`finite` of them) are finite.
+inline bool
+acceptFiniteCount(std::size_t finite, std::size_t needed, const std::string& filter)
+{
+  if (finite >= needed)
+    return true;
+  PCL_ERROR("[crass::%s::applyFilter] The input cloud has %zu finite points; at least %zu are needed. Output "
+            "left unchanged.\n",
+            filter.c_str(), finite, needed);
+  return false;
+}
+
 } // namespace crass

@@ -34,7 +34,7 @@ struct MapsValues {
   std::vector<std::uint8_t> strength;
 };
 
-/// The maps of the last boundary selection of a run, per point of its `maps_cloud`
+/// The maps of the last boundary selection of a run, per point of the cloud it ran on
 /// (empty without one): alpha_max and the centroid offset NaN where not computed, the
 /// boundary flags, the cavity ids of the cavities' boundary points, and the robust
 /// test's maps when it ran.

@@ -11,6 +11,8 @@
 #include <pcl/search/search.h>
 
 #include <functional>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,8 +25,30 @@ using PipelineCloud = pcl::PointCloud<PipelinePoint>;
 /// Progress of a long stage: fraction done in [0, 1].
 using ProgressCallback = std::function<void(const std::string& stage, double fraction)>;
 
+/// What one boundary selection found on the cloud it ran on: the boundary points, the
+/// per-point maps (indexed like `cloud`) and the loops a fill grouped the boundary into.
+struct SelectionResult {
+  /// The cloud the selection ran on; every index and map below refers to it.
+  PipelineCloud::ConstPtr cloud;
+  BoundaryMethod method = BoundaryMethod::Robust;
+  /// The boundary points.
+  pcl::Indices boundary;
+  /// alpha_max (the paper's test) or the gap angle (the robust test) per point, and the
+  /// centroid offsets (the paper's test only); NaN or missing where not computed.
+  std::vector<float> wedge_angles;
+  std::vector<float> centroid_offsets;
+  /// The robust test's maps (null after the paper's test).
+  std::shared_ptr<const RimMaps> rim_maps;
+  /// The loops of the fill that used this boundary, each with its polyline and boundary
+  /// set (empty until a fill ran).
+  std::vector<Cavity> loops;
+};
+
 /// Everything the stages of one run share and hand on.
 struct RunState {
+  /// The current cloud. A stage that changes points installs a new cloud object and
+  /// never edits this one in place: the shared search and the current selection are
+  /// keyed on the object.
   PipelineCloud::Ptr cloud;
   bool has_normals = false;
   bool has_colour = false;
@@ -35,26 +59,15 @@ struct RunState {
   unsigned threads = 0;
   ProgressCallback progress;
 
-  /// The cloud the maps below refer to (the input of the last boundary selection).
-  PipelineCloud::ConstPtr maps_cloud;
-  /// Per-point maps of the last boundary selection (indexed like `maps_cloud`).
-  std::vector<float> wedge_angles;
-  std::vector<float> centroid_offsets;
-  /// The robust selection's maps (null after the paper's selection).
-  std::shared_ptr<const RimMaps> rim_maps;
-  /// The method of the last boundary selection.
-  BoundaryMethod boundary_method = BoundaryMethod::Robust;
-  /// Boundary points of the last boundary selection, and whether one ran since the
-  /// cloud last changed.
-  pcl::Indices boundary;
-  bool boundary_current = false;
+  /// The last boundary selection (a boundary_selection stage's, or the one a fill ran
+  /// itself), empty before the first. It stays when later stages change the cloud:
+  /// the maps file, crass.boundary and the viewer show it after the fill.
+  std::optional<SelectionResult> selection;
 
   /// The config's per-cavity overrides, applied by the fill stage.
   std::vector<CavityOverride> overrides;
-  /// The fill's per-cavity table, and the cavities' boundary sets (indices into
-  /// `maps_cloud`).
-  std::vector<CavityReport> cavities;
-  std::vector<Cavity> cavity_sets;
+  /// The last fill's table: one row per loop, with its status and why.
+  std::vector<CavityReport> cavity_reports;
   /// Resolved parameters per stage, timings, notes: copied into the run report.
   Json parameters = Json::object();
   std::vector<std::pair<std::string, double>> timings;
@@ -65,8 +78,14 @@ struct RunState {
   pcl::search::Search<PipelinePoint>::Ptr
   search();
 
-  /// Keeps the points `kept` (in that order) and their labels. The maps keep
-  /// referring to `maps_cloud`; the boundary is no longer current.
+  /// The last selection when it ran on the current cloud (a fill then uses its
+  /// boundary), else null. Keyed on the cloud object like `search()`: every stage that
+  /// changes points installs a new cloud, so no stage has to mark the selection stale.
+  const SelectionResult*
+  currentSelection() const;
+
+  /// Keeps the points `kept` (in that order) and their labels, as a new cloud. The
+  /// selection keeps referring to the cloud it ran on.
   void
   keepPoints(const pcl::Indices& kept);
 

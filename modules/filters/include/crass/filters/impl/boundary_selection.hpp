@@ -75,29 +75,13 @@ BoundarySelection<PointT>::applyFilter(pcl::Indices& indices)
   const float nan = std::numeric_limits<float>::quiet_NaN();
   wedge_angles_.assign(cloud.size(), nan);
   centroid_offsets_.assign(cloud.size(), nan);
-  if (cloud.empty()) {
-    PCL_ERROR("[crass::%s::applyFilter] The input cloud is empty.\n",
-              this->getClassName().c_str());
-    return;
-  }
-  if (!acceptInput(inputProblem(*this->input_, *this->indices_), this->getClassName()))
+  if (!acceptCloud(cloud, *this->indices_, this->getClassName()))
     return;
 
   // The finite points are only needed to build a search or estimate the AMD; a caller
   // that hands in both (CavityFilling, the pipeline) skips that pass over the cloud.
-  SearchPtr search = this->search_;
-  this->resolved_amd_ = this->amd_;
-  if (!search || !(this->resolved_amd_ > 0.0)) {
-    const pcl::Indices finite = finiteIndices(cloud);
-    if (!search)
-      search = makeSearch<PointT>(this->input_, finite);
-    if (!(this->resolved_amd_ > 0.0))
-      this->resolved_amd_ = estimateAmd(cloud, finite, *search, this->amd_parameters_);
-  }
-  if (!(this->resolved_amd_ > 0.0)) {
-    PCL_ERROR("[crass::%s::applyFilter] Cannot estimate the average minimum distance: "
-              "fewer than two distinct finite points.\n",
-              this->getClassName().c_str());
+  const SearchPtr search = this->resolveSearchAndAmd(this->input_);
+  if (!this->acceptAmd(this->getClassName())) {
     this->removed_indices_->assign(this->indices_->begin(), this->indices_->end());
     if (this->negative_)
       indices = *this->indices_;

@@ -69,15 +69,8 @@ CavityExtraction<PointT>::extract(std::vector<Cavity>& cavities)
     return;
   }
 
-  this->resolved_amd_ = this->amd_;
-  if (!(this->resolved_amd_ > 0.0)) {
-    const pcl::Indices all = finiteIndices(cloud);
-    const auto full = this->search_ ? this->search_ : makeSearch<PointT>(this->input_, all);
-    this->resolved_amd_ = estimateAmd(cloud, all, *full, this->amd_parameters_);
-  }
-  if (!(this->resolved_amd_ > 0.0)) {
-    PCL_ERROR("[crass::CavityExtraction::extract] Cannot estimate the average minimum "
-              "distance of the input cloud.\n");
+  this->resolveAmd(this->input_);
+  if (!this->acceptAmd("CavityExtraction")) {
     this->deinitCompute();
     return;
   }

@@ -946,11 +946,7 @@ CavityFilling<PointT>::applyFilter(PointCloud& output)
   // Whatever happens below, the output starts as the unchanged input.
   output = cloud;
   labels_.assign(cloud.size(), -1);
-  if (cloud.empty()) {
-    PCL_ERROR("[crass::%s::applyFilter] The input cloud is empty.\n", this->getClassName().c_str());
-    return;
-  }
-  if (!acceptInput(inputProblem(cloud, *this->indices_), this->getClassName()))
+  if (!acceptCloud(cloud, *this->indices_, this->getClassName()))
     return;
   if (given_cavities_)
     for (std::size_t c = 0; c < given_cavities_->size(); ++c) {
@@ -971,28 +967,17 @@ CavityFilling<PointT>::applyFilter(PointCloud& output)
                    this->getClassName()))
     return;
   const pcl::Indices finite = finiteIndices(cloud);
-  if (finite.size() < 10) {
-    PCL_ERROR("[crass::%s::applyFilter] The input cloud has %zu finite points; at least 10 "
-              "are needed. Output left unchanged.\n",
-              this->getClassName().c_str(), finite.size());
+  if (!acceptFiniteCount(finite.size(), 10, this->getClassName()))
     return;
-  }
   if (!acceptInput(normalsProblem(cloud, finite), this->getClassName()))
     return;
   if (finite.size() < cloud.size())
     PCL_WARN("[crass::%s::applyFilter] Ignoring %zu non-finite points (kept in the output).\n",
              this->getClassName().c_str(), cloud.size() - finite.size());
 
-  SearchPtr search = this->search_;
-  if (!search)
-    search = makeSearch<PointT>(this->input_, finite);
-  this->resolved_amd_ = this->amd_ > 0.0 ? this->amd_ : estimateAmd(cloud, finite, *search, this->amd_parameters_);
-  if (!(this->resolved_amd_ > 0.0)) {
-    PCL_ERROR("[crass::%s::applyFilter] Cannot estimate the average minimum distance (all "
-              "points duplicated?). Output left unchanged.\n",
-              this->getClassName().c_str());
+  const SearchPtr search = this->resolveSearchAndAmd(this->input_, &finite);
+  if (!this->acceptAmd(this->getClassName()))
     return;
-  }
 
   if (given_cavities_)
     cavities_ = *given_cavities_;

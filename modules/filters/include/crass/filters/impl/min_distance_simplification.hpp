@@ -20,7 +20,7 @@ MinDistanceSimplification<PointT>::applyFilter(pcl::Indices& indices)
   this->removed_indices_->clear();
   this->resolved_amd_ = 0.0;
   const auto& cloud = *this->input_;
-  if (!acceptInput(inputProblem(*this->input_, *this->indices_), this->getClassName()))
+  if (!acceptCloud(cloud, *this->indices_, this->getClassName()))
     return;
   const pcl::Indices& query = *this->indices_;
   const pcl::Indices finite = finiteIndices(cloud);
@@ -28,8 +28,7 @@ MinDistanceSimplification<PointT>::applyFilter(pcl::Indices& indices)
 
   double distance = 0.0;
   if (finite.size() >= 2) {
-    SearchPtr search = this->search_ ? this->search_ : makeSearch<PointT>(this->input_, finite);
-    this->resolved_amd_ = this->amd_ > 0.0 ? this->amd_ : estimateAmd(cloud, finite, *search, this->amd_parameters_);
+    const SearchPtr search = this->resolveSearchAndAmd(this->input_, &finite);
     distance = this->parameters_.min_distance.resolve(this->resolved_amd_);
     const float limit2 = static_cast<float>(distance * distance);
     // Neighbour lists in parallel; the greedy pass that reads them is sequential.

@@ -108,29 +108,14 @@ NormalEstimation<PointT>::estimate(PointCloud& output)
   this->resolved_amd_ = 0.0;
   component_labels_.assign(cloud.size(), -1);
   component_count_ = 0;
-  if (cloud.empty()) {
-    PCL_ERROR("[crass::%s::applyFilter] The input cloud is empty.\n",
-              this->getClassName().c_str());
-    return;
-  }
-  if (!acceptInput(inputProblem(*this->input_, *this->indices_), this->getClassName()))
+  if (!acceptCloud(cloud, *this->indices_, this->getClassName()))
     return;
   const pcl::Indices finite = finiteIndices(cloud);
-  if (finite.size() < 3) {
-    PCL_ERROR("[crass::%s::applyFilter] Fewer than three finite points; output left "
-              "unchanged.\n",
-              this->getClassName().c_str());
+  if (!acceptFiniteCount(finite.size(), 3, this->getClassName()))
     return;
-  }
-  SearchPtr search = this->search_ ? this->search_ : makeSearch<PointT>(this->input_, finite);
-  this->resolved_amd_ =
-      this->amd_ > 0.0 ? this->amd_ : estimateAmd(cloud, finite, *search, this->amd_parameters_);
-  if (!(this->resolved_amd_ > 0.0) && this->parameters_.radius.isAmd()) {
-    PCL_ERROR("[crass::%s::applyFilter] Cannot estimate the average minimum distance "
-              "(all points duplicated?); output left unchanged.\n",
-              this->getClassName().c_str());
+  const SearchPtr search = this->resolveSearchAndAmd(this->input_, &finite);
+  if (this->parameters_.radius.isAmd() && !this->acceptAmd(this->getClassName()))
     return;
-  }
   const double radius = this->parameters_.radius.resolve(this->resolved_amd_);
   const int min_neighbours = std::max(2, this->parameters_.min_neighbours);
   const std::size_t k =

@@ -20,23 +20,14 @@ PlaneFitSmoothing<PointT>::applyFilter(PointCloud& output)
   const auto& cloud = *this->input_;
   output = cloud;
   this->resolved_amd_ = 0.0;
-  if (!acceptInput(inputProblem(*this->input_, *this->indices_), this->getClassName()))
+  if (!acceptCloud(cloud, *this->indices_, this->getClassName()))
     return;
   const pcl::Indices finite = finiteIndices(cloud);
-  if (finite.size() < 2) {
-    PCL_ERROR("[crass::%s::applyFilter] Fewer than two finite points; output left "
-              "unchanged.\n",
-              this->getClassName().c_str());
+  if (!acceptFiniteCount(finite.size(), 2, this->getClassName()))
     return;
-  }
-  SearchPtr search = this->search_ ? this->search_ : makeSearch<PointT>(this->input_, finite);
-  this->resolved_amd_ = this->amd_ > 0.0 ? this->amd_ : estimateAmd(cloud, finite, *search, this->amd_parameters_);
-  if (!(this->resolved_amd_ > 0.0) && this->parameters_.radius.isAmd()) {
-    PCL_ERROR("[crass::%s::applyFilter] Cannot estimate the average minimum distance; "
-              "output left unchanged.\n",
-              this->getClassName().c_str());
+  const SearchPtr search = this->resolveSearchAndAmd(this->input_, &finite);
+  if (this->parameters_.radius.isAmd() && !this->acceptAmd(this->getClassName()))
     return;
-  }
   const double radius = this->parameters_.radius.resolve(this->resolved_amd_);
   const pcl::Indices& query = *this->indices_;
   const int n = static_cast<int>(query.size());

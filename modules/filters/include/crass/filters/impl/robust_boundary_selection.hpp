@@ -93,11 +93,7 @@ RobustBoundarySelection<PointT>::applyFilter(pcl::Indices& indices)
   RimMaps& maps = *maps_;
   maps.reset(cloud.size());
   const Parameters& par = this->parameters_;
-  if (cloud.empty()) {
-    PCL_ERROR("[crass::%s::applyFilter] The input cloud is empty.\n", this->getClassName().c_str());
-    return;
-  }
-  if (!acceptInput(inputProblem(*this->input_, *this->indices_), this->getClassName()))
+  if (!acceptCloud(cloud, *this->indices_, this->getClassName()))
     return;
   if (par.neighbours < 3 || par.spacing_neighbours < 0 || !(par.hysteresis_radius >= 0.0)) {
     PCL_ERROR("[crass::%s::applyFilter] Invalid parameters: neighbours must be >= 3, "
@@ -108,9 +104,7 @@ RobustBoundarySelection<PointT>::applyFilter(pcl::Indices& indices)
       indices = *this->indices_;
     return;
   }
-  SearchPtr search = this->search_;
-  if (!search)
-    search = makeSearch<PointT>(this->input_, finiteIndices(cloud));
+  const SearchPtr search = this->searchFor(this->input_);
 
   const pcl::Indices& query = *this->indices_;
   const std::size_t k = static_cast<std::size_t>(par.neighbours);
