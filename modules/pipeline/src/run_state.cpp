@@ -20,8 +20,7 @@ RunState::replaceNormals(PipelineCloud::Ptr next)
 {
   if (search_ && search_cloud_ == cloud)
     search_cloud_ = next;
-  cloud = std::move(next);
-  boundary_current = false;
+  cloud = std::move(next); // the selection, keyed on the cloud object, is no longer current
 }
 
 void
@@ -38,7 +37,12 @@ RunState::keepPoints(const pcl::Indices& kept)
   next->header = cloud->header;
   cloud = next;
   labels = std::move(next_labels);
-  boundary_current = false;
+}
+
+const SelectionResult*
+RunState::currentSelection() const
+{
+  return selection && selection->cloud == cloud ? &*selection : nullptr;
 }
 
 } // namespace crass

@@ -47,10 +47,7 @@ public:
       return;
     NormalEstimation<PipelinePoint> estimation;
     estimation.setParameters(parameters_);
-    estimation.setAmd(state.amd);
-    estimation.setNumberOfThreads(state.threads);
-    estimation.setInputCloud(state.cloud);
-    estimation.setSearchMethod(state.search());
+    configureFromState(estimation, state);
     auto out = std::make_shared<PipelineCloud>();
     estimation.filter(*out);
     // On bad input the filter returns its input unchanged and finds no component.

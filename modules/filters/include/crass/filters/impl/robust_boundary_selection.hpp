@@ -94,11 +94,7 @@ RobustBoundarySelection<PointT>::applyFilter(pcl::Indices& indices)
   RimMaps& maps = *maps_;
   maps.reset(cloud.size());
   const Parameters& par = this->parameters_;
-  if (cloud.empty()) {
-    PCL_ERROR("[crass::%s::applyFilter] The input cloud is empty.\n", this->getClassName().c_str());
-    return;
-  }
-  if (!acceptInput(inputProblem(*this->input_, *this->indices_), this->getClassName()))
+  if (!acceptCloud(cloud, *this->indices_, this->getClassName()))
     return;
   if (par.neighbours < 3 || par.spacing_neighbours < 0 || !(par.hysteresis_radius >= 0.0)) {
     PCL_ERROR("[crass::%s::applyFilter] Invalid parameters: neighbours must be >= 3, "
@@ -118,9 +114,7 @@ RobustBoundarySelection<PointT>::applyFilter(pcl::Indices& indices)
   // when it covers these queries.
   std::shared_ptr<const NeighbourTable> table = table_;
   if (!table || table->k < k || table_queries_ != query) {
-    SearchPtr search = this->search_;
-    if (!search)
-      search = makeSearch<PointT>(this->input_, finiteIndices(cloud));
+    const SearchPtr search = this->searchFor(this->input_);
     table = std::make_shared<NeighbourTable>(nearestNeighbourTable(cloud, query, *search, k, threads));
   }
   const std::size_t stride = table->k;
