@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 using crass::LocalOffset;
 using crass::privilegedCloser;
@@ -109,4 +110,44 @@ TEST_CASE("privilegedCloser is antisymmetric for distinct offsets", "[privileged
           privilegedCloser(b, a, crass::kPrivilegeRatio));
     CHECK_FALSE(privilegedCloser(a, a, crass::kPrivilegeRatio));
   }
+}
+
+TEST_CASE("privilegedNearest picks the privileged candidate of a hand-made set", "[privileged_nearest]")
+{
+  // A reference on a thin sheet: the far side lies 0.2 away in xy but 3 below; this
+  // side has points 1.0 and 0.6 away in xy, nearly in the plane.
+  const std::vector<LocalOffset> candidates{{0.2, 3.0}, {1.0, 0.05}, {0.6, 0.1}, {2.0, 0.0}};
+  const auto offset_of = [&](std::size_t i) { return candidates[i]; };
+  CHECK(crass::privilegedNearest(candidates.size(), offset_of) == 2);
+
+  SECTION("none: the count")
+  {
+    CHECK(crass::privilegedNearest(0, offset_of) == 0);
+  }
+
+  SECTION("one: that one, whatever its offset")
+  {
+    CHECK(crass::privilegedNearest(1, offset_of) == 0);
+  }
+
+  SECTION("equal offsets: the first")
+  {
+    const std::vector<LocalOffset> same{{0.5, 0.5}, {0.5, 0.5}, {0.5, 0.5}};
+    CHECK(crass::privilegedNearest(same.size(), [&](std::size_t i) { return same[i]; }) == 0);
+  }
+
+  SECTION("the ratio argument is used")
+  {
+    // xy differ by 1, |z| by 1.5: z decides for ratio 1, xy for 3.
+    const std::vector<LocalOffset> pair{{1.0, 2.0}, {2.0, 0.5}};
+    const auto of = [&](std::size_t i) { return pair[i]; };
+    CHECK(crass::privilegedNearest(pair.size(), of, 1.0) == 1);
+    CHECK(crass::privilegedNearest(pair.size(), of, 3.0) == 0);
+  }
+}
+
+TEST_CASE("privilegedSearchRadius: the nearest distance plus 2 AMD", "[privileged_nearest]")
+{
+  CHECK(crass::privilegedSearchRadius(1.5, 0.5) == 2.5);
+  CHECK(crass::privilegedSearchRadius(0.0, 2.0) == 4.0);
 }

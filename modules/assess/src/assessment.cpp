@@ -560,22 +560,17 @@ assessFill(const AssessmentInput& input, const AssessmentParameters& parameters)
       const Eigen::Vector3d n = hasUsableNormal(q) ? Eigen::Vector3d(normalOf(q).normalized()) : surface_normal;
       e.paper_error = std::numeric_limits<double>::infinity();
       if (complete_search->nearestKSearch(q, 1, nn, d2) > 0) {
-        complete_search->radiusSearch(q, std::sqrt(double(d2[0])) + 2.0 * amd, nn, d2);
-        bool found = false;
-        LocalOffset best_offset;
-        double best = 0.0;
-        for (pcl::index_t j : nn) {
-          const Eigen::Vector3d d = positionOf((*complete)[static_cast<std::size_t>(j)]) - e.position;
+        complete_search->radiusSearch(q, privilegedSearchRadius(std::sqrt(double(d2[0])), amd), nn, d2);
+        const auto offset = [&](std::size_t j) -> Eigen::Vector3d {
+          return positionOf((*complete)[static_cast<std::size_t>(nn[j])]) - e.position;
+        };
+        const std::size_t best = privilegedNearest(nn.size(), [&](std::size_t j) {
+          const Eigen::Vector3d d = offset(j);
           const double z = d.dot(n);
-          const LocalOffset offset{(d - z * n).norm(), std::abs(z)};
-          if (!found || privilegedCloser(offset, best_offset, kPrivilegeRatio)) {
-            best_offset = offset;
-            best = d.norm();
-            found = true;
-          }
-        }
-        if (found)
-          e.paper_error = best / amd;
+          return LocalOffset{(d - z * n).norm(), std::abs(z)};
+        });
+        if (best < nn.size())
+          e.paper_error = offset(best).norm() / amd;
       }
     });
   }

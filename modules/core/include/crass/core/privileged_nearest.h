@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstddef>
+
 namespace crass {
 
 /// Offset of a candidate point from a reference position, split in a local frame into
@@ -19,5 +21,34 @@ privilegedCloser(const LocalOffset& a, const LocalOffset& b, double ratio);
 
 /// sqrt(5), the paper's ratio.
 constexpr double kPrivilegeRatio = 2.2360679774997896964;
+
+/// The radius of the candidates of a privileged search: the distance to the plain
+/// nearest point plus 2 AMD (a nearer point in the frame lies no farther than that).
+constexpr double
+privilegedSearchRadius(double nearest_distance, double amd)
+{
+  return nearest_distance + 2.0 * amd;
+}
+
+/// The privileged nearest of `count` candidates: the one `privilegedCloser` keeps when
+/// scanning them in order (the first of equals), `offset_of(i)` giving candidate i's
+/// LocalOffset from the reference in its frame. Returns `count` when there are none.
+/// The fill's surrounding points (Sec. 3.7) and the assessment's paper error
+/// (Sec. 4.1) both choose with it, so the metric cannot drift from the method.
+template <typename OffsetOf>
+std::size_t
+privilegedNearest(std::size_t count, const OffsetOf& offset_of, double ratio = kPrivilegeRatio)
+{
+  std::size_t best = count;
+  LocalOffset best_offset;
+  for (std::size_t i = 0; i < count; ++i) {
+    const LocalOffset offset = offset_of(i);
+    if (best == count || privilegedCloser(offset, best_offset, ratio)) {
+      best_offset = offset;
+      best = i;
+    }
+  }
+  return best;
+}
 
 } // namespace crass

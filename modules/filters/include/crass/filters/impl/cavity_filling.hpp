@@ -223,21 +223,16 @@ CavityFilling<PointT>::surroundingPoints(const detail::CavityGeometry& g,
     // PCL's k-d tree asserts (and aborts) on a non-finite query.
     if (!query.getVector3fMap().allFinite() || search.nearestKSearch(query, 1, nn, d2) < 1)
       continue;
-    search.radiusSearch(query, std::sqrt(double(d2[0])) + 2.0 * amd, nn, d2);
-    bool found = false;
-    LocalOffset best_offset;
-    Eigen::Vector3d best = Eigen::Vector3d::Zero();
-    for (pcl::index_t j : nn) {
-      const Eigen::Vector3d q = g.frame.toLocal(positionOf(cloud[static_cast<std::size_t>(j)]));
-      const LocalOffset offset{(q.head<2>() - border.col(k)).norm(), std::abs(q.z())};
-      if (!found || privilegedCloser(offset, best_offset, kPrivilegeRatio)) {
-        best_offset = offset;
-        best = q;
-        found = true;
-      }
-    }
-    if (found)
-      surrounding.push_back(best);
+    search.radiusSearch(query, privilegedSearchRadius(std::sqrt(double(d2[0])), amd), nn, d2);
+    const auto local = [&](std::size_t j) {
+      return g.frame.toLocal(positionOf(cloud[static_cast<std::size_t>(nn[j])]));
+    };
+    const std::size_t best = privilegedNearest(nn.size(), [&](std::size_t j) {
+      const Eigen::Vector3d q = local(j);
+      return LocalOffset{(q.head<2>() - border.col(k)).norm(), std::abs(q.z())};
+    });
+    if (best < nn.size())
+      surrounding.push_back(local(best));
   }
   return surrounding;
 }
