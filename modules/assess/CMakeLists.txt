@@ -5,7 +5,10 @@ crass_add_module(assess
     src/body_sampling.cpp
     src/body_scanlines.cpp
     src/artificial_cavities.cpp
+    src/statistics.cpp
+    src/analytic_surface.cpp
     src/assessment.cpp
+    src/assessment_table.cpp
     src/assessment_mesh.cpp
   PUBLIC_DEPS crass::core pcl_common pcl_kdtree pcl_search
   PRIVATE_DEPS crass::filters)
