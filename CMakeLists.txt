@@ -36,6 +36,7 @@ if(NOT TARGET MPI::MPI_C)
   add_library(MPI::MPI_C INTERFACE IMPORTED)
 endif()
 find_package(PCL 1.12 REQUIRED COMPONENTS common kdtree search filters features surface)
+find_package(yaml-cpp REQUIRED)
 
 add_subdirectory(modules)
 if(CRASS_BUILD_TOOLS)

@@ -5,13 +5,14 @@ crass_add_module(assess
     src/body_sampling.cpp
     src/body_scanlines.cpp
     src/artificial_cavities.cpp
+    src/cavity_list.cpp
     src/statistics.cpp
     src/analytic_surface.cpp
     src/assessment.cpp
     src/assessment_table.cpp
     src/assessment_mesh.cpp
   PUBLIC_DEPS crass::core pcl_common pcl_kdtree pcl_search
-  PRIVATE_DEPS crass::filters)
+  PRIVATE_DEPS crass::filters crass::io yaml-cpp)
 
 # The X display that VTK renders through (crass/assess/x_display.h), shared by the plots
 # below and by crass-view: static and not installed, like its two users.

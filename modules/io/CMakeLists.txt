@@ -3,6 +3,7 @@ crass_add_module(io
     src/atomic_file.cpp
     src/cloud_io.cpp
     src/file_buffer.cpp
+    src/json.cpp
     src/lzf.cpp
     src/mesh_io.cpp
     src/obj_io.cpp

@@ -1,5 +1,3 @@
-find_package(yaml-cpp REQUIRED)
-
 # config/default.yaml is compiled into the library, so the file and the binary
 # cannot drift apart.
 set(CRASS_DEFAULT_CONFIG ${PROJECT_SOURCE_DIR}/config/default.yaml)
@@ -10,7 +8,6 @@ configure_file(src/default_config.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_con
 crass_add_module(pipeline
   SOURCES
     src/value.cpp
-    src/json.cpp
     src/stage_config.cpp
     src/run_state.cpp
     src/stage_registry.cpp

@@ -2,9 +2,10 @@ add_executable(test_assess
   test_assessment.cpp
   test_assessment_mesh.cpp
   test_artificial_cavities.cpp
+  test_cavity_list.cpp
   test_synthetic_body.cpp
   test_body_sampling.cpp)
-target_link_libraries(test_assess PRIVATE crass::assess crass_test_main)
+target_link_libraries(test_assess PRIVATE crass::assess crass::io crass_test_main)
 if(TARGET crass::assess_plots)
   target_sources(test_assess PRIVATE test_assessment_plots.cpp)
   target_link_libraries(test_assess PRIVATE crass::assess_plots)

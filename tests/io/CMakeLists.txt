@@ -1,5 +1,6 @@
 add_executable(test_io
   test_atomic_file.cpp
+  test_json.cpp
   test_cloud_io.cpp
   test_lzf.cpp
   test_mesh_io.cpp
@@ -11,7 +12,7 @@ add_executable(test_io
   test_ply_writer.cpp
   test_shared_data.cpp
   test_xyz_io.cpp)
-target_link_libraries(test_io PRIVATE crass::io crass_test_main)
+target_link_libraries(test_io PRIVATE crass::io yaml-cpp crass_test_main)
 # The real scans next to the repository, when present (the environment variable
 # CRASS_SHARED_DATA overrides this); tests skip them with a warning otherwise.
 target_compile_definitions(test_io PRIVATE CRASS_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data")

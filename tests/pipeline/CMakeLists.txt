@@ -1,4 +1,4 @@
-add_executable(test_pipeline test_value.cpp test_json.cpp test_config.cpp test_cavity_override.cpp
+add_executable(test_pipeline test_value.cpp test_config.cpp test_cavity_override.cpp
                test_runner.cpp test_output_plan.cpp test_mutation_fuzz.cpp test_maps_file.cpp
                test_parameter_table.cpp)
 target_link_libraries(test_pipeline PRIVATE crass::pipeline crass::assess crass_test_main)

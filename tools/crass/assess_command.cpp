@@ -192,8 +192,14 @@ assessCommand(const std::vector<std::string>& args)
   if (truth_file.cavity.size() != truth_file.cloud->size())
     throw UsageError(a.value("--truth") + " has no int field 'cavity' (the id of each removed point's cavity)");
   std::vector<ArtificialCavity> listed;
-  if (a.has("--cavities"))
-    listed = readCavityList(a.value("--cavities"));
+  if (a.has("--cavities")) {
+    try {
+      listed = readCavityList(a.value("--cavities"));
+    }
+    catch (const IoError& e) { // a bad --cavities is a usage error, as a bad option is
+      throw UsageError(e.what());
+    }
+  }
   const pcl::PointCloud<pcl::PointNormal> cut = toPointNormal(*cut_file.cloud);
   const pcl::PointCloud<pcl::PointNormal> truth = toPointNormal(*truth_file.cloud);
   const pcl::PointCloud<pcl::PointNormal> filled = toPointNormal(*filled_file.cloud);

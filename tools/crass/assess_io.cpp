@@ -5,8 +5,6 @@
 #include <crass/io/atomic_file.h>
 #include <crass/io/mesh_io.h>
 
-#include <yaml-cpp/yaml.h>
-
 #include <cmath>
 #include <cstdlib>
 
@@ -103,100 +101,7 @@ vec(const Eigen::Vector3d& v)
   return a;
 }
 
-Json
-list(const std::vector<double>& v)
-{
-  Json a = Json::array();
-  for (double x : v)
-    a.push(Json::number(x));
-  return a;
-}
-
-Eigen::Vector3d
-readVec(const YAML::Node& n, const std::string& key, const std::string& path)
-{
-  if (!n[key] || !n[key].IsSequence() || n[key].size() != 3)
-    throw UsageError(path + ": a cavity needs \"" + key + "\": [x, y, z]");
-  return Eigen::Vector3d(n[key][0].as<double>(), n[key][1].as<double>(), n[key][2].as<double>());
-}
-
 } // namespace
-
-void
-writeCavityList(const std::string& path,
-                const std::vector<ArtificialCavity>& cavities,
-                const std::string& source,
-                double amd)
-{
-  Json root = Json::object();
-  root.set("source", Json::string(source));
-  root.set("amd", Json::number(amd));
-  Json all = Json::array();
-  for (const ArtificialCavity& c : cavities) {
-    Json o = Json::object();
-    o.set("id", Json::number(c.id));
-    o.set("shape", Json::string(toString(c.shape)));
-    o.set("centre", vec(c.centre));
-    o.set("normal", vec(c.normal));
-    o.set("axis", vec(c.axis));
-    o.set("radii", list({c.radius, c.radius2}));
-    if (c.shape == CavityShape::Blob) {
-      o.set("harmonics", list(c.harmonics));
-      o.set("phases", list(c.phases));
-    }
-    o.set("points", Json::number(double(c.points)));
-    all.push(o);
-  }
-  root.set("cavities", all);
-  const std::string text = root.dump() + "\n";
-  writeFileAtomically(path, [&](std::ostream& out) { out << text; });
-}
-
-std::vector<ArtificialCavity>
-readCavityList(const std::string& path)
-{
-  std::vector<ArtificialCavity> out;
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  }
-  catch (const YAML::Exception& e) {
-    throw UsageError(path + ": cannot read the cavity list: " + e.what());
-  }
-  const YAML::Node cavities = root["cavities"];
-  if (!cavities || !cavities.IsSequence())
-    throw UsageError(path + ": no \"cavities\" array");
-  try {
-    for (const YAML::Node& n : cavities) {
-      ArtificialCavity c;
-      if (!n["id"])
-        throw UsageError(path + ": a cavity has no \"id\"");
-      c.id = n["id"].as<int>();
-      c.shape = cavityShapeFromString(n["shape"] ? n["shape"].as<std::string>() : "disc");
-      c.centre = readVec(n, "centre", path);
-      c.normal = readVec(n, "normal", path);
-      c.axis = n["axis"] ? readVec(n, "axis", path) : c.normal.unitOrthogonal();
-      if (n["radii"] && n["radii"].IsSequence() && n["radii"].size() >= 1) {
-        c.radius = n["radii"][0].as<double>();
-        c.radius2 = n["radii"].size() > 1 ? n["radii"][1].as<double>() : c.radius;
-      }
-      if (n["harmonics"])
-        c.harmonics = n["harmonics"].as<std::vector<double>>();
-      if (n["phases"])
-        c.phases = n["phases"].as<std::vector<double>>();
-      if (n["points"])
-        c.points = n["points"].as<std::size_t>();
-      out.push_back(c);
-    }
-  }
-  catch (const YAML::Exception& e) {
-    throw UsageError(path + ": bad cavity list: " + e.what());
-  }
-  catch (const std::invalid_argument& e) {
-    throw UsageError(path + ": " + e.what());
-  }
-  return out;
-}
 
 namespace {
 

@@ -1,13 +1,14 @@
 #pragma once
 
 // Helpers shared by `crass synth`, `crass cut` and `crass assess`: number parsing,
-// cloud conversion, the cavity list and the assessment report as JSON.
+// cloud conversion and the assessment report as JSON.
 
 #include <crass/assess/artificial_cavities.h>
 #include <crass/assess/assessment.h>
 #include <crass/assess/assessment_mesh.h>
+#include <crass/assess/cavity_list.h>
 #include <crass/io/loaded_cloud.h>
-#include <crass/pipeline/json.h>
+#include <crass/io/json.h>
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -43,18 +44,6 @@ struct ScanFaces {
 };
 ScanFaces
 loadScanFaces(const std::string& path);
-
-/// Writes the cavity list of `crass cut` atomically: {"source", "amd", "cavities": [{id,
-/// shape, centre, normal, axis, radii, harmonics, phases, points}]}.
-void
-writeCavityList(const std::string& path,
-                const std::vector<ArtificialCavity>& cavities,
-                const std::string& source,
-                double amd);
-/// Reads it back (any JSON with a "cavities" array of such objects; `radii`, `axis`,
-/// `harmonics`, `phases` and `points` are optional). Throws UsageError naming the file.
-std::vector<ArtificialCavity>
-readCavityList(const std::string& path);
 
 /// The assessment as the JSON report of `crass assess`.
 Json

@@ -4,7 +4,7 @@
 #include <crass/filters/cavity_filling.h>
 #include <crass/filters/rim_maps.h>
 #include <crass/pipeline/cavity_override.h>
-#include <crass/pipeline/json.h>
+#include <crass/io/json.h>
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>

@@ -1,4 +1,4 @@
-#include <crass/pipeline/json.h>
+#include <crass/io/json.h>
 
 #include <cmath>
 #include <cstdio>
