@@ -18,4 +18,5 @@ crass_add_module(core
     src/patch_sampling.cpp
     src/spanning_tree.cpp
     src/printable.cpp
+    src/length.cpp
   PUBLIC_DEPS Eigen3::Eigen)

@@ -1,5 +1,6 @@
 add_executable(test_core
   test_bernstein.cpp
+  test_length.cpp
   test_wedge_angle.cpp
   test_tangent_gap.cpp
   test_plane_fit.cpp

@@ -2,11 +2,13 @@
 
 #include "cli.h"
 
+#include <crass/core/length.h>
 #include <crass/io/atomic_file.h>
 #include <crass/io/mesh_io.h>
 
 #include <cmath>
 #include <cstdlib>
+#include <optional>
 
 namespace crass::cli {
 
@@ -33,16 +35,10 @@ parseSize(const std::string& text, const std::string& what)
 double
 parseLength(const std::string& text, double amd, const std::string& what)
 {
-  std::string t = text;
-  while (!t.empty() && t.back() == ' ')
-    t.pop_back();
-  if (t.size() > 3 && t.compare(t.size() - 3, 3, "amd") == 0) {
-    t.erase(t.size() - 3);
-    while (!t.empty() && t.back() == ' ')
-      t.pop_back();
-    return parseNumber(t, what) * amd;
-  }
-  return parseNumber(t, what);
+  const std::optional<Length> length = crass::parseLength(text);
+  if (!length)
+    throw UsageError(what + " needs a number, got '" + text + "'");
+  return length->resolve(amd);
 }
 
 pcl::PointCloud<pcl::PointNormal>

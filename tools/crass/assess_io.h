@@ -24,7 +24,8 @@ parseNumber(const std::string& text, const std::string& what);
 /// A whole number >= 0 (no upper limit beyond size_t); throws UsageError otherwise.
 std::size_t
 parseSize(const std::string& text, const std::string& what);
-/// A length: a number in cloud units, or "<x>amd" / "<x> amd" (times `amd`).
+/// A length (crass::parseLength: a number in cloud units, or "<x>amd" / "<x> amd",
+/// times `amd`); throws UsageError naming the option `what` otherwise.
 double
 parseLength(const std::string& text, double amd, const std::string& what);
 

@@ -1,3 +1,4 @@
+#include <crass/core/length.h>
 #include <crass/core/printable.h>
 #include <crass/pipeline/errors.h>
 #include <crass/pipeline/value.h>
@@ -5,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <optional>
 #include <sstream>
 
 namespace crass {
@@ -166,19 +168,6 @@ parseDouble(const std::string& text, double& out)
   return end && *end == '\0' && std::isfinite(out);
 }
 
-/// Splits "1.5 amd" into number and unit (unit empty for a bare number).
-bool
-splitUnit(const std::string& text, double& number, std::string& unit)
-{
-  std::istringstream in(text);
-  std::string first, rest;
-  in >> first;
-  in >> unit;
-  if (in >> rest)
-    return false;
-  return parseDouble(first, number);
-}
-
 /// "a length", "an integer".
 std::string
 expected(KeyType type)
@@ -220,15 +209,13 @@ parseValue(const YAML::Node& node, const KeySpec& spec, const Where& where)
   case KeyType::Angle: {
     double x = 0.0;
     std::string unit;
-    if (!node.IsScalar() || !splitUnit(node.Scalar(), x, unit))
+    if (!node.IsScalar() || !splitQuantity(node.Scalar(), x, unit))
       fail(where, spec, expected(spec.type) + ", got " + shown);
     if (spec.type == KeyType::Length) {
-      if (unit.empty())
-        v.length = Length::cloud(x);
-      else if (unit == "amd" || unit == "AMD")
-        v.length = Length::amd(x);
-      else
+      const std::optional<Length> length = lengthFromUnit(x, unit);
+      if (!length)
         fail(where, spec, "bad unit '" + printable(unit) + "' (use a number in cloud units or \"<x> amd\")");
+      v.length = *length;
       if (x < 0.0)
         fail(where, spec, "a length cannot be negative, got " + shown);
       if (v.length.isAmd())
