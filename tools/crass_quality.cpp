@@ -20,6 +20,7 @@
 #include <crass/io/atomic_file.h>
 #include <crass/io/cloud_io.h>
 #include <crass/io/mesh_io.h>
+#include <crass/io/point_conversion.h>
 #include <crass/pipeline/config.h>
 #include <crass/pipeline/errors.h>
 #include <crass/pipeline/runner.h>
@@ -40,6 +41,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <sstream>
 #include <string>
@@ -139,32 +141,15 @@ since(Clock::time_point t0)
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-Cloud
-toPointNormal(const crass::PipelineCloud& cloud)
-{
-  Cloud out;
-  out.resize(cloud.size());
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    out[i].getVector3fMap() = cloud[i].getVector3fMap();
-    out[i].getNormalVector3fMap() = cloud[i].getNormalVector3fMap();
-  }
-  return out;
-}
-
+/// The cloud with white colour, and without its normals unless `normals`.
 crass::PipelineCloud
 toPipeline(const Cloud& cloud, bool normals)
 {
-  crass::PipelineCloud out;
-  out.resize(cloud.size());
+  crass::PipelineCloud out = crass::convertCloud<crass::PipelinePoint>(cloud);
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    out[i].getVector3fMap() = cloud[i].getVector3fMap();
-    if (normals)
-      out[i].getNormalVector3fMap() = cloud[i].getNormalVector3fMap();
-    else
-      out[i].normal_x = out[i].normal_y = out[i].normal_z = nan;
-    out[i].r = out[i].g = out[i].b = out[i].a = 255;
-  }
+  if (!normals)
+    for (crass::PipelinePoint& p : out)
+      p.normal_x = p.normal_y = p.normal_z = nan;
   return out;
 }
 
@@ -193,7 +178,7 @@ scanWithNormals(const std::string& path, bool& had_normals, unsigned threads)
   crass::LoadInfo info;
   const crass::RunState state = crass::runStages(config, path, options, info);
   had_normals = info.file_normals;
-  return toPointNormal(*state.cloud);
+  return crass::convertCloud<pcl::PointNormal>(*state.cloud);
 }
 
 /// The bounding box of the cloud's finite points.
@@ -402,7 +387,7 @@ runCut(const std::string& name,
   const crass::RunState state = crass::runStages(defaultConfig(), cut_path, run, info);
   row.fill_seconds = since(t0);
   row.amd = state.amd;
-  const Cloud filled = toPointNormal(*state.cloud);
+  const Cloud filled = crass::convertCloud<pcl::PointNormal>(*state.cloud);
 
   crass::AssessmentInput in;
   in.cut = &cut.kept;
@@ -466,7 +451,7 @@ runCut(const std::string& name,
   std::vector<int> ids;
   for (const ArtificialCavity& c : cut.cavities)
     ids.push_back(c.id);
-  const Cloud scan = state.maps_cloud ? toPointNormal(*state.maps_cloud) : cut.kept;
+  const Cloud scan = state.maps_cloud ? crass::convertCloud<pcl::PointNormal>(*state.maps_cloud) : cut.kept;
   row.match = crass::quality::matchLoops(cut.kept, cut.removed, cut.removed_cavity, ids, scan, state.cavity_sets,
                                          state.cavities, state.amd);
   row.ok = true;
@@ -493,7 +478,7 @@ runMesh(const std::string& name, const std::string& path, const ScanMesh& mesh, 
   const auto t0 = Clock::now();
   const crass::RunState state = crass::runStages(defaultConfig(), path, run, info);
   row.fill_seconds = since(t0);
-  const Cloud filled = toPointNormal(*state.cloud);
+  const Cloud filled = crass::convertCloud<pcl::PointNormal>(*state.cloud);
   crass::MeshAssessmentInput in;
   in.vertices = &mesh.vertices;
   in.triangles = &mesh.triangles;

@@ -1,6 +1,7 @@
 add_executable(test_io
   test_atomic_file.cpp
   test_json.cpp
+  test_point_conversion.cpp
   test_cloud_io.cpp
   test_lzf.cpp
   test_mesh_io.cpp

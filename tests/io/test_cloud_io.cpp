@@ -1,6 +1,7 @@
 #include "fixtures.h"
 
 #include <crass/io/cloud_io.h>
+#include <crass/io/pcd_writer.h>
 
 using namespace test_io;
 
@@ -208,4 +209,23 @@ TEST_CASE("organised PCD clouds keep their width and height", "[cloud_io]")
     CHECK(loaded.cloud->isOrganized());
     checkSameCloud(cloud, *loaded.cloud, true, false);
   }
+}
+
+TEST_CASE("saveCloud checks the cavity labels once for every format", "[cloud_io]")
+{
+  TempDir dir;
+  const Cloud cloud = makeCloud(5);
+  const std::vector<int> short_labels(3, 0);
+  crass::SaveOptions options;
+  options.cavity = &short_labels;
+  for (const char* name : {"a.ply", "a.pcd", "a.obj", "a.xyz"}) {
+    INFO(name);
+    const std::string path = dir.file(name);
+    const std::string message = ioErrorOf([&] { crass::saveCloud(path, cloud, options); });
+    CHECK(message == path + ": 3 cavity labels for 5 points");
+    CHECK_FALSE(std::filesystem::exists(path));
+  }
+  // The per-format writers go through saveCloud.
+  const std::string path = dir.file("b.pcd");
+  CHECK(ioErrorOf([&] { crass::savePcd(path, cloud, options); }) == path + ": 3 cavity labels for 5 points");
 }

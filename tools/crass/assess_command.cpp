@@ -45,7 +45,7 @@ assessMesh(const Arguments& a, double amd, unsigned threads)
   if (triangles.empty())
     throw UsageError(mesh_path + " has no faces and no range grid: nothing to find holes in");
   const LoadedCloud filled_file = loadCloud(a.value("--filled"));
-  const pcl::PointCloud<pcl::PointNormal> filled = toPointNormal(*filled_file.cloud);
+  const pcl::PointCloud<pcl::PointNormal> filled = convertCloud<pcl::PointNormal>(*filled_file.cloud);
   MeshAssessmentInput in;
   in.vertices = &vertices;
   in.triangles = &triangles;
@@ -200,9 +200,9 @@ assessCommand(const std::vector<std::string>& args)
       throw UsageError(e.what());
     }
   }
-  const pcl::PointCloud<pcl::PointNormal> cut = toPointNormal(*cut_file.cloud);
-  const pcl::PointCloud<pcl::PointNormal> truth = toPointNormal(*truth_file.cloud);
-  const pcl::PointCloud<pcl::PointNormal> filled = toPointNormal(*filled_file.cloud);
+  const pcl::PointCloud<pcl::PointNormal> cut = convertCloud<pcl::PointNormal>(*cut_file.cloud);
+  const pcl::PointCloud<pcl::PointNormal> truth = convertCloud<pcl::PointNormal>(*truth_file.cloud);
+  const pcl::PointCloud<pcl::PointNormal> filled = convertCloud<pcl::PointNormal>(*filled_file.cloud);
 
   AssessmentInput in;
   in.cut = &cut;

@@ -5,6 +5,7 @@
 #include <crass/core/length.h>
 #include <crass/io/atomic_file.h>
 #include <crass/io/mesh_io.h>
+#include <crass/io/point_conversion.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -41,41 +42,12 @@ parseLength(const std::string& text, double amd, const std::string& what)
   return length->resolve(amd);
 }
 
-pcl::PointCloud<pcl::PointNormal>
-toPointNormal(const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud)
-{
-  pcl::PointCloud<pcl::PointNormal> out;
-  out.resize(cloud.size());
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    out[i].getVector3fMap() = cloud[i].getVector3fMap();
-    out[i].getNormalVector3fMap() = cloud[i].getNormalVector3fMap();
-    out[i].curvature = cloud[i].curvature;
-  }
-  out.is_dense = cloud.is_dense;
-  return out;
-}
-
-pcl::PointCloud<pcl::PointXYZRGBNormal>
-toRgbNormal(const pcl::PointCloud<pcl::PointNormal>& cloud)
-{
-  pcl::PointCloud<pcl::PointXYZRGBNormal> out;
-  out.resize(cloud.size());
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    out[i].getVector3fMap() = cloud[i].getVector3fMap();
-    out[i].getNormalVector3fMap() = cloud[i].getNormalVector3fMap();
-    out[i].curvature = cloud[i].curvature;
-    out[i].r = out[i].g = out[i].b = out[i].a = 255;
-  }
-  out.is_dense = cloud.is_dense;
-  return out;
-}
-
 ScanFaces
 loadScanFaces(const std::string& path)
 {
   const LoadedMesh mesh = loadMesh(path);
   ScanFaces out;
-  out.vertices = toPointNormal(*mesh.vertices.cloud);
+  out.vertices = convertCloud<pcl::PointNormal>(*mesh.vertices.cloud);
   out.triangles = mesh.triangles;
   out.faces = "faces";
   if (!mesh.grid.empty()) {

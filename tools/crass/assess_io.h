@@ -1,13 +1,14 @@
 #pragma once
 
-// Helpers shared by `crass synth`, `crass cut` and `crass assess`: number parsing,
-// cloud conversion and the assessment report as JSON.
+// Helpers shared by `crass synth`, `crass cut` and `crass assess`: number parsing
+// and the assessment report as JSON.
 
 #include <crass/assess/artificial_cavities.h>
 #include <crass/assess/assessment.h>
 #include <crass/assess/assessment_mesh.h>
 #include <crass/assess/cavity_list.h>
 #include <crass/io/loaded_cloud.h>
+#include <crass/io/point_conversion.h>
 #include <crass/io/json.h>
 
 #include <pcl/point_cloud.h>
@@ -28,13 +29,6 @@ parseSize(const std::string& text, const std::string& what);
 /// times `amd`); throws UsageError naming the option `what` otherwise.
 double
 parseLength(const std::string& text, double amd, const std::string& what);
-
-/// The points and normals of a loaded cloud.
-pcl::PointCloud<pcl::PointNormal>
-toPointNormal(const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud);
-/// The other way, colour white.
-pcl::PointCloud<pcl::PointXYZRGBNormal>
-toRgbNormal(const pcl::PointCloud<pcl::PointNormal>& cloud);
 
 /// A scan file's faces as triangles: its faces, or its range grid triangulated
 /// (crass::rangeGridTriangles); `faces` says which ("faces", "range grid C x R").

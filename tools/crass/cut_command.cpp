@@ -99,7 +99,7 @@ cutCommand(const std::vector<std::string>& args)
   const LoadedCloud loaded = loadCloud(input);
   if (!loaded.has_normals)
     throw UsageError(input + " has no normals; cut needs them to follow the surface (crass synth writes them)");
-  const pcl::PointCloud<pcl::PointNormal> cloud = toPointNormal(*loaded.cloud);
+  const pcl::PointCloud<pcl::PointNormal> cloud = convertCloud<pcl::PointNormal>(*loaded.cloud);
   const pcl::Indices finite = finiteIndices(cloud);
   const auto shared = cloud.makeShared();
   const double amd =
@@ -165,7 +165,7 @@ cutCommand(const std::vector<std::string>& args)
   saveCloud(output, kept, kept_options);
   SaveOptions truth_options;
   truth_options.cavity = &cut.removed_cavity;
-  saveCloud(truth_path, toRgbNormal(cut.removed), truth_options);
+  saveCloud(truth_path, convertCloud<pcl::PointXYZRGBNormal>(cut.removed), truth_options);
   writeCavityList(a.value("--cavities"), cut.cavities, input, amd);
 
   if (!(a.has("--quiet") || a.has("-q"))) {

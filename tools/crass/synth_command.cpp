@@ -150,7 +150,7 @@ synthCommand(const std::vector<std::string>& args)
     addNormalNoise(cloud, noise * amd, seed ^ 0x6e6f697365ULL);
   SaveOptions options;
   options.normals = true;
-  saveCloud(output, toRgbNormal(cloud), options);
+  saveCloud(output, convertCloud<pcl::PointXYZRGBNormal>(cloud), options);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   if (!quiet) {

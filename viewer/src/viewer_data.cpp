@@ -7,6 +7,7 @@
 #include <crass/filters/point_access.h>
 #include <crass/filters/search_factory.h>
 #include <crass/io/cloud_io.h>
+#include <crass/io/point_conversion.h>
 #include <crass/pipeline/errors.h>
 #include <crass/pipeline/runner.h>
 #include <crass/pipeline/stage_registry.h>
@@ -33,22 +34,6 @@ namespace {
 constexpr double kDefaultWedgeAngleThreshold =
     0.48 * EIGEN_PI;                              // BoundarySelectionParameters
 constexpr double kDefaultDistanceThreshold = 0.3; // AMD
-
-/// Position and normal of a point of any crass point type.
-template <typename PointT>
-pcl::PointNormal
-toPointNormal(const PointT& src)
-{
-  pcl::PointNormal p;
-  p.x = src.x;
-  p.y = src.y;
-  p.z = src.z;
-  p.normal_x = src.normal_x;
-  p.normal_y = src.normal_y;
-  p.normal_z = src.normal_z;
-  p.curvature = 0.0f;
-  return p;
-}
 
 pcl::PointCloud<pcl::PointNormal>::Ptr
 emptyCloud()
@@ -276,7 +261,7 @@ loadFilledCloud(ViewerData& data, const std::string& path)
   for (std::size_t i = 0; i < filled.cloud->size(); ++i)
     if (filled.cavity[i] >= 0) {
       const pcl::PointXYZRGBNormal& src = (*filled.cloud)[i];
-      data.patches->push_back(toPointNormal(src));
+      data.patches->push_back(convertPoint<pcl::PointNormal>(src));
       data.patch_cavity.push_back(filled.cavity[i]);
     }
   if (data.patches->empty())
@@ -289,7 +274,7 @@ loadTruthCloud(ViewerData& data, const std::string& path)
   const LoadedCloud truth = loadCloud(path);
   data.truth = emptyCloud();
   for (const pcl::PointXYZRGBNormal& src : *truth.cloud) {
-    data.truth->push_back(toPointNormal(src));
+    data.truth->push_back(convertPoint<pcl::PointNormal>(src));
   }
 }
 
@@ -345,7 +330,7 @@ runViewerPipeline(const std::string& cloud_path,
   data.cloud->resize(state.maps_cloud->size());
   for (std::size_t i = 0; i < state.maps_cloud->size(); ++i) {
     const PipelinePoint& src = (*state.maps_cloud)[i];
-    (*data.cloud)[i] = toPointNormal(src);
+    (*data.cloud)[i] = convertPoint<pcl::PointNormal>(src);
   }
   static_cast<MapsValues&>(data) = mapsOf(state);
   // The pipeline mode shows the paper's maps only (viewer/README.md).
@@ -369,7 +354,7 @@ runViewerPipeline(const std::string& cloud_path,
   for (std::size_t i = 0; i < state.cloud->size() && i < state.labels.size(); ++i)
     if (state.labels[i] >= 0) {
       const PipelinePoint& src = (*state.cloud)[i];
-      data.patches->push_back(toPointNormal(src));
+      data.patches->push_back(convertPoint<pcl::PointNormal>(src));
       data.patch_cavity.push_back(state.labels[i]);
     }
   data.truth = emptyCloud();

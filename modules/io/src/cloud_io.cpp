@@ -1,3 +1,4 @@
+#include "cloud_writers.h"
 #include "point_fields.h"
 
 #include <crass/io/cloud_io.h>
@@ -87,17 +88,18 @@ saveCloud(const std::string& path,
 {
   const std::string& target = path == "-" ? kStdoutPath : path;
   detail::guarded(target, [&] {
+    detail::checkCavityLabels(target, cloud.size(), options.cavity);
     switch (format) {
     case CloudFormat::Ply:
-      return savePly(target, cloud, options);
+      return detail::writePlyCloud(target, cloud, options);
     case CloudFormat::Pcd:
-      return savePcd(target, cloud, options);
+      return detail::writePcdCloud(target, cloud, options);
     case CloudFormat::Obj:
-      return saveObj(target, cloud, options);
+      return detail::writeObjCloud(target, cloud, options);
     case CloudFormat::Xyz:
       break;
     }
-    saveXyz(target, cloud, options);
+    detail::writeXyzCloud(target, cloud, options);
   });
 }
 

@@ -1,9 +1,11 @@
+#include "cloud_writers.h"
 #include "file_buffer.h"
 #include "mesh_readers.h"
 #include "point_fields.h"
 #include "text_scan.h"
 
 #include <crass/io/atomic_file.h>
+#include <crass/io/cloud_io.h>
 #include <crass/io/obj_io.h>
 
 #include <algorithm>
@@ -210,9 +212,6 @@ writeObjFile(const std::string& path,
              const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
              const SaveOptions& options)
 {
-  if (options.cavity && options.cavity->size() != cloud.size())
-    throw IoError(path + ": " + std::to_string(options.cavity->size()) +
-                  " cavity labels for " + std::to_string(cloud.size()) + " points");
   writeFileAtomically(path, [&](std::ostream& out) {
     std::string text =
         "# written by crass: " + std::to_string(cloud.size()) + " vertices\n";
@@ -279,11 +278,19 @@ loadObj(const std::string& path)
 }
 
 void
+detail::writeObjCloud(const std::string& path,
+                      const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
+                      const SaveOptions& options)
+{
+  writeObjFile(path, cloud, options);
+}
+
+void
 saveObj(const std::string& path,
         const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
         const SaveOptions& options)
 {
-  detail::guarded(path, [&] { writeObjFile(path, cloud, options); });
+  saveCloud(path, cloud, options, CloudFormat::Obj);
 }
 
 } // namespace crass

@@ -1,7 +1,9 @@
+#include "cloud_writers.h"
 #include "point_fields.h"
 #include "text_scan.h"
 
 #include <crass/io/atomic_file.h>
+#include <crass/io/cloud_io.h>
 #include <crass/io/pcd_writer.h>
 
 #include <algorithm>
@@ -26,10 +28,7 @@ writePcdFile(const std::string& path,
              const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
              const SaveOptions& options)
 {
-  const std::vector<int>* cavity = options.cavity;
-  if (cavity && cavity->size() != cloud.size())
-    throw IoError(path + ": " + std::to_string(cavity->size()) + " cavity labels for " +
-                  std::to_string(cloud.size()) + " points");
+  const std::vector<int>* cavity = options.cavity; // checked by saveCloud
   const bool organised =
       !cloud.empty() && std::size_t(cloud.width) * cloud.height == cloud.size();
   std::ostringstream header;
@@ -123,11 +122,19 @@ writePcdFile(const std::string& path,
 } // namespace
 
 void
+detail::writePcdCloud(const std::string& path,
+                      const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
+                      const SaveOptions& options)
+{
+  writePcdFile(path, cloud, options);
+}
+
+void
 savePcd(const std::string& path,
         const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
         const SaveOptions& options)
 {
-  detail::guarded(path, [&] { writePcdFile(path, cloud, options); });
+  saveCloud(path, cloud, options, CloudFormat::Pcd);
 }
 
 } // namespace crass

@@ -1,8 +1,10 @@
+#include "cloud_writers.h"
 #include "point_fields.h"
 #include "scalar_type.h"
 #include "text_scan.h"
 
 #include <crass/io/atomic_file.h>
+#include <crass/io/cloud_io.h>
 #include <crass/io/ply_columns.h>
 #include <crass/io/ply_writer.h>
 
@@ -174,9 +176,6 @@ writePlyFile(const std::string& path,
              const pcl::PointCloud<PointT>& cloud,
              const PlyLayout& layout)
 {
-  if (layout.cavity && layout.cavity->size() != cloud.size())
-    throw IoError(path + ": " + std::to_string(layout.cavity->size()) +
-                  " cavity labels for " + std::to_string(cloud.size()) + " points");
   std::vector<PlyColumn> columns = {plyColumn("x", cloud, &PointT::x),
                                     plyColumn("y", cloud, &PointT::y),
                                     plyColumn("z", cloud, &PointT::z)};
@@ -219,6 +218,7 @@ writePly(const std::string& path,
          const std::vector<int>* cavity_labels)
 {
   detail::guarded(path, [&] {
+    detail::checkCavityLabels(path, cloud.size(), cavity_labels);
     writePlyFile(path, cloud, {true, true, cavity_labels, true});
   });
 }
@@ -228,10 +228,15 @@ savePly(const std::string& path,
         const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
         const SaveOptions& options)
 {
-  detail::guarded(path, [&] {
-    writePlyFile(
-        path, cloud, {options.normals, options.colour, options.cavity, options.binary});
-  });
+  saveCloud(path, cloud, options, CloudFormat::Ply);
+}
+
+void
+detail::writePlyCloud(const std::string& path,
+                      const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
+                      const SaveOptions& options)
+{
+  writePlyFile(path, cloud, {options.normals, options.colour, options.cavity, options.binary});
 }
 
 template void

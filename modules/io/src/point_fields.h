@@ -371,6 +371,17 @@ finishCloud(pcl::PointCloud<Point>& cloud, std::uint32_t width, std::uint32_t he
   cloud.is_dense = dense;
 }
 
+/// Throws IoError naming `path` unless `cavity` (may be null: no labels) has one label
+/// per point of a cloud of `points`. saveCloud and writePly check with it before any
+/// writer runs; the format writers rely on it.
+inline void
+checkCavityLabels(const std::string& path, std::size_t points, const std::vector<int>* cavity)
+{
+  if (cavity && cavity->size() != points)
+    throw IoError(path + ": " + std::to_string(cavity->size()) + " cavity labels for " + std::to_string(points) +
+                  " points");
+}
+
 /// Runs a reader or writer so that only IoError leaves it: allocation failures and
 /// any other standard exception become an IoError naming the file.
 template <typename Function>

@@ -1,8 +1,10 @@
+#include "cloud_writers.h"
 #include "file_buffer.h"
 #include "point_fields.h"
 #include "text_scan.h"
 
 #include <crass/io/atomic_file.h>
+#include <crass/io/cloud_io.h>
 #include <crass/io/xyz_io.h>
 
 #include <string>
@@ -134,10 +136,7 @@ writeXyzFile(const std::string& path,
              const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
              const SaveOptions& options)
 {
-  const std::vector<int>* cavity = options.cavity;
-  if (cavity && cavity->size() != cloud.size())
-    throw IoError(path + ": " + std::to_string(cavity->size()) + " cavity labels for " +
-                  std::to_string(cloud.size()) + " points");
+  const std::vector<int>* cavity = options.cavity; // checked by saveCloud
   const bool normals = options.normals || cavity;
   writeFileAtomically(path, [&](std::ostream& out) {
     std::string text =
@@ -179,11 +178,19 @@ loadXyz(const std::string& path)
 }
 
 void
+detail::writeXyzCloud(const std::string& path,
+                      const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
+                      const SaveOptions& options)
+{
+  writeXyzFile(path, cloud, options);
+}
+
+void
 saveXyz(const std::string& path,
         const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
         const SaveOptions& options)
 {
-  detail::guarded(path, [&] { writeXyzFile(path, cloud, options); });
+  saveCloud(path, cloud, options, CloudFormat::Xyz);
 }
 
 } // namespace crass
