@@ -135,44 +135,54 @@ collectCavities(ViewerData& data)
   }
 }
 
-ViewerData
-loadViewerData(const ViewerInputs& inputs)
-{
-  ViewerData data;
-  data.source = "maps " + inputs.maps;
-  const LoadedCloud loaded = loadCloud(inputs.cloud); // IoError names the file
-  const PointMaps maps = loadMaps(inputs.maps);
+namespace {
 
-  // crass drops non-finite points before the selection, so the maps may be indexed
-  // like the finite points of the cloud.
-  pcl::Indices used;
+/// The points of `cloud` that the maps describe: all of them, or its finite ones
+/// (crass drops non-finite points before the selection). Throws IoError when the maps
+/// fit neither.
+pcl::Indices
+mappedPoints(const LoadedCloud& loaded, const PointMaps& maps, const ViewerInputs& inputs)
+{
   const pcl::Indices finite = finiteIndices(*loaded.cloud);
   if (maps.size() == loaded.cloud->size()) {
-    used.resize(maps.size());
+    pcl::Indices used(maps.size());
     for (std::size_t i = 0; i < used.size(); ++i)
       used[i] = static_cast<pcl::index_t>(i);
+    return used;
   }
-  else if (maps.size() == finite.size())
-    used = finite;
-  else
-    throw IoError(inputs.maps + ": " + std::to_string(maps.size()) + " points, but " +
-                  inputs.cloud + " has " + std::to_string(loaded.cloud->size()) + " (" +
-                  std::to_string(finite.size()) +
-                  " finite): these are not its maps (or a pre-processing stage changed "
-                  "the points; "
-                  "view the cloud that stage wrote)");
+  if (maps.size() == finite.size())
+    return finite;
+  throw IoError(inputs.maps + ": " + std::to_string(maps.size()) + " points, but " +
+                inputs.cloud + " has " + std::to_string(loaded.cloud->size()) + " (" +
+                std::to_string(finite.size()) +
+                " finite): these are not its maps (or a pre-processing stage changed "
+                "the points; "
+                "view the cloud that stage wrote)");
+}
 
+/// The diagonal of the bounding box of the `used` points (0 for none).
+double
+extentOf(const LoadedCloud& loaded, const pcl::Indices& used)
+{
+  Eigen::AlignedBox3d box;
+  for (pcl::index_t i : used)
+    box.extend(positionOf((*loaded.cloud)[static_cast<std::size_t>(i)]));
+  return box.isEmpty() ? 0.0 : box.diagonal().norm();
+}
+
+/// The viewer's cloud: the `used` points with their own normals, else the maps'; notes
+/// how many took the maps' normals and how many lie elsewhere than in the maps.
+void
+copyMappedPoints(ViewerData& data,
+                 const LoadedCloud& loaded,
+                 const PointMaps& maps,
+                 const pcl::Indices& used,
+                 const ViewerInputs& inputs)
+{
   data.cloud = emptyCloud();
   data.cloud->resize(used.size());
   std::size_t from_maps = 0, moved = 0;
-  double extent = 0.0;
-  {
-    Eigen::AlignedBox3d box;
-    for (pcl::index_t i : used)
-      box.extend(positionOf((*loaded.cloud)[static_cast<std::size_t>(i)]));
-    if (!box.isEmpty())
-      extent = box.diagonal().norm();
-  }
+  const double extent = extentOf(loaded, used);
   for (std::size_t k = 0; k < used.size(); ++k) {
     const pcl::PointXYZRGBNormal& src =
         (*loaded.cloud)[static_cast<std::size_t>(used[k])];
@@ -204,6 +214,45 @@ loadViewerData(const ViewerInputs& inputs)
                          " (a smoothing stage before the selection?)");
   data.cloud->width = static_cast<std::uint32_t>(data.cloud->size());
   data.cloud->height = 1;
+}
+
+/// The run report's cavities (their status and kind), AMD and thresholds; throws
+/// IoError when the maps name a cavity the report lacks.
+void
+applyRunReport(ViewerData& data, const ViewerInputs& inputs)
+{
+  const RunReport report = loadRunReport(inputs.report);
+  std::set<int> ids;
+  for (const ReportedCavity& c : report.cavities) {
+    ViewerCavity v;
+    v.report = c;
+    v.kind = c.kind;
+    data.cavities.push_back(v);
+    ids.insert(c.id);
+  }
+  for (int id : data.cavity)
+    if (id >= 0 && !ids.count(id))
+      throw IoError(inputs.report + ": no cavity " + std::to_string(id) +
+                    " although " + inputs.maps +
+                    " has one: not the report of the run that wrote these maps");
+  data.has_status = true;
+  data.amd = report.amd;
+  data.wedge_angle_threshold =
+      report.wedge_angle_threshold.value_or(kDefaultWedgeAngleThreshold);
+  data.distance_threshold =
+      report.distance_threshold.value_or(kDefaultDistanceThreshold * report.amd);
+}
+
+} // namespace
+
+ViewerData
+loadViewerData(const ViewerInputs& inputs)
+{
+  ViewerData data;
+  data.source = "maps " + inputs.maps;
+  const LoadedCloud loaded = loadCloud(inputs.cloud); // IoError names the file
+  const PointMaps maps = loadMaps(inputs.maps);
+  copyMappedPoints(data, loaded, maps, mappedPoints(loaded, maps, inputs), inputs);
 
   static_cast<MapsValues&>(data) = maps;
   noteNotComputed(data, "alpha_max", data.alpha_max,
@@ -212,28 +261,8 @@ loadViewerData(const ViewerInputs& inputs)
   noteNotComputed(data, "empty_circle", data.empty_circle, "");
   noteNotComputed(data, "local_spacing", data.local_spacing, "");
 
-  if (!inputs.report.empty()) {
-    const RunReport report = loadRunReport(inputs.report);
-    std::set<int> ids;
-    for (const ReportedCavity& c : report.cavities) {
-      ViewerCavity v;
-      v.report = c;
-      v.kind = c.kind;
-      data.cavities.push_back(v);
-      ids.insert(c.id);
-    }
-    for (int id : data.cavity)
-      if (id >= 0 && !ids.count(id))
-        throw IoError(inputs.report + ": no cavity " + std::to_string(id) +
-                      " although " + inputs.maps +
-                      " has one: not the report of the run that wrote these maps");
-    data.has_status = true;
-    data.amd = report.amd;
-    data.wedge_angle_threshold =
-        report.wedge_angle_threshold.value_or(kDefaultWedgeAngleThreshold);
-    data.distance_threshold =
-        report.distance_threshold.value_or(kDefaultDistanceThreshold * report.amd);
-  }
+  if (!inputs.report.empty())
+    applyRunReport(data, inputs);
   if (!(data.amd > 0.0))
     data.amd = estimateAmdOf(data.cloud);
   collectCavities(data);

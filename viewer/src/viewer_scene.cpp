@@ -306,10 +306,20 @@ struct ViewerScene::Impl {
   void
   build();
   void
+  buildWindow();
+  void
   buildMaps(const vtkSmartPointer<vtkPolyData>& base,
             const std::vector<std::size_t>& shown);
   void
+  buildBoundary();
+  void
   buildCavities();
+  void
+  buildPatchesAndTruth();
+  void
+  buildPickActor();
+  void
+  buildTexts();
   void
   applyLayers();
   void
@@ -383,65 +393,92 @@ vtkStandardNewMacro(ViewerStyle);
 void
 ViewerScene::Impl::build()
 {
+  buildWindow();
+
+  // The colourings of the cloud share its points.
+  const pcl::PointCloud<pcl::PointNormal>& cloud = *data.cloud;
+  const std::vector<std::size_t> shown = finitePoints(cloud);
+  auto base = makePolyData(cloud, shown, true);
+  actors[int(Layer::Cloud)] = makeActor(base, nullptr, Lighting::Full, false);
+  actors[int(Layer::Cloud)]->GetProperty()->SetColor(kCloudColour[0], kCloudColour[1],
+                                                     kCloudColour[2]);
+  buildMaps(base, shown);
+  buildBoundary();
+  buildCavities();
+  buildPatchesAndTruth();
+  for (const LayerInfo& info : layerTable())
+    if (actors[int(info.layer)])
+      renderer->AddActor(actors[int(info.layer)]);
+  buildPickActor();
+  buildTexts();
+
+  size_callback->SetCallback(onRenderStart);
+  size_callback->SetClientData(this);
+  renderer->AddObserver(vtkCommand::StartEvent, size_callback);
+
+  layers = ViewerScene::defaultLayers(data, !options.offscreen);
+  label_mode = options.labels;
+  setCamera(CameraChoice());
+}
+
+void
+ViewerScene::Impl::buildWindow()
+{
   renderer->SetBackground(kBackground[0], kBackground[1], kBackground[2]);
   window->SetMultiSamples(0); // exact map colours in the pixels
   window->SetOffScreenRendering(options.offscreen ? 1 : 0);
   window->SetSize(options.width, options.height);
   window->SetWindowName("crass-view");
   window->AddRenderer(renderer);
+}
 
-  const pcl::PointCloud<pcl::PointNormal>& cloud = *data.cloud;
-  const std::vector<std::size_t> shown = finitePoints(cloud);
-
-  // The colourings of the cloud share its points.
-  auto base = makePolyData(cloud, shown, true);
-  actors[int(Layer::Cloud)] = makeActor(base, nullptr, Lighting::Full, false);
-  actors[int(Layer::Cloud)]->GetProperty()->SetColor(kCloudColour[0], kCloudColour[1],
-                                                     kCloudColour[2]);
-  buildMaps(base, shown);
-
-  // Boundary points.
+void
+ViewerScene::Impl::buildBoundary()
+{
   std::vector<std::size_t> boundary;
   for (std::size_t i = 0; i < data.boundary.size(); ++i)
     if (data.boundary[i])
       boundary.push_back(i);
-  boundary = finitePoints(cloud, &boundary);
+  boundary = finitePoints(*data.cloud, &boundary);
   std::vector<Rgb> boundary_colours(boundary.size(), kBoundaryColour);
-  actors[int(Layer::Boundary)] = makeActor(makePolyData(cloud, boundary, false),
+  actors[int(Layer::Boundary)] = makeActor(makePolyData(*data.cloud, boundary, false),
                                            &boundary_colours, Lighting::Flat, true);
-  buildCavities();
+}
 
+void
+ViewerScene::Impl::buildPatchesAndTruth()
+{
   // Patch points in their cavity's colour, lit by their normals; the truth likewise.
-  {
-    const std::vector<std::size_t> shown_patches = finitePoints(*data.patches);
-    std::vector<Rgb> colours;
-    for (std::size_t i : shown_patches)
-      colours.push_back(
-          cavityColour(i < data.patch_cavity.size() ? data.patch_cavity[i] : 0));
-    actors[int(Layer::Patches)] =
-        makeActor(makePolyData(*data.patches, shown_patches, true), &colours,
-                  Lighting::Full, false);
-    const std::vector<std::size_t> shown_truth = finitePoints(*data.truth);
-    std::vector<Rgb> truth_colours(shown_truth.size(), kTruthColour);
-    actors[int(Layer::Truth)] = makeActor(makePolyData(*data.truth, shown_truth, false),
-                                          &truth_colours, Lighting::Flat, true);
-  }
-  for (const LayerInfo& info : layerTable())
-    if (actors[int(info.layer)])
-      renderer->AddActor(actors[int(info.layer)]);
+  const std::vector<std::size_t> shown_patches = finitePoints(*data.patches);
+  std::vector<Rgb> colours;
+  for (std::size_t i : shown_patches)
+    colours.push_back(
+        cavityColour(i < data.patch_cavity.size() ? data.patch_cavity[i] : 0));
+  actors[int(Layer::Patches)] =
+      makeActor(makePolyData(*data.patches, shown_patches, true), &colours,
+                Lighting::Full, false);
+  const std::vector<std::size_t> shown_truth = finitePoints(*data.truth);
+  std::vector<Rgb> truth_colours(shown_truth.size(), kTruthColour);
+  actors[int(Layer::Truth)] = makeActor(makePolyData(*data.truth, shown_truth, false),
+                                        &truth_colours, Lighting::Flat, true);
+}
 
-  // The picked point.
-  {
-    pcl::PointCloud<pcl::PointNormal> one(1, 1);
-    pick_actor =
-        makeActor(makePolyData(one, {0}, false), nullptr, Lighting::Flat, true);
-    pick_actor->GetProperty()->SetColor(kPickColour.r / 255.0, kPickColour.g / 255.0,
-                                        kPickColour.b / 255.0);
-    pick_actor->GetProperty()->SetPointSize(12.0);
-    pick_actor->VisibilityOff();
-    renderer->AddActor(pick_actor);
-  }
+void
+ViewerScene::Impl::buildPickActor()
+{
+  pcl::PointCloud<pcl::PointNormal> one(1, 1);
+  pick_actor =
+      makeActor(makePolyData(one, {0}, false), nullptr, Lighting::Flat, true);
+  pick_actor->GetProperty()->SetColor(kPickColour.r / 255.0, kPickColour.g / 255.0,
+                                      kPickColour.b / 255.0);
+  pick_actor->GetProperty()->SetPointSize(12.0);
+  pick_actor->VisibilityOff();
+  renderer->AddActor(pick_actor);
+}
 
+void
+ViewerScene::Impl::buildTexts()
+{
   // Help (top left) and status (bottom left).
   styleText(help_text->GetTextProperty(), 14);
   help_text->GetTextProperty()->SetFontFamilyToCourier();
@@ -457,14 +494,6 @@ ViewerScene::Impl::build()
   status_text->SetPosition(0.01, 0.015);
   renderer->AddViewProp(help_text);
   renderer->AddViewProp(status_text);
-
-  size_callback->SetCallback(onRenderStart);
-  size_callback->SetClientData(this);
-  renderer->AddObserver(vtkCommand::StartEvent, size_callback);
-
-  layers = ViewerScene::defaultLayers(data, !options.offscreen);
-  label_mode = options.labels;
-  setCamera(CameraChoice());
 }
 
 void
