@@ -29,12 +29,13 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <cstdio>
+#include <cstdint>
 #include <cstdlib>
 #include <functional>
 #include <limits>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -207,14 +208,9 @@ runFilling(const pcl::PointCloud<pcl::PointNormal>::ConstPtr& cloud, crass::Boun
 /// The `--set`s of the paper method in both stages that have one.
 const std::vector<std::string> paper_sets = {"boundary_selection.method=paper", "fill.method=paper"};
 
-} // namespace
-
-int
-main(int argc, char** argv)
-{
-  crass::tools::SceneOptions options;
-  options.points = 1250000; // about 1M points remain once the cavities are cut
-  options.cavities = 250;
+/// The command line.
+struct BenchOptions {
+  crass::tools::SceneOptions scene;
   int runs = 3;
   unsigned threads = 2;
   bool baseline = true;
@@ -223,40 +219,44 @@ main(int argc, char** argv)
   bool paper = true;
   double noise = 0.0;
   std::string markdown;
+};
+
+/// Reads the command line into `o`; returns the exit status when the program should
+/// stop (help, or a usage error), -1 otherwise.
+int
+parseArguments(int argc, char** argv, BenchOptions& o)
+{
+  o.scene.points = 1250000; // about 1M points remain once the cavities are cut
+  o.scene.cavities = 250;
+  const std::map<std::string, bool*> flags = {{"--no-baseline", &o.baseline},
+                                              {"--no-normals", &o.normals},
+                                              {"--no-paper", &o.paper}};
   for (int k = 1; k < argc; ++k) {
     const std::string arg = argv[k];
     if (arg == "-h" || arg == "--help")
       return usage(nullptr);
-    if (arg == "--no-baseline") {
-      baseline = false;
-      continue;
-    }
-    if (arg == "--no-normals") {
-      normals = false;
-      continue;
-    }
-    if (arg == "--no-paper") {
-      paper = false;
+    if (flags.count(arg)) {
+      *flags.at(arg) = false;
       continue;
     }
     if (arg == "--scaling") {
-      scaling = true;
+      o.scaling = true;
       continue;
     }
     if (arg == "--markdown" && k + 1 < argc) {
-      markdown = argv[++k];
+      o.markdown = argv[++k];
       continue;
     }
     if (arg == "--shape" && k + 1 < argc) {
-      options.shape = argv[++k];
+      o.scene.shape = argv[++k];
       continue;
     }
     if (k + 1 >= argc)
       return usage(("missing value after " + arg).c_str());
     char* end = nullptr;
     if (arg == "--noise") {
-      noise = std::strtod(argv[++k], &end);
-      if (!end || *end != '\0' || !(noise >= 0.0))
+      o.noise = std::strtod(argv[++k], &end);
+      if (!end || *end != '\0' || !(o.noise >= 0.0))
         return usage("--noise needs a number >= 0 (in AMD)");
       continue;
     }
@@ -264,210 +264,303 @@ main(int argc, char** argv)
     if (!end || *end != '\0')
       return usage(("not an integer for " + arg).c_str());
     if (arg == "--points")
-      options.points = n;
+      o.scene.points = n;
     else if (arg == "--cavities")
-      options.cavities = n;
+      o.scene.cavities = n;
     else if (arg == "--runs")
-      runs = std::max(1, static_cast<int>(n));
+      o.runs = std::max(1, static_cast<int>(n));
     else if (arg == "--threads")
-      threads = static_cast<unsigned>(n);
+      o.threads = static_cast<unsigned>(n);
     else if (arg == "--seed")
-      options.seed = n;
+      o.scene.seed = n;
     else
       return usage(("unknown option " + arg).c_str());
   }
+  return -1;
+}
 
-  crass::tools::Scene scene = crass::tools::makeScene(options);
-  if (noise > 0.0) { // as `crass synth --noise`: sigma in AMD of the cloud, normals exact
-    const pcl::Indices all = crass::finiteIndices(*scene.cut);
-    const double amd = crass::estimateAmd(*scene.cut, all, *crass::makeSearch<pcl::PointNormal>(scene.cut, all));
-    crass::addNormalNoise(*scene.cut, noise * amd, options.seed ^ 0x6e6f697365ULL);
+/// As `crass synth --noise`: every point moved along its exact normal by a Gaussian of
+/// `noise` AMD of the cloud.
+void
+addNoise(crass::tools::Scene& scene, double noise, std::uint64_t seed)
+{
+  const pcl::Indices all = crass::finiteIndices(*scene.cut);
+  const double amd = crass::estimateAmd(*scene.cut, all, *crass::makeSearch<pcl::PointNormal>(scene.cut, all));
+  crass::addNormalNoise(*scene.cut, noise * amd, seed ^ 0x6e6f697365ULL);
+}
+
+/// Wall and CPU (user + system, all threads) seconds of each row, one entry per run.
+/// Every row, the whole `crass fill` runs included, is timed once per run, so a change
+/// of load on a shared machine hits all rows of a run alike.
+struct Timings {
+  std::map<std::string, std::vector<double>> wall, cpu;
+
+  void
+  timed(const std::string& row, const std::function<void()>& body)
+  {
+    const double c0 = cpuSeconds();
+    wall[row].push_back(seconds(body));
+    cpu[row].push_back(cpuSeconds() - c0);
   }
-  // The input of the stages: the scan, or the scan with its normals unset (NaN),
-  // which NormalEstimation fills in place before the other stages run.
-  const auto cloud = std::make_shared<pcl::PointCloud<pcl::PointNormal>>(*scene.cut);
-  const float nan = std::numeric_limits<float>::quiet_NaN();
-  const auto unsetNormals = [&] {
+};
+
+/// What the last run found, for the notes under the table.
+struct BenchCounts {
+  crass::ScanSummary whole, whole_paper;
+  FillCounts robust, paper;
+  std::size_t boundary_points = 0, stage_loops = 0, stage_filled = 0, paper_boundary = 0;
+};
+
+/// What every run reads: the stages' input, the options, the scan file and the two
+/// configurations of the whole `crass fill`.
+struct BenchSetup {
+  std::shared_ptr<pcl::PointCloud<pcl::PointNormal>> cloud;
+  const BenchOptions& o;
+  std::string scan;
+  crass::PipelineConfig robust_config, paper_config;
+};
+
+using SearchPtr = pcl::search::Search<pcl::PointNormal>::Ptr;
+
+/// The robust default's stages one by one on the shared search, then the whole filter
+/// as a user calls it (selection and loops inside).
+void
+robustRows(const BenchSetup& b, const SearchPtr& search, double amd, Timings& t, BenchCounts& counts)
+{
+  const auto& cloud = b.cloud;
+  const unsigned threads = b.o.threads;
+  pcl::Indices boundary;
+  std::shared_ptr<const crass::RimMaps> maps;
+  t.timed("4 robust boundary selection", [&] {
+    crass::RobustBoundarySelection<pcl::PointNormal> select;
+    setUp(select, cloud, amd, threads, search).filter(boundary);
+    maps = select.getMaps();
+  });
+  counts.boundary_points = boundary.size();
+  std::vector<crass::Cavity> loops;
+  t.timed("5 loop extraction", [&] {
+    crass::LoopExtraction<pcl::PointNormal> extraction;
+    setUp(extraction, cloud, amd, threads).setIndices(std::make_shared<const pcl::Indices>(boundary));
+    extraction.setRimMaps(maps);
+    extraction.extract(loops);
+  });
+  counts.stage_loops = loops.size();
+  t.timed("6 patch fit + sampling", [&] {
+    counts.stage_filled = runFilling(cloud, crass::BoundaryMethod::Robust, threads, &loops, search, amd).filled;
+  });
+  t.timed("7 CavityFilling (library, all)",
+          [&] { counts.robust = runFilling(cloud, crass::BoundaryMethod::Robust, threads); });
+}
+
+/// The paper method's stages one by one, then its whole filter.
+void
+paperRows(const BenchSetup& b, const SearchPtr& search, double amd, Timings& t, BenchCounts& counts)
+{
+  const auto& cloud = b.cloud;
+  const unsigned threads = b.o.threads;
+  pcl::Indices paper_points;
+  t.timed("p3 paper: boundary selection", [&] {
+    crass::BoundarySelection<pcl::PointNormal> select;
+    setUp(select, cloud, amd, threads, search).filter(paper_points);
+  });
+  counts.paper_boundary = paper_points.size();
+  std::vector<crass::Cavity> cavities;
+  t.timed("p4 paper: cavity extraction", [&] {
+    crass::CavityExtraction<pcl::PointNormal> extraction;
+    setUp(extraction, cloud, amd, threads).setIndices(std::make_shared<const pcl::Indices>(paper_points));
+    extraction.extract(cavities);
+  });
+  t.timed("p5 paper: patch fit + sampling",
+          [&] { runFilling(cloud, crass::BoundaryMethod::Paper, threads, &cavities, search, amd); });
+  t.timed("p7 paper: CavityFilling (library, all)",
+          [&] { counts.paper = runFilling(cloud, crass::BoundaryMethod::Paper, threads); });
+}
+
+/// PCL's normals and boundary estimation with 16 neighbours: the baseline.
+void
+baselineRow(const BenchSetup& b, Timings& t)
+{
+  t.timed("9 PCL normals + boundary (baseline)", [&] {
+    pcl::NormalEstimationOMP<pcl::PointNormal, pcl::Normal> normals(static_cast<int>(b.o.threads));
+    auto tree = std::make_shared<pcl::search::KdTree<pcl::PointNormal>>();
+    normals.setInputCloud(b.cloud);
+    normals.setSearchMethod(tree);
+    normals.setKSearch(16);
+    auto n = std::make_shared<pcl::PointCloud<pcl::Normal>>();
+    normals.compute(*n);
+    pcl::BoundaryEstimation<pcl::PointNormal, pcl::Normal, pcl::Boundary> boundaries;
+    boundaries.setInputCloud(b.cloud);
+    boundaries.setInputNormals(n);
+    boundaries.setSearchMethod(tree);
+    boundaries.setKSearch(16);
+    pcl::PointCloud<pcl::Boundary> boundary;
+    boundaries.compute(boundary);
+  });
+}
+
+/// One run of every row. Without normals, the input's normals are unset (NaN) first and
+/// NormalEstimation fills them in place before the other stages run.
+void
+benchRun(const BenchSetup& b, Timings& t, BenchCounts& counts)
+{
+  const auto& cloud = b.cloud;
+  if (!b.o.normals) {
+    const float nan = std::numeric_limits<float>::quiet_NaN();
     for (auto& p : *cloud) {
       p.normal_x = p.normal_y = p.normal_z = nan;
       p.curvature = 0.0f;
     }
-  };
-  std::fprintf(stderr, "scene: %zu points, %zu cavities cut, noise %.2f AMD, normals %s\n", cloud->size(),
-               scene.cavities.size(), noise, normals ? "from the scene" : "estimated");
-  char tmp_pattern[] = "/tmp/crass_bench_XXXXXX";
-  const std::filesystem::path dir = ::mkdtemp(tmp_pattern);
-
-  // Wall and CPU (user + system, all threads) seconds of each row, one entry per run.
-  // Every row, the whole `crass fill` runs included, is timed once per run, so a
-  // change of load on a shared machine hits all rows of a run alike.
-  std::map<std::string, std::vector<double>> times, cpu;
-  const auto timed = [&](const std::string& row, const std::function<void()>& body) {
-    const double c0 = cpuSeconds();
-    times[row].push_back(seconds(body));
-    cpu[row].push_back(cpuSeconds() - c0);
-  };
-  const std::string scan = writeScan(*scene.cut, dir, normals);
-  const crass::PipelineConfig robust_config = benchConfig(dir);
-  const crass::PipelineConfig paper_config = benchConfig(dir, paper_sets);
-  crass::ScanSummary whole, whole_paper;
-  FillCounts robust_counts, paper_counts;
-  std::size_t boundary_points = 0, stage_loops = 0, stage_filled = 0, paper_boundary = 0;
-  const std::string normals_row = "3 normals (NormalEstimation: PCA + MST orientation)";
-  for (int run = 0; run < runs; ++run) {
-    if (!normals)
-      unsetNormals();
-    // The stages one by one, sharing one search structure as CavityFilling and
-    // `crass fill` do.
-    const pcl::Indices finite = crass::finiteIndices(*cloud);
-    pcl::search::Search<pcl::PointNormal>::Ptr search;
-    timed("1 k-d tree", [&] { search = crass::makeSearch<pcl::PointNormal>(cloud, finite); });
-    double amd = 0.0;
-    timed("2 AMD", [&] { amd = crass::estimateAmd(*cloud, finite, *search); });
-    if (!normals)
-      timed(normals_row, [&] {
-        crass::NormalEstimation<pcl::PointNormal> ne; // the defaults of the normals stage
-        pcl::PointCloud<pcl::PointNormal> with_normals;
-        setUp(ne, cloud, amd, threads, search).filter(with_normals);
-        *cloud = with_normals; // same points, in place: the search stays valid
-      });
-    pcl::Indices boundary;
-    std::shared_ptr<const crass::RimMaps> maps;
-    timed("4 robust boundary selection", [&] {
-      crass::RobustBoundarySelection<pcl::PointNormal> select;
-      setUp(select, cloud, amd, threads, search).filter(boundary);
-      maps = select.getMaps();
-    });
-    boundary_points = boundary.size();
-    std::vector<crass::Cavity> loops;
-    timed("5 loop extraction", [&] {
-      crass::LoopExtraction<pcl::PointNormal> extraction;
-      setUp(extraction, cloud, amd, threads).setIndices(std::make_shared<const pcl::Indices>(boundary));
-      extraction.setRimMaps(maps);
-      extraction.extract(loops);
-    });
-    stage_loops = loops.size();
-    timed("6 patch fit + sampling", [&] {
-      stage_filled = runFilling(cloud, crass::BoundaryMethod::Robust, threads, &loops, search, amd).filled;
-    });
-    // The whole filter as a user calls it (selection and loops inside).
-    timed("7 CavityFilling (library, all)",
-          [&] { robust_counts = runFilling(cloud, crass::BoundaryMethod::Robust, threads); });
-    if (paper) {
-      pcl::Indices paper_points;
-      timed("p3 paper: boundary selection", [&] {
-        crass::BoundarySelection<pcl::PointNormal> select;
-        setUp(select, cloud, amd, threads, search).filter(paper_points);
-      });
-      paper_boundary = paper_points.size();
-      std::vector<crass::Cavity> cavities;
-      timed("p4 paper: cavity extraction", [&] {
-        crass::CavityExtraction<pcl::PointNormal> extraction;
-        setUp(extraction, cloud, amd, threads).setIndices(std::make_shared<const pcl::Indices>(paper_points));
-        extraction.extract(cavities);
-      });
-      timed("p5 paper: patch fit + sampling",
-            [&] { runFilling(cloud, crass::BoundaryMethod::Paper, threads, &cavities, search, amd); });
-      timed("p7 paper: CavityFilling (library, all)",
-            [&] { paper_counts = runFilling(cloud, crass::BoundaryMethod::Paper, threads); });
-    }
-    if (baseline)
-      timed("9 PCL normals + boundary (baseline)", [&] {
-        pcl::NormalEstimationOMP<pcl::PointNormal, pcl::Normal> normals(static_cast<int>(threads));
-        auto tree = std::make_shared<pcl::search::KdTree<pcl::PointNormal>>();
-        normals.setInputCloud(cloud);
-        normals.setSearchMethod(tree);
-        normals.setKSearch(16);
-        auto n = std::make_shared<pcl::PointCloud<pcl::Normal>>();
-        normals.compute(*n);
-        pcl::BoundaryEstimation<pcl::PointNormal, pcl::Normal, pcl::Boundary> boundaries;
-        boundaries.setInputCloud(cloud);
-        boundaries.setInputNormals(n);
-        boundaries.setSearchMethod(tree);
-        boundaries.setKSearch(16);
-        pcl::PointCloud<pcl::Boundary> b;
-        boundaries.compute(b);
-      });
-    timed("8 crass fill (load ... save)", [&] { whole = fillOnce(robust_config, scan, threads); });
-    if (paper)
-      timed("p8 paper: crass fill (load ... save)", [&] { whole_paper = fillOnce(paper_config, scan, threads); });
-    std::fprintf(stderr, "run %d of %d done\n", run + 1, runs);
   }
-  const double peak = peakMemoryMiB(); // before the scaling runs grow the process
+  // The stages one by one, sharing one search structure as CavityFilling and
+  // `crass fill` do.
+  const pcl::Indices finite = crass::finiteIndices(*cloud);
+  SearchPtr search;
+  t.timed("1 k-d tree", [&] { search = crass::makeSearch<pcl::PointNormal>(cloud, finite); });
+  double amd = 0.0;
+  t.timed("2 AMD", [&] { amd = crass::estimateAmd(*cloud, finite, *search); });
+  if (!b.o.normals)
+    t.timed("3 normals (NormalEstimation: PCA + MST orientation)", [&] {
+      crass::NormalEstimation<pcl::PointNormal> ne; // the defaults of the normals stage
+      pcl::PointCloud<pcl::PointNormal> with_normals;
+      setUp(ne, cloud, amd, b.o.threads, search).filter(with_normals);
+      *cloud = with_normals; // same points, in place: the search stays valid
+    });
+  robustRows(b, search, amd, t, counts);
+  if (b.o.paper)
+    paperRows(b, search, amd, t, counts);
+  if (b.o.baseline)
+    baselineRow(b, t);
+  t.timed("8 crass fill (load ... save)", [&] { counts.whole = fillOnce(b.robust_config, b.scan, b.o.threads); });
+  if (b.o.paper)
+    t.timed("p8 paper: crass fill (load ... save)",
+            [&] { counts.whole_paper = fillOnce(b.paper_config, b.scan, b.o.threads); });
+}
 
-  std::ostringstream md;
+/// The table of every row: median, min and max seconds, points per second, median CPU.
+std::string
+stageTable(const Timings& t, std::size_t points)
+{
+  std::string md = "| stage | median s | min s | max s | points/s | median cpu s |\n|---|---|---|---|---|---|\n";
   char line[512];
-  md << "| stage | median s | min s | max s | points/s | median cpu s |\n|---|---|---|---|---|---|\n";
-  for (const auto& [stage, v] : times) {
+  for (const auto& [stage, v] : t.wall) {
     const double m = median(v);
     std::snprintf(line, sizeof line, "| %s | %.3f | %.3f | %.3f | %.3g | %.3f |\n", stage.c_str(), m,
                   *std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end()),
-                  double(cloud->size()) / m, median(cpu[stage]));
-    md << line;
+                  double(points) / m, median(t.cpu.at(stage)));
+    md += line;
   }
+  return md;
+}
+
+/// The notes under the table: the scene, what each method found, the machine, and the
+/// ratios to the PCL baseline.
+std::string
+benchNotes(const BenchOptions& o, std::size_t points, std::size_t cut, const BenchCounts& c, Timings& t,
+           double peak)
+{
+  std::string md;
+  char line[512];
   std::snprintf(line, sizeof line,
                 "\npoints %zu, noise %.2f AMD, normals %s, cavities cut %zu;\n"
                 "robust: boundary points %zu, loops %zu (filled %zu of them in row 6), library found %zu, "
                 "filled %zu, points added %zu; crass fill found %zu, filled %zu, added %zu\n",
-                cloud->size(), noise, normals ? "from the scene" : "estimated", scene.cavities.size(),
-                boundary_points, stage_loops, stage_filled, robust_counts.found, robust_counts.filled,
-                robust_counts.added, whole.cavities,
-                whole.filled, whole.added);
-  md << line;
-  if (paper) {
+                points, o.noise, o.normals ? "from the scene" : "estimated", cut, c.boundary_points, c.stage_loops,
+                c.stage_filled, c.robust.found, c.robust.filled, c.robust.added, c.whole.cavities, c.whole.filled,
+                c.whole.added);
+  md += line;
+  if (o.paper) {
     std::snprintf(line, sizeof line,
                   "paper: boundary points %zu, library found %zu, filled %zu, points added %zu; crass fill "
                   "found %zu, filled %zu, added %zu\n",
-                  paper_boundary, paper_counts.found, paper_counts.filled, paper_counts.added, whole_paper.cavities,
-                  whole_paper.filled, whole_paper.added);
-    md << line;
+                  c.paper_boundary, c.paper.found, c.paper.filled, c.paper.added, c.whole_paper.cavities,
+                  c.whole_paper.filled, c.whole_paper.added);
+    md += line;
   }
-  std::snprintf(line, sizeof line, "threads %u, runs %d (every row: median of %d), peak memory %.0f MiB\n", threads,
-                runs, runs, peak);
-  md << line;
-  if (baseline) {
-    const double base = median(times["9 PCL normals + boundary (baseline)"]);
-    std::snprintf(line, sizeof line,
-                  "ratio to the PCL baseline: CavityFilling %.2f, whole crass fill %.2f",
-                  median(times["7 CavityFilling (library, all)"]) / base,
-                  median(times["8 crass fill (load ... save)"]) / base);
-    md << line;
-    if (paper) {
-      std::snprintf(line, sizeof line, "; paper method: CavityFilling %.2f, whole crass fill %.2f",
-                    median(times["p7 paper: CavityFilling (library, all)"]) / base,
-                    median(times["p8 paper: crass fill (load ... save)"]) / base);
-      md << line;
-    }
-    md << "\n";
+  std::snprintf(line, sizeof line, "threads %u, runs %d (every row: median of %d), peak memory %.0f MiB\n",
+                o.threads, o.runs, o.runs, peak);
+  md += line;
+  if (!o.baseline)
+    return md;
+  const double base = median(t.wall["9 PCL normals + boundary (baseline)"]);
+  std::snprintf(line, sizeof line, "ratio to the PCL baseline: CavityFilling %.2f, whole crass fill %.2f",
+                median(t.wall["7 CavityFilling (library, all)"]) / base,
+                median(t.wall["8 crass fill (load ... save)"]) / base);
+  md += line;
+  if (o.paper) {
+    std::snprintf(line, sizeof line, "; paper method: CavityFilling %.2f, whole crass fill %.2f",
+                  median(t.wall["p7 paper: CavityFilling (library, all)"]) / base,
+                  median(t.wall["p8 paper: crass fill (load ... save)"]) / base);
+    md += line;
   }
+  return md + "\n";
+}
 
-  if (scaling) {
-    md << "\n| points | cavities cut | filled | crass fill s | us per point | ms per cavity |\n"
-          "|---|---|---|---|---|---|\n";
-    const auto row = [&](std::size_t points, std::size_t count) {
-      crass::tools::SceneOptions o = options;
-      o.points = points;
-      o.cavities = count;
-      if (count > 400) // 1000 cavities of up to 30 AMD do not fit on the surface
-        o.max_radius = 12.0;
-      const crass::tools::Scene sc = crass::tools::makeScene(o);
-      const WholeRun w = wholeFill(*sc.cut, threads, runs, dir);
-      std::snprintf(line, sizeof line, "| %zu | %zu | %zu | %.3f | %.3f | %.2f |\n", sc.cut->size(),
-                    sc.cavities.size(), w.last.filled, w.median_s, 1e6 * w.median_s / double(sc.cut->size()),
-                    w.last.filled ? 1e3 * w.median_s / double(w.last.filled) : 0.0);
-      md << line;
-      std::fprintf(stderr, "scaling: %zu points, %zu cavities done\n", sc.cut->size(), sc.cavities.size());
-    };
-    for (std::size_t points : {312500u, 625000u, 1250000u, 2500000u})
-      row(points, options.cavities);
-    for (std::size_t count : {50u, 1000u})
-      row(options.points, count);
+/// Whole `crass fill` runs at 250k-2M points and at 50 and 1000 cavities.
+std::string
+scalingTable(const BenchOptions& o, const std::filesystem::path& dir)
+{
+  std::string md = "\n| points | cavities cut | filled | crass fill s | us per point | ms per cavity |\n"
+                   "|---|---|---|---|---|---|\n";
+  char line[512];
+  const auto row = [&](std::size_t points, std::size_t count) {
+    crass::tools::SceneOptions so = o.scene;
+    so.points = points;
+    so.cavities = count;
+    if (count > 400) // 1000 cavities of up to 30 AMD do not fit on the surface
+      so.max_radius = 12.0;
+    const crass::tools::Scene sc = crass::tools::makeScene(so);
+    const WholeRun w = wholeFill(*sc.cut, o.threads, o.runs, dir);
+    std::snprintf(line, sizeof line, "| %zu | %zu | %zu | %.3f | %.3f | %.2f |\n", sc.cut->size(),
+                  sc.cavities.size(), w.last.filled, w.median_s, 1e6 * w.median_s / double(sc.cut->size()),
+                  w.last.filled ? 1e3 * w.median_s / double(w.last.filled) : 0.0);
+    md += line;
+    std::fprintf(stderr, "scaling: %zu points, %zu cavities done\n", sc.cut->size(), sc.cavities.size());
+  };
+  for (std::size_t points : {312500u, 625000u, 1250000u, 2500000u})
+    row(points, o.scene.cavities);
+  for (std::size_t count : {50u, 1000u})
+    row(o.scene.points, count);
+  return md;
+}
+
+} // namespace
+
+int
+main(int argc, char** argv)
+{
+  BenchOptions o;
+  const int stop = parseArguments(argc, argv, o);
+  if (stop >= 0)
+    return stop;
+
+  crass::tools::Scene scene = crass::tools::makeScene(o.scene);
+  if (o.noise > 0.0)
+    addNoise(scene, o.noise, o.scene.seed);
+  const auto cloud = std::make_shared<pcl::PointCloud<pcl::PointNormal>>(*scene.cut);
+  std::fprintf(stderr, "scene: %zu points, %zu cavities cut, noise %.2f AMD, normals %s\n", cloud->size(),
+               scene.cavities.size(), o.noise, o.normals ? "from the scene" : "estimated");
+  char tmp_pattern[] = "/tmp/crass_bench_XXXXXX";
+  const std::filesystem::path dir = ::mkdtemp(tmp_pattern);
+
+  const BenchSetup setup{cloud, o, writeScan(*scene.cut, dir, o.normals), benchConfig(dir),
+                         benchConfig(dir, paper_sets)};
+  Timings timings;
+  BenchCounts counts;
+  for (int run = 0; run < o.runs; ++run) {
+    benchRun(setup, timings, counts);
+    std::fprintf(stderr, "run %d of %d done\n", run + 1, o.runs);
   }
+  const double peak = peakMemoryMiB(); // before the scaling runs grow the process
+
+  std::string md = stageTable(timings, cloud->size()) +
+                   benchNotes(o, cloud->size(), scene.cavities.size(), counts, timings, peak);
+  if (o.scaling)
+    md += scalingTable(o, dir);
   std::error_code ignored;
   std::filesystem::remove_all(dir, ignored);
 
-  std::fputs(md.str().c_str(), stdout);
-  if (!markdown.empty())
-    std::ofstream(markdown) << md.str();
+  std::fputs(md.c_str(), stdout);
+  if (!o.markdown.empty())
+    std::ofstream(o.markdown) << md;
   return 0;
 }
