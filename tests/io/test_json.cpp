@@ -1,5 +1,7 @@
 #include <crass/io/json.h>
 
+#include <Eigen/Core>
+
 #include <yaml-cpp/yaml.h>
 
 #include <catch2/catch.hpp>
@@ -26,4 +28,11 @@ TEST_CASE("json documents serialise in order and parse back", "[json]")
   CHECK(back["list"][0].as<double>() == 1.5);
   CHECK(back["list"][1].as<bool>());
   CHECK(doc.at("missing").kind() == crass::Json::Kind::Null);
+}
+
+TEST_CASE("Json::numbers makes an array of any vector of numbers", "[json]")
+{
+  CHECK(crass::Json::numbers(std::vector<double>{1.5, -2.0}).dump() == "[1.5, -2]\n");
+  CHECK(crass::Json::numbers(Eigen::Vector3d(0.25, 0.0, 3.0)).dump() == "[0.25, 0, 3]\n");
+  CHECK(crass::Json::numbers(std::vector<double>{}).items().empty());
 }

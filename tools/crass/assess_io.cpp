@@ -60,19 +60,6 @@ loadScanFaces(const std::string& path)
 
 namespace {
 
-Json
-vec(const Eigen::Vector3d& v)
-{
-  Json a = Json::array();
-  for (int k = 0; k < 3; ++k)
-    a.push(Json::number(v(k)));
-  return a;
-}
-
-} // namespace
-
-namespace {
-
 void
 setStats(Json& o, const Statistics& s, bool zero_when_empty = false)
 {
@@ -185,8 +172,8 @@ assessmentJson(const Assessment& a)
     Json o = Json::object();
     o.set("id", Json::number(c.id));
     o.set("shape", Json::string(c.shape));
-    o.set("centre", vec(c.frame.origin));
-    o.set("normal", vec(c.frame.axes.col(2)));
+    o.set("centre", Json::numbers(c.frame.origin));
+    o.set("normal", Json::numbers(c.frame.axes.col(2)));
     setMeasures(o, c);
     cavities.push(o);
   }
@@ -220,8 +207,8 @@ meshAssessmentJson(const MeshAssessment& m)
     o.set("edges", Json::number(double(l.edges)));
     o.set("closed", Json::boolean(l.closed));
     o.set("diameter_amd", Json::number(l.diameter));
-    o.set("centre", vec(l.centroid));
-    o.set("normal", vec(l.normal));
+    o.set("centre", Json::numbers(l.centroid));
+    o.set("normal", Json::numbers(l.normal));
     o.set("samples", Json::number(double(l.samples)));
     o.set("covered", Json::number(double(l.covered)));
     o.set("coverage", Json::number(l.coverage));

@@ -11,36 +11,18 @@ namespace crass {
 namespace {
 
 Json
-vec(const Eigen::Vector3d& v)
-{
-  Json a = Json::array();
-  for (int k = 0; k < 3; ++k)
-    a.push(Json::number(v(k)));
-  return a;
-}
-
-Json
-list(const std::vector<double>& v)
-{
-  Json a = Json::array();
-  for (double x : v)
-    a.push(Json::number(x));
-  return a;
-}
-
-Json
 cavityJson(const ArtificialCavity& c)
 {
   Json o = Json::object();
   o.set("id", Json::number(c.id));
   o.set("shape", Json::string(toString(c.shape)));
-  o.set("centre", vec(c.centre));
-  o.set("normal", vec(c.normal));
-  o.set("axis", vec(c.axis));
-  o.set("radii", list({c.radius, c.radius2}));
+  o.set("centre", Json::numbers(c.centre));
+  o.set("normal", Json::numbers(c.normal));
+  o.set("axis", Json::numbers(c.axis));
+  o.set("radii", Json::numbers(std::vector<double>{c.radius, c.radius2}));
   if (c.shape == CavityShape::Blob) {
-    o.set("harmonics", list(c.harmonics));
-    o.set("phases", list(c.phases));
+    o.set("harmonics", Json::numbers(c.harmonics));
+    o.set("phases", Json::numbers(c.phases));
   }
   o.set("points", Json::number(double(c.points)));
   return o;

@@ -6,17 +6,6 @@
 
 namespace crass::detail {
 
-namespace {
-Json
-vector3(const Eigen::Vector3d& v)
-{
-  Json a = Json::array();
-  for (int k = 0; k < 3; ++k)
-    a.push(Json::number(v(k)));
-  return a;
-}
-} // namespace
-
 Json
 buildReport(const ReportInput& in)
 {
@@ -87,7 +76,7 @@ buildReport(const ReportInput& in)
     row.set("closed", Json::boolean(c.closed));
     row.set("diameter", Json::number(c.diameter));
     row.set("diameter_amd", Json::number(s.amd > 0 ? c.diameter / s.amd : 0.0));
-    row.set("centroid", vector3(c.centroid));
+    row.set("centroid", Json::numbers(c.centroid));
     Json degree = Json::array();
     degree.push(Json::number(c.degree_u));
     degree.push(Json::number(c.degree_v));

@@ -23,6 +23,17 @@ public:
   array();
   static Json
   object();
+  /// An array of the numbers in `values` (anything with size() and [i]: a
+  /// std::vector<double>, an Eigen vector).
+  template <typename Values>
+  static Json
+  numbers(const Values& values)
+  {
+    Json a = array();
+    for (decltype(values.size()) i = 0; i < values.size(); ++i)
+      a.push(number(double(values[i])));
+    return a;
+  }
 
   /// Adds or replaces `key` of an object; returns the stored value.
   Json&
