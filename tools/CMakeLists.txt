@@ -1,7 +1,7 @@
 # Command-line tools. The `crass` command itself arrives with the pipeline module;
 # these two drive the library directly.
 add_executable(crass-demo crass_demo.cpp demo_scene.cpp)
-target_link_libraries(crass-demo PRIVATE crass::filters crass::assess crass::io)
+target_link_libraries(crass-demo PRIVATE crass::filters crass::assess_generators crass::io)
 crass_set_warnings(crass-demo)
 
 # The timing benchmark; the sanitizer build of CI leaves it out (its timings would mean
@@ -9,7 +9,7 @@ crass_set_warnings(crass-demo)
 option(CRASS_BUILD_BENCH "Build crass-bench" ON)
 if(CRASS_BUILD_BENCH)
   add_executable(crass-bench crass_bench.cpp demo_scene.cpp)
-  target_link_libraries(crass-bench PRIVATE crass::pipeline crass::assess pcl_features)
+  target_link_libraries(crass-bench PRIVATE crass::pipeline crass::assess_generators pcl_features)
   crass_set_warnings(crass-bench)
   install(TARGETS crass-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

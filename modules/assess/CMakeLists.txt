@@ -1,4 +1,6 @@
-crass_add_module(assess
+# Generators: synthetic scans and the artificial cavities cut out of them (with the
+# cavity list `crass cut` writes). Nothing here measures a fill.
+crass_add_module(assess_generators
   SOURCES
     src/synthetic.cpp
     src/synthetic_body.cpp
@@ -6,13 +8,20 @@ crass_add_module(assess
     src/body_scanlines.cpp
     src/artificial_cavities.cpp
     src/cavity_list.cpp
+  PUBLIC_DEPS crass::core pcl_common pcl_kdtree pcl_search
+  PRIVATE_DEPS crass::filters crass::io yaml-cpp)
+
+# The metric: a fill of artificial cavities against the removed points (or of real
+# holes against the scan's faces). It reads the generators' cavity descriptions.
+crass_add_module(assess
+  SOURCES
     src/statistics.cpp
     src/analytic_surface.cpp
     src/assessment.cpp
     src/assessment_table.cpp
     src/assessment_mesh.cpp
-  PUBLIC_DEPS crass::core pcl_common pcl_kdtree pcl_search
-  PRIVATE_DEPS crass::filters crass::io yaml-cpp)
+  PUBLIC_DEPS crass::assess_generators crass::core pcl_common pcl_kdtree pcl_search
+  PRIVATE_DEPS crass::filters)
 
 # The X display that VTK renders through (crass/assess/x_display.h), shared by the plots
 # below and by crass-view: static and not installed, like its two users.
