@@ -12,11 +12,11 @@ crass_add_module(core
     src/degree_selection.cpp
     src/convex_hull.cpp
     src/point_in_polygon.cpp
+    src/length.cpp
     src/triangle_distance.cpp
     src/average_minimum_distance.cpp
     src/privileged_nearest.cpp
     src/patch_sampling.cpp
     src/spanning_tree.cpp
     src/printable.cpp
-    src/length.cpp
   PUBLIC_DEPS Eigen3::Eigen)

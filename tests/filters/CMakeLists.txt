@@ -8,6 +8,6 @@ add_executable(test_filters
   test_bad_input.cpp
   test_pre_post_processing.cpp
   test_normal_estimation.cpp)
-target_link_libraries(test_filters PRIVATE crass::filters crass::assess_generators crass_test_main)
+target_link_libraries(test_filters PRIVATE crass::filters crass::assess crass_test_main)
 crass_set_warnings(test_filters)
 catch_discover_tests(test_filters)
