@@ -2,13 +2,14 @@
 
 #include "cli.h"
 
+#include <crass/core/length.h>
 #include <crass/io/atomic_file.h>
 #include <crass/io/mesh_io.h>
-
-#include <yaml-cpp/yaml.h>
+#include <crass/io/point_conversion.h>
 
 #include <cmath>
 #include <cstdlib>
+#include <optional>
 
 namespace crass::cli {
 
@@ -35,45 +36,10 @@ parseSize(const std::string& text, const std::string& what)
 double
 parseLength(const std::string& text, double amd, const std::string& what)
 {
-  std::string t = text;
-  while (!t.empty() && t.back() == ' ')
-    t.pop_back();
-  if (t.size() > 3 && t.compare(t.size() - 3, 3, "amd") == 0) {
-    t.erase(t.size() - 3);
-    while (!t.empty() && t.back() == ' ')
-      t.pop_back();
-    return parseNumber(t, what) * amd;
-  }
-  return parseNumber(t, what);
-}
-
-pcl::PointCloud<pcl::PointNormal>
-toPointNormal(const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud)
-{
-  pcl::PointCloud<pcl::PointNormal> out;
-  out.resize(cloud.size());
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    out[i].getVector3fMap() = cloud[i].getVector3fMap();
-    out[i].getNormalVector3fMap() = cloud[i].getNormalVector3fMap();
-    out[i].curvature = cloud[i].curvature;
-  }
-  out.is_dense = cloud.is_dense;
-  return out;
-}
-
-pcl::PointCloud<pcl::PointXYZRGBNormal>
-toRgbNormal(const pcl::PointCloud<pcl::PointNormal>& cloud)
-{
-  pcl::PointCloud<pcl::PointXYZRGBNormal> out;
-  out.resize(cloud.size());
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    out[i].getVector3fMap() = cloud[i].getVector3fMap();
-    out[i].getNormalVector3fMap() = cloud[i].getNormalVector3fMap();
-    out[i].curvature = cloud[i].curvature;
-    out[i].r = out[i].g = out[i].b = out[i].a = 255;
-  }
-  out.is_dense = cloud.is_dense;
-  return out;
+  const std::optional<Length> length = crass::parseLength(text);
+  if (!length)
+    throw UsageError(what + " needs a number, got '" + text + "'");
+  return length->resolve(amd);
 }
 
 ScanFaces
@@ -81,119 +47,13 @@ loadScanFaces(const std::string& path)
 {
   const LoadedMesh mesh = loadMesh(path);
   ScanFaces out;
-  out.vertices = toPointNormal(*mesh.vertices.cloud);
+  out.vertices = convertCloud<pcl::PointNormal>(*mesh.vertices.cloud);
   out.triangles = mesh.triangles;
   out.faces = "faces";
   if (!mesh.grid.empty()) {
     const std::vector<MeshTriangle> grid = rangeGridTriangles(mesh.grid, mesh.grid_columns, mesh.grid_rows, out.vertices);
     out.triangles.insert(out.triangles.end(), grid.begin(), grid.end());
     out.faces = "range grid " + std::to_string(mesh.grid_columns) + " x " + std::to_string(mesh.grid_rows);
-  }
-  return out;
-}
-
-namespace {
-
-Json
-vec(const Eigen::Vector3d& v)
-{
-  Json a = Json::array();
-  for (int k = 0; k < 3; ++k)
-    a.push(Json::number(v(k)));
-  return a;
-}
-
-Json
-list(const std::vector<double>& v)
-{
-  Json a = Json::array();
-  for (double x : v)
-    a.push(Json::number(x));
-  return a;
-}
-
-Eigen::Vector3d
-readVec(const YAML::Node& n, const std::string& key, const std::string& path)
-{
-  if (!n[key] || !n[key].IsSequence() || n[key].size() != 3)
-    throw UsageError(path + ": a cavity needs \"" + key + "\": [x, y, z]");
-  return Eigen::Vector3d(n[key][0].as<double>(), n[key][1].as<double>(), n[key][2].as<double>());
-}
-
-} // namespace
-
-void
-writeCavityList(const std::string& path,
-                const std::vector<ArtificialCavity>& cavities,
-                const std::string& source,
-                double amd)
-{
-  Json root = Json::object();
-  root.set("source", Json::string(source));
-  root.set("amd", Json::number(amd));
-  Json all = Json::array();
-  for (const ArtificialCavity& c : cavities) {
-    Json o = Json::object();
-    o.set("id", Json::number(c.id));
-    o.set("shape", Json::string(toString(c.shape)));
-    o.set("centre", vec(c.centre));
-    o.set("normal", vec(c.normal));
-    o.set("axis", vec(c.axis));
-    o.set("radii", list({c.radius, c.radius2}));
-    if (c.shape == CavityShape::Blob) {
-      o.set("harmonics", list(c.harmonics));
-      o.set("phases", list(c.phases));
-    }
-    o.set("points", Json::number(double(c.points)));
-    all.push(o);
-  }
-  root.set("cavities", all);
-  const std::string text = root.dump() + "\n";
-  writeFileAtomically(path, [&](std::ostream& out) { out << text; });
-}
-
-std::vector<ArtificialCavity>
-readCavityList(const std::string& path)
-{
-  std::vector<ArtificialCavity> out;
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  }
-  catch (const YAML::Exception& e) {
-    throw UsageError(path + ": cannot read the cavity list: " + e.what());
-  }
-  const YAML::Node cavities = root["cavities"];
-  if (!cavities || !cavities.IsSequence())
-    throw UsageError(path + ": no \"cavities\" array");
-  try {
-    for (const YAML::Node& n : cavities) {
-      ArtificialCavity c;
-      if (!n["id"])
-        throw UsageError(path + ": a cavity has no \"id\"");
-      c.id = n["id"].as<int>();
-      c.shape = cavityShapeFromString(n["shape"] ? n["shape"].as<std::string>() : "disc");
-      c.centre = readVec(n, "centre", path);
-      c.normal = readVec(n, "normal", path);
-      c.axis = n["axis"] ? readVec(n, "axis", path) : c.normal.unitOrthogonal();
-      if (n["radii"] && n["radii"].IsSequence() && n["radii"].size() >= 1) {
-        c.radius = n["radii"][0].as<double>();
-        c.radius2 = n["radii"].size() > 1 ? n["radii"][1].as<double>() : c.radius;
-      }
-      if (n["harmonics"])
-        c.harmonics = n["harmonics"].as<std::vector<double>>();
-      if (n["phases"])
-        c.phases = n["phases"].as<std::vector<double>>();
-      if (n["points"])
-        c.points = n["points"].as<std::size_t>();
-      out.push_back(c);
-    }
-  }
-  catch (const YAML::Exception& e) {
-    throw UsageError(path + ": bad cavity list: " + e.what());
-  }
-  catch (const std::invalid_argument& e) {
-    throw UsageError(path + ": " + e.what());
   }
   return out;
 }
@@ -312,8 +172,8 @@ assessmentJson(const Assessment& a)
     Json o = Json::object();
     o.set("id", Json::number(c.id));
     o.set("shape", Json::string(c.shape));
-    o.set("centre", vec(c.frame.origin));
-    o.set("normal", vec(c.frame.axes.col(2)));
+    o.set("centre", Json::numbers(c.frame.origin));
+    o.set("normal", Json::numbers(c.frame.axes.col(2)));
     setMeasures(o, c);
     cavities.push(o);
   }
@@ -347,8 +207,8 @@ meshAssessmentJson(const MeshAssessment& m)
     o.set("edges", Json::number(double(l.edges)));
     o.set("closed", Json::boolean(l.closed));
     o.set("diameter_amd", Json::number(l.diameter));
-    o.set("centre", vec(l.centroid));
-    o.set("normal", vec(l.normal));
+    o.set("centre", Json::numbers(l.centroid));
+    o.set("normal", Json::numbers(l.normal));
     o.set("samples", Json::number(double(l.samples)));
     o.set("covered", Json::number(double(l.covered)));
     o.set("coverage", Json::number(l.coverage));

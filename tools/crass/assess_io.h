@@ -1,13 +1,15 @@
 #pragma once
 
-// Helpers shared by `crass synth`, `crass cut` and `crass assess`: number parsing,
-// cloud conversion, the cavity list and the assessment report as JSON.
+// Helpers shared by `crass synth`, `crass cut` and `crass assess`: number parsing
+// and the assessment report as JSON.
 
 #include <crass/assess/artificial_cavities.h>
 #include <crass/assess/assessment.h>
 #include <crass/assess/assessment_mesh.h>
+#include <crass/assess/cavity_list.h>
 #include <crass/io/loaded_cloud.h>
-#include <crass/pipeline/json.h>
+#include <crass/io/point_conversion.h>
+#include <crass/io/json.h>
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -23,16 +25,10 @@ parseNumber(const std::string& text, const std::string& what);
 /// A whole number >= 0 (no upper limit beyond size_t); throws UsageError otherwise.
 std::size_t
 parseSize(const std::string& text, const std::string& what);
-/// A length: a number in cloud units, or "<x>amd" / "<x> amd" (times `amd`).
+/// A length (crass::parseLength: a number in cloud units, or "<x>amd" / "<x> amd",
+/// times `amd`); throws UsageError naming the option `what` otherwise.
 double
 parseLength(const std::string& text, double amd, const std::string& what);
-
-/// The points and normals of a loaded cloud.
-pcl::PointCloud<pcl::PointNormal>
-toPointNormal(const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud);
-/// The other way, colour white.
-pcl::PointCloud<pcl::PointXYZRGBNormal>
-toRgbNormal(const pcl::PointCloud<pcl::PointNormal>& cloud);
 
 /// A scan file's faces as triangles: its faces, or its range grid triangulated
 /// (crass::rangeGridTriangles); `faces` says which ("faces", "range grid C x R").
@@ -43,18 +39,6 @@ struct ScanFaces {
 };
 ScanFaces
 loadScanFaces(const std::string& path);
-
-/// Writes the cavity list of `crass cut` atomically: {"source", "amd", "cavities": [{id,
-/// shape, centre, normal, axis, radii, harmonics, phases, points}]}.
-void
-writeCavityList(const std::string& path,
-                const std::vector<ArtificialCavity>& cavities,
-                const std::string& source,
-                double amd);
-/// Reads it back (any JSON with a "cavities" array of such objects; `radii`, `axis`,
-/// `harmonics`, `phases` and `points` are optional). Throws UsageError naming the file.
-std::vector<ArtificialCavity>
-readCavityList(const std::string& path);
 
 /// The assessment as the JSON report of `crass assess`.
 Json

@@ -7,6 +7,7 @@
 #include <crass/filters/point_access.h>
 #include <crass/filters/search_factory.h>
 #include <crass/io/cloud_io.h>
+#include <crass/io/point_conversion.h>
 #include <crass/pipeline/errors.h>
 #include <crass/pipeline/runner.h>
 #include <crass/pipeline/stage_registry.h>
@@ -33,22 +34,6 @@ namespace {
 constexpr double kDefaultWedgeAngleThreshold =
     0.48 * EIGEN_PI;                              // BoundarySelectionParameters
 constexpr double kDefaultDistanceThreshold = 0.3; // AMD
-
-/// Position and normal of a point of any crass point type.
-template <typename PointT>
-pcl::PointNormal
-toPointNormal(const PointT& src)
-{
-  pcl::PointNormal p;
-  p.x = src.x;
-  p.y = src.y;
-  p.z = src.z;
-  p.normal_x = src.normal_x;
-  p.normal_y = src.normal_y;
-  p.normal_z = src.normal_z;
-  p.curvature = 0.0f;
-  return p;
-}
 
 pcl::PointCloud<pcl::PointNormal>::Ptr
 emptyCloud()
@@ -150,44 +135,54 @@ collectCavities(ViewerData& data)
   }
 }
 
-ViewerData
-loadViewerData(const ViewerInputs& inputs)
-{
-  ViewerData data;
-  data.source = "maps " + inputs.maps;
-  const LoadedCloud loaded = loadCloud(inputs.cloud); // IoError names the file
-  const PointMaps maps = loadMaps(inputs.maps);
+namespace {
 
-  // crass drops non-finite points before the selection, so the maps may be indexed
-  // like the finite points of the cloud.
-  pcl::Indices used;
+/// The points of `cloud` that the maps describe: all of them, or its finite ones
+/// (crass drops non-finite points before the selection). Throws IoError when the maps
+/// fit neither.
+pcl::Indices
+mappedPoints(const LoadedCloud& loaded, const PointMaps& maps, const ViewerInputs& inputs)
+{
   const pcl::Indices finite = finiteIndices(*loaded.cloud);
   if (maps.size() == loaded.cloud->size()) {
-    used.resize(maps.size());
+    pcl::Indices used(maps.size());
     for (std::size_t i = 0; i < used.size(); ++i)
       used[i] = static_cast<pcl::index_t>(i);
+    return used;
   }
-  else if (maps.size() == finite.size())
-    used = finite;
-  else
-    throw IoError(inputs.maps + ": " + std::to_string(maps.size()) + " points, but " +
-                  inputs.cloud + " has " + std::to_string(loaded.cloud->size()) + " (" +
-                  std::to_string(finite.size()) +
-                  " finite): these are not its maps (or a pre-processing stage changed "
-                  "the points; "
-                  "view the cloud that stage wrote)");
+  if (maps.size() == finite.size())
+    return finite;
+  throw IoError(inputs.maps + ": " + std::to_string(maps.size()) + " points, but " +
+                inputs.cloud + " has " + std::to_string(loaded.cloud->size()) + " (" +
+                std::to_string(finite.size()) +
+                " finite): these are not its maps (or a pre-processing stage changed "
+                "the points; "
+                "view the cloud that stage wrote)");
+}
 
+/// The diagonal of the bounding box of the `used` points (0 for none).
+double
+extentOf(const LoadedCloud& loaded, const pcl::Indices& used)
+{
+  Eigen::AlignedBox3d box;
+  for (pcl::index_t i : used)
+    box.extend(positionOf((*loaded.cloud)[static_cast<std::size_t>(i)]));
+  return box.isEmpty() ? 0.0 : box.diagonal().norm();
+}
+
+/// The viewer's cloud: the `used` points with their own normals, else the maps'; notes
+/// how many took the maps' normals and how many lie elsewhere than in the maps.
+void
+copyMappedPoints(ViewerData& data,
+                 const LoadedCloud& loaded,
+                 const PointMaps& maps,
+                 const pcl::Indices& used,
+                 const ViewerInputs& inputs)
+{
   data.cloud = emptyCloud();
   data.cloud->resize(used.size());
   std::size_t from_maps = 0, moved = 0;
-  double extent = 0.0;
-  {
-    Eigen::AlignedBox3d box;
-    for (pcl::index_t i : used)
-      box.extend(positionOf((*loaded.cloud)[static_cast<std::size_t>(i)]));
-    if (!box.isEmpty())
-      extent = box.diagonal().norm();
-  }
+  const double extent = extentOf(loaded, used);
   for (std::size_t k = 0; k < used.size(); ++k) {
     const pcl::PointXYZRGBNormal& src =
         (*loaded.cloud)[static_cast<std::size_t>(used[k])];
@@ -219,6 +214,45 @@ loadViewerData(const ViewerInputs& inputs)
                          " (a smoothing stage before the selection?)");
   data.cloud->width = static_cast<std::uint32_t>(data.cloud->size());
   data.cloud->height = 1;
+}
+
+/// The run report's cavities (their status and kind), AMD and thresholds; throws
+/// IoError when the maps name a cavity the report lacks.
+void
+applyRunReport(ViewerData& data, const ViewerInputs& inputs)
+{
+  const RunReport report = loadRunReport(inputs.report);
+  std::set<int> ids;
+  for (const ReportedCavity& c : report.cavities) {
+    ViewerCavity v;
+    v.report = c;
+    v.kind = c.kind;
+    data.cavities.push_back(v);
+    ids.insert(c.id);
+  }
+  for (int id : data.cavity)
+    if (id >= 0 && !ids.count(id))
+      throw IoError(inputs.report + ": no cavity " + std::to_string(id) +
+                    " although " + inputs.maps +
+                    " has one: not the report of the run that wrote these maps");
+  data.has_status = true;
+  data.amd = report.amd;
+  data.wedge_angle_threshold =
+      report.wedge_angle_threshold.value_or(kDefaultWedgeAngleThreshold);
+  data.distance_threshold =
+      report.distance_threshold.value_or(kDefaultDistanceThreshold * report.amd);
+}
+
+} // namespace
+
+ViewerData
+loadViewerData(const ViewerInputs& inputs)
+{
+  ViewerData data;
+  data.source = "maps " + inputs.maps;
+  const LoadedCloud loaded = loadCloud(inputs.cloud); // IoError names the file
+  const PointMaps maps = loadMaps(inputs.maps);
+  copyMappedPoints(data, loaded, maps, mappedPoints(loaded, maps, inputs), inputs);
 
   static_cast<MapsValues&>(data) = maps;
   noteNotComputed(data, "alpha_max", data.alpha_max,
@@ -227,28 +261,8 @@ loadViewerData(const ViewerInputs& inputs)
   noteNotComputed(data, "empty_circle", data.empty_circle, "");
   noteNotComputed(data, "local_spacing", data.local_spacing, "");
 
-  if (!inputs.report.empty()) {
-    const RunReport report = loadRunReport(inputs.report);
-    std::set<int> ids;
-    for (const ReportedCavity& c : report.cavities) {
-      ViewerCavity v;
-      v.report = c;
-      v.kind = c.kind;
-      data.cavities.push_back(v);
-      ids.insert(c.id);
-    }
-    for (int id : data.cavity)
-      if (id >= 0 && !ids.count(id))
-        throw IoError(inputs.report + ": no cavity " + std::to_string(id) +
-                      " although " + inputs.maps +
-                      " has one: not the report of the run that wrote these maps");
-    data.has_status = true;
-    data.amd = report.amd;
-    data.wedge_angle_threshold =
-        report.wedge_angle_threshold.value_or(kDefaultWedgeAngleThreshold);
-    data.distance_threshold =
-        report.distance_threshold.value_or(kDefaultDistanceThreshold * report.amd);
-  }
+  if (!inputs.report.empty())
+    applyRunReport(data, inputs);
   if (!(data.amd > 0.0))
     data.amd = estimateAmdOf(data.cloud);
   collectCavities(data);
@@ -276,7 +290,7 @@ loadFilledCloud(ViewerData& data, const std::string& path)
   for (std::size_t i = 0; i < filled.cloud->size(); ++i)
     if (filled.cavity[i] >= 0) {
       const pcl::PointXYZRGBNormal& src = (*filled.cloud)[i];
-      data.patches->push_back(toPointNormal(src));
+      data.patches->push_back(convertPoint<pcl::PointNormal>(src));
       data.patch_cavity.push_back(filled.cavity[i]);
     }
   if (data.patches->empty())
@@ -289,7 +303,7 @@ loadTruthCloud(ViewerData& data, const std::string& path)
   const LoadedCloud truth = loadCloud(path);
   data.truth = emptyCloud();
   for (const pcl::PointXYZRGBNormal& src : *truth.cloud) {
-    data.truth->push_back(toPointNormal(src));
+    data.truth->push_back(convertPoint<pcl::PointNormal>(src));
   }
 }
 
@@ -346,7 +360,7 @@ runViewerPipeline(const std::string& cloud_path,
   data.cloud->resize(selection_cloud.size());
   for (std::size_t i = 0; i < selection_cloud.size(); ++i) {
     const PipelinePoint& src = selection_cloud[i];
-    (*data.cloud)[i] = toPointNormal(src);
+    (*data.cloud)[i] = convertPoint<pcl::PointNormal>(src);
   }
   static_cast<MapsValues&>(data) = mapsOf(state);
   // The pipeline mode shows the paper's maps only (viewer/README.md).
@@ -370,7 +384,7 @@ runViewerPipeline(const std::string& cloud_path,
   for (std::size_t i = 0; i < state.cloud->size() && i < state.labels.size(); ++i)
     if (state.labels[i] >= 0) {
       const PipelinePoint& src = (*state.cloud)[i];
-      data.patches->push_back(toPointNormal(src));
+      data.patches->push_back(convertPoint<pcl::PointNormal>(src));
       data.patch_cavity.push_back(state.labels[i]);
     }
   data.truth = emptyCloud();
