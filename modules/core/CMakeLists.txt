@@ -18,6 +18,7 @@ crass_add_module(core
     src/privileged_nearest.cpp
     src/patch_sampling.cpp
     src/spanning_tree.cpp
+    src/normal_orientation.cpp
     src/printable.cpp
     src/point_grid.cpp
   PUBLIC_DEPS Eigen3::Eigen)

@@ -18,6 +18,7 @@ add_executable(test_core
   test_patch_sampling.cpp
   test_random.cpp
   test_spanning_tree.cpp
+  test_normal_orientation.cpp
   test_printable.cpp
   test_point_grid.cpp
   test_eigen_allocator.cpp)

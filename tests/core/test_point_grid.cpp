@@ -12,13 +12,16 @@ namespace {
 
 using Points = std::vector<Eigen::Vector3f>;
 
-/// Brute force: every point by (squared distance, id).
+/// Brute force: every point by (squared distance, id), the distance summed x, y, z in
+/// float as FLANN does (so that the grid's distances equal a k-d tree's).
 std::vector<crass::GridNeighbour>
 byDistance(const Points& points, const std::vector<std::int32_t>& ids, const Eigen::Vector3f& q)
 {
   std::vector<crass::GridNeighbour> all;
-  for (std::size_t i = 0; i < points.size(); ++i)
-    all.push_back({(points[i] - q).squaredNorm(), ids[i]});
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const float dx = points[i].x() - q.x(), dy = points[i].y() - q.y(), dz = points[i].z() - q.z();
+    all.push_back({dx * dx + dy * dy + dz * dz, ids[i]});
+  }
   std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) {
     return a.squared_distance < b.squared_distance ||
            (a.squared_distance == b.squared_distance && a.id < b.id);

@@ -23,7 +23,7 @@ checkSameNeighbours(const pcl::Indices& a, const std::vector<float>& da, const p
 {
   REQUIRE(a.size() == b.size());
   for (std::size_t j = 0; j < a.size(); ++j)
-    REQUIRE(da[j] == Approx(db[j]).epsilon(1e-5).margin(1e-6));
+    REQUIRE(da[j] == db[j]); // summed as FLANN sums them: equal to the last bit
   if (a.empty())
     return;
   const float last = std::min(da.back(), db.back());

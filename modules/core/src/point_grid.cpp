@@ -36,6 +36,15 @@ struct Closer {
 };
 constexpr Closer closer{};
 
+/// Squared distance summed as FLANN's L2 does, x then y then z, in float (Eigen's
+/// squaredNorm may pair the terms differently and round otherwise).
+inline float
+squaredDistance(const Eigen::Vector3f& a, const Eigen::Vector3f& b)
+{
+  const float dx = a.x() - b.x(), dy = a.y() - b.y(), dz = a.z() - b.z();
+  return dx * dx + dy * dy + dz * dz;
+}
+
 /// A key whose unsigned order is the order of (squared distance, id) for squared
 /// distances >= 0 (their IEEE bits order like the values) and ids >= 0.
 std::uint64_t
@@ -224,7 +233,7 @@ PointGrid::gather(const Cell& c,
     return;
   const std::uint32_t end = cell_start_[std::size_t(cell) + 1];
   for (std::uint32_t j = cell_start_[std::size_t(cell)]; j < end; ++j) {
-    const float d2 = (positions_[j] - query).squaredNorm();
+    const float d2 = squaredDistance(positions_[j], query);
     if (d2 <= limit)
       out.push_back({d2, ids_[j]});
   }
@@ -241,7 +250,7 @@ PointGrid::gatherRun(int x, int y, int z_lo, int z_hi, const Eigen::Vector3f& qu
     const std::size_t cell = std::size_t(it - cell_key_.begin());
     const std::uint32_t end = cell_start_[cell + 1];
     for (std::uint32_t j = cell_start_[cell]; j < end; ++j) {
-      const float d2 = (positions_[j] - query).squaredNorm();
+      const float d2 = squaredDistance(positions_[j], query);
       if (d2 <= limit)
         out.push_back({d2, ids_[j]});
     }
@@ -330,7 +339,7 @@ PointGrid::nearestInGroup(const QueryGroups& groups,
     float* d2 = scratch.d2.data();
     for (std::size_t c = 0; c < candidates; ++c) {
       const float ex = scratch.x[c] - px, ey = scratch.y[c] - py, ez = scratch.z[c] - pz;
-      d2[c] = ex * ex + ey * ey + ez * ez;
+      d2[c] = ex * ex + ey * ey + ez * ez; // as squaredDistance
     }
     // Branch-free compaction of the points inside the bound.
     std::vector<std::uint64_t>& keys = scratch.keys;
@@ -439,7 +448,7 @@ PointGrid::within(const Eigen::Vector3f& query,
   if (rows > double(cellCount())) {
     // A ball wider than the occupied cells: test every point.
     for (std::size_t j = 0; j < positions_.size(); ++j) {
-      const float d2 = (positions_[j] - query).squaredNorm();
+      const float d2 = squaredDistance(positions_[j], query);
       if (d2 <= limit)
         out.push_back({d2, ids_[j]});
     }

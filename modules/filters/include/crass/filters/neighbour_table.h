@@ -79,9 +79,11 @@ nearestNeighbourTable(const pcl::PointCloud<PointT>& cloud,
       positions[q] = cloud[static_cast<std::size_t>(queries[q])].getVector3fMap();
     const PointGrid::QueryGroups groups = grid->grid().group(positions);
     static_assert(std::is_same_v<pcl::index_t, std::int32_t>, "PointGrid ids are 32 bits");
-    std::vector<std::int32_t> ids(queries.size() * asked, -1);
-    std::vector<float> distances(with_distances ? queries.size() * asked : 0);
-    std::vector<std::uint32_t> counts(queries.size(), 0);
+    // The grid writes k + 1 per row into the table's own arrays, compacted in place
+    // below (row q moves down to q * k), so the table is never held twice.
+    table.index.assign(queries.size() * asked, -1);
+    if (with_distances)
+      table.squared_distance.assign(queries.size() * asked, std::numeric_limits<float>::quiet_NaN());
     const auto group_count = static_cast<std::ptrdiff_t>(groups.cell.size());
 #pragma omp parallel num_threads(threads)
     {
@@ -89,13 +91,37 @@ nearestNeighbourTable(const pcl::PointCloud<PointT>& cloud,
 #pragma omp for schedule(dynamic, 256)
       for (std::ptrdiff_t g = 0; g < group_count; ++g)
         errors.run([&] {
-          grid->grid().nearestInGroup(groups, static_cast<std::size_t>(g), positions, asked, ids.data(),
-                                      counts.data(), scratch, with_distances ? distances.data() : nullptr);
+          grid->grid().nearestInGroup(groups, static_cast<std::size_t>(g), positions, asked, table.index.data(),
+                                      table.count.data(), scratch,
+                                      with_distances ? table.squared_distance.data() : nullptr);
         });
     }
     errors.rethrow();
-    for (std::size_t q = 0; q < queries.size(); ++q)
-      keep(q, ids.data() + q * asked, with_distances ? distances.data() + q * asked : nullptr, counts[q]);
+    // Forward and in place: the write position q * k + m never passes the read
+    // position q * (k + 1) + j.
+    for (std::size_t q = 0; q < queries.size(); ++q) {
+      const pcl::index_t self = queries[q];
+      const std::size_t found = table.count[q];
+      std::size_t m = 0;
+      for (std::size_t j = 0; j < found && m < k; ++j) {
+        const pcl::index_t id = table.index[q * asked + j];
+        if (id == self)
+          continue;
+        if (with_distances)
+          table.squared_distance[q * k + m] = table.squared_distance[q * asked + j];
+        table.index[q * k + m++] = id;
+      }
+      for (std::size_t j = m; j < k; ++j) {
+        table.index[q * k + j] = -1;
+        if (with_distances)
+          table.squared_distance[q * k + j] = std::numeric_limits<float>::quiet_NaN();
+      }
+      table.count[q] = static_cast<std::uint32_t>(m);
+    }
+    table.index.resize(queries.size() * k);
+    if (with_distances) {
+      table.squared_distance.resize(queries.size() * k);
+    }
     return table;
   }
   const auto n = static_cast<std::ptrdiff_t>(queries.size());
