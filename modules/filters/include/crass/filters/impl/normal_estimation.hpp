@@ -177,22 +177,42 @@ localNormals(const pcl::PointCloud<PointT>& cloud,
   errors.rethrow();
 }
 
+/// What both orientation rules read: the vertices, their PCA results and the rule.
+template <typename PointT>
+struct OrientationInput {
+  const pcl::PointCloud<PointT>& cloud;
+  const VertexSet& vertices;
+  const std::vector<LocalNormal>& local;
+  const NormalEstimationParameters& parameters;
+
+  const PointT&
+  point(std::size_t v) const
+  {
+    return cloud[static_cast<std::size_t>(vertices.list[v])];
+  }
+
+  Eigen::Vector3d
+  position(std::size_t v) const
+  {
+    return positionOf(point(v));
+  }
+};
+
 /// Without the graph: each normal flipped by the orientation rule on its own (away
 /// from the centroid of all vertices with a normal, towards the viewpoint, or as the
 /// input's normal). One component (0) holds every vertex with a normal; returns 1, or 0
 /// when none has one.
 template <typename PointT>
 std::size_t
-orientByRule(const pcl::PointCloud<PointT>& cloud,
-             const VertexSet& vertices,
-             const std::vector<LocalNormal>& local,
-             const NormalEstimationParameters& parameters,
+orientByRule(const OrientationInput<PointT>& in,
              std::vector<Eigen::Vector3f>& normals,
              std::vector<std::int32_t>& component)
 {
   using Orientation = NormalOrientation;
-  const std::size_t n = vertices.list.size();
-  const auto position = [&](std::size_t v) { return positionOf(cloud[static_cast<std::size_t>(vertices.list[v])]); };
+  const auto& local = in.local;
+  const auto& parameters = in.parameters;
+  const std::size_t n = in.vertices.list.size();
+  const auto position = [&](std::size_t v) { return in.position(v); };
   component.assign(n, -1);
   for (std::size_t v = 0; v < n; ++v)
     if (local[v].valid)
@@ -210,7 +230,7 @@ orientByRule(const pcl::PointCloud<PointT>& cloud,
   for (std::size_t v = 0; v < n; ++v) {
     if (!local[v].valid)
       continue;
-    const PointT& p = cloud[static_cast<std::size_t>(vertices.list[v])];
+    const PointT& p = in.point(v);
     const Eigen::Vector3d nv = normals[v].template cast<double>();
     bool flip = false;
     if (parameters.orientation == Orientation::Outward)
@@ -232,10 +252,7 @@ orientByRule(const pcl::PointCloud<PointT>& cloud,
 /// components without input normals). Returns the number of components.
 template <typename PointT>
 std::size_t
-orientByGraph(const pcl::PointCloud<PointT>& cloud,
-              const VertexSet& vertices,
-              const std::vector<LocalNormal>& local,
-              const NormalEstimationParameters& parameters,
+orientByGraph(const OrientationInput<PointT>& in,
               std::vector<std::int32_t> graph_table,
               std::size_t k,
               int threads,
@@ -243,8 +260,10 @@ orientByGraph(const pcl::PointCloud<PointT>& cloud,
               std::vector<std::int32_t>& component)
 {
   using Orientation = NormalOrientation;
-  const std::size_t n = vertices.list.size();
-  const auto position = [&](std::size_t v) { return positionOf(cloud[static_cast<std::size_t>(vertices.list[v])]); };
+  const auto& local = in.local;
+  const auto& parameters = in.parameters;
+  const std::size_t n = in.vertices.list.size();
+  const auto position = [&](std::size_t v) { return in.position(v); };
   std::vector<unsigned char> valid(n, 0);
   for (std::size_t v = 0; v < n; ++v)
     valid[v] = local[v].valid ? 1 : 0;
@@ -272,7 +291,7 @@ orientByGraph(const pcl::PointCloud<PointT>& cloud,
   if (parameters.orientation == Orientation::Keep) {
     std::vector<unsigned char> seed(n, 0);
     for (std::size_t v = 0; v < n; ++v) {
-      const PointT& p = cloud[static_cast<std::size_t>(vertices.list[v])];
+      const PointT& p = in.point(v);
       if (valid[v] && hasUsableNormal(p)) {
         if (normals[v].dot(normalOf(p).template cast<float>().eval()) < 0.0f)
           normals[v] = -normals[v];
@@ -384,11 +403,11 @@ NormalEstimation<PointT>::estimate(PointCloud& output)
     normals[v] = local[v].normal;
   // component[v]: -1 for vertices without a normal.
   std::vector<std::int32_t> component;
+  const detail::OrientationInput<PointT> in{cloud, vertices, local, this->parameters_};
   if (!this->parameters_.orient)
-    component_count_ = detail::orientByRule(cloud, vertices, local, this->parameters_, normals, component);
+    component_count_ = detail::orientByRule(in, normals, component);
   else
-    component_count_ = detail::orientByGraph(cloud, vertices, local, this->parameters_, std::move(graph_table),
-                                             k, threads, normals, component);
+    component_count_ = detail::orientByGraph(in, std::move(graph_table), k, threads, normals, component);
 
   for (std::size_t v = 0; v < n; ++v) {
     if (!local[v].valid)
