@@ -5,6 +5,7 @@
 #include <crass/filters/boundary_selection.h>
 #include <crass/filters/impl/amd_estimation.hpp>
 #include <crass/filters/input_checks.h>
+#include <crass/filters/local_plane.h>
 #include <crass/filters/point_access.h>
 #include <crass/filters/search_factory.h>
 #include <crass/filters/threads.h>
@@ -30,23 +31,10 @@ wedgeAngleOf(const pcl::PointCloud<PointT>& cloud,
              std::vector<double>& angles)
 {
   const Eigen::Vector3d p = positionOf(cloud[static_cast<std::size_t>(self)]);
-  // Moments relative to p keep the covariance accurate far from the origin.
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
-  std::size_t used = 1; // p itself, at offset zero
-  for (std::size_t k = 0; k < count; ++k) {
-    if (neighbours[k] == self)
-      continue;
-    const Eigen::Vector3d d = positionOf(cloud[static_cast<std::size_t>(neighbours[k])]) - p;
-    sum += d;
-    outer += d * d.transpose();
-    ++used;
-  }
-  if (used < 4) // fewer than three neighbours: nothing to close the fan
+  const LocalMoments moments = localMoments(cloud, self, neighbours.data(), count);
+  if (moments.used < 4) // fewer than three neighbours: nothing to close the fan
     return 2.0 * EIGEN_PI;
-  const Eigen::Vector3d mean = sum / double(used);
-  const Eigen::Matrix3d covariance = outer / double(used) - mean * mean.transpose();
-  const Plane plane = fitPlane(mean, covariance);
+  const Plane plane = moments.plane();
   const Eigen::Vector3d ex = plane.axes.col(0);
   const Eigen::Vector3d ey = plane.axes.col(1);
   angles.clear();

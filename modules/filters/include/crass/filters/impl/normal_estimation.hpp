@@ -6,6 +6,7 @@
 #include <crass/filters/impl/amd_estimation.hpp>
 #include <crass/filters/normal_estimation.h>
 #include <crass/filters/input_checks.h>
+#include <crass/filters/local_plane.h>
 #include <crass/filters/neighbour_table.h>
 #include <crass/filters/point_access.h>
 #include <crass/filters/search_factory.h>
@@ -42,24 +43,11 @@ pcaNormalOf(const pcl::PointCloud<PointT>& cloud,
             pcl::index_t self,
             const pcl::Indices& nn)
 {
-  const Eigen::Vector3d p = positionOf(cloud[static_cast<std::size_t>(self)]);
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
-  std::size_t used = 1; // p itself, at offset zero
-  for (pcl::index_t j : nn) {
-    if (j == self)
-      continue;
-    const Eigen::Vector3d d = positionOf(cloud[static_cast<std::size_t>(j)]) - p;
-    sum += d;
-    outer += d * d.transpose();
-    ++used;
-  }
+  const LocalMoments moments = localMoments(cloud, self, nn.data(), nn.size());
   LocalNormal out;
-  if (used < 3)
+  if (moments.used < 3)
     return out;
-  const Eigen::Vector3d mean = sum / double(used);
-  const Eigen::Matrix3d covariance = outer / double(used) - mean * mean.transpose();
-  const Plane plane = fitPlane(mean, covariance);
+  const Plane plane = moments.plane();
   const Eigen::Vector3d variances = plane.variances.cwiseMax(0.0);
   const double total = variances.sum();
   // All neighbours coincide with p: no direction to speak of.

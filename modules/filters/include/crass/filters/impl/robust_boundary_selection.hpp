@@ -3,6 +3,7 @@
 #include <crass/core/plane_fit.h>
 #include <crass/core/tangent_gap.h>
 #include <crass/filters/input_checks.h>
+#include <crass/filters/local_plane.h>
 #include <crass/filters/neighbour_table.h>
 #include <crass/filters/point_access.h>
 #include <crass/filters/robust_boundary_selection.h>
@@ -49,18 +50,8 @@ measureRim(const pcl::PointCloud<PointT>& cloud,
   if (hasUsableNormal(pt)) {
     n = normalOf(pt).normalized();
   }
-  else {
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
-    for (std::size_t k = 0; k < count; ++k) {
-      const Eigen::Vector3d d = positionOf(cloud[static_cast<std::size_t>(neighbours[k])]) - p;
-      sum += d;
-      outer += d * d.transpose();
-    }
-    const double w = double(count + 1); // p itself at offset zero
-    const Eigen::Vector3d mean = sum / w;
-    n = fitPlane(mean, outer / w - mean * mean.transpose()).normal();
-  }
+  else
+    n = localMoments(cloud, self, neighbours, count).plane().normal();
   m.normal = n;
   // Any right-handed basis of the tangent plane will do.
   const Eigen::Matrix<double, 3, 2> tangent = tangentBasis(n);
