@@ -28,7 +28,7 @@ inputProblem(const pcl::PointCloud<PointT>& cloud, const pcl::Indices& indices)
 {
   char text[160];
   for (std::size_t k = 0; k < indices.size(); ++k)
-    if (indices[k] < 0 || static_cast<std::size_t>(indices[k]) >= cloud.size()) {
+    if (indices[k] < 0 || ix(indices[k]) >= cloud.size()) {
       std::snprintf(text, sizeof text, "index %lld (entry %zu of the indices) is outside the %zu-point cloud",
                     static_cast<long long>(indices[k]), k, cloud.size());
       return text;
@@ -54,7 +54,7 @@ std::string
 indicesProblem(const pcl::PointCloud<PointT>& cloud, const pcl::Indices& ids, const std::string& what)
 {
   for (const pcl::index_t i : ids)
-    if (i < 0 || static_cast<std::size_t>(i) >= cloud.size())
+    if (i < 0 || ix(i) >= cloud.size())
       return what + " holds the index " + std::to_string(i) + ", outside the " + std::to_string(cloud.size()) +
              "-point cloud";
   return {};
@@ -70,7 +70,7 @@ normalsProblem(const pcl::PointCloud<PointT>& cloud, const pcl::Indices& finite)
   if constexpr (pcl::traits::has_normal_v<PointT>) {
     std::size_t unusable = 0;
     for (const pcl::index_t i : finite)
-      unusable += !hasUsableNormal(cloud[static_cast<std::size_t>(i)]);
+      unusable += !hasUsableNormal(cloud[ix(i)]);
     if (10 * unusable > finite.size())
       return std::to_string(unusable) + " of " + std::to_string(finite.size()) +
              " points have a NaN or zero normal; estimate the normals first (crass::NormalEstimation) "

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <crass/filters/grid_search.h>
+#include <crass/filters/point_access.h>
 #include <crass/filters/threads.h>
 
 #include <pcl/common/point_tests.h>
@@ -76,7 +77,7 @@ nearestNeighbourTable(const pcl::PointCloud<PointT>& cloud,
   if (grid && grid->getInputCloud().get() == &cloud) {
     std::vector<Eigen::Vector3f> positions(queries.size());
     for (std::size_t q = 0; q < queries.size(); ++q)
-      positions[q] = cloud[static_cast<std::size_t>(queries[q])].getVector3fMap();
+      positions[q] = cloud[ix(queries[q])].getVector3fMap();
     const PointGrid::QueryGroups groups = grid->grid().group(positions);
     static_assert(std::is_same_v<pcl::index_t, std::int32_t>, "PointGrid ids are 32 bits");
     std::vector<std::int32_t> ids(queries.size() * asked, -1);
@@ -89,7 +90,7 @@ nearestNeighbourTable(const pcl::PointCloud<PointT>& cloud,
 #pragma omp for schedule(dynamic, 256)
       for (std::ptrdiff_t g = 0; g < group_count; ++g)
         errors.run([&] {
-          grid->grid().nearestInGroup(groups, static_cast<std::size_t>(g), positions, asked, ids.data(),
+          grid->grid().nearestInGroup(groups, ix(g), positions, asked, ids.data(),
                                       counts.data(), scratch, with_distances ? distances.data() : nullptr);
         });
     }
@@ -106,11 +107,11 @@ nearestNeighbourTable(const pcl::PointCloud<PointT>& cloud,
 #pragma omp for schedule(dynamic, 1024)
     for (std::ptrdiff_t q = 0; q < n; ++q)
       errors.run([&] {
-        const PointT& p = cloud[static_cast<std::size_t>(queries[static_cast<std::size_t>(q)])];
+        const PointT& p = cloud[ix(queries[ix(q)])];
         if (!pcl::isXYZFinite(p))
           return;
         search.nearestKSearch(p, static_cast<int>(asked), nn, d2);
-        keep(static_cast<std::size_t>(q), nn.data(), d2.data(), nn.size());
+        keep(ix(q), nn.data(), d2.data(), nn.size());
       });
   }
   errors.rethrow();

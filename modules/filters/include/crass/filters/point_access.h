@@ -7,8 +7,21 @@
 #include <Eigen/Core>
 
 #include <cmath>
+#include <cstddef>
+#include <type_traits>
 
 namespace crass {
+
+/// A point index (`pcl::index_t`, an OpenMP loop counter, an `Eigen::Index`) as the
+/// `std::size_t` that subscripts a cloud or a vector: `cloud[ix(i)]`. The caller has
+/// checked that it is not negative.
+template <typename IndexT>
+constexpr std::size_t
+ix(IndexT i) noexcept
+{
+  static_assert(std::is_integral_v<IndexT>, "ix converts an integer index");
+  return static_cast<std::size_t>(i);
+}
 
 /// A point's position in double precision.
 template <typename PointT>
@@ -52,7 +65,7 @@ finiteIndices(const pcl::PointCloud<PointT>& cloud, const pcl::Indices* indices 
 {
   pcl::Indices out;
   const auto keep = [&](pcl::index_t i) {
-    const PointT& p = cloud[static_cast<std::size_t>(i)];
+    const PointT& p = cloud[ix(i)];
     if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))
       out.push_back(i);
   };

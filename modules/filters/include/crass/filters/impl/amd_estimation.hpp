@@ -2,6 +2,7 @@
 
 #include <crass/core/average_minimum_distance.h>
 #include <crass/filters/amd_estimation.h>
+#include <crass/filters/point_access.h>
 
 #include <cmath>
 #include <vector>
@@ -23,7 +24,7 @@ estimateAmd(const pcl::PointCloud<PointT>& cloud,
   pcl::Indices nn;
   std::vector<float> d2;
   for (std::size_t s = 0; s < sample.size(); ++s) {
-    const PointT& p = cloud[static_cast<std::size_t>(points[sample[s]])];
+    const PointT& p = cloud[ix(points[sample[s]])];
     // A few neighbours, more only when the first ones all coincide with p.
     for (int k : {4, 32}) {
       if (search.nearestKSearch(p, k, nn, d2) <= 0)

@@ -29,7 +29,7 @@ wedgeAngleOf(const pcl::PointCloud<PointT>& cloud,
              std::size_t count,
              std::vector<double>& angles)
 {
-  const Eigen::Vector3d p = positionOf(cloud[static_cast<std::size_t>(self)]);
+  const Eigen::Vector3d p = positionOf(cloud[ix(self)]);
   // Moments relative to p keep the covariance accurate far from the origin.
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
@@ -37,7 +37,7 @@ wedgeAngleOf(const pcl::PointCloud<PointT>& cloud,
   for (std::size_t k = 0; k < count; ++k) {
     if (neighbours[k] == self)
       continue;
-    const Eigen::Vector3d d = positionOf(cloud[static_cast<std::size_t>(neighbours[k])]) - p;
+    const Eigen::Vector3d d = positionOf(cloud[ix(neighbours[k])]) - p;
     sum += d;
     outer += d * d.transpose();
     ++used;
@@ -53,7 +53,7 @@ wedgeAngleOf(const pcl::PointCloud<PointT>& cloud,
   for (std::size_t k = 0; k < count; ++k) {
     if (neighbours[k] == self)
       continue;
-    const Eigen::Vector3d d = positionOf(cloud[static_cast<std::size_t>(neighbours[k])]) - p;
+    const Eigen::Vector3d d = positionOf(cloud[ix(neighbours[k])]) - p;
     const double x = d.dot(ex);
     const double y = d.dot(ey);
     if (x != 0.0 || y != 0.0)
@@ -110,8 +110,8 @@ BoundarySelection<PointT>::applyFilter(pcl::Indices& indices)
 #pragma omp for schedule(dynamic, 512)
     for (int q = 0; q < n; ++q) {
       errors.run([&] {
-        const pcl::index_t idx = query[static_cast<std::size_t>(q)];
-        const PointT& pt = cloud[static_cast<std::size_t>(idx)];
+        const pcl::index_t idx = query[ix(q)];
+        const PointT& pt = cloud[ix(idx)];
         if (!pcl::isXYZFinite(pt))
           return;
         // One search at the larger radius serves both tests: results are sorted, so
@@ -122,7 +122,7 @@ BoundarySelection<PointT>::applyFilter(pcl::Indices& indices)
         std::size_t count = 0, in_angle = 0;
         for (std::size_t k = 0; k < nn.size(); ++k) {
           if (d2[k] <= r_dist2 && nn[k] != idx) {
-            sum += positionOf(cloud[static_cast<std::size_t>(nn[k])]);
+            sum += positionOf(cloud[ix(nn[k])]);
             ++count;
           }
           if (d2[k] <= r_ang2)
@@ -130,14 +130,14 @@ BoundarySelection<PointT>::applyFilter(pcl::Indices& indices)
         }
         const double offset =
             count == 0 ? std::numeric_limits<double>::infinity() : (p - sum / double(count)).norm();
-        centroid_offsets_[static_cast<std::size_t>(idx)] = static_cast<float>(offset);
+        centroid_offsets_[ix(idx)] = static_cast<float>(offset);
         const bool passes_distance = offset >= eps_dist;
         if (!passes_distance && !all_angles)
           return;
         const double alpha = detail::wedgeAngleOf(cloud, idx, nn, in_angle, angles);
-        wedge_angles_[static_cast<std::size_t>(idx)] = static_cast<float>(alpha);
+        wedge_angles_[ix(idx)] = static_cast<float>(alpha);
         if (passes_distance && alpha >= eps_angle)
-          boundary[static_cast<std::size_t>(q)] = 1;
+          boundary[ix(q)] = 1;
       });
     }
   }

@@ -41,7 +41,7 @@ surroundsCentroid(const pcl::PointCloud<PointT>& cloud, const pcl::Indices& poin
     return false;
   Eigen::Matrix3Xd xyz(3, static_cast<Eigen::Index>(points.size()));
   for (std::size_t k = 0; k < points.size(); ++k)
-    xyz.col(static_cast<Eigen::Index>(k)) = positionOf(cloud[static_cast<std::size_t>(points[k])]);
+    xyz.col(static_cast<Eigen::Index>(k)) = positionOf(cloud[ix(points[k])]);
   const Plane plane = fitPlane(xyz);
   const Eigen::Matrix2Xd offsets =
       plane.axes.leftCols<2>().transpose() * (xyz.colwise() - plane.centroid);
@@ -86,7 +86,7 @@ CavityExtraction<PointT>::extract(std::vector<Cavity>& cavities)
   const auto search = makeSearch<PointT>(this->input_, boundary);
   std::vector<pcl::index_t> slot(cloud.size(), -1);
   for (std::size_t k = 0; k < boundary.size(); ++k)
-    slot[static_cast<std::size_t>(boundary[k])] = static_cast<pcl::index_t>(k);
+    slot[ix(boundary[k])] = static_cast<pcl::index_t>(k);
   std::vector<pcl::Indices> near_ids(boundary.size());
   std::vector<std::vector<float>> near_d2(boundary.size());
   const int count = static_cast<int>(boundary.size());
@@ -94,29 +94,29 @@ CavityExtraction<PointT>::extract(std::vector<Cavity>& cavities)
 #pragma omp parallel for schedule(dynamic, 256) num_threads(resolveThreads(this->threads_))
   for (int k = 0; k < count; ++k) {
     errors.run([&] {
-      search->radiusSearch(cloud[static_cast<std::size_t>(boundary[static_cast<std::size_t>(k)])], reach,
-                           near_ids[static_cast<std::size_t>(k)], near_d2[static_cast<std::size_t>(k)]);
+      search->radiusSearch(cloud[ix(boundary[ix(k)])], reach,
+                           near_ids[ix(k)], near_d2[ix(k)]);
     });
   }
   errors.rethrow();
   const auto neighbours = [&](pcl::index_t i) -> std::size_t {
-    return static_cast<std::size_t>(slot[static_cast<std::size_t>(i)]);
+    return ix(slot[ix(i)]);
   };
 
   std::vector<unsigned char> free(cloud.size(), 0);
   for (pcl::index_t i : boundary)
-    free[static_cast<std::size_t>(i)] = 1;
-  const auto pos = [&](pcl::index_t i) { return positionOf(cloud[static_cast<std::size_t>(i)]); };
+    free[ix(i)] = 1;
+  const auto pos = [&](pcl::index_t i) { return positionOf(cloud[ix(i)]); };
 
   int next_id = 0;
   for (pcl::index_t seed : boundary) {
-    if (!free[static_cast<std::size_t>(seed)])
+    if (!free[ix(seed)])
       continue;
     const std::size_t ks = neighbours(seed);
     pcl::index_t partner = -1;
     for (std::size_t k = 0; k < near_ids[ks].size() && near_d2[ks][k] <= d_max2; ++k) {
       const pcl::index_t j = near_ids[ks][k];
-      if (j != seed && free[static_cast<std::size_t>(j)]) {
+      if (j != seed && free[ix(j)]) {
         partner = j;
         break;
       }
@@ -125,7 +125,7 @@ CavityExtraction<PointT>::extract(std::vector<Cavity>& cavities)
       continue; // isolated: stays free, may still be absorbed by a later polyline
 
     std::deque<pcl::index_t> line{seed, partner};
-    free[static_cast<std::size_t>(seed)] = free[static_cast<std::size_t>(partner)] = 0;
+    free[ix(seed)] = free[ix(partner)] = 0;
     double path_length = (pos(seed) - pos(partner)).norm();
     bool closed = false;
 
@@ -144,7 +144,7 @@ CavityExtraction<PointT>::extract(std::vector<Cavity>& cavities)
         const pcl::index_t j = nn[k];
         const bool is_other = j == other && line.size() >= 6 &&
                               path_length > 3.0 * std::sqrt(double(d2[k]));
-        if (!is_other && !free[static_cast<std::size_t>(j)])
+        if (!is_other && !free[ix(j)])
           continue;
         const Eigen::Vector3d p_j = pos(j);
         if (detail::turnAngle(p_prev, p_end, p_j) <= phi)
@@ -153,7 +153,7 @@ CavityExtraction<PointT>::extract(std::vector<Cavity>& cavities)
           closed = true;
           return false;
         }
-        free[static_cast<std::size_t>(j)] = 0;
+        free[ix(j)] = 0;
         path_length += (p_j - p_end).norm();
         if (at_back)
           line.push_back(j);
@@ -183,8 +183,8 @@ CavityExtraction<PointT>::extract(std::vector<Cavity>& cavities)
     for (std::size_t next = 0; next < cavity.boundary.size(); ++next) {
       const std::size_t ki = neighbours(cavity.boundary[next]);
       for (std::size_t k = 0; k < near_ids[ki].size() && near_d2[ki][k] <= absorb2; ++k)
-        if (const pcl::index_t j = near_ids[ki][k]; free[static_cast<std::size_t>(j)]) {
-          free[static_cast<std::size_t>(j)] = 0;
+        if (const pcl::index_t j = near_ids[ki][k]; free[ix(j)]) {
+          free[ix(j)] = 0;
           cavity.boundary.push_back(j);
         }
     }

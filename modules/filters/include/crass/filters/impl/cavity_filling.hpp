@@ -59,7 +59,7 @@ cavityGeometry(const pcl::PointCloud<PointT>& cloud, const pcl::Indices& boundar
   const auto n = static_cast<Eigen::Index>(boundary.size());
   g.world.resize(3, n);
   for (Eigen::Index k = 0; k < n; ++k) {
-    const PointT& p = cloud[static_cast<std::size_t>(boundary[static_cast<std::size_t>(k)])];
+    const PointT& p = cloud[ix(boundary[ix(k)])];
     g.world.col(k) = positionOf(p);
     if (hasUsableNormal(p)) {
       g.mean_normal += normalOf(p).normalized();
@@ -125,7 +125,7 @@ onMeasuredSurface(const pcl::PointCloud<PointT>& cloud,
   offsets.resize(2, found);
   for (int k = 0; k < found; ++k)
     offsets.col(k) =
-        tangent.transpose() * (positionOf(cloud[static_cast<std::size_t>(nn[static_cast<std::size_t>(k)])]) - p);
+        tangent.transpose() * (positionOf(cloud[ix(nn[ix(k)])]) - p);
   return largestTangentGap(offsets, angles).angle < 0.5 * EIGEN_PI;
 }
 
@@ -186,7 +186,7 @@ CavityFilling<PointT>::passesGate(const Cavity& cavity,
     const Eigen::Vector3d z = g.frame.axes.col(2);
     std::size_t aligned = 0;
     for (pcl::index_t i : g.indices) {
-      const PointT& p = cloud[static_cast<std::size_t>(i)];
+      const PointT& p = cloud[ix(i)];
       if (hasUsableNormal(p) && normalOf(p).normalized().dot(z) >= cos_max)
         ++aligned;
     }
@@ -225,7 +225,7 @@ CavityFilling<PointT>::surroundingPoints(const detail::CavityGeometry& g,
       continue;
     search.radiusSearch(query, privilegedSearchRadius(std::sqrt(double(d2[0])), amd), nn, d2);
     const auto local = [&](std::size_t j) {
-      return g.frame.toLocal(positionOf(cloud[static_cast<std::size_t>(nn[j])]));
+      return g.frame.toLocal(positionOf(cloud[ix(nn[j])]));
     };
     const std::size_t best = privilegedNearest(nn.size(), [&](std::size_t j) {
       const Eigen::Vector3d q = local(j);
@@ -289,7 +289,7 @@ CavityFilling<PointT>::wrapCylinder(const pcl::Indices& band,
   Eigen::Index m = 0;
   for (std::size_t k = 0; k < band.size(); ++k)
     if (normals[k].squaredNorm() > 0.0) {
-      wp.col(m) = positionOf(cloud[static_cast<std::size_t>(band[k])]);
+      wp.col(m) = positionOf(cloud[ix(band[k])]);
       wn.col(m) = normals[k];
       ++m;
     }
@@ -313,12 +313,12 @@ CavityFilling<PointT>::wrapCylinder(const pcl::Indices& band,
     const auto at = std::lower_bound(band.begin(), band.end(), i);
     if (at == band.end() || *at != i)
       continue;
-    const Eigen::Vector3d& n = normals[static_cast<std::size_t>(at - band.begin())];
+    const Eigen::Vector3d& n = normals[ix(at - band.begin())];
     if (!(n.squaredNorm() > 0.0))
       continue;
-    const Eigen::Vector3d q = positionOf(cloud[static_cast<std::size_t>(i)]) - chart.origin;
+    const Eigen::Vector3d q = positionOf(cloud[ix(i)]) - chart.origin;
     const Eigen::Vector3d radial = (q - q.dot(chart.axis) * chart.axis).normalized();
-    const bool own = hasUsableNormal(cloud[static_cast<std::size_t>(i)]);
+    const bool own = hasUsableNormal(cloud[ix(i)]);
     const double along = own ? n.dot(radial) * side : std::abs(n.dot(radial));
     ++usable;
     steep += along < cos_tilt ? 1 : 0;
@@ -394,8 +394,8 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
   if (maps) {
     std::vector<double> spacing;
     for (pcl::index_t i : g.indices)
-      if (static_cast<std::size_t>(i) < maps->size() && maps->local_spacing[static_cast<std::size_t>(i)] > 0.0f)
-        spacing.push_back(maps->local_spacing[static_cast<std::size_t>(i)]);
+      if (ix(i) < maps->size() && maps->local_spacing[ix(i)] > 0.0f)
+        spacing.push_back(maps->local_spacing[ix(i)]);
     if (!spacing.empty())
       h = detail::median(spacing);
   }
@@ -411,12 +411,12 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
     std::vector<double> tilt;
     const Eigen::Vector3d z = g.frame.axes.col(2);
     for (pcl::index_t i : g.indices) {
-      const PointT& p = cloud[static_cast<std::size_t>(i)];
+      const PointT& p = cloud[ix(i)];
       Eigen::Vector3d n = Eigen::Vector3d::Zero();
       if (hasUsableNormal(p))
         n = normalOf(p).normalized();
-      else if (maps && static_cast<std::size_t>(i) < maps->size()) {
-        n = maps->surface_normal[static_cast<std::size_t>(i)].template cast<double>();
+      else if (maps && ix(i) < maps->size()) {
+        n = maps->surface_normal[ix(i)].template cast<double>();
         if (n.dot(z) < 0.0)
           n = -n; // a tangent plane's normal has no side
       }
@@ -436,7 +436,7 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
     pcl::Indices nn;
     std::vector<float> d2;
     for (pcl::index_t i : g.indices) {
-      search.radiusSearch(cloud[static_cast<std::size_t>(i)], radius, nn, d2);
+      search.radiusSearch(cloud[ix(i)], radius, nn, d2);
       band.insert(band.end(), nn.begin(), nn.end());
     }
     std::sort(band.begin(), band.end());
@@ -450,7 +450,7 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
   std::vector<Eigen::Vector3d> normals;
   std::vector<bool> own_normal;
   for (pcl::index_t i : band) {
-    const PointT& p = cloud[static_cast<std::size_t>(i)];
+    const PointT& p = cloud[ix(i)];
     if (!pcl::isFinite(p))
       continue;
     Eigen::Vector3d n = Eigen::Vector3d::Zero();
@@ -459,8 +459,8 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
       n = normalOf(p).normalized();
       own = true;
     }
-    else if (maps && static_cast<std::size_t>(i) < maps->size())
-      n = maps->surface_normal[static_cast<std::size_t>(i)].template cast<double>();
+    else if (maps && ix(i) < maps->size())
+      n = maps->surface_normal[ix(i)].template cast<double>();
     kept_ids.push_back(i);
     normals.push_back(n);
     own_normal.push_back(own);
@@ -491,7 +491,7 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
   for (std::size_t k = 0; k < kept_ids.size(); ++k) {
     const pcl::index_t i = kept_ids[k];
     const Eigen::Vector3d& n = normals[k];
-    const Eigen::Vector3d q = fitted.toPatch(positionOf(cloud[static_cast<std::size_t>(i)]));
+    const Eigen::Vector3d q = fitted.toPatch(positionOf(cloud[ix(i)]));
     const bool boundary = std::binary_search(rim.begin(), rim.end(), i);
     const double w = boundary ? patch.boundary_weight : 1.0;
     Eigen::Vector2d slope = Eigen::Vector2d::Zero();
@@ -536,7 +536,7 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
   data.slope_weights.resize(count);
   data.fold.resize(points.size());
   for (Eigen::Index k = 0; k < count; ++k) {
-    const std::size_t ks = static_cast<std::size_t>(k);
+    const std::size_t ks = ix(k);
     data.points.col(k) = points[ks];
     data.weights(k) = weights[ks];
     data.slopes.col(k) = slopes[ks];
@@ -626,7 +626,7 @@ CavityFilling<PointT>::fitPaper(const detail::CavityGeometry& g,
   targets.leftCols(nb) = g.local;
   weights.head(nb).setConstant(patch.boundary_weight);
   for (Eigen::Index k = 0; k < ns; ++k)
-    targets.col(nb + k) = surrounding[static_cast<std::size_t>(k)];
+    targets.col(nb + k) = surrounding[ix(k)];
   weights.tail(ns).setConstant(patch.surrounding_weight);
   Eigen::Matrix2Xd uv(2, nb + ns);
   for (Eigen::Index k = 0; k < nb + ns; ++k)
@@ -638,7 +638,7 @@ CavityFilling<PointT>::fitPaper(const detail::CavityGeometry& g,
     std::vector<int> fold(static_cast<std::size_t>(nb + ns));
     for (Eigen::Index k = 0; k < nb + ns; ++k) {
       const double a = std::atan2(targets(1, k), targets(0, k)) + EIGEN_PI; // [0, 2 pi]
-      fold[static_cast<std::size_t>(k)] = std::min(11, static_cast<int>(a / (EIGEN_PI / 6.0))) % 4;
+      fold[ix(k)] = std::min(11, static_cast<int>(a / (EIGEN_PI / 6.0))) % 4;
     }
     const DegreeChoice chosen = chooseDegreeByCrossValidation(uv, targets, weights, fold, 4, 1, max_degree);
     r.degree_chosen = true;
@@ -676,7 +676,7 @@ CavityFilling<PointT>::rimNormalJump(const detail::CavityGeometry& g, const Fitt
   const auto& cloud = *this->input_;
   std::vector<double> angles;
   for (pcl::index_t i : g.indices) {
-    const PointT& p = cloud[static_cast<std::size_t>(i)];
+    const PointT& p = cloud[ix(i)];
     if (!hasUsableNormal(p))
       continue;
     const Eigen::Vector3d local = fitted.toPatch(positionOf(p));
@@ -710,7 +710,7 @@ CavityFilling<PointT>::clipOutline(const Cavity& cavity,
   Eigen::Matrix2Xd xy(2, static_cast<Eigen::Index>(ring.size()));
   for (std::size_t k = 0; k < ring.size(); ++k)
     xy.col(static_cast<Eigen::Index>(k)) =
-        fitted.toPatch(positionOf(cloud[static_cast<std::size_t>(ring[k])])).template head<2>();
+        fitted.toPatch(positionOf(cloud[ix(ring[k])])).template head<2>();
   if (ordered) {
     // The walk follows one line of a rim band a few points wide; siftSamples trims
     // what reaches over the band onto measured surface.
@@ -769,7 +769,7 @@ CavityFilling<PointT>::siftSamples(const PatchSamples& samples,
       kept.push_back(s);
       continue;
     }
-    const std::size_t nearest = static_cast<std::size_t>(nn[0]);
+    const std::size_t nearest = ix(nn[0]);
     const bool spaced = search.nearestKSearch(cloud[nearest], 2, nn, d2) >= 2;
     const double spacing2 = spaced ? double(d2[1]) : 0.0;
     if (gap2 > amd2 && (!spaced || gap2 > spacing2))
@@ -855,7 +855,7 @@ CavityFilling<PointT>::fillCavity(const Cavity& cavity,
 
   if constexpr (pcl::traits::has_color_v<PointT>) {
     for (pcl::index_t i : boundary)
-      fill.colour += cloud[static_cast<std::size_t>(i)].getRGBVector3i().template cast<float>();
+      fill.colour += cloud[ix(i)].getRGBVector3i().template cast<float>();
     fill.colour /= float(boundary.size());
   }
   r.points_added = fill.samples.size();
@@ -993,7 +993,7 @@ CavityFilling<PointT>::applyFilter(PointCloud& output)
 #pragma omp parallel for schedule(dynamic, 1) num_threads(resolveThreads(this->threads_))
   for (int c = 0; c < count; ++c) {
     errors.run([&] {
-      fills[static_cast<std::size_t>(c)] = fillCavity(cavities_[static_cast<std::size_t>(c)], *search, this->resolved_amd_);
+      fills[ix(c)] = fillCavity(cavities_[ix(c)], *search, this->resolved_amd_);
       if (progress_) {
 #pragma omp critical(crass_cavity_filling_progress)
         progress_(++done, cavities_.size());

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <crass/filters/grid_search.h>
+#include <crass/filters/point_access.h>
 
 #include <algorithm>
 #include <cmath>
@@ -28,7 +29,7 @@ GridSearch<PointT>::setInputCloud(const PointCloudConstPtr& cloud, const pcl::In
   std::vector<Eigen::Vector3f> positions;
   std::vector<std::int32_t> ids;
   const auto add = [&](pcl::index_t i) {
-    const PointT& p = (*cloud)[static_cast<std::size_t>(i)];
+    const PointT& p = (*cloud)[ix(i)];
     if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) {
       positions.emplace_back(p.x, p.y, p.z);
       ids.push_back(static_cast<std::int32_t>(i));

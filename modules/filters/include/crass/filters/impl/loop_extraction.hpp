@@ -72,7 +72,7 @@ walkRim(const LoopPoints& loop,
 {
   closed = false;
   std::vector<Eigen::Index> path{start};
-  used[static_cast<std::size_t>(start)] = 1;
+  used[ix(start)] = 1;
   const auto tangentAt = [&](Eigen::Index c) -> Eigen::Vector3d {
     return loop.normal.col(c).cross(loop.void_direction.col(c));
   };
@@ -86,24 +86,24 @@ walkRim(const LoopPoints& loop,
   const std::size_t limit = static_cast<std::size_t>(loop.position.cols());
   while (path.size() <= limit) {
     const Eigen::Vector3d p = loop.position.col(current);
-    const double h = loop.spacing[static_cast<std::size_t>(current)];
+    const double h = loop.spacing[ix(current)];
     Eigen::Vector3d t = tangentAt(current);
     if (t.squaredNorm() < 1e-12)
       t = heading;
     t.normalize();
     if (t.dot(heading) < 0.0)
       t = -t;
-    for (Eigen::Index j : near[static_cast<std::size_t>(current)]) // used up around here
+    for (Eigen::Index j : near[ix(current)]) // used up around here
       if ((loop.position.col(j) - p).norm() <= h)
-        used[static_cast<std::size_t>(j)] = 1;
+        used[ix(j)] = 1;
     if (path.size() >= 4 && length > 3.0 * reach * h && (p_start - p).norm() <= reach * h) {
       closed = true;
       return path;
     }
     Eigen::Index best = -1;
     double best_score = 0.0;
-    for (Eigen::Index j : near[static_cast<std::size_t>(current)]) {
-      if (used[static_cast<std::size_t>(j)])
+    for (Eigen::Index j : near[ix(current)]) {
+      if (used[ix(j)])
         continue;
       const Eigen::Vector3d d = loop.position.col(j) - p;
       const double dist = d.norm();
@@ -123,7 +123,7 @@ walkRim(const LoopPoints& loop,
     const Eigen::Vector3d step = loop.position.col(best) - p;
     length += step.norm();
     heading = step.normalized();
-    used[static_cast<std::size_t>(best)] = 1;
+    used[ix(best)] = 1;
     path.push_back(best);
     current = best;
   }
@@ -156,7 +156,7 @@ LoopExtraction<PointT>::extract(std::vector<Cavity>& cavities)
   // Usable boundary points: finite, with a spacing and a void direction.
   pcl::Indices boundary;
   for (pcl::index_t i : finiteIndices(cloud, this->indices_.get())) {
-    const std::size_t s = static_cast<std::size_t>(i);
+    const std::size_t s = ix(i);
     if (maps.local_spacing[s] > 0.0f && maps.void_direction[s].squaredNorm() > 0.5f)
       boundary.push_back(i);
   }
@@ -169,7 +169,7 @@ LoopExtraction<PointT>::extract(std::vector<Cavity>& cavities)
   const auto search = makeSearch<PointT>(this->input_, boundary);
   std::vector<pcl::index_t> slot(cloud.size(), -1);
   for (std::size_t k = 0; k < boundary.size(); ++k)
-    slot[static_cast<std::size_t>(boundary[k])] = static_cast<pcl::index_t>(k);
+    slot[ix(boundary[k])] = static_cast<pcl::index_t>(k);
   std::vector<pcl::Indices> near(boundary.size());
   const int count = static_cast<int>(boundary.size());
   ParallelErrors errors;
@@ -179,9 +179,9 @@ LoopExtraction<PointT>::extract(std::vector<Cavity>& cavities)
 #pragma omp for schedule(dynamic, 256)
     for (int k = 0; k < count; ++k) {
       errors.run([&] {
-        const std::size_t i = static_cast<std::size_t>(boundary[static_cast<std::size_t>(k)]);
+        const std::size_t i = ix(boundary[ix(k)]);
         search->radiusSearch(cloud[i], par.link_radius * double(maps.local_spacing[i]),
-                             near[static_cast<std::size_t>(k)], d2);
+                             near[ix(k)], d2);
       });
     }
   }
@@ -189,10 +189,10 @@ LoopExtraction<PointT>::extract(std::vector<Cavity>& cavities)
   const double cos_turn = std::cos(par.max_void_turn);
   detail::DisjointSets sets(boundary.size());
   for (std::size_t k = 0; k < boundary.size(); ++k) {
-    const Eigen::Vector3f& vk = maps.void_direction[static_cast<std::size_t>(boundary[k])];
+    const Eigen::Vector3f& vk = maps.void_direction[ix(boundary[k])];
     for (pcl::index_t j : near[k])
-      if (maps.void_direction[static_cast<std::size_t>(j)].dot(vk) >= cos_turn)
-        sets.unite(k, static_cast<std::size_t>(slot[static_cast<std::size_t>(j)]));
+      if (maps.void_direction[ix(j)].dot(vk) >= cos_turn)
+        sets.unite(k, ix(slot[ix(j)]));
   }
   std::vector<std::vector<std::size_t>> components;
   {
@@ -203,7 +203,7 @@ LoopExtraction<PointT>::extract(std::vector<Cavity>& cavities)
         component_of[root] = static_cast<pcl::index_t>(components.size());
         components.emplace_back();
       }
-      components[static_cast<std::size_t>(component_of[root])].push_back(k);
+      components[ix(component_of[root])].push_back(k);
     }
   }
   components.erase(std::remove_if(components.begin(), components.end(),
@@ -223,7 +223,7 @@ LoopExtraction<PointT>::extract(std::vector<Cavity>& cavities)
 #pragma omp parallel for schedule(dynamic, 1) num_threads(resolveThreads(this->threads_))
   for (int c = 0; c < loop_count; ++c) {
     errors.run([&] {
-      const std::vector<std::size_t>& members = components[static_cast<std::size_t>(c)];
+      const std::vector<std::size_t>& members = components[ix(c)];
       detail::LoopPoints loop;
       const auto m = static_cast<Eigen::Index>(members.size());
       loop.position.resize(3, m);
@@ -231,22 +231,22 @@ LoopExtraction<PointT>::extract(std::vector<Cavity>& cavities)
       loop.normal.resize(3, m);
       loop.spacing.resize(members.size());
       for (Eigen::Index k = 0; k < m; ++k) {
-        const std::size_t s = members[static_cast<std::size_t>(k)];
-        const std::size_t i = static_cast<std::size_t>(boundary[s]);
+        const std::size_t s = members[ix(k)];
+        const std::size_t i = ix(boundary[s]);
         loop.position.col(k) = positionOf(cloud[i]);
         loop.void_direction.col(k) = maps.void_direction[i].template cast<double>();
         loop.normal.col(k) = maps.surface_normal[i].template cast<double>();
-        loop.spacing[static_cast<std::size_t>(k)] = double(maps.local_spacing[i]);
+        loop.spacing[ix(k)] = double(maps.local_spacing[i]);
       }
       std::vector<std::vector<Eigen::Index>> local_near(members.size());
       for (Eigen::Index k = 0; k < m; ++k)
-        for (pcl::index_t j : near[members[static_cast<std::size_t>(k)]]) {
-          const std::size_t s = static_cast<std::size_t>(slot[static_cast<std::size_t>(j)]);
+        for (pcl::index_t j : near[members[ix(k)]]) {
+          const std::size_t s = ix(slot[ix(j)]);
           if (loop_of[s] == c && column_of[s] != k)
-            local_near[static_cast<std::size_t>(k)].push_back(column_of[s]);
+            local_near[ix(k)].push_back(column_of[s]);
         }
 
-      Cavity& cavity = loops[static_cast<std::size_t>(c)];
+      Cavity& cavity = loops[ix(c)];
       for (std::size_t s : members)
         cavity.boundary.push_back(boundary[s]);
 
@@ -279,7 +279,7 @@ LoopExtraction<PointT>::extract(std::vector<Cavity>& cavities)
         path.insert(path.begin(), back.begin(), back.end());
       }
       for (Eigen::Index k : path)
-        cavity.polyline.push_back(boundary[members[static_cast<std::size_t>(k)]]);
+        cavity.polyline.push_back(boundary[members[ix(k)]]);
       const bool covers = centroid_gap <= par.max_centroid_gap && void_gap <= par.max_void_gap;
       // An arc has ends: points with no loop point ahead of them, or none behind, along
       // the rim tangent. A closed rim of any shape (folds, bent blobs) has none.
@@ -287,7 +287,7 @@ LoopExtraction<PointT>::extract(std::vector<Cavity>& cavities)
       for (Eigen::Index k = 0; k < m; ++k) {
         const Eigen::Vector3d t = loop.normal.col(k).cross(loop.void_direction.col(k));
         bool ahead = false, behind = false;
-        for (Eigen::Index j : local_near[static_cast<std::size_t>(k)]) {
+        for (Eigen::Index j : local_near[ix(k)]) {
           const Eigen::Vector3d d = loop.position.col(j) - loop.position.col(k);
           const double along = d.dot(t);
           ahead = ahead || along > 0.3 * d.norm();

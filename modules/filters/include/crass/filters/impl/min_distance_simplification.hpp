@@ -42,10 +42,10 @@ MinDistanceSimplification<PointT>::applyFilter(pcl::Indices& indices)
 #pragma omp for schedule(dynamic, 1024)
         for (int q = 0; q < n; ++q) {
           errors.run([&] {
-            const PointT& p = cloud[static_cast<std::size_t>(query[static_cast<std::size_t>(q)])];
+            const PointT& p = cloud[ix(query[ix(q)])];
             if (!pcl::isXYZFinite(p))
               return;
-            pcl::Indices& list = near[static_cast<std::size_t>(q)];
+            pcl::Indices& list = near[ix(q)];
             search->radiusSearch(p, distance, list, d2);
             std::size_t keep = 0; // strictly closer than the limit only
             for (std::size_t k = 0; k < list.size(); ++k)
@@ -58,27 +58,27 @@ MinDistanceSimplification<PointT>::applyFilter(pcl::Indices& indices)
       errors.rethrow();
     }
     for (int q = 0; q < n; ++q) {
-      const pcl::index_t i = query[static_cast<std::size_t>(q)];
-      if (!pcl::isXYZFinite(cloud[static_cast<std::size_t>(i)]))
+      const pcl::index_t i = query[ix(q)];
+      if (!pcl::isXYZFinite(cloud[ix(i)]))
         continue; // non-finite points are removed
       bool conflict = false;
-      for (pcl::index_t j : near[static_cast<std::size_t>(q)])
-        if (kept[static_cast<std::size_t>(j)] != 0) {
+      for (pcl::index_t j : near[ix(q)])
+        if (kept[ix(j)] != 0) {
           conflict = true;
           break;
         }
       if (!conflict)
-        kept[static_cast<std::size_t>(i)] = 1;
+        kept[ix(i)] = 1;
     }
   }
   else {
     for (pcl::index_t i : query)
-      if (pcl::isXYZFinite(cloud[static_cast<std::size_t>(i)]))
-        kept[static_cast<std::size_t>(i)] = 1;
+      if (pcl::isXYZFinite(cloud[ix(i)]))
+        kept[ix(i)] = 1;
   }
 
   for (pcl::index_t i : query) {
-    const bool keep = (kept[static_cast<std::size_t>(i)] != 0) != this->negative_;
+    const bool keep = (kept[ix(i)] != 0) != this->negative_;
     if (keep)
       indices.push_back(i);
     else if (this->extract_removed_indices_)

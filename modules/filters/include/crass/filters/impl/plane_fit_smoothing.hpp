@@ -40,7 +40,7 @@ PlaneFitSmoothing<PointT>::applyFilter(PointCloud& output)
 #pragma omp for schedule(dynamic, 512)
     for (int q = 0; q < n; ++q) {
       errors.run([&] {
-        const auto idx = static_cast<std::size_t>(query[static_cast<std::size_t>(q)]);
+        const auto idx = ix(query[ix(q)]);
         const PointT& pt = cloud[idx];
         if (!pcl::isXYZFinite(pt) || search->radiusSearch(pt, radius, nn, d2) < 3)
           return;
@@ -48,7 +48,7 @@ PlaneFitSmoothing<PointT>::applyFilter(PointCloud& output)
         Eigen::Vector3d sum = Eigen::Vector3d::Zero();
         Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
         for (pcl::index_t j : nn) {
-          const Eigen::Vector3d d = positionOf(cloud[static_cast<std::size_t>(j)]) - p;
+          const Eigen::Vector3d d = positionOf(cloud[ix(j)]) - p;
           sum += d;
           outer += d * d.transpose();
         }

@@ -43,7 +43,7 @@ measureRim(const pcl::PointCloud<PointT>& cloud,
            std::vector<double>& scratch)
 {
   RimMeasure m;
-  const PointT& pt = cloud[static_cast<std::size_t>(self)];
+  const PointT& pt = cloud[ix(self)];
   const Eigen::Vector3d p = positionOf(pt);
   Eigen::Vector3d n;
   if (hasUsableNormal(pt)) {
@@ -53,7 +53,7 @@ measureRim(const pcl::PointCloud<PointT>& cloud,
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
     for (std::size_t k = 0; k < count; ++k) {
-      const Eigen::Vector3d d = positionOf(cloud[static_cast<std::size_t>(neighbours[k])]) - p;
+      const Eigen::Vector3d d = positionOf(cloud[ix(neighbours[k])]) - p;
       sum += d;
       outer += d * d.transpose();
     }
@@ -68,7 +68,7 @@ measureRim(const pcl::PointCloud<PointT>& cloud,
   const Eigen::Vector3d ey = tangent.col(1);
   offsets.resize(2, static_cast<Eigen::Index>(count));
   for (std::size_t k = 0; k < count; ++k) {
-    const Eigen::Vector3d d = positionOf(cloud[static_cast<std::size_t>(neighbours[k])]) - p;
+    const Eigen::Vector3d d = positionOf(cloud[ix(neighbours[k])]) - p;
     offsets.col(static_cast<Eigen::Index>(k)) = Eigen::Vector2d(d.dot(ex), d.dot(ey));
   }
   if (count < 3)
@@ -134,12 +134,12 @@ RobustBoundarySelection<PointT>::applyFilter(pcl::Indices& indices)
 #pragma omp for schedule(dynamic, 1024)
     for (int q = 0; q < n; ++q) {
       errors.run([&] {
-        const std::size_t qs = static_cast<std::size_t>(q);
+        const std::size_t qs = ix(q);
         const pcl::index_t idx = query[qs];
-        if (!pcl::isXYZFinite(cloud[static_cast<std::size_t>(idx)]))
+        if (!pcl::isXYZFinite(cloud[ix(idx)]))
           return;
         const detail::RimMeasure m = detail::measureRim(cloud, idx, &knn[qs * stride], found[qs], offsets, scratch);
-        const std::size_t i = static_cast<std::size_t>(idx);
+        const std::size_t i = ix(idx);
         maps.gap_angle[i] = static_cast<float>(m.gap);
         maps.void_direction[i] = m.void_direction.cast<float>();
         maps.surface_normal[i] = m.normal.cast<float>();
@@ -160,8 +160,8 @@ RobustBoundarySelection<PointT>::applyFilter(pcl::Indices& indices)
 #pragma omp for schedule(dynamic, 1024)
     for (int q = 0; q < n; ++q) {
       errors.run([&] {
-        const std::size_t qs = static_cast<std::size_t>(q);
-        const std::size_t i = static_cast<std::size_t>(query[qs]);
+        const std::size_t qs = ix(q);
+        const std::size_t i = ix(query[qs]);
         if (!pcl::isXYZFinite(cloud[i]))
           return;
         const std::size_t count = found[qs];
@@ -172,7 +172,7 @@ RobustBoundarySelection<PointT>::applyFilter(pcl::Indices& indices)
         };
         add(raw_spacing[i]);
         for (std::size_t j = 0; j < std::min(ks, count); ++j)
-          add(raw_spacing[static_cast<std::size_t>(knn[qs * stride + j])]);
+          add(raw_spacing[ix(knn[qs * stride + j])]);
         double h = 0.0;
         if (!values.empty()) {
           std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2),
@@ -197,7 +197,7 @@ RobustBoundarySelection<PointT>::applyFilter(pcl::Indices& indices)
   // back to query slots.
   std::vector<pcl::index_t> slot(cloud.size(), -1);
   for (std::size_t q = 0; q < query.size(); ++q)
-    slot[static_cast<std::size_t>(query[q])] = static_cast<pcl::index_t>(q);
+    slot[ix(query[q])] = static_cast<pcl::index_t>(q);
   std::vector<std::size_t> frontier;
   for (std::size_t q = 0; q < query.size(); ++q)
     if (level[q] == 2)
@@ -208,24 +208,24 @@ RobustBoundarySelection<PointT>::applyFilter(pcl::Indices& indices)
   while (!frontier.empty()) {
     const std::size_t q = frontier.back();
     frontier.pop_back();
-    const std::size_t i = static_cast<std::size_t>(query[q]);
+    const std::size_t i = ix(query[q]);
     const Eigen::Vector3d p = positionOf(cloud[i]);
     const double reach = par.hysteresis_radius * double(maps.local_spacing[i]);
     for (std::size_t j = 0; j < found[q]; ++j) {
       const pcl::index_t nb = knn[q * stride + j];
-      const pcl::index_t s = slot[static_cast<std::size_t>(nb)];
-      if (s < 0 || kept[static_cast<std::size_t>(s)] || level[static_cast<std::size_t>(s)] != 1)
+      const pcl::index_t s = slot[ix(nb)];
+      if (s < 0 || kept[ix(s)] || level[ix(s)] != 1)
         continue;
-      if ((positionOf(cloud[static_cast<std::size_t>(nb)]) - p).norm() > reach)
+      if ((positionOf(cloud[ix(nb)]) - p).norm() > reach)
         continue;
-      kept[static_cast<std::size_t>(s)] = 1;
-      frontier.push_back(static_cast<std::size_t>(s));
+      kept[ix(s)] = 1;
+      frontier.push_back(ix(s));
     }
   }
 
   indices.reserve(query.size());
   for (std::size_t q = 0; q < query.size(); ++q) {
-    const std::size_t i = static_cast<std::size_t>(query[q]);
+    const std::size_t i = ix(query[q]);
     if (kept[q])
       maps.strength[i] = static_cast<std::uint8_t>(level[q] == 2 ? RimStrength::Strong : RimStrength::Weak);
     if ((kept[q] != 0) != this->negative_)
