@@ -6,16 +6,16 @@
 
 #include "demo_scene.h"
 
+#include <crass/assess/synthetic.h>
 #include <crass/filters/amd_estimation.h>
 #include <crass/filters/boundary_selection.h>
 #include <crass/filters/cavity_extraction.h>
 #include <crass/filters/cavity_filling.h>
 #include <crass/filters/loop_extraction.h>
 #include <crass/filters/normal_estimation.h>
-#include <crass/filters/robust_boundary_selection.h>
 #include <crass/filters/point_access.h>
+#include <crass/filters/robust_boundary_selection.h>
 #include <crass/filters/search_factory.h>
-#include <crass/assess/synthetic.h>
 #include <crass/io/ply_writer.h>
 #include <crass/pipeline/runner.h>
 
@@ -27,11 +27,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <cstdio>
-#include <cstdint>
-#include <cstdlib>
 #include <functional>
 #include <limits>
 #include <map>
@@ -160,7 +160,10 @@ wholeFill(const pcl::PointCloud<pcl::PointNormal>& cut, unsigned threads, int ru
 /// the shared search for the stages that take one (extraction searches its own points).
 template <typename Stage>
 Stage&
-setUp(Stage& stage, const pcl::PointCloud<pcl::PointNormal>::ConstPtr& cloud, double amd, unsigned threads,
+setUp(Stage& stage,
+      const pcl::PointCloud<pcl::PointNormal>::ConstPtr& cloud,
+      double amd,
+      unsigned threads,
       const pcl::search::Search<pcl::PointNormal>::Ptr& search = nullptr)
 {
   stage.setInputCloud(cloud);
@@ -180,9 +183,12 @@ struct FillCounts {
 /// search and AMD (the patch fit + sampling rows), or, without them, the whole filter
 /// as a user calls it (its own search, AMD, selection and extraction).
 FillCounts
-runFilling(const pcl::PointCloud<pcl::PointNormal>::ConstPtr& cloud, crass::BoundaryMethod method,
-           unsigned threads, const std::vector<crass::Cavity>* cavities = nullptr,
-           const pcl::search::Search<pcl::PointNormal>::Ptr& search = nullptr, double amd = 0.0)
+runFilling(const pcl::PointCloud<pcl::PointNormal>::ConstPtr& cloud,
+           crass::BoundaryMethod method,
+           unsigned threads,
+           const std::vector<crass::Cavity>* cavities = nullptr,
+           const pcl::search::Search<pcl::PointNormal>::Ptr& search = nullptr,
+           double amd = 0.0)
 {
   crass::CavityFilling<pcl::PointNormal> fill;
   auto p = fill.getParameters();
@@ -228,9 +234,8 @@ parseArguments(int argc, char** argv, BenchOptions& o)
 {
   o.scene.points = 1250000; // about 1M points remain once the cavities are cut
   o.scene.cavities = 250;
-  const std::map<std::string, bool*> flags = {{"--no-baseline", &o.baseline},
-                                              {"--no-normals", &o.normals},
-                                              {"--no-paper", &o.paper}};
+  const std::map<std::string, bool*> flags = {
+      {"--no-baseline", &o.baseline}, {"--no-normals", &o.normals}, {"--no-paper", &o.paper}};
   for (int k = 1; k < argc; ++k) {
     const std::string arg = argv[k];
     if (arg == "-h" || arg == "--help")
@@ -445,8 +450,8 @@ stageTable(const Timings& t, std::size_t points)
   for (const auto& [stage, v] : t.wall) {
     const double m = median(v);
     std::snprintf(line, sizeof line, "| %s | %.3f | %.3f | %.3f | %.3g | %.3f |\n", stage.c_str(), m,
-                  *std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end()),
-                  double(points) / m, median(t.cpu.at(stage)));
+                  *std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end()), double(points) / m,
+                  median(t.cpu.at(stage)));
     md += line;
   }
   return md;
@@ -455,8 +460,7 @@ stageTable(const Timings& t, std::size_t points)
 /// The notes under the table: the scene, what each method found, the machine, and the
 /// ratios to the PCL baseline.
 std::string
-benchNotes(const BenchOptions& o, std::size_t points, std::size_t cut, const BenchCounts& c, Timings& t,
-           double peak)
+benchNotes(const BenchOptions& o, std::size_t points, std::size_t cut, const BenchCounts& c, Timings& t, double peak)
 {
   std::string md;
   char line[512];
@@ -476,8 +480,8 @@ benchNotes(const BenchOptions& o, std::size_t points, std::size_t cut, const Ben
                   c.whole_paper.filled, c.whole_paper.added);
     md += line;
   }
-  std::snprintf(line, sizeof line, "threads %u, runs %d (every row: median of %d), peak memory %.0f MiB\n",
-                o.threads, o.runs, o.runs, peak);
+  std::snprintf(line, sizeof line, "threads %u, runs %d (every row: median of %d), peak memory %.0f MiB\n", o.threads,
+                o.runs, o.runs, peak);
   md += line;
   if (!o.baseline)
     return md;
@@ -510,8 +514,8 @@ scalingTable(const BenchOptions& o, const std::filesystem::path& dir)
       so.max_radius = 12.0;
     const crass::tools::Scene sc = crass::tools::makeScene(so);
     const WholeRun w = wholeFill(*sc.cut, o.threads, o.runs, dir);
-    std::snprintf(line, sizeof line, "| %zu | %zu | %zu | %.3f | %.3f | %.2f |\n", sc.cut->size(),
-                  sc.cavities.size(), w.last.filled, w.median_s, 1e6 * w.median_s / double(sc.cut->size()),
+    std::snprintf(line, sizeof line, "| %zu | %zu | %zu | %.3f | %.3f | %.2f |\n", sc.cut->size(), sc.cavities.size(),
+                  w.last.filled, w.median_s, 1e6 * w.median_s / double(sc.cut->size()),
                   w.last.filled ? 1e3 * w.median_s / double(w.last.filled) : 0.0);
     md += line;
     std::fprintf(stderr, "scaling: %zu points, %zu cavities done\n", sc.cut->size(), sc.cavities.size());

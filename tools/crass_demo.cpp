@@ -107,19 +107,17 @@ main(int argc, char** argv)
   fill.filter(filled);
   const auto t2 = std::chrono::steady_clock::now();
 
-  std::printf("AMD %.4f\n\n%4s %8s %6s %9s %6s %9s %7s  %s\n", fill.getResolvedAmd(), "id",
-              "boundary", "closed", "diam/AMD", "degree", "rms/AMD", "added", "status");
+  std::printf("AMD %.4f\n\n%4s %8s %6s %9s %6s %9s %7s  %s\n", fill.getResolvedAmd(), "id", "boundary", "closed",
+              "diam/AMD", "degree", "rms/AMD", "added", "status");
   std::size_t filled_count = 0;
   for (const auto& r : fill.getReport()) {
     filled_count += r.status == crass::CavityStatus::Filled;
-    std::printf("%4d %8zu %6s %9.1f %3d,%-2d %9.4f %7zu  %s%s%s\n", r.id, r.boundary_points,
-                r.closed ? "yes" : "no", r.diameter / fill.getResolvedAmd(), r.degree_u,
-                r.degree_v, r.rms_residual_amd, r.points_added, crass::toString(r.status),
-                r.detail.empty() ? "" : ": ", r.detail.c_str());
+    std::printf("%4d %8zu %6s %9.1f %3d,%-2d %9.4f %7zu  %s%s%s\n", r.id, r.boundary_points, r.closed ? "yes" : "no",
+                r.diameter / fill.getResolvedAmd(), r.degree_u, r.degree_v, r.rms_residual_amd, r.points_added,
+                crass::toString(r.status), r.detail.empty() ? "" : ": ", r.detail.c_str());
   }
-  std::printf("\n%zu of %zu cavities filled, %zu points added, fill took %.2f s (scene %.2f s)\n",
-              filled_count, fill.getReport().size(), fill.getAddedIndices().size(),
-              std::chrono::duration<double>(t2 - t1).count(),
+  std::printf("\n%zu of %zu cavities filled, %zu points added, fill took %.2f s (scene %.2f s)\n", filled_count,
+              fill.getReport().size(), fill.getAddedIndices().size(), std::chrono::duration<double>(t2 - t1).count(),
               std::chrono::duration<double>(t1 - t0).count());
 
   try {

@@ -83,7 +83,9 @@ struct HoleRegion {
 } // namespace
 
 PoissonFill
-poissonFill(const Cloud& kept, const std::vector<ArtificialCavity>& cavities, double amd,
+poissonFill(const Cloud& kept,
+            const std::vector<ArtificialCavity>& cavities,
+            double amd,
             const PoissonParameters& parameters)
 {
   const auto started = std::chrono::steady_clock::now();

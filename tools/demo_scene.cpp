@@ -49,8 +49,8 @@ makeScene(const SceneOptions& options)
   // Rims at least 12 spacings apart, beyond d_maxExtnd (10 AMD), so no two cavities
   // can merge into one polyline.
   const double d = scene.spacing;
-  scene.cavities = randomDiscCavities(surface, options.cavities, options.min_radius * d,
-                                      options.max_radius * d, 12.0 * d, options.seed);
+  scene.cavities = randomDiscCavities(surface, options.cavities, options.min_radius * d, options.max_radius * d,
+                                      12.0 * d, options.seed);
   CutResult cut = cutCavities(surface, scene.cavities);
   scene.cut = cut.kept.makeShared();
   scene.removed = std::move(cut.removed);

@@ -23,9 +23,9 @@ struct SceneOptions {
 };
 
 struct Scene {
-  double radius = 0.0;                    // of the sphere (0 for the body)
-  double spacing = 1.0;                   // sampling spacing the radii are given in
-  std::vector<DiscCavity> cavities;       // as cut
+  double radius = 0.0;              // of the sphere (0 for the body)
+  double spacing = 1.0;             // sampling spacing the radii are given in
+  std::vector<DiscCavity> cavities; // as cut
   pcl::PointCloud<pcl::PointNormal>::Ptr cut;
   pcl::PointCloud<pcl::PointNormal> removed;
 };

@@ -28,8 +28,7 @@ readRows(const InputArray& array, const char* name, Store store)
   const std::int64_t row = array.stride(0), column = array.stride(1);
   for (std::size_t i = 0; i < array.shape(0); ++i) {
     const Scalar* r = base + static_cast<std::int64_t>(i) * row;
-    const float x = static_cast<float>(r[0]), y = static_cast<float>(r[column]),
-                z = static_cast<float>(r[2 * column]);
+    const float x = static_cast<float>(r[0]), y = static_cast<float>(r[column]), z = static_cast<float>(r[2 * column]);
     if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) {
       char text[160];
       std::snprintf(text, sizeof text, "%s[%zu] = (%g, %g, %g) is not finite%s", name, i, double(r[0]),

@@ -108,8 +108,11 @@ runOptions(unsigned threads)
 }
 
 nb::tuple
-fill(const InputArray& points, const std::optional<InputArray>& normals, const PipelineConfig& config,
-     unsigned threads, const std::string& name)
+fill(const InputArray& points,
+     const std::optional<InputArray>& normals,
+     const PipelineConfig& config,
+     unsigned threads,
+     const std::string& name)
 {
   PipelineCloud::Ptr cloud;
   std::shared_ptr<std::vector<int>> labels;
@@ -136,8 +139,11 @@ floatMap(std::vector<float> values, std::size_t n)
 }
 
 nb::dict
-boundary(const InputArray& points, const std::optional<InputArray>& normals, const PipelineConfig& config,
-         unsigned threads, const std::string& name)
+boundary(const InputArray& points,
+         const std::optional<InputArray>& normals,
+         const PipelineConfig& config,
+         unsigned threads,
+         const std::string& name)
 {
   PipelineConfig until = config;
   const auto selection = std::find_if(until.stages.begin(), until.stages.end(),
@@ -178,8 +184,11 @@ boundary(const InputArray& points, const std::optional<InputArray>& normals, con
 }
 
 void
-fillFile(const std::string& input, const std::string& output, const std::string& report,
-         const PipelineConfig& config, unsigned threads)
+fillFile(const std::string& input,
+         const std::string& output,
+         const std::string& report,
+         const PipelineConfig& config,
+         unsigned threads)
 {
   nb::gil_scoped_release unlocked;
   RunOptions options = runOptions(threads);
@@ -272,8 +281,11 @@ readCloud(const std::string& path)
 }
 
 void
-writeCloud(const std::string& path, const InputArray& points, const std::optional<InputArray>& normals,
-           const std::optional<InputArray>& cavity, bool binary)
+writeCloud(const std::string& path,
+           const InputArray& points,
+           const std::optional<InputArray>& normals,
+           const std::optional<InputArray>& cavity,
+           bool binary)
 {
   nb::gil_scoped_release unlocked;
   const PipelineCloud::Ptr cloud = toCloud(points, normals ? &*normals : nullptr);

@@ -49,9 +49,9 @@ inline Cloud
 oracleFill(const CutSphere& s)
 {
   Cloud turned = makeSphere(s.points, s.radius);
-  const Eigen::Matrix3d r =
-      (Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()) * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()))
-          .toRotationMatrix();
+  const Eigen::Matrix3d r = (Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()) *
+                             Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()))
+                                .toRotationMatrix();
   pcl::KdTreeFLANN<pcl::PointNormal> tree;
   tree.setInputCloud(s.cut.removed.makeShared());
   Cloud out;

@@ -333,7 +333,9 @@ cutPlane()
 }
 
 Assessment
-assessPlane(const CutPlane& s, const Cloud& extra, AssessmentParameters p = AssessmentParameters(),
+assessPlane(const CutPlane& s,
+            const Cloud& extra,
+            AssessmentParameters p = AssessmentParameters(),
             const SurfaceMesh& mesh = SurfaceMesh())
 {
   Cloud filled = s.cut.kept;

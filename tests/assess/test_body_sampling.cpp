@@ -121,7 +121,8 @@ neighbours(const pcl::PointCloud<pcl::PointNormal>& cloud)
   std::map<std::array<long, 3>, std::pair<double, int>> cubes;
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     const Eigen::Vector3f c = cloud[i].getVector3fMap() / float(15.0 * s.amd);
-    auto& cube = cubes[{std::lround(std::floor(c.x())), std::lround(std::floor(c.y())), std::lround(std::floor(c.z()))}];
+    auto& cube =
+        cubes[{std::lround(std::floor(c.x())), std::lround(std::floor(c.y())), std::lround(std::floor(c.z()))}];
     cube.first += nearest[i];
     ++cube.second;
   }
@@ -233,7 +234,8 @@ onSurface(const pcl::PointCloud<pcl::PointNormal>& cloud)
 bool
 identical(const pcl::PointCloud<pcl::PointNormal>& a, const pcl::PointCloud<pcl::PointNormal>& b)
 {
-  return a.size() == b.size() && std::memcmp(a.points.data(), b.points.data(), a.size() * sizeof(pcl::PointNormal)) == 0;
+  return a.size() == b.size() &&
+         std::memcmp(a.points.data(), b.points.data(), a.size() * sizeof(pcl::PointNormal)) == 0;
 }
 
 // A mode's promise on the nearest-neighbour distance (in AMD) as closed ranges.
@@ -331,10 +333,10 @@ TEST_CASE("Relaxed sampling is today's: near-hexagonal, the same points as befor
   // Points of `crass synth body --points 20000` (seed 1) as written before the
   // sampling modes.
   const auto& cloud = body(BodySampling::Relaxed);
-  const std::vector<std::pair<std::size_t, Eigen::Vector3f>> before{
-      {0, {-122.044243f, -1.26159263f, 22.8977661f}},
-      {7777, {88.0672913f, -84.5196915f, 255.121109f}},
-      {19999, {-16.6463184f, -0.116510838f, 748.592896f}}};
+  const std::vector<std::pair<std::size_t, Eigen::Vector3f>> before{{0, {-122.044243f, -1.26159263f, 22.8977661f}},
+                                                                    {7777, {88.0672913f, -84.5196915f, 255.121109f}},
+                                                                    {19999,
+                                                                     {-16.6463184f, -0.116510838f, 748.592896f}}};
   for (const auto& [i, point] : before) {
     INFO("point " << i);
     CHECK((cloud[i].getVector3fMap() - point).norm() < 1e-3f);
@@ -373,8 +375,7 @@ TEST_CASE("Scan lines are farther apart than the points along them", "[body_samp
 
 TEST_CASE("Adaptive sampling varies its density smoothly and stays blue noise locally", "[body_sampling]")
 {
-  const Neighbours s =
-      checkContract(BodySampling::Adaptive, {{0.14, 0.3}, {0.5, 0.85}, {1.3, 2.0}, kIsotropic});
+  const Neighbours s = checkContract(BodySampling::Adaptive, {{0.14, 0.3}, {0.5, 0.85}, {1.3, 2.0}, kIsotropic});
   const Neighbours poisson = neighbours(body(BodySampling::Poisson));
   INFO("adaptive: " << describe(s));
   INFO("poisson: " << describe(poisson));

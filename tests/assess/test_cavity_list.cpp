@@ -120,10 +120,10 @@ TEST_CASE("a bad cavity list is one IoError line naming the file", "[cavity_list
   const test::TempDir dir("crass_cavity_list");
   const std::string path = dir.file("bad.json");
   const std::vector<std::string> bad{
-      "{\"cavities\": [",                                             // broken JSON
-      "42",                                                           // no object
-      "[1, 2]",                                                       // a list
-      "{\"holes\": []}",                                              // no cavities
+      "{\"cavities\": [",                                                 // broken JSON
+      "42",                                                               // no object
+      "[1, 2]",                                                           // a list
+      "{\"holes\": []}",                                                  // no cavities
       "{\"cavities\": [{\"centre\": [0, 0, 0], \"normal\": [0, 0, 1]}]}", // no id
       "{\"cavities\": [{\"id\": 1, \"centre\": [0, 0], \"normal\": [0, 0, 1]}]}",
       "{\"cavities\": [{\"id\": \"x\", \"centre\": [0, 0, 0], \"normal\": [0, 0, 1]}]}",

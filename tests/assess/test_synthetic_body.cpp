@@ -63,8 +63,8 @@ TEST_CASE("makeBody: the wanted count, near-uniform spacing, exact normals", "[s
   const auto& cloud = smallBody();
   REQUIRE(cloud.size() == 40000);
   const SpacingStatistics s = spacingStatistics(cloud);
-  INFO("spacing min " << s.min << " median " << s.median << " mean " << s.mean << " max " << s.max
-                      << " std/mean " << s.variation);
+  INFO("spacing min " << s.min << " median " << s.median << " mean " << s.mean << " max " << s.max << " std/mean "
+                      << s.variation);
   CHECK(s.variation < 0.15);
   CHECK(s.min > 0.6 * s.mean);
   CHECK(s.max < 1.6 * s.mean);

@@ -47,8 +47,7 @@ TEST_CASE("binomial coefficients", "[bernstein]")
         INFO("n = " << n << ", k = " << k);
         CHECK(crass::binomial(n, k) == crass::binomial(n, n - k));
         if (n > 0)
-          CHECK(crass::binomial(n, k) ==
-                crass::binomial(n - 1, k - 1) + crass::binomial(n - 1, k));
+          CHECK(crass::binomial(n, k) == crass::binomial(n - 1, k - 1) + crass::binomial(n - 1, k));
         row_sum += crass::binomial(n, k);
       }
       CHECK(row_sum == std::ldexp(1.0, n));
@@ -101,8 +100,7 @@ TEST_CASE("bernstein() agrees with the closed form and with bernsteinBasis()", "
       const Eigen::VectorXd b = crass::bernsteinBasis(degree, t);
       for (int i = 0; i <= degree; ++i) {
         INFO("degree = " << degree << ", i = " << i << ", t = " << t);
-        const double expected =
-          crass::binomial(degree, i) * std::pow(t, i) * std::pow(1.0 - t, degree - i);
+        const double expected = crass::binomial(degree, i) * std::pow(t, i) * std::pow(1.0 - t, degree - i);
         CHECK(crass::bernstein(degree, i, t) == Approx(expected).margin(1e-15));
         CHECK(b(i) == Approx(expected).margin(1e-15));
       }
@@ -128,9 +126,8 @@ TEST_CASE("Bernstein derivative matches a central finite difference", "[bernstei
       INFO("degree = " << degree << ", t = " << t);
       const Eigen::VectorXd d = crass::bernsteinBasisDerivative(degree, t);
       REQUIRE(d.size() == degree + 1);
-      const Eigen::VectorXd fd =
-        (crass::bernsteinBasis(degree, t + h) - crass::bernsteinBasis(degree, t - h)) /
-        (2.0 * h);
+      const Eigen::VectorXd fd = (crass::bernsteinBasis(degree, t + h) - crass::bernsteinBasis(degree, t - h)) /
+                                 (2.0 * h);
       CHECK((d - fd).cwiseAbs().maxCoeff() < 1e-7);
       // The basis sums to one, so the derivatives sum to zero.
       CHECK(std::abs(d.sum()) < 1e-12);

@@ -18,8 +18,7 @@ randomControlPoints(int degree_u, int degree_v, unsigned seed)
   Eigen::Matrix3Xd cp(3, (degree_u + 1) * (degree_v + 1));
   for (int i = 0; i <= degree_u; ++i)
     for (int j = 0; j <= degree_v; ++j)
-      cp.col(i * (degree_v + 1) + j) << double(i) + 0.3 * d(rng), double(j) + 0.3 * d(rng),
-        d(rng);
+      cp.col(i * (degree_v + 1) + j) << double(i) + 0.3 * d(rng), double(j) + 0.3 * d(rng), d(rng);
   return cp;
 }
 
@@ -28,8 +27,7 @@ someFrame()
 {
   crass::LocalFrame frame;
   frame.origin = Eigen::Vector3d(10.0, -3.0, 2.5);
-  frame.axes = (Eigen::AngleAxisd(1.1, Eigen::Vector3d(0.3, -1.0, 0.8).normalized()))
-                 .toRotationMatrix();
+  frame.axes = (Eigen::AngleAxisd(1.1, Eigen::Vector3d(0.3, -1.0, 0.8).normalized())).toRotationMatrix();
   return frame;
 }
 
@@ -121,8 +119,8 @@ TEST_CASE("BezierPatch with a planar control grid is the plane", "[bezier_patch]
     Eigen::Matrix3Xd square(3, 4);
     // p00, p01, p10, p11: u along x, v along y.
     square << 0.0, 0.0, 2.0, 2.0, //
-      0.0, 2.0, 0.0, 2.0,         //
-      5.0, 5.0, 5.0, 5.0;
+        0.0, 2.0, 0.0, 2.0,       //
+        5.0, 5.0, 5.0, 5.0;
     const crass::BezierPatch flat(1, 1, square);
     const crass::PatchPoint p = flat.evaluateLocal(0.25, 0.75);
     CHECK(p.position.isApprox(Eigen::Vector3d(0.5, 1.5, 5.0)));
@@ -164,16 +162,13 @@ TEST_CASE("BezierPatch derivatives match finite differences", "[bezier_patch]")
 {
   const double h = 1e-6;
   for (auto [n, m] : {std::pair<int, int>{1, 1}, {2, 3}, {3, 3}, {4, 2}, {6, 6}}) {
-    const crass::BezierPatch patch(n, m, randomControlPoints(n, m, unsigned(n * 7 + m)),
-                                   someFrame());
+    const crass::BezierPatch patch(n, m, randomControlPoints(n, m, unsigned(n * 7 + m)), someFrame());
     for (double u : {0.05, 0.3, 0.5, 0.77, 0.95})
       for (double v : {0.1, 0.45, 0.6, 0.9}) {
         INFO("degrees " << n << ", " << m << ", u = " << u << ", v = " << v);
         const crass::PatchPoint p = patch.evaluateLocal(u, v);
-        const Eigen::Vector3d fd_u =
-          (patch.positionLocal(u + h, v) - patch.positionLocal(u - h, v)) / (2.0 * h);
-        const Eigen::Vector3d fd_v =
-          (patch.positionLocal(u, v + h) - patch.positionLocal(u, v - h)) / (2.0 * h);
+        const Eigen::Vector3d fd_u = (patch.positionLocal(u + h, v) - patch.positionLocal(u - h, v)) / (2.0 * h);
+        const Eigen::Vector3d fd_v = (patch.positionLocal(u, v + h) - patch.positionLocal(u, v - h)) / (2.0 * h);
         CHECK((p.du - fd_u).norm() < 1e-6);
         CHECK((p.dv - fd_v).norm() < 1e-6);
         CHECK(p.normal.norm() == Approx(1.0));
@@ -181,8 +176,8 @@ TEST_CASE("BezierPatch derivatives match finite differences", "[bezier_patch]")
         CHECK(std::abs(p.normal.dot(p.dv)) < 1e-12 * (1.0 + p.dv.norm()));
         // World derivatives against world finite differences.
         const crass::PatchPoint w = patch.evaluate(u, v);
-        const Eigen::Vector3d fdw_u =
-          (patch.evaluate(u + h, v).position - patch.evaluate(u - h, v).position) / (2.0 * h);
+        const Eigen::Vector3d fdw_u = (patch.evaluate(u + h, v).position - patch.evaluate(u - h, v).position) /
+                                      (2.0 * h);
         CHECK((w.du - fdw_u).norm() < 1e-6);
       }
   }
@@ -215,13 +210,11 @@ TEST_CASE("LocalFrame and UvDomain round trips", "[bezier_patch]")
   CHECK((frame.toWorld(frame.toLocal(world)) - world).norm() < 1e-12);
   CHECK((frame.toLocal(frame.origin)).norm() < 1e-12);
   // The local x axis maps to the first column of axes.
-  CHECK((frame.toWorld(Eigen::Vector3d::UnitX()) - (frame.origin + frame.axes.col(0))).norm() <
-        1e-12);
+  CHECK((frame.toWorld(Eigen::Vector3d::UnitX()) - (frame.origin + frame.axes.col(0))).norm() < 1e-12);
   CHECK((frame.directionToWorld(Eigen::Vector3d::UnitZ()) - frame.axes.col(2)).norm() < 1e-15);
   // Distances are preserved.
   const Eigen::Vector3d other(-1.0, 0.5, 2.0);
-  CHECK((frame.toLocal(world) - frame.toLocal(other)).norm() ==
-        Approx((world - other).norm()));
+  CHECK((frame.toLocal(world) - frame.toLocal(other)).norm() == Approx((world - other).norm()));
 
   crass::UvDomain domain;
   domain.min = Eigen::Vector2d(-2.0, 1.0);

@@ -59,7 +59,7 @@ TEST_CASE("convex hull of a square with interior and edge points", "[convex_hull
   // 5 interior, 6 corner (0,1), 7 corner (1,1), 8 top edge, 9 left edge.
   Eigen::Matrix2Xd points(2, 10);
   points << 0.5, 0.0, 0.5, 1.0, 1.0, 0.2, 0.0, 1.0, 0.4, 0.0, //
-    0.5, 0.0, 0.0, 0.5, 0.0, 0.7, 1.0, 1.0, 1.0, 0.3;
+      0.5, 0.0, 0.0, 0.5, 0.0, 0.7, 1.0, 1.0, 1.0, 0.3;
   const std::vector<int> hull = crass::convexHull2d(points);
   REQUIRE(hull.size() == 4);
   checkStrictlyConvexCcw(points, hull);
@@ -124,7 +124,7 @@ TEST_CASE("convex hull of fewer than three distinct points", "[convex_hull]")
   {
     Eigen::Matrix2Xd points(2, 2);
     points << 3.0, -1.0, //
-      4.0, 2.0;
+        4.0, 2.0;
     std::vector<int> hull = crass::convexHull2d(points);
     std::sort(hull.begin(), hull.end());
     CHECK(hull == std::vector<int>{0, 1});
@@ -144,7 +144,7 @@ TEST_CASE("convex hull of fewer than three distinct points", "[convex_hull]")
   {
     Eigen::Matrix2Xd points(2, 6);
     points << 0.0, 2.0, 0.0, 2.0, 2.0, 0.0, //
-      1.0, 5.0, 1.0, 5.0, 5.0, 1.0;
+        1.0, 5.0, 1.0, 5.0, 5.0, 1.0;
     const std::vector<int> hull = crass::convexHull2d(points);
     REQUIRE(hull.size() == 2);
     CHECK(points.col(hull[0]) != points.col(hull[1]));

@@ -30,8 +30,14 @@ make(const std::function<double(double, double)>& f, int count, bool inner_ring 
   for (int k = 0; k < 40; ++k) { // the border of the enlarged rectangle
     const double t = -1.2 + 2.4 * (k % 10 + 0.5) / 10.0;
     const int side = k / 10;
-    xy.emplace_back(side == 0 ? t : side == 1 ? 1.2 : side == 2 ? -t : -1.2,
-                    side == 0 ? -1.2 : side == 1 ? t : side == 2 ? 1.2 : -t);
+    xy.emplace_back(side == 0   ? t
+                    : side == 1 ? 1.2
+                    : side == 2 ? -t
+                                : -1.2,
+                    side == 0   ? -1.2
+                    : side == 1 ? t
+                    : side == 2 ? 1.2
+                                : -t);
   }
   Samples s;
   const auto n = static_cast<Eigen::Index>(xy.size());

@@ -223,8 +223,7 @@ TEST_CASE("slope data makes the patch meet the rim with the rim's normal", "[hei
   for (Eigen::Index k = 0; k < b.data.points.cols(); ++k) {
     const Eigen::Vector2d uv = with.domain.toUv(b.data.points.col(k).head<2>());
     const Eigen::Vector3d n = with.patch.evaluateLocal(uv.x(), uv.y()).normal;
-    const Eigen::Vector3d truth =
-        Eigen::Vector3d(-b.data.slopes(0, k), -b.data.slopes(1, k), 1.0).normalized();
+    const Eigen::Vector3d truth = Eigen::Vector3d(-b.data.slopes(0, k), -b.data.slopes(1, k), 1.0).normalized();
     worst = std::max(worst, std::acos(std::min(1.0, std::abs(n.dot(truth)))) * 180.0 / double(EIGEN_PI));
   }
   INFO("largest normal jump " << worst << " degrees");

@@ -58,9 +58,7 @@ maxDistance(const crass::BezierPatch& a, const crass::BezierPatch& b)
   double worst = 0.0;
   for (int i = 0; i <= 20; ++i)
     for (int j = 0; j <= 20; ++j)
-      worst = std::max(worst,
-                       (a.positionLocal(i / 20.0, j / 20.0) - b.positionLocal(i / 20.0, j / 20.0))
-                         .norm());
+      worst = std::max(worst, (a.positionLocal(i / 20.0, j / 20.0) - b.positionLocal(i / 20.0, j / 20.0)).norm());
   return worst;
 }
 
@@ -101,8 +99,7 @@ TEST_CASE("patch fit reproduces a known bicubic patch", "[patch_fit]")
   SECTION("exactly as many points as control points")
   {
     const Eigen::Matrix2Xd uv = uvGrid(4, 4);
-    const crass::PatchFitResult fit =
-      crass::fitBezierPatch(3, 3, uv, samples(truth, uv), Eigen::VectorXd::Ones(16));
+    const crass::PatchFitResult fit = crass::fitBezierPatch(3, 3, uv, samples(truth, uv), Eigen::VectorXd::Ones(16));
     REQUIRE(fit.ok);
     CHECK((fit.patch.controlPoints() - truth.controlPoints()).cwiseAbs().maxCoeff() < 1e-9);
   }
@@ -114,8 +111,8 @@ TEST_CASE("patch fit keeps the control point order for unequal degrees", "[patch
     INFO("degrees " << n << ", " << m);
     const crass::BezierPatch truth(n, m, randomControlPoints(n, m, unsigned(n * 10 + m)));
     const Eigen::Matrix2Xd uv = uvGrid(n + 4, m + 4);
-    const crass::PatchFitResult fit =
-      crass::fitBezierPatch(n, m, uv, samples(truth, uv), Eigen::VectorXd::Ones(uv.cols()));
+    const crass::PatchFitResult fit = crass::fitBezierPatch(n, m, uv, samples(truth, uv),
+                                                            Eigen::VectorXd::Ones(uv.cols()));
     REQUIRE(fit.ok);
     CHECK(fit.patch.degreeU() == n);
     CHECK(fit.patch.degreeV() == m);
@@ -131,10 +128,10 @@ TEST_CASE("patch fit stores the frame without using it", "[patch_fit]")
   crass::LocalFrame frame;
   frame.origin = Eigen::Vector3d(1.0, 2.0, 3.0);
   frame.axes << 0.0, -1.0, 0.0, //
-    1.0, 0.0, 0.0,              //
-    0.0, 0.0, 1.0;
-  const crass::PatchFitResult fit =
-    crass::fitBezierPatch(2, 2, uv, samples(truth, uv), Eigen::VectorXd::Ones(25), frame);
+      1.0, 0.0, 0.0,            //
+      0.0, 0.0, 1.0;
+  const crass::PatchFitResult fit = crass::fitBezierPatch(2, 2, uv, samples(truth, uv), Eigen::VectorXd::Ones(25),
+                                                          frame);
   REQUIRE(fit.ok);
   CHECK(fit.patch.frame().origin == frame.origin);
   CHECK(fit.patch.frame().axes == frame.axes);
@@ -148,16 +145,15 @@ TEST_CASE("patch fit rejects under-determined systems", "[patch_fit]")
   SECTION("fewer points than control points")
   {
     const Eigen::Matrix2Xd uv = uvRandom(15, 1);
-    const crass::PatchFitResult fit =
-      crass::fitBezierPatch(3, 3, uv, samples(truth, uv), Eigen::VectorXd::Ones(15));
+    const crass::PatchFitResult fit = crass::fitBezierPatch(3, 3, uv, samples(truth, uv), Eigen::VectorXd::Ones(15));
     CHECK_FALSE(fit.ok);
     CHECK_FALSE(fit.error.empty());
   }
 
   SECTION("no points at all")
   {
-    const crass::PatchFitResult fit = crass::fitBezierPatch(
-      3, 3, Eigen::Matrix2Xd(2, 0), Eigen::Matrix3Xd(3, 0), Eigen::VectorXd(0));
+    const crass::PatchFitResult fit = crass::fitBezierPatch(3, 3, Eigen::Matrix2Xd(2, 0), Eigen::Matrix3Xd(3, 0),
+                                                            Eigen::VectorXd(0));
     CHECK_FALSE(fit.ok);
     CHECK_FALSE(fit.error.empty());
   }
@@ -169,8 +165,7 @@ TEST_CASE("patch fit rejects under-determined systems", "[patch_fit]")
     Eigen::Matrix2Xd uv(2, 100);
     for (int k = 0; k < 100; ++k)
       uv.col(k) << k / 99.0, k / 99.0;
-    const crass::PatchFitResult fit =
-      crass::fitBezierPatch(3, 3, uv, samples(truth, uv), Eigen::VectorXd::Ones(100));
+    const crass::PatchFitResult fit = crass::fitBezierPatch(3, 3, uv, samples(truth, uv), Eigen::VectorXd::Ones(100));
     CHECK_FALSE(fit.ok);
     CHECK_FALSE(fit.error.empty());
   }
@@ -180,8 +175,7 @@ TEST_CASE("patch fit rejects under-determined systems", "[patch_fit]")
     Eigen::Matrix2Xd uv(2, 50);
     for (int k = 0; k < 50; ++k)
       uv.col(k) << 0.3, k / 49.0;
-    const crass::PatchFitResult fit =
-      crass::fitBezierPatch(3, 3, uv, samples(truth, uv), Eigen::VectorXd::Ones(50));
+    const crass::PatchFitResult fit = crass::fitBezierPatch(3, 3, uv, samples(truth, uv), Eigen::VectorXd::Ones(50));
     CHECK_FALSE(fit.ok);
     CHECK_FALSE(fit.error.empty());
   }
@@ -190,8 +184,8 @@ TEST_CASE("patch fit rejects under-determined systems", "[patch_fit]")
   {
     // A 3 x 20 grid: cubic in u needs four distinct u.
     const Eigen::Matrix2Xd uv = uvGrid(3, 20);
-    const crass::PatchFitResult fit =
-      crass::fitBezierPatch(3, 3, uv, samples(truth, uv), Eigen::VectorXd::Ones(uv.cols()));
+    const crass::PatchFitResult fit = crass::fitBezierPatch(3, 3, uv, samples(truth, uv),
+                                                            Eigen::VectorXd::Ones(uv.cols()));
     CHECK_FALSE(fit.ok);
     CHECK_FALSE(fit.error.empty());
   }
@@ -213,12 +207,12 @@ TEST_CASE("patch fit rejects under-determined systems", "[patch_fit]")
   {
     const Eigen::Matrix2Xd uv = uvGrid(6, 6);
     const Eigen::Matrix3Xd t = samples(truth, uv);
-    const crass::PatchFitResult fewer_weights =
-      crass::fitBezierPatch(3, 3, uv, t, Eigen::VectorXd::Ones(uv.cols() - 1));
+    const crass::PatchFitResult fewer_weights = crass::fitBezierPatch(3, 3, uv, t,
+                                                                      Eigen::VectorXd::Ones(uv.cols() - 1));
     CHECK_FALSE(fewer_weights.ok);
     CHECK_FALSE(fewer_weights.error.empty());
-    const crass::PatchFitResult fewer_targets = crass::fitBezierPatch(
-      3, 3, uv, t.leftCols(t.cols() - 1), Eigen::VectorXd::Ones(uv.cols()));
+    const crass::PatchFitResult fewer_targets = crass::fitBezierPatch(3, 3, uv, t.leftCols(t.cols() - 1),
+                                                                      Eigen::VectorXd::Ones(uv.cols()));
     CHECK_FALSE(fewer_targets.ok);
     CHECK_FALSE(fewer_targets.error.empty());
   }
@@ -243,8 +237,7 @@ TEST_CASE("patch fit weights decide between inconsistent targets", "[patch_fit]"
 
   const crass::PatchFitResult fit = crass::fitBezierPatch(3, 3, uv, targets, weights);
   REQUIRE(fit.ok);
-  const Eigen::Matrix3Xd expected =
-    (heavy * a.controlPoints() + light * b.controlPoints()) / (heavy + light);
+  const Eigen::Matrix3Xd expected = (heavy * a.controlPoints() + light * b.controlPoints()) / (heavy + light);
   CHECK((fit.patch.controlPoints() - expected).cwiseAbs().maxCoeff() < 1e-9);
   CHECK(maxDistance(fit.patch, a) < maxDistance(fit.patch, b) / 50.0);
 
@@ -259,11 +252,9 @@ TEST_CASE("patch fit weights decide between inconsistent targets", "[patch_fit]"
 
   SECTION("scaling all weights changes nothing")
   {
-    const crass::PatchFitResult scaled =
-      crass::fitBezierPatch(3, 3, uv, targets, Eigen::VectorXd(weights * 1e3));
+    const crass::PatchFitResult scaled = crass::fitBezierPatch(3, 3, uv, targets, Eigen::VectorXd(weights * 1e3));
     REQUIRE(scaled.ok);
-    CHECK((scaled.patch.controlPoints() - fit.patch.controlPoints()).cwiseAbs().maxCoeff() <
-          1e-9);
+    CHECK((scaled.patch.controlPoints() - fit.patch.controlPoints()).cwiseAbs().maxCoeff() < 1e-9);
   }
 }
 
@@ -276,8 +267,7 @@ TEST_CASE("patch fit residual", "[patch_fit]")
 
   SECTION("exact data has no residual")
   {
-    const crass::PatchFitResult fit =
-      crass::fitBezierPatch(3, 3, grid, exact, Eigen::VectorXd::Ones(k));
+    const crass::PatchFitResult fit = crass::fitBezierPatch(3, 3, grid, exact, Eigen::VectorXd::Ones(k));
     REQUIRE(fit.ok);
     CHECK(fit.rms_residual < 1e-10);
   }
@@ -286,12 +276,10 @@ TEST_CASE("patch fit residual", "[patch_fit]")
   {
     // The basis sums to one, so every control point moves by the offset.
     const Eigen::Vector3d offset(0.5, -2.0, 3.0);
-    const crass::PatchFitResult fit = crass::fitBezierPatch(
-      3, 3, grid, Eigen::Matrix3Xd(exact.colwise() + offset), Eigen::VectorXd::Ones(k));
+    const crass::PatchFitResult fit = crass::fitBezierPatch(3, 3, grid, Eigen::Matrix3Xd(exact.colwise() + offset),
+                                                            Eigen::VectorXd::Ones(k));
     REQUIRE(fit.ok);
-    CHECK(((fit.patch.controlPoints().colwise() - offset) - truth.controlPoints())
-            .cwiseAbs()
-            .maxCoeff() < 1e-9);
+    CHECK(((fit.patch.controlPoints().colwise() - offset) - truth.controlPoints()).cwiseAbs().maxCoeff() < 1e-9);
     CHECK(fit.rms_residual < 1e-10);
   }
 
@@ -305,8 +293,7 @@ TEST_CASE("patch fit residual", "[patch_fit]")
     uv << grid, grid;
     Eigen::Matrix3Xd targets(3, 2 * k);
     targets << (exact.colwise() + d * e), (exact.colwise() - d * e);
-    const crass::PatchFitResult fit =
-      crass::fitBezierPatch(3, 3, uv, targets, Eigen::VectorXd::Ones(2 * k));
+    const crass::PatchFitResult fit = crass::fitBezierPatch(3, 3, uv, targets, Eigen::VectorXd::Ones(2 * k));
     REQUIRE(fit.ok);
     CHECK(maxDistance(fit.patch, truth) < 1e-9);
     CHECK(fit.rms_residual == Approx(d).epsilon(1e-9));
@@ -328,9 +315,7 @@ TEST_CASE("patch fit residual", "[patch_fit]")
     weights << Eigen::VectorXd::Constant(k, w1), Eigen::VectorXd::Constant(k, w2);
     const crass::PatchFitResult fit = crass::fitBezierPatch(3, 3, uv, targets, weights);
     REQUIRE(fit.ok);
-    CHECK(((fit.patch.controlPoints().colwise() - c * e) - truth.controlPoints())
-            .cwiseAbs()
-            .maxCoeff() < 1e-9);
+    CHECK(((fit.patch.controlPoints().colwise() - c * e) - truth.controlPoints()).cwiseAbs().maxCoeff() < 1e-9);
     CHECK(fit.rms_residual == Approx(std::sqrt(d * d + c * c)).epsilon(1e-9));
   }
 
@@ -343,8 +328,7 @@ TEST_CASE("patch fit residual", "[patch_fit]")
     Eigen::Matrix3Xd noisy = exact;
     for (Eigen::Index c = 0; c < k; ++c)
       noisy.col(c) += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
-    const crass::PatchFitResult fit =
-      crass::fitBezierPatch(1, 1, grid, noisy, Eigen::VectorXd::Ones(k));
+    const crass::PatchFitResult fit = crass::fitBezierPatch(1, 1, grid, noisy, Eigen::VectorXd::Ones(k));
     REQUIRE(fit.ok);
     double sum = 0.0;
     for (Eigen::Index c = 0; c < k; ++c)

@@ -19,8 +19,7 @@ planarPatch(const crass::UvDomain& domain, int degree, double z0, double gx, dou
   Eigen::Matrix3Xd cp(3, (degree + 1) * (degree + 1));
   for (int i = 0; i <= degree; ++i)
     for (int j = 0; j <= degree; ++j) {
-      const Eigen::Vector2d xy =
-        domain.toXy(Eigen::Vector2d(double(i) / degree, double(j) / degree));
+      const Eigen::Vector2d xy = domain.toXy(Eigen::Vector2d(double(i) / degree, double(j) / degree));
       cp.col(i * (degree + 1) + j) << xy, z0 + gx * xy.x() + gy * xy.y();
     }
   return crass::BezierPatch(degree, degree, cp);
@@ -69,7 +68,7 @@ TEST_CASE("samplePatchInPolygon of a flat patch inside a square", "[patch_sampli
   const crass::BezierPatch patch = planarPatch(domain, 3, 2.0, 0.0, 0.0);
   Eigen::Matrix2Xd square(2, 4);
   square << 2.0, 8.0, 8.0, 2.0, //
-    2.0, 2.0, 8.0, 8.0;
+      2.0, 2.0, 8.0, 8.0;
   const double step = 1.0;
   const crass::PatchSamples s = crass::samplePatchInPolygon(patch, domain, square, step);
 
@@ -100,10 +99,10 @@ TEST_CASE("samplePatchInPolygon inside a rotated square and a triangle", "[patch
   // side 4 sqrt(2) rotated by 45 degrees, and a right triangle.
   Eigen::Matrix2Xd diamond(2, 4);
   diamond << 5.23, 9.23, 5.23, 1.23, //
-    0.91, 4.91, 8.91, 4.91;
+      0.91, 4.91, 8.91, 4.91;
   Eigen::Matrix2Xd triangle(2, 3);
   triangle << 0.71, 9.33, 0.71, //
-    0.82, 0.82, 9.44;
+      0.82, 0.82, 9.44;
 
   for (double step : {1.0, 0.5, 0.3}) {
     for (const Eigen::Matrix2Xd& polygon : {diamond, triangle}) {
@@ -132,9 +131,9 @@ TEST_CASE("samplePatchInPolygon: grid spacing and centring", "[patch_sampling]")
   domain.min = Eigen::Vector2d(-3.0, 1.0);
   domain.max = Eigen::Vector2d(4.3, 3.5);
   const crass::BezierPatch patch = planarPatch(domain, 1, 0.0, 0.0, 0.0);
-  Eigen::Matrix2Xd everything(2, 4); // a polygon around the whole domain
+  Eigen::Matrix2Xd everything(2, 4);      // a polygon around the whole domain
   everything << -10.0, 10.0, 10.0, -10.0, //
-    -10.0, -10.0, 10.0, 10.0;
+      -10.0, -10.0, 10.0, 10.0;
   const double step = 0.8;
   const crass::PatchSamples s = crass::samplePatchInPolygon(patch, domain, everything, step);
 
@@ -145,17 +144,14 @@ TEST_CASE("samplePatchInPolygon: grid spacing and centring", "[patch_sampling]")
   }
   auto distinct = [](std::vector<double> v) {
     std::sort(v.begin(), v.end());
-    v.erase(std::unique(v.begin(), v.end(),
-                        [](double a, double b) { return std::abs(a - b) < 1e-9; }),
-            v.end());
+    v.erase(std::unique(v.begin(), v.end(), [](double a, double b) { return std::abs(a - b) < 1e-9; }), v.end());
     return v;
   };
   const std::vector<double> gx = distinct(xs), gy = distinct(ys);
   REQUIRE(gx.size() >= 2);
   REQUIRE(gy.size() >= 2);
   CHECK(gx.size() * gy.size() == std::size_t(s.positions.cols()));
-  for (const auto& [g, lo, hi] : {std::tuple<std::vector<double>, double, double>{gx, -3.0, 4.3},
-                                  {gy, 1.0, 3.5}}) {
+  for (const auto& [g, lo, hi] : {std::tuple<std::vector<double>, double, double>{gx, -3.0, 4.3}, {gy, 1.0, 3.5}}) {
     const double spacing = g[1] - g[0];
     CHECK(spacing <= step + 1e-12);
     for (std::size_t k = 1; k < g.size(); ++k)
@@ -174,19 +170,18 @@ TEST_CASE("samplePatchInPolygon with nothing to sample", "[patch_sampling]")
   const crass::BezierPatch patch = planarPatch(domain, 2, 0.0, 0.0, 0.0);
   Eigen::Matrix2Xd far(2, 3);
   far << 20.0, 30.0, 20.0, //
-    20.0, 20.0, 30.0;
+      20.0, 20.0, 30.0;
   CHECK(crass::samplePatchInPolygon(patch, domain, far, 1.0).positions.cols() == 0);
 
   Eigen::Matrix2Xd square(2, 4);
   square << 2.0, 8.0, 8.0, 2.0, //
-    2.0, 2.0, 8.0, 8.0;
+      2.0, 2.0, 8.0, 8.0;
   for (double bad_step : {0.0, -1.0, std::nan("")}) {
     const crass::PatchSamples s = crass::samplePatchInPolygon(patch, domain, square, bad_step);
     CHECK(s.positions.cols() == 0);
     CHECK(s.normals.cols() == 0);
   }
-  CHECK(crass::samplePatchInPolygon(patch, domain, square.leftCols(2), 1.0).positions.cols() ==
-        0);
+  CHECK(crass::samplePatchInPolygon(patch, domain, square.leftCols(2), 1.0).positions.cols() == 0);
 }
 
 TEST_CASE("rectangleBorderPoints lie evenly on the border", "[patch_sampling]")
@@ -222,19 +217,15 @@ TEST_CASE("rectangleBorderPoints lie evenly on the border", "[patch_sampling]")
       CHECK(p.x() <= domain.max.x() + 1e-12);
       CHECK(p.y() >= domain.min.y() - 1e-12);
       CHECK(p.y() <= domain.max.y() + 1e-12);
-      const double side_distance =
-        std::min({std::abs(p.x() - domain.min.x()), std::abs(p.x() - domain.max.x()),
-                  std::abs(p.y() - domain.min.y()), std::abs(p.y() - domain.max.y())});
+      const double side_distance = std::min({std::abs(p.x() - domain.min.x()), std::abs(p.x() - domain.max.x()),
+                                             std::abs(p.y() - domain.min.y()), std::abs(p.y() - domain.max.y())});
       CHECK(side_distance < 1e-12);
       s.push_back(arc(p));
     }
     // The first point is half a spacing from the min corner, along the border.
     CHECK(std::min(s[0], perimeter - s[0]) == Approx(spacing / 2.0).margin(1e-9));
     // Consecutive points are one spacing apart along the border, all in one direction.
-    const double direction = count > 1 && std::fmod(s[1] - s[0] + perimeter, perimeter) >
-                                            perimeter / 2.0
-                               ? -1.0
-                               : 1.0;
+    const double direction = count > 1 && std::fmod(s[1] - s[0] + perimeter, perimeter) > perimeter / 2.0 ? -1.0 : 1.0;
     for (int k = 1; k < count; ++k) {
       const double step = std::fmod(direction * (s[k] - s[k - 1]) + 2.0 * perimeter, perimeter);
       CHECK(step == Approx(spacing).margin(1e-9));
@@ -251,8 +242,7 @@ TEST_CASE("rectangleBorderPoints lie evenly on the border", "[patch_sampling]")
     for (int k = 0; k < 4; ++k)
       got.emplace_back(pts(0, k), pts(1, k));
     std::sort(got.begin(), got.end());
-    const std::vector<std::pair<double, double>> expected = {
-      {0.0, 1.0}, {1.0, 0.0}, {1.0, 2.0}, {2.0, 1.0}};
+    const std::vector<std::pair<double, double>> expected = {{0.0, 1.0}, {1.0, 0.0}, {1.0, 2.0}, {2.0, 1.0}};
     REQUIRE(got.size() == expected.size());
     for (std::size_t k = 0; k < got.size(); ++k) {
       CHECK(got[k].first == Approx(expected[k].first).margin(1e-12));

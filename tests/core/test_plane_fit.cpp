@@ -42,10 +42,9 @@ tiltedPlane(int n, double noise, unsigned seed)
 {
   TiltedSample s;
   s.centre = Eigen::Vector3d(4.0, -2.0, 7.5);
-  const Eigen::Matrix3d rotation =
-    (Eigen::AngleAxisd(0.7, Eigen::Vector3d(1.0, 2.0, -0.5).normalized()) *
-     Eigen::AngleAxisd(-0.4, Eigen::Vector3d::UnitZ()))
-      .toRotationMatrix();
+  const Eigen::Matrix3d rotation = (Eigen::AngleAxisd(0.7, Eigen::Vector3d(1.0, 2.0, -0.5).normalized()) *
+                                    Eigen::AngleAxisd(-0.4, Eigen::Vector3d::UnitZ()))
+                                       .toRotationMatrix();
   s.long_axis = rotation.col(0);
   const Eigen::Vector3d short_axis = rotation.col(1);
   s.normal = rotation.col(2);
@@ -78,8 +77,7 @@ TEST_CASE("plane fit of a noisy tilted plane", "[plane_fit]")
   CHECK(plane.variances(2) == Approx(1e-4).epsilon(0.2));
 
   // Every point is close to the fitted plane.
-  const Eigen::VectorXd heights =
-    ((s.points.colwise() - plane.centroid).transpose() * plane.normal()).cwiseAbs();
+  const Eigen::VectorXd heights = ((s.points.colwise() - plane.centroid).transpose() * plane.normal()).cwiseAbs();
   CHECK(heights.maxCoeff() < 0.1);
 }
 
@@ -101,8 +99,7 @@ TEST_CASE("plane fit frames are right-handed for many orientations", "[plane_fit
     Eigen::Matrix3Xd points(3, 30);
     for (int k = 0; k < points.cols(); ++k)
       points.col(k) << 5.0 * u(rng), 2.0 * u(rng), 0.1 * u(rng);
-    const Eigen::Matrix3d rotation =
-      Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized().toRotationMatrix();
+    const Eigen::Matrix3d rotation = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized().toRotationMatrix();
     const crass::Plane plane = crass::fitPlane(Eigen::Matrix3Xd(rotation * points));
     checkFrame(plane);
   }
@@ -164,8 +161,8 @@ TEST_CASE("plane fit of degenerate inputs still gives a unit normal", "[plane_fi
   {
     Eigen::Matrix3Xd points(3, 2);
     points << 0.0, 2.0, //
-      0.0, 0.0,         //
-      0.0, 2.0;
+        0.0, 0.0,       //
+        0.0, 2.0;
     const crass::Plane plane = crass::fitPlane(points);
     CHECK(plane.centroid.isApprox(Eigen::Vector3d(1.0, 0.0, 1.0)));
     CHECK(plane.variances(0) == Approx(2.0)); // squared half distance: 2

@@ -20,8 +20,7 @@ byDistance(const Points& points, const std::vector<std::int32_t>& ids, const Eig
   for (std::size_t i = 0; i < points.size(); ++i)
     all.push_back({(points[i] - q).squaredNorm(), ids[i]});
   std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) {
-    return a.squared_distance < b.squared_distance ||
-           (a.squared_distance == b.squared_distance && a.id < b.id);
+    return a.squared_distance < b.squared_distance || (a.squared_distance == b.squared_distance && a.id < b.id);
   });
   return all;
 }
@@ -127,8 +126,8 @@ TEST_CASE("grid searches order equal distances by id on a lattice", "[point_grid
   grid.build(points, identity(points.size(), 7));
   Points queries;
   for (int i = 0; i < 30; ++i)
-    queries.emplace_back(float(i), float((i * 7) % 40), 0.0f);  // on lattice points
-  queries.emplace_back(10.5f, 10.5f, 0.0f);                     // four at one distance
+    queries.emplace_back(float(i), float((i * 7) % 40), 0.0f); // on lattice points
+  queries.emplace_back(10.5f, 10.5f, 0.0f);                    // four at one distance
   checkAgainstBruteForce(points, grid, queries);
 }
 

@@ -60,7 +60,7 @@ lShape()
   // Counter-clockwise L: the square [0, 2]^2 without its upper right quarter (1, 2]^2.
   Eigen::Matrix2Xd polygon(2, 6);
   polygon << 0.0, 2.0, 2.0, 1.0, 1.0, 0.0, //
-    0.0, 0.0, 1.0, 1.0, 2.0, 2.0;
+      0.0, 0.0, 1.0, 1.0, 2.0, 2.0;
   return polygon;
 }
 
@@ -70,7 +70,7 @@ TEST_CASE("point in a convex polygon", "[point_in_polygon]")
 {
   Eigen::Matrix2Xd square(2, 4);
   square << 0.0, 1.0, 1.0, 0.0, //
-    0.0, 0.0, 1.0, 1.0;
+      0.0, 0.0, 1.0, 1.0;
   CHECK(crass::pointInPolygon(square, Eigen::Vector2d(0.5, 0.5)));
   CHECK(crass::pointInPolygon(square, Eigen::Vector2d(0.01, 0.99)));
   CHECK_FALSE(crass::pointInPolygon(square, Eigen::Vector2d(1.5, 0.5)));
@@ -83,7 +83,7 @@ TEST_CASE("point in a convex polygon", "[point_in_polygon]")
     // through a vertex must not count it twice.
     Eigen::Matrix2Xd diamond(2, 4);
     diamond << 0.0, 1.0, 0.0, -1.0, //
-      -1.0, 0.0, 1.0, 0.0;
+        -1.0, 0.0, 1.0, 0.0;
     CHECK(crass::pointInPolygon(diamond, Eigen::Vector2d(0.0, 0.0)));
     CHECK(crass::pointInPolygon(diamond, Eigen::Vector2d(0.9, 0.0)));
     CHECK(crass::pointInPolygon(diamond, Eigen::Vector2d(-0.9, 0.0)));
@@ -99,8 +99,8 @@ TEST_CASE("point in a non-convex polygon", "[point_in_polygon]")
 {
   const Eigen::Matrix2Xd l = lShape();
   CHECK(crass::pointInPolygon(l, Eigen::Vector2d(0.5, 0.5)));
-  CHECK(crass::pointInPolygon(l, Eigen::Vector2d(1.5, 0.5))); // lower arm
-  CHECK(crass::pointInPolygon(l, Eigen::Vector2d(0.5, 1.5))); // left arm
+  CHECK(crass::pointInPolygon(l, Eigen::Vector2d(1.5, 0.5)));       // lower arm
+  CHECK(crass::pointInPolygon(l, Eigen::Vector2d(0.5, 1.5)));       // left arm
   CHECK_FALSE(crass::pointInPolygon(l, Eigen::Vector2d(1.5, 1.5))); // the notch
   CHECK_FALSE(crass::pointInPolygon(l, Eigen::Vector2d(1.01, 1.01)));
   // Rays at the height of the reflex vertex and of the notch's top edge.
@@ -127,24 +127,21 @@ TEST_CASE("points on edges and vertices count as inside", "[point_in_polygon]")
   {
     Eigen::Matrix2Xd triangle(2, 3);
     triangle << 0.0, 3.0, 0.0, //
-      0.0, 1.0, 2.0;
+        0.0, 1.0, 2.0;
     // Edge from (3, 1) to (0, 2): outward normal (1, 3) / sqrt(10).
     const Eigen::Vector2d on_edge(1.5, 1.5);
     const Eigen::Vector2d outward = Eigen::Vector2d(1.0, 3.0).normalized();
     CHECK(crass::pointInPolygon(triangle, on_edge));
     CHECK(crass::pointInPolygon(triangle, Eigen::Vector2d(on_edge + 1e-3 * outward), 1e-2));
     CHECK_FALSE(crass::pointInPolygon(triangle, Eigen::Vector2d(on_edge + 1e-3 * outward)));
-    CHECK_FALSE(
-      crass::pointInPolygon(triangle, Eigen::Vector2d(on_edge + 1e-3 * outward), 1e-4));
+    CHECK_FALSE(crass::pointInPolygon(triangle, Eigen::Vector2d(on_edge + 1e-3 * outward), 1e-4));
   }
 }
 
-TEST_CASE("point in polygon does not depend on orientation or start vertex",
-          "[point_in_polygon]")
+TEST_CASE("point in polygon does not depend on orientation or start vertex", "[point_in_polygon]")
 {
   const Eigen::Matrix2Xd l = lShape();
-  const Eigen::Matrix2Xd variants[] = {reversed(l), rotatedStart(l, 2),
-                                       reversed(rotatedStart(l, 5))};
+  const Eigen::Matrix2Xd variants[] = {reversed(l), rotatedStart(l, 2), reversed(rotatedStart(l, 5))};
   for (int i = -5; i <= 25; ++i)
     for (int j = -5; j <= 25; ++j) {
       // A grid that includes points on the edges (multiples of 0.1 hit 0, 1 and 2).
@@ -189,9 +186,8 @@ TEST_CASE("point in polygon agrees with the winding number", "[point_in_polygon]
 TEST_CASE("points far outside", "[point_in_polygon]")
 {
   const Eigen::Matrix2Xd l = lShape();
-  for (const Eigen::Vector2d& p : {Eigen::Vector2d(1e6, 1e6), Eigen::Vector2d(-1e9, 0.5),
-                                   Eigen::Vector2d(0.5, -1e9), Eigen::Vector2d(1e9, 0.5),
-                                   Eigen::Vector2d(0.5, 1e9)}) {
+  for (const Eigen::Vector2d& p : {Eigen::Vector2d(1e6, 1e6), Eigen::Vector2d(-1e9, 0.5), Eigen::Vector2d(0.5, -1e9),
+                                   Eigen::Vector2d(1e9, 0.5), Eigen::Vector2d(0.5, 1e9)}) {
     INFO("p = " << p.transpose());
     CHECK_FALSE(crass::pointInPolygon(l, p));
   }

@@ -106,8 +106,7 @@ TEST_CASE("privilegedCloser is antisymmetric for distinct offsets", "[privileged
     const LocalOffset a{xy(rng), z(rng)};
     const LocalOffset b{xy(rng), z(rng)};
     INFO("a = (" << a.xy << ", " << a.z << "), b = (" << b.xy << ", " << b.z << ")");
-    CHECK(privilegedCloser(a, b, crass::kPrivilegeRatio) !=
-          privilegedCloser(b, a, crass::kPrivilegeRatio));
+    CHECK(privilegedCloser(a, b, crass::kPrivilegeRatio) != privilegedCloser(b, a, crass::kPrivilegeRatio));
     CHECK_FALSE(privilegedCloser(a, a, crass::kPrivilegeRatio));
   }
 }

@@ -30,8 +30,7 @@ graphOf(std::size_t vertices, const std::vector<Edge>& edges)
     for (std::size_t a = g.offsets[v]; a < g.offsets[v + 1]; ++a)
       for (const auto& [x, y, w] : edges) {
         const auto u = static_cast<std::size_t>(g.targets[a]);
-        if ((std::size_t(x) == v && std::size_t(y) == u) ||
-            (std::size_t(y) == v && std::size_t(x) == u))
+        if ((std::size_t(x) == v && std::size_t(y) == u) || (std::size_t(y) == v && std::size_t(x) == u))
           g.weights[a] = w;
       }
   return g;
@@ -71,8 +70,7 @@ checkOrder(const crass::SpanningForest& f)
 
 } // namespace
 
-TEST_CASE("symmetric graph merges both directions and drops self loops",
-          "[spanning_tree]")
+TEST_CASE("symmetric graph merges both directions and drops self loops", "[spanning_tree]")
 {
   // Row v lists 2 neighbours; 0 and 1 list each other, 2 lists itself.
   const std::vector<std::int32_t> table = {1, -1, 0, 2, 2, 3, -1, -1};
@@ -86,12 +84,7 @@ TEST_CASE("symmetric graph merges both directions and drops self loops",
 TEST_CASE("minimum spanning forest of a small graph", "[spanning_tree]")
 {
   // A square 0-1-2-3 with a heavy diagonal, and a separate pair 4-5, and 6 alone.
-  const std::vector<Edge> edges = {{0, 1, 0.1f},
-                                   {1, 2, 0.5f},
-                                   {2, 3, 0.2f},
-                                   {3, 0, 0.3f},
-                                   {0, 2, 0.9f},
-                                   {4, 5, 0.7f}};
+  const std::vector<Edge> edges = {{0, 1, 0.1f}, {1, 2, 0.5f}, {2, 3, 0.2f}, {3, 0, 0.3f}, {0, 2, 0.9f}, {4, 5, 0.7f}};
   const crass::WeightedGraph g = graphOf(7, edges);
   const crass::SpanningForest f = crass::minimumSpanningForest(g);
   checkOrder(f);
@@ -105,8 +98,7 @@ TEST_CASE("minimum spanning forest of a small graph", "[spanning_tree]")
 TEST_CASE("ties are broken by vertex index, NaN weights come last", "[spanning_tree]")
 {
   // A triangle of equal weights: the edges (0,1) and (0,2) win over (1,2).
-  const crass::SpanningForest f = crass::minimumSpanningForest(
-      graphOf(3, {{1, 2, 0.5f}, {0, 2, 0.5f}, {0, 1, 0.5f}}));
+  const crass::SpanningForest f = crass::minimumSpanningForest(graphOf(3, {{1, 2, 0.5f}, {0, 2, 0.5f}, {0, 1, 0.5f}}));
   CHECK(f.parent == std::vector<std::int32_t>{-1, 0, 0});
 
   // A NaN edge is used only when nothing else connects.
@@ -122,8 +114,7 @@ TEST_CASE("ties are broken by vertex index, NaN weights come last", "[spanning_t
   CHECK(m.parent == std::vector<std::int32_t>{-1, 2, 0});
 }
 
-TEST_CASE("the forest is minimal and unique: Kruskal reference on a grid",
-          "[spanning_tree]")
+TEST_CASE("the forest is minimal and unique: Kruskal reference on a grid", "[spanning_tree]")
 {
   // A random grid graph against a plain Kruskal reference (std::sort, union-find).
   const int side = 40;
@@ -138,11 +129,9 @@ TEST_CASE("the forest is minimal and unique: Kruskal reference on a grid",
         edges.emplace_back(id(x, y), id(x, y + 1), float(random.below(20)) / 20.0f);
     }
   // Cut the grid in two with a missing column of edges.
-  edges.erase(std::remove_if(edges.begin(),
-                             edges.end(),
+  edges.erase(std::remove_if(edges.begin(), edges.end(),
                              [&](const Edge& e) {
-                               return std::get<0>(e) % side == 19 &&
-                                      std::get<1>(e) == std::get<0>(e) + 1;
+                               return std::get<0>(e) % side == 19 && std::get<1>(e) == std::get<0>(e) + 1;
                              }),
               edges.end());
   const std::size_t n = std::size_t(side) * std::size_t(side);
@@ -153,11 +142,9 @@ TEST_CASE("the forest is minimal and unique: Kruskal reference on a grid",
 
   std::vector<Edge> sorted = edges;
   std::sort(sorted.begin(), sorted.end(), [](const Edge& a, const Edge& b) {
-    return std::make_tuple(std::get<2>(a),
-                           std::min(std::get<0>(a), std::get<1>(a)),
+    return std::make_tuple(std::get<2>(a), std::min(std::get<0>(a), std::get<1>(a)),
                            std::max(std::get<0>(a), std::get<1>(a))) <
-           std::make_tuple(std::get<2>(b),
-                           std::min(std::get<0>(b), std::get<1>(b)),
+           std::make_tuple(std::get<2>(b), std::min(std::get<0>(b), std::get<1>(b)),
                            std::max(std::get<0>(b), std::get<1>(b)));
   });
   std::vector<int> root(n);
@@ -185,8 +172,7 @@ TEST_CASE("the forest is minimal and unique: Kruskal reference on a grid",
 
 TEST_CASE("an empty graph gives an empty forest", "[spanning_tree]")
 {
-  const crass::SpanningForest f =
-      crass::minimumSpanningForest(crass::symmetricGraph(0, {}, 8));
+  const crass::SpanningForest f = crass::minimumSpanningForest(crass::symmetricGraph(0, {}, 8));
   CHECK(f.components == 0);
   CHECK(f.order.empty());
 }

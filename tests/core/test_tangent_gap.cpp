@@ -68,14 +68,12 @@ TEST_CASE("empty circle through the apex of a hexagon has radius 1/sqrt(3)", "[t
   CHECK(crass::emptyCircleRadius(hex, gap.bisector) == Approx(1.0 / std::sqrt(3.0)));
 }
 
-TEST_CASE("empty circle is bounded by the far side of a hole and unbounded at a straight edge",
-          "[tangent_gap]")
+TEST_CASE("empty circle is bounded by the far side of a hole and unbounded at a straight edge", "[tangent_gap]")
 {
   // A rim point of a circular hole of radius 5 centred at (0, 5): the point across
   // the hole, at (0, 10), bounds the circle at radius 5.
   Eigen::Matrix2Xd offsets(2, 4);
-  offsets << -1.0, 1.0, 0.0, 0.0,
-             -0.2, -0.2, -1.0, 10.0;
+  offsets << -1.0, 1.0, 0.0, 0.0, -0.2, -0.2, -1.0, 10.0;
   CHECK(crass::emptyCircleRadius(offsets, Eigen::Vector2d(0.0, 1.0)) == Approx(5.0));
   // Without it, nothing lies in front: the limit comes back.
   CHECK(crass::emptyCircleRadius(offsets.leftCols(3), Eigen::Vector2d(0.0, 1.0), 7.5) == 7.5);

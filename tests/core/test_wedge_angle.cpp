@@ -16,8 +16,7 @@ offsetsFromAngles(const std::vector<double>& angles, double radius = 1.0)
 {
   Eigen::Matrix2Xd out(2, static_cast<Eigen::Index>(angles.size()));
   for (std::size_t k = 0; k < angles.size(); ++k)
-    out.col(static_cast<Eigen::Index>(k)) =
-      radius * Eigen::Vector2d(std::cos(angles[k]), std::sin(angles[k]));
+    out.col(static_cast<Eigen::Index>(k)) = radius * Eigen::Vector2d(std::cos(angles[k]), std::sin(angles[k]));
   return out;
 }
 
@@ -34,8 +33,7 @@ hexagonAngles(double rotation)
 
 TEST_CASE("regular hexagon gives pi/3", "[wedge_angle]")
 {
-  CHECK(crass::maxWedgeAngle(offsetsFromAngles(hexagonAngles(0.0))) ==
-        Approx(kPi / 3.0).margin(1e-12));
+  CHECK(crass::maxWedgeAngle(offsetsFromAngles(hexagonAngles(0.0))) == Approx(kPi / 3.0).margin(1e-12));
 
   SECTION("rotated arbitrarily and shuffled")
   {
@@ -61,7 +59,7 @@ TEST_CASE("regular hexagon gives pi/3", "[wedge_angle]")
     const double h = std::sqrt(3.0) / 2.0;
     Eigen::Matrix2Xd offsets(2, 6);
     offsets << 1.0, 0.5, -0.5, -1.0, -0.5, 0.5, //
-      0.0, h, h, 0.0, -h, -h;
+        0.0, h, h, 0.0, -h, -h;
     CHECK(crass::maxWedgeAngle(offsets) == Approx(kPi / 3.0).margin(1e-12));
   }
 }
@@ -104,15 +102,13 @@ TEST_CASE("the wrap-around gap counts", "[wedge_angle]")
   {
     // The largest gap is then between 0.5 and 2 pi - 0.3, not across zero.
     const std::vector<double> angles = {-0.3, -0.1, 0.2, 0.5};
-    CHECK(crass::maxWedgeAngle(offsetsFromAngles(angles)) ==
-          Approx(2.0 * kPi - 0.8).margin(1e-12));
+    CHECK(crass::maxWedgeAngle(offsetsFromAngles(angles)) == Approx(2.0 * kPi - 0.8).margin(1e-12));
   }
 
   SECTION("a cluster straddling angle pi (atan2's cut)")
   {
     const std::vector<double> angles = {kPi - 0.3, kPi, kPi + 0.4};
-    CHECK(crass::maxWedgeAngle(offsetsFromAngles(angles)) ==
-          Approx(2.0 * kPi - 0.7).margin(1e-12));
+    CHECK(crass::maxWedgeAngle(offsetsFromAngles(angles)) == Approx(2.0 * kPi - 0.7).margin(1e-12));
   }
 }
 
@@ -120,8 +116,8 @@ TEST_CASE("zero offsets are ignored", "[wedge_angle]")
 {
   const Eigen::Matrix2Xd hexagon = offsetsFromAngles(hexagonAngles(0.4));
   Eigen::Matrix2Xd with_zeros(2, hexagon.cols() + 3);
-  with_zeros << Eigen::Vector2d::Zero(), hexagon.leftCols(3), Eigen::Vector2d::Zero(),
-    hexagon.rightCols(3), Eigen::Vector2d::Zero();
+  with_zeros << Eigen::Vector2d::Zero(), hexagon.leftCols(3), Eigen::Vector2d::Zero(), hexagon.rightCols(3),
+      Eigen::Vector2d::Zero();
   CHECK(crass::maxWedgeAngle(with_zeros) == Approx(kPi / 3.0).margin(1e-12));
 
   SECTION("one real direction among zeros is a single direction")
@@ -149,11 +145,10 @@ TEST_CASE("fewer than two directions give 2 pi", "[wedge_angle]")
 
   SECTION("two opposite directions give pi, two equal directions give 2 pi")
   {
-    CHECK(crass::maxWedgeAngle(offsetsFromAngles({0.3, 0.3 + kPi})) ==
-          Approx(kPi).margin(1e-12));
+    CHECK(crass::maxWedgeAngle(offsetsFromAngles({0.3, 0.3 + kPi})) == Approx(kPi).margin(1e-12));
     Eigen::Matrix2Xd same(2, 2);
     same << 1.0, 2.0, //
-      1.0, 2.0;
+        1.0, 2.0;
     CHECK(crass::maxWedgeAngle(same) == Approx(2.0 * kPi).margin(1e-12));
   }
 }

@@ -36,8 +36,7 @@ toString(Sampling s)
 ///  - ScanLines: lines 2.5 apart along y, points 0.4 apart along each line, jittered.
 ///  - Noisy: the lattice moved along z by a Gaussian of 0.25.
 inline pcl::PointCloud<pcl::PointNormal>::Ptr
-samplePlane(Sampling sampling, double width, double height, const std::vector<Hole>& holes,
-            std::uint64_t seed = 7)
+samplePlane(Sampling sampling, double width, double height, const std::vector<Hole>& holes, std::uint64_t seed = 7)
 {
   SplitMix64 rng(seed);
   pcl::PointCloud<pcl::PointNormal> raw;

@@ -24,8 +24,7 @@ borderDistance(const pcl::PointNormal& p)
 }
 } // namespace
 
-TEST_CASE("boundary selection finds the rim of a circular hole in a hexagonal plane",
-          "[boundary_selection]")
+TEST_CASE("boundary selection finds the rim of a circular hole in a hexagonal plane", "[boundary_selection]")
 {
   const std::vector<Hole> holes{{{40.0, 35.0}, 12.0}};
   const auto cloud = crass::test::planeWithHoles(kWidth, kHeight, holes);
@@ -88,8 +87,7 @@ TEST_CASE("boundary selection finds the rim of a circular hole in a hexagonal pl
   CHECK(double(close_rim_wide) >= 0.9 * double(close_rim));
 }
 
-TEST_CASE("boundary selection splits the queried points into kept and removed",
-          "[boundary_selection]")
+TEST_CASE("boundary selection splits the queried points into kept and removed", "[boundary_selection]")
 {
   const std::vector<Hole> holes{{{20.0, 20.0}, 5.0}};
   const auto cloud = crass::test::planeWithHoles(40.0, 40.0, holes);

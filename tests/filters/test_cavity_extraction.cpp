@@ -103,8 +103,7 @@ TEST_CASE("filling the plane patches the three holes and gates the outer border"
   for (const auto& row : fill.getReport()) {
     const auto& cavity = fill.getCavities()[static_cast<std::size_t>(row.id)];
     const int h = holeOf((*cloud)[static_cast<std::size_t>(cavity.boundary.front())], 2.5);
-    INFO("cavity " << row.id << " hole " << h << " status " << crass::toString(row.status) << " "
-                   << row.detail);
+    INFO("cavity " << row.id << " hole " << h << " status " << crass::toString(row.status) << " " << row.detail);
     if (h < 0) {
       CHECK(row.status != crass::CavityStatus::Filled);
       CHECK(!row.detail.empty());

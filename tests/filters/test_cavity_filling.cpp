@@ -74,8 +74,7 @@ score(const pcl::PointCloud<pcl::PointNormal>& filled,
 }
 
 bool
-originalsUntouched(const pcl::PointCloud<pcl::PointNormal>& input,
-                   const pcl::PointCloud<pcl::PointNormal>& output)
+originalsUntouched(const pcl::PointCloud<pcl::PointNormal>& input, const pcl::PointCloud<pcl::PointNormal>& output)
 {
   return output.size() >= input.size() &&
          std::memcmp(input.data(), output.data(), input.size() * sizeof(pcl::PointNormal)) == 0;
@@ -109,15 +108,14 @@ TEST_CASE("a disc cavity on the sphere is filled close to the sphere", "[cavity_
   REQUIRE(reported_added == fill.getAddedIndices().size());
   const Eigen::Vector3d centre = Eigen::Vector3d(1.0, 2.0, 0.5).normalized() * kRadius;
   for (auto i : fill.getAddedIndices())
-    REQUIRE((out22[static_cast<std::size_t>(i)].getVector3fMap().cast<double>() - centre).norm() <=
-            30.0 + 3.0 * amd);
+    REQUIRE((out22[static_cast<std::size_t>(i)].getVector3fMap().cast<double>() - centre).norm() <= 30.0 + 3.0 * amd);
   REQUIRE(originalsUntouched(*sc.cut, out22));
   REQUIRE(out22.size() == sc.cut->size() + fill.getAddedIndices().size());
   REQUIRE(fill.getCavityLabels().size() == out22.size());
 
   const FillScore s22 = score(out22, fill.getAddedIndices(), sc.removed, amd);
-  INFO("degree (2,2): coverage " << s22.coverage << ", mean error " << s22.mean_error
-                                 << " AMD, worst normal " << s22.worst_normal << " deg");
+  INFO("degree (2,2): coverage " << s22.coverage << ", mean error " << s22.mean_error << " AMD, worst normal "
+                                 << s22.worst_normal << " deg");
   CHECK(s22.coverage >= 0.99);
   CHECK(s22.mean_error <= 0.3);
   CHECK(s22.worst_normal <= 5.0);
@@ -131,8 +129,8 @@ TEST_CASE("a disc cavity on the sphere is filled close to the sphere", "[cavity_
   fill.filter(out44);
   REQUIRE(originalsUntouched(*sc.cut, out44));
   const FillScore s44 = score(out44, fill.getAddedIndices(), sc.removed, amd);
-  INFO("degree (4,4): coverage " << s44.coverage << ", mean error " << s44.mean_error
-                                 << " AMD, worst normal " << s44.worst_normal << " deg");
+  INFO("degree (4,4): coverage " << s44.coverage << ", mean error " << s44.mean_error << " AMD, worst normal "
+                                 << s44.worst_normal << " deg");
   CHECK(s44.coverage >= 0.99);
   CHECK(s44.mean_error <= 0.05);
   CHECK(s44.worst_normal <= 5.0);
@@ -156,7 +154,7 @@ TEST_CASE("a disc cavity on the sphere is filled close to the sphere", "[cavity_
       CHECK(row.degree_u == row.degree_v);
       CHECK(row.held_out_residual_amd >= row.rms_residual_amd * 0.5);
       CHECK(row.fit_points > row.boundary_points); // the band, not the rim alone
-      CHECK(row.rim_normal_jump_deg < 2.0);       // tangent continuity with the sphere
+      CHECK(row.rim_normal_jump_deg < 2.0);        // tangent continuity with the sphere
     }
   WARN("sphere: AMD " << amd << "; (2,2) mean " << s22.mean_error << ", (4,4) mean " << s44.mean_error
                       << ", band fit, degree chosen: " << chosen.mean_error);
@@ -243,8 +241,8 @@ TEST_CASE("a cavity on a steep dome is a height field over the rim normals' cone
   }
   error /= double(added.size());
   const FillScore covered = score(out, added, d.removed, amd);
-  INFO("mean height error " << error << " AMD, coverage " << covered.coverage << ", "
-                            << added.size() << " new for " << d.removed.size() << " removed");
+  INFO("mean height error " << error << " AMD, coverage " << covered.coverage << ", " << added.size() << " new for "
+                            << d.removed.size() << " removed");
   CHECK(error <= 0.08); // 0.03 measured
   CHECK(covered.coverage >= 0.97);
   const double density = double(added.size()) / double(d.removed.size());

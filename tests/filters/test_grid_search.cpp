@@ -18,7 +18,9 @@ using Cloud = pcl::PointCloud<pcl::PointNormal>;
 /// The neighbours must be the same set as the tree's up to ties, so compare the
 /// distances one by one and the index sets below the largest distance.
 void
-checkSameNeighbours(const pcl::Indices& a, const std::vector<float>& da, const pcl::Indices& b,
+checkSameNeighbours(const pcl::Indices& a,
+                    const std::vector<float>& da,
+                    const pcl::Indices& b,
                     const std::vector<float>& db)
 {
   REQUIRE(a.size() == b.size());
@@ -99,8 +101,7 @@ TEST_CASE("makeSearch builds a grid for an even scan and a k-d tree for clustere
   CHECK(dynamic_cast<crass::GridSearch<pcl::PointNormal>*>(lumpy.get()) == nullptr);
 }
 
-TEST_CASE("the neighbour table is the same from a grid and from a tree, on any thread count",
-          "[grid_search]")
+TEST_CASE("the neighbour table is the same from a grid and from a tree, on any thread count", "[grid_search]")
 {
   // Independent uniform points: no two distances tie, so the tables must match exactly.
   const Cloud::Ptr cloud = crass::test::samplePlane(crass::test::Sampling::Random, 70.0, 60.0, {{{20.0, 20.0}, 6.0}});

@@ -227,9 +227,8 @@ TEST_CASE("an absurd patch parameter gives no infinite sample to the k-d tree no
   const auto cloud = plane();
   crass::CavityFilling<pcl::PointNormal> fill;
   fill.setInputCloud(cloud);
-  fill.setPatchOverride([](const crass::Cavity&, const Eigen::Vector3d&, crass::PatchParameters& patch) {
-    patch.uv_margin = 1e300;
-  });
+  fill.setPatchOverride(
+      [](const crass::Cavity&, const Eigen::Vector3d&, crass::PatchParameters& patch) { patch.uv_margin = 1e300; });
   Cloud out;
   crass::test::captureStderr([&] { fill.filter(out); });
   REQUIRE(out.size() >= cloud->size());

@@ -36,8 +36,7 @@ fillable(const crass::Cavity& c)
 
 /// Index of the hole whose rim holds at least 80 % of the loop's points, or -1.
 int
-holeOfLoop(const pcl::PointCloud<pcl::PointNormal>& cloud, const crass::Cavity& loop,
-           const std::vector<Hole>& holes)
+holeOfLoop(const pcl::PointCloud<pcl::PointNormal>& cloud, const crass::Cavity& loop, const std::vector<Hole>& holes)
 {
   for (std::size_t h = 0; h < holes.size(); ++h) {
     std::size_t on = 0;
@@ -55,8 +54,8 @@ holeOfLoop(const pcl::PointCloud<pcl::PointNormal>& cloud, const crass::Cavity& 
 
 TEST_CASE("one closed hole loop per hole, the outer border never a hole", "[loop_extraction]")
 {
-  const Sampling sampling = GENERATE(Sampling::Lattice, Sampling::Poisson, Sampling::Random,
-                                     Sampling::ScanLines, Sampling::Noisy);
+  const Sampling sampling = GENERATE(Sampling::Lattice, Sampling::Poisson, Sampling::Random, Sampling::ScanLines,
+                                     Sampling::Noisy);
   CAPTURE(crass::test::toString(sampling));
   const std::vector<Hole> holes{{{22.0, 22.0}, 4.0}, {{56.0, 26.0}, 8.0}, {{36.0, 58.0}, 12.0}};
   const auto plane = crass::test::samplePlane(sampling, 80.0, 80.0, holes);
@@ -92,8 +91,7 @@ TEST_CASE("two holes close together stay two loops", "[loop_extraction]")
   CHECK(found == std::vector<int>{1, 1});
 }
 
-TEST_CASE("a bent hole is one loop with an ordered outline, and is filled only inside",
-          "[loop_extraction]")
+TEST_CASE("a bent hole is one loop with an ordered outline, and is filled only inside", "[loop_extraction]")
 {
   // A C-shaped hole: discs of radius 3 along a half circle of radius 12.
   std::vector<Hole> arc;
@@ -143,8 +141,7 @@ TEST_CASE("a bent hole is one loop with an ordered outline, and is filled only i
   CHECK(double(covered) >= 0.95 * double(sites));
 }
 
-TEST_CASE("the open border of a partial scan is never filled and nothing is added past it",
-          "[loop_extraction]")
+TEST_CASE("the open border of a partial scan is never filled and nothing is added past it", "[loop_extraction]")
 {
   const auto plane = crass::test::samplePlane(Sampling::Poisson, 60.0, 50.0, {{{30.0, 25.0}, 6.0}});
   crass::CavityFilling<pcl::PointNormal> fill;
@@ -163,8 +160,7 @@ TEST_CASE("the open border of a partial scan is never filled and nothing is adde
   CHECK(filled == 1);
 }
 
-TEST_CASE("an opening where the surface curls inward is reported, filled only on request",
-          "[loop_extraction]")
+TEST_CASE("an opening where the surface curls inward is reported, filled only on request", "[loop_extraction]")
 {
   // A plane with a hole of radius 8 that continues into a tube 12 deep: the open
   // end of the tube is the rim, with normals in the rim's own plane.

@@ -45,8 +45,7 @@ makeTorus(std::size_t points, double big_r, double small_r, std::uint64_t seed)
     // The area element grows with the distance from the axis.
     if (random.uniform() * (big_r + small_r) > big_r + small_r * std::cos(v))
       continue;
-    const Eigen::Vector3d n(
-        std::cos(v) * std::cos(u), std::cos(v) * std::sin(u), std::sin(v));
+    const Eigen::Vector3d n(std::cos(v) * std::cos(u), std::cos(v) * std::sin(u), std::sin(v));
     const Eigen::Vector3d c(big_r * std::cos(u), big_r * std::sin(u), 0.0);
     const Eigen::Vector3d p = c + small_r * n;
     pcl::PointNormal q;
@@ -59,9 +58,7 @@ makeTorus(std::size_t points, double big_r, double small_r, std::uint64_t seed)
 }
 
 Cloud
-estimate(const Cloud::Ptr& cloud,
-         const crass::NormalEstimationParameters& parameters = {},
-         unsigned int threads = 2)
+estimate(const Cloud::Ptr& cloud, const crass::NormalEstimationParameters& parameters = {}, unsigned int threads = 2)
 {
   crass::NormalEstimation<pcl::PointNormal> ne;
   ne.setInputCloud(cloud);
@@ -98,8 +95,7 @@ agreement(const Cloud& out, const std::vector<Eigen::Vector3f>& truth, double de
 bool
 sameBits(const Cloud& a, const Cloud& b)
 {
-  return a.size() == b.size() &&
-         std::memcmp(a.data(), b.data(), a.size() * sizeof(pcl::PointNormal)) == 0;
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(pcl::PointNormal)) == 0;
 }
 
 } // namespace
@@ -148,8 +144,7 @@ TEST_CASE("normals of a torus all point outward", "[normal_estimation]")
   CHECK(agreement(estimate(cloud, naive), truth, 10.0).against > 1000);
 }
 
-TEST_CASE("a noisy plane seen from above gets normals pointing up",
-          "[normal_estimation]")
+TEST_CASE("a noisy plane seen from above gets normals pointing up", "[normal_estimation]")
 {
   auto cloud = crass::makeHexPlane(80.0, 60.0, 1.0).makeShared();
   crass::SplitMix64 random(3);
@@ -202,8 +197,7 @@ TEST_CASE("two disconnected spheres are each oriented outward", "[normal_estimat
   CHECK(a.within >= 0.99);
 }
 
-TEST_CASE("normal estimation does not depend on the thread count",
-          "[normal_estimation]")
+TEST_CASE("normal estimation does not depend on the thread count", "[normal_estimation]")
 {
   const auto cloud = withoutNormals(makeTorus(30000, 3.0, 1.0, 5));
   const Cloud one = estimate(cloud, {}, 1);
@@ -238,8 +232,7 @@ TEST_CASE("Keep follows the input's signs and spreads them", "[normal_estimation
 
   // With no input normal at all, Keep falls back to Outward.
   keep.orient = true;
-  const Agreement fallback =
-      agreement(estimate(withoutNormals(*cloud), keep), truth, 5.0);
+  const Agreement fallback = agreement(estimate(withoutNormals(*cloud), keep), truth, 5.0);
   CHECK(fallback.against == cloud->size());
 }
 
@@ -302,8 +295,7 @@ TEST_CASE("sparse points fall back to their nearest neighbours", "[normal_estima
   CHECK(up == out.size() - 4);
 }
 
-TEST_CASE("the orientation graph bridges gaps wider than the radius",
-          "[normal_estimation]")
+TEST_CASE("the orientation graph bridges gaps wider than the radius", "[normal_estimation]")
 {
   // A hexagonal plane (AMD 1, so the radius is 2.5) with an annulus removed around a
   // grid point: its seven-point patch is 2.6 from the rest, beyond the radius but not
@@ -366,8 +358,7 @@ TEST_CASE("only the queried points get normals", "[normal_estimation]")
   CHECK(outward == half->size());
 }
 
-TEST_CASE("normal estimation keeps the colour of PointXYZRGBNormal",
-          "[normal_estimation]")
+TEST_CASE("normal estimation keeps the colour of PointXYZRGBNormal", "[normal_estimation]")
 {
   using ColourCloud = pcl::PointCloud<pcl::PointXYZRGBNormal>;
   auto cloud = std::make_shared<ColourCloud>();
@@ -387,13 +378,11 @@ TEST_CASE("normal estimation keeps the colour of PointXYZRGBNormal",
   REQUIRE(out.size() == cloud->size());
   std::size_t good = 0;
   for (const auto& q : out)
-    good += q.r == 200 && q.g == 10 && q.b == 30 &&
-            q.getNormalVector3fMap().dot(q.getVector3fMap()) > 0.0f;
+    good += q.r == 200 && q.g == 10 && q.b == 30 && q.getNormalVector3fMap().dot(q.getVector3fMap()) > 0.0f;
   CHECK(good == out.size());
 }
 
-TEST_CASE("normal estimation on bad input reports and leaves the cloud as it was",
-          "[normal_estimation]")
+TEST_CASE("normal estimation on bad input reports and leaves the cloud as it was", "[normal_estimation]")
 {
   crass::NormalEstimation<pcl::PointNormal> ne;
   Cloud out;

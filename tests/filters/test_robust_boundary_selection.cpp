@@ -85,8 +85,8 @@ rates(const pcl::PointCloud<pcl::PointNormal>& plane, const pcl::Indices& select
 
 TEST_CASE("robust selection separates rim from interior on every sampling", "[robust_boundary]")
 {
-  const Sampling sampling = GENERATE(Sampling::Lattice, Sampling::Poisson, Sampling::Random,
-                                     Sampling::ScanLines, Sampling::Noisy);
+  const Sampling sampling = GENERATE(Sampling::Lattice, Sampling::Poisson, Sampling::Random, Sampling::ScanLines,
+                                     Sampling::Noisy);
   CAPTURE(crass::test::toString(sampling));
   const auto plane = crass::test::samplePlane(sampling, kSide, kSide, holes());
   crass::RobustBoundarySelection<pcl::PointNormal> select;
@@ -149,8 +149,7 @@ TEST_CASE("robust selection without normals uses the neighbours' plane", "[robus
   CHECK(r.rim_recall >= 0.9);
 }
 
-TEST_CASE("robust selection: kept + removed == queried, and thread count does not matter",
-          "[robust_boundary]")
+TEST_CASE("robust selection: kept + removed == queried, and thread count does not matter", "[robust_boundary]")
 {
   const auto plane = crass::test::samplePlane(Sampling::Random, 40.0, 40.0, {{{20.0, 20.0}, 5.0}});
   auto query = std::make_shared<pcl::Indices>();
@@ -183,8 +182,7 @@ TEST_CASE("robust selection survives NaN points, an empty cloud and bad paramete
   select.setInputCloud(plane);
   pcl::Indices selected;
   select.filter(selected);
-  CHECK(std::find(selected.begin(), selected.end(), static_cast<pcl::index_t>(plane->size() - 1)) ==
-        selected.end());
+  CHECK(std::find(selected.begin(), selected.end(), static_cast<pcl::index_t>(plane->size() - 1)) == selected.end());
   CHECK(!selected.empty());
 
   crass::RobustBoundaryParameters p;

@@ -208,8 +208,7 @@ lzfCompress(const std::string& in)
     std::size_t best = 0, distance = 0;
     for (std::size_t d = 1; d <= std::min<std::size_t>(i, 2048); ++d) {
       std::size_t length = 0;
-      while (length < 264 && i + length < in.size() &&
-             in[i + length] == in[i - d + length])
+      while (length < 264 && i + length < in.size() && in[i + length] == in[i - d + length])
         ++length;
       if (length > best)
         best = length, distance = d;

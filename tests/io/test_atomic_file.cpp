@@ -16,8 +16,7 @@ using namespace test_io;
 TEST_CASE("a successful atomic write leaves only the target", "[atomic_file]")
 {
   TempDir dir;
-  crass::writeFileAtomically(dir.file("t.txt"),
-                             [](std::ostream& out) { out << "hello"; });
+  crass::writeFileAtomically(dir.file("t.txt"), [](std::ostream& out) { out << "hello"; });
   CHECK(readBytes(dir.file("t.txt")) == "hello");
   crass::saveCloud(dir.file("c.ply"), makeCloud(10));
   crass::saveCloud(dir.file("c.pcd"), makeCloud(10));
@@ -26,8 +25,7 @@ TEST_CASE("a successful atomic write leaves only the target", "[atomic_file]")
   CHECK(entries == std::vector<std::string>{"c.pcd", "c.ply", "t.txt"});
 }
 
-TEST_CASE("a failed atomic write leaves the target as it was and no temporary file",
-          "[atomic_file]")
+TEST_CASE("a failed atomic write leaves the target as it was and no temporary file", "[atomic_file]")
 {
   TempDir dir;
   writeBytes(dir.file("keep.ply"), "old content");
@@ -46,14 +44,12 @@ TEST_CASE("a failed atomic write leaves the target as it was and no temporary fi
     const std::vector<int> wrong(1, 0);
     crass::SaveOptions options;
     options.cavity = &wrong;
-    CHECK_THROWS_AS(crass::saveCloud(dir.file("keep.ply"), makeCloud(5), options),
-                    crass::IoError);
+    CHECK_THROWS_AS(crass::saveCloud(dir.file("keep.ply"), makeCloud(5), options), crass::IoError);
   }
   SECTION("the target is a directory")
   {
     std::filesystem::create_directory(dir.file("sub.ply"));
-    CHECK_THAT(ioErrorOf([&] { crass::saveCloud(dir.file("sub.ply"), makeCloud(5)); }),
-               Catch::Contains("sub.ply"));
+    CHECK_THAT(ioErrorOf([&] { crass::saveCloud(dir.file("sub.ply"), makeCloud(5)); }), Catch::Contains("sub.ply"));
     CHECK(std::filesystem::is_directory(dir.file("sub.ply")));
     CHECK(std::filesystem::is_empty(dir.file("sub.ply")));
   }

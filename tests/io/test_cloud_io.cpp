@@ -18,8 +18,7 @@ TEST_CASE("formatFromPath reads the extension in any case", "[cloud_io]")
   const std::string unknown = ioErrorOf([] { crass::formatFromPath("scan.stl"); });
   CHECK_THAT(unknown, Catch::Contains("scan.stl") && Catch::Contains(".stl"));
   CHECK_THAT(ioErrorOf([] { crass::formatFromPath("scan"); }), Catch::Contains("scan"));
-  CHECK_THAT(ioErrorOf([] { crass::formatFromPath("archive.ply.gz"); }),
-             Catch::Contains(".gz"));
+  CHECK_THAT(ioErrorOf([] { crass::formatFromPath("archive.ply.gz"); }), Catch::Contains(".gz"));
 }
 
 namespace {
@@ -34,8 +33,7 @@ struct Case {
 
 } // namespace
 
-TEST_CASE("every format round-trips normals, colour and cavity labels exactly",
-          "[cloud_io]")
+TEST_CASE("every format round-trips normals, colour and cavity labels exactly", "[cloud_io]")
 {
   const Case cases[] = {
       {"c.ply", true, true, true, "ply binary_little_endian"},
@@ -134,8 +132,7 @@ TEST_CASE("an empty cloud round-trips in every format", "[cloud_io]")
     }
 }
 
-TEST_CASE("loadCloud and saveCloud fail with one-line IoErrors naming the file",
-          "[cloud_io]")
+TEST_CASE("loadCloud and saveCloud fail with one-line IoErrors naming the file", "[cloud_io]")
 {
   TempDir dir;
   const Cloud cloud = makeCloud(10);
@@ -149,15 +146,12 @@ TEST_CASE("loadCloud and saveCloud fail with one-line IoErrors naming the file",
   SECTION("a directory")
   {
     std::filesystem::create_directory(dir.file("folder.ply"));
-    CHECK_THAT(ioErrorOf([&] { crass::loadCloud(dir.file("folder.ply")); }),
-               Catch::Contains("directory"));
+    CHECK_THAT(ioErrorOf([&] { crass::loadCloud(dir.file("folder.ply")); }), Catch::Contains("directory"));
   }
   SECTION("unknown extension")
   {
-    CHECK_THAT(ioErrorOf([&] { crass::loadCloud(dir.file("a.las")); }),
-               Catch::Contains("a.las"));
-    CHECK_THAT(ioErrorOf([&] { crass::saveCloud(dir.file("a.las"), cloud); }),
-               Catch::Contains("a.las"));
+    CHECK_THAT(ioErrorOf([&] { crass::loadCloud(dir.file("a.las")); }), Catch::Contains("a.las"));
+    CHECK_THAT(ioErrorOf([&] { crass::saveCloud(dir.file("a.las"), cloud); }), Catch::Contains("a.las"));
     CHECK(dir.entries().empty());
   }
   SECTION("empty files")
@@ -187,8 +181,7 @@ TEST_CASE("loadCloud and saveCloud fail with one-line IoErrors naming the file",
     crass::saveCloud(dir.file("real.pcd"), cloud);
     std::filesystem::copy_file(dir.file("real.pcd"), dir.file("fake.ply"));
     for (const char* name : {"fake.pcd", "fake.xyz", "fake.obj", "fake.ply"})
-      CHECK_THAT(ioErrorOf([&] { crass::loadCloud(dir.file(name)); }),
-                 Catch::Contains(name));
+      CHECK_THAT(ioErrorOf([&] { crass::loadCloud(dir.file(name)); }), Catch::Contains(name));
   }
 }
 

@@ -10,8 +10,7 @@ std::string
 decompress(const std::string& in, std::size_t capacity, std::string* error = nullptr)
 {
   std::string out(capacity, '\0');
-  const crass::LzfResult result =
-      crass::lzfDecompress(in.data(), in.size(), out.data(), out.size());
+  const crass::LzfResult result = crass::lzfDecompress(in.data(), in.size(), out.data(), out.size());
   if (error)
     *error = result.error ? result.error : "";
   else
@@ -77,41 +76,35 @@ TEST_CASE("LZF rejects bad input without reading or writing out of bounds", "[lz
   decompress(std::string("\x05"
                          "ab",
                          3),
-             10,
-             &error);
+             10, &error);
   CHECK_THAT(error, Catch::Contains("literal run"));
   decompress(std::string("\x01"
                          "ab"
                          "\x60",
                          4),
-             10,
-             &error);
+             10, &error);
   CHECK_THAT(error, Catch::Contains("end of the input"));
   decompress(std::string("\x01"
                          "ab"
                          "\xe0",
                          4),
-             10,
-             &error);
+             10, &error);
   CHECK_THAT(error, Catch::Contains("end of the input"));
   decompress(std::string("\x01"
                          "ab"
                          "\x20\x05",
                          5),
-             10,
-             &error);
+             10, &error);
   CHECK_THAT(error, Catch::Contains("before the start"));
   decompress(std::string("\x01"
                          "ab"
                          "\x60\x01",
                          5),
-             4,
-             &error);
+             4, &error);
   CHECK_THAT(error, Catch::Contains("larger than expected"));
   decompress(std::string("\x02"
                          "abc",
                          4),
-             2,
-             &error);
+             2, &error);
   CHECK_THAT(error, Catch::Contains("larger than expected"));
 }

@@ -49,12 +49,11 @@ littleEndianInts(const std::vector<std::int32_t>& values)
 TEST_CASE("PLY faces: triangles and a quad split into a fan", "[mesh_io]")
 {
   TempDir dir;
-  writeBytes(dir.file("q.ply"),
-             "ply\nformat ascii 1.0\nelement vertex 5\nproperty float x\nproperty float y\n"
-             "property float z\nelement face 2\nproperty uchar flags\n"
-             "property list uchar int vertex_indices\nend_header\n"
-             "0 0 0\n1 0 0\n1 1 0\n0 1 0\n2 0 0\n"
-             "7 4 0 1 2 3\n7 3 1 4 2\n");
+  writeBytes(dir.file("q.ply"), "ply\nformat ascii 1.0\nelement vertex 5\nproperty float x\nproperty float y\n"
+                                "property float z\nelement face 2\nproperty uchar flags\n"
+                                "property list uchar int vertex_indices\nend_header\n"
+                                "0 0 0\n1 0 0\n1 1 0\n0 1 0\n2 0 0\n"
+                                "7 4 0 1 2 3\n7 3 1 4 2\n");
   const crass::LoadedMesh mesh = crass::loadMesh(dir.file("q.ply"));
   REQUIRE(mesh.vertices.cloud->size() == 5);
   CHECK(mesh.vertices.cloud->at(2).y == 1.0f);
@@ -97,12 +96,11 @@ TEST_CASE("PLY tristrips expand with one winding and restart at -1", "[mesh_io]"
 TEST_CASE("PLY range_grid cells are kept with the grid size", "[mesh_io]")
 {
   TempDir dir;
-  writeBytes(dir.file("r.ply"),
-             "ply\nformat ascii 1.0\nobj_info num_cols 3\nobj_info num_rows 2\n"
-             "element vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
-             "element range_grid 6\nproperty list uchar int vertex_indices\nend_header\n"
-             "0 0 0\n1 0 0\n0 1 0\n2 1 0\n"
-             "1 0\n1 1\n0\n1 2\n0\n1 3\n");
+  writeBytes(dir.file("r.ply"), "ply\nformat ascii 1.0\nobj_info num_cols 3\nobj_info num_rows 2\n"
+                                "element vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+                                "element range_grid 6\nproperty list uchar int vertex_indices\nend_header\n"
+                                "0 0 0\n1 0 0\n0 1 0\n2 1 0\n"
+                                "1 0\n1 1\n0\n1 2\n0\n1 3\n");
   const crass::LoadedMesh mesh = crass::loadMesh(dir.file("r.ply"));
   CHECK(mesh.grid_columns == 3);
   CHECK(mesh.grid_rows == 2);
@@ -113,9 +111,8 @@ TEST_CASE("PLY range_grid cells are kept with the grid size", "[mesh_io]")
 TEST_CASE("OBJ faces with slashes, negative indices and polygons", "[mesh_io]")
 {
   TempDir dir;
-  writeBytes(dir.file("m.obj"),
-             "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\n"
-             "f 1/1/1 2/1/1 3/1/1 4/1/1\nf -4//1 -2//1 -1//1\n");
+  writeBytes(dir.file("m.obj"), "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\n"
+                                "f 1/1/1 2/1/1 3/1/1 4/1/1\nf -4//1 -2//1 -1//1\n");
   const crass::LoadedMesh mesh = crass::loadMesh(dir.file("m.obj"));
   CHECK(mesh.vertices.has_normals);
   REQUIRE(mesh.triangles.size() == 3);
@@ -146,10 +143,9 @@ TEST_CASE("bad meshes give one line naming the file", "[mesh_io]")
   CHECK(failure("range.ply", ply_head + "3 0 1 3\n").find("out of range") != std::string::npos);
   CHECK(failure("two.ply", ply_head + "2 0 1\n").find("corners") != std::string::npos);
   CHECK(failure("short.ply", ply_head + "3 0 1\n").find("shorter") != std::string::npos);
-  CHECK(failure("grid.ply",
-                "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
-                "property float z\nelement range_grid 2\nproperty list uchar int vertex_indices\n"
-                "end_header\n0 0 0\n1 0\n0\n")
+  CHECK(failure("grid.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                            "property float z\nelement range_grid 2\nproperty list uchar int vertex_indices\n"
+                            "end_header\n0 0 0\n1 0\n0\n")
             .find("num_cols") != std::string::npos);
   CHECK(failure("f.obj", "v 0 0 0\nv 1 0 0\nf 1 2 3\n").find("does not exist") != std::string::npos);
   CHECK(failure("g.obj", "v 0 0 0\nv 1 0 0\nf 1 2\n").find("3 corners") != std::string::npos);

@@ -15,12 +15,9 @@ TEST_CASE("savePcd writes a PCL-compatible header", "[pcd_writer]")
   options.cavity = &labels;
   crass::savePcd(dir.file("b.pcd"), cloud, options);
   const std::string bytes = readBytes(dir.file("b.pcd"));
-  CHECK_THAT(
-      bytes,
-      Catch::Contains(
-          "\nVERSION 0.7\nFIELDS x y z normal_x normal_y normal_z rgb cavity\n"
-          "SIZE 4 4 4 4 4 4 4 4\nTYPE F F F F F F U I\nCOUNT 1 1 1 1 1 1 1 1\n"
-          "WIDTH 5\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 5\nDATA binary\n"));
+  CHECK_THAT(bytes, Catch::Contains("\nVERSION 0.7\nFIELDS x y z normal_x normal_y normal_z rgb cavity\n"
+                                    "SIZE 4 4 4 4 4 4 4 4\nTYPE F F F F F F U I\nCOUNT 1 1 1 1 1 1 1 1\n"
+                                    "WIDTH 5\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 5\nDATA binary\n"));
   CHECK(bytes.size() == bytes.find("DATA binary\n") + 12 + 32 * cloud.size());
 
   options.normals = false;
@@ -29,8 +26,7 @@ TEST_CASE("savePcd writes a PCL-compatible header", "[pcd_writer]")
   options.binary = false;
   crass::savePcd(dir.file("a.pcd"), cloud, options);
   const std::string text = readBytes(dir.file("a.pcd"));
-  CHECK_THAT(text,
-             Catch::Contains("\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"));
+  CHECK_THAT(text, Catch::Contains("\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"));
   CHECK_THAT(text, Catch::Contains("\nDATA ascii\n"));
   const crass::LoadedCloud loaded = crass::loadPcd(dir.file("a.pcd"));
   CHECK(loaded.format == "pcd ascii");
@@ -54,8 +50,7 @@ TEST_CASE("savePcd keeps the packed colour word and alpha", "[pcd_writer]")
   }
 }
 
-TEST_CASE("savePcd writes an unorganised cloud whose width does not match as one row",
-          "[pcd_writer]")
+TEST_CASE("savePcd writes an unorganised cloud whose width does not match as one row", "[pcd_writer]")
 {
   Cloud cloud = makeCloud(6);
   cloud.width = 4; // inconsistent on purpose

@@ -8,8 +8,7 @@
 
 using namespace test_io;
 
-TEST_CASE("writePlyColumns and readPlyColumns round-trip every type exactly",
-          "[ply_columns]")
+TEST_CASE("writePlyColumns and readPlyColumns round-trip every type exactly", "[ply_columns]")
 {
   TempDir dir;
   const float nan = std::numeric_limits<float>::quiet_NaN();
@@ -21,13 +20,11 @@ TEST_CASE("writePlyColumns and readPlyColumns round-trip every type exactly",
   const std::vector<std::uint16_t> u16 = {0, 1, 40000, 65535};
   const std::vector<std::int32_t> i32 = {-2147483647 - 1, -1, 7, 2147483647};
   const std::vector<std::uint32_t> u32 = {0, 1, 3000000000u, 4294967295u};
-  const std::vector<crass::PlyColumn> columns = {
-      crass::plyColumn("f", f),     crass::plyColumn("d", d),
-      crass::plyColumn("i8", i8),   crass::plyColumn("u8", u8),
-      crass::plyColumn("i16", i16), crass::plyColumn("u16", u16),
-      crass::plyColumn("i32", i32), crass::plyColumn("u32", u32)};
-  const std::vector<std::string> names = {"u32", "f", "missing", "d", "i8",
-                                          "u8",  "i16", "u16",   "i32"};
+  const std::vector<crass::PlyColumn> columns = {crass::plyColumn("f", f),     crass::plyColumn("d", d),
+                                                 crass::plyColumn("i8", i8),   crass::plyColumn("u8", u8),
+                                                 crass::plyColumn("i16", i16), crass::plyColumn("u16", u16),
+                                                 crass::plyColumn("i32", i32), crass::plyColumn("u32", u32)};
+  const std::vector<std::string> names = {"u32", "f", "missing", "d", "i8", "u8", "i16", "u16", "i32"};
   for (const bool binary : {true, false}) {
     INFO((binary ? "binary" : "ascii"));
     const std::string path = dir.file(binary ? "b.ply" : "a.ply");
@@ -79,28 +76,27 @@ TEST_CASE("plyColumn reads a member of the points without a copy", "[ply_columns
   }
   const pcl::PointCloud<pcl::PointXYZRGBNormal> empty;
   CHECK(crass::plyColumn("x", empty, &pcl::PointXYZRGBNormal::x).data == nullptr);
-  CHECK_THROWS_AS(crass::writePlyColumns(dir.file("e.ply"), 1, {crass::plyColumn("x", empty, &pcl::PointXYZRGBNormal::x)}),
+  CHECK_THROWS_AS(crass::writePlyColumns(dir.file("e.ply"), 1,
+                                         {crass::plyColumn("x", empty, &pcl::PointXYZRGBNormal::x)}),
                   crass::IoError);
 }
 
-TEST_CASE("readPlyColumns skips what it was not asked for and refuses a list asked for",
-          "[ply_columns]")
+TEST_CASE("readPlyColumns skips what it was not asked for and refuses a list asked for", "[ply_columns]")
 {
   TempDir dir;
   // A face element before the vertices and a list property among them, in ascii and
   // big-endian binary.
-  writeBytes(dir.file("a.ply"),
-             "ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int vertex_indices\n"
-             "element vertex 2\nproperty float a\nproperty list uchar float l\nproperty "
-             "short b\nend_header\n3 0 1 2\n1.5 2 9 9 -4\n2.5 0 7\n");
+  writeBytes(dir.file("a.ply"), "ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int vertex_indices\n"
+                                "element vertex 2\nproperty float a\nproperty list uchar float l\nproperty "
+                                "short b\nend_header\n3 0 1 2\n1.5 2 9 9 -4\n2.5 0 7\n");
   Bytes big(true);
   big.put<std::uint8_t>(1).put<std::int32_t>(0); // the face: one index
   big.put(1.5f).put<std::uint8_t>(2).put(9.0f).put(9.0f).put<std::int16_t>(-4);
   big.put(2.5f).put<std::uint8_t>(0).put<std::int16_t>(7);
-  writeBytes(dir.file("b.ply"),
-             "ply\nformat binary_big_endian 1.0\nelement face 1\nproperty list uchar int "
-             "vertex_indices\nelement vertex 2\nproperty float a\nproperty list uchar "
-             "float l\nproperty short b\nend_header\n" + big.str());
+  writeBytes(dir.file("b.ply"), "ply\nformat binary_big_endian 1.0\nelement face 1\nproperty list uchar int "
+                                "vertex_indices\nelement vertex 2\nproperty float a\nproperty list uchar "
+                                "float l\nproperty short b\nend_header\n" +
+                                    big.str());
   for (const char* name : {"a.ply", "b.ply"}) {
     INFO(name);
     const crass::PlyColumns read = crass::readPlyColumns(dir.file(name), {"b", "a"});
@@ -111,9 +107,8 @@ TEST_CASE("readPlyColumns skips what it was not asked for and refuses a list ask
                       Catch::Contains(dir.file(name)) && Catch::Contains("'l' is a list"));
   }
   // A truncated binary file is refused as loadPly refuses it.
-  writeBytes(dir.file("t.ply"),
-             "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float "
-             "a\nend_header\n" + std::string(8, '\0'));
-  CHECK_THROWS_WITH(crass::readPlyColumns(dir.file("t.ply"), {"a"}),
-                    Catch::Contains("truncated"));
+  writeBytes(dir.file("t.ply"), "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float "
+                                "a\nend_header\n" +
+                                    std::string(8, '\0'));
+  CHECK_THROWS_WITH(crass::readPlyColumns(dir.file("t.ply"), {"a"}), Catch::Contains("truncated"));
 }

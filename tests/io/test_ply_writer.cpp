@@ -54,9 +54,8 @@ TEST_CASE("writePly keeps the fields of each point type", "[ply_writer]")
   SECTION("wrong label count")
   {
     const std::vector<int> short_labels(3, 0);
-    CHECK_THAT(
-        ioErrorOf([&] { crass::writePly(dir.file("bad.ply"), full, &short_labels); }),
-        Catch::Contains("bad.ply") && Catch::Contains("3 cavity labels"));
+    CHECK_THAT(ioErrorOf([&] { crass::writePly(dir.file("bad.ply"), full, &short_labels); }),
+               Catch::Contains("bad.ply") && Catch::Contains("3 cavity labels"));
     CHECK(dir.entries().empty());
   }
 }
@@ -73,13 +72,10 @@ TEST_CASE("savePly writes the header that the options ask for", "[ply_writer]")
   crass::savePly(dir.file("a.ply"), cloud, options);
   const std::string text = readBytes(dir.file("a.ply"));
   CHECK_THAT(text, Catch::StartsWith("ply\nformat ascii 1.0\n"));
-  CHECK_THAT(
-      text,
-      Catch::Contains(
-          "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-          "property float nx\nproperty float ny\nproperty float nz\n"
-          "property uchar red\nproperty uchar green\nproperty uchar blue\n"
-          "property int cavity\nend_header\n"));
+  CHECK_THAT(text, Catch::Contains("element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                                   "property float nx\nproperty float ny\nproperty float nz\n"
+                                   "property uchar red\nproperty uchar green\nproperty uchar blue\n"
+                                   "property int cavity\nend_header\n"));
   // One line per point, ending in its label.
   const std::string body = text.substr(text.find("end_header\n") + 11);
   CHECK(std::count(body.begin(), body.end(), '\n') == 3);
@@ -91,6 +87,5 @@ TEST_CASE("savePly writes the header that the options ask for", "[ply_writer]")
   const std::string binary = readBytes(dir.file("b.ply"));
   CHECK_THAT(binary, Catch::StartsWith("ply\nformat binary_little_endian 1.0\n"));
   CHECK_THAT(binary, !Catch::Contains("property float nx"));
-  CHECK(binary.size() ==
-        binary.find("end_header\n") + 11 + (12 + 3 + 4) * cloud.size());
+  CHECK(binary.size() == binary.find("end_header\n") + 11 + (12 + 3 + 4) * cloud.size());
 }

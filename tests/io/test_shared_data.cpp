@@ -36,24 +36,9 @@ const RealFile real_files[] = {
      false,
      {-0.0948f, 0.0357f, -0.0587f},
      {0.0610f, 0.1879f, 0.0587f}},
-    {"flame_head_scan.obj",
-     47653,
-     "obj",
-     false,
-     {-0.1296f, -0.2000f, -0.1274f},
-     {0.1267f, 0.1330f, 0.0988f}},
-    {"nefertiti_lowres.obj",
-     35002,
-     "obj",
-     false,
-     {-119.35f, -247.28f, -181.36f},
-     {119.38f, 247.38f, 181.24f}},
-    {"smplx_neutral_body.obj",
-     10475,
-     "obj",
-     true,
-     {-0.819f, 0.000f, -0.152f},
-     {0.819f, 1.721f, 0.142f}},
+    {"flame_head_scan.obj", 47653, "obj", false, {-0.1296f, -0.2000f, -0.1274f}, {0.1267f, 0.1330f, 0.0988f}},
+    {"nefertiti_lowres.obj", 35002, "obj", false, {-119.35f, -247.28f, -181.36f}, {119.38f, 247.38f, 181.24f}},
+    {"smplx_neutral_body.obj", 10475, "obj", true, {-0.819f, 0.000f, -0.152f}, {0.819f, 1.721f, 0.142f}},
     {"bps_fullbody_scan_10k.ply",
      10000,
      "ply binary_little_endian",
@@ -64,8 +49,7 @@ const RealFile real_files[] = {
 
 } // namespace
 
-TEST_CASE("the real scans in shared/data load with their listed point counts",
-          "[shared_data]")
+TEST_CASE("the real scans in shared/data load with their listed point counts", "[shared_data]")
 {
   const std::string dir = sharedDataDir();
   if (dir.empty()) {
@@ -101,16 +85,14 @@ TEST_CASE("the real scans in shared/data load with their listed point counts",
     CHECK(finite == loaded.cloud->size());
     CHECK(loaded.cloud->is_dense);
     for (int k = 0; k < 3; ++k) {
-      const float tolerance =
-          0.002f * (file.max[k] - file.min[k]) + 1e-4f * std::fabs(file.max[k]);
+      const float tolerance = 0.002f * (file.max[k] - file.min[k]) + 1e-4f * std::fabs(file.max[k]);
       CHECK(low[k] == Approx(file.min[k]).margin(tolerance));
       CHECK(high[k] == Approx(file.max[k]).margin(tolerance));
     }
   }
 }
 
-TEST_CASE("SMPL-X normals come from the faces and agree with the surface",
-          "[shared_data]")
+TEST_CASE("SMPL-X normals come from the faces and agree with the surface", "[shared_data]")
 {
   const std::string dir = sharedDataDir();
   if (dir.empty()) {
@@ -127,9 +109,8 @@ TEST_CASE("SMPL-X normals come from the faces and agree with the surface",
   REQUIRE(loaded.has_normals);
   for (const auto& p : *loaded.cloud) {
     REQUIRE(std::isfinite(p.normal_x));
-    REQUIRE(std::fabs(std::sqrt(p.normal_x * p.normal_x + p.normal_y * p.normal_y +
-                                p.normal_z * p.normal_z) -
-                      1.0f) < 1e-3f);
+    REQUIRE(std::fabs(std::sqrt(p.normal_x * p.normal_x + p.normal_y * p.normal_y + p.normal_z * p.normal_z) - 1.0f) <
+            1e-3f);
   }
   // Compare with the geometric normal of every triangle (the file's vn order differs
   // from its v order, so pairing by index would give a mean near 0.1).
@@ -147,8 +128,7 @@ TEST_CASE("SMPL-X normals come from the faces and agree with the surface",
     while (face >> corner)
       index.push_back(std::stoul(corner.substr(0, corner.find('/'))) - 1);
     REQUIRE(index.size() >= 3);
-    const Eigen::Vector3f a = cloud[index[0]].getVector3fMap(),
-                          b = cloud[index[1]].getVector3fMap(),
+    const Eigen::Vector3f a = cloud[index[0]].getVector3fMap(), b = cloud[index[1]].getVector3fMap(),
                           c = cloud[index[2]].getVector3fMap();
     const Eigen::Vector3f n = (b - a).cross(c - a).normalized();
     for (std::size_t k : index) {

@@ -7,8 +7,7 @@ using namespace test_io;
 TEST_CASE("XYZ with 3, 6 and 7 columns, blanks or commas, comments", "[xyz_io]")
 {
   TempDir dir;
-  writeBytes(dir.file("3.xyz"),
-             "# header\n\n1 2 3\n  4\t5 6  # trailing comment\r\n7,8,9\n");
+  writeBytes(dir.file("3.xyz"), "# header\n\n1 2 3\n  4\t5 6  # trailing comment\r\n7,8,9\n");
   crass::LoadedCloud loaded = crass::loadXyz(dir.file("3.xyz"));
   CHECK(loaded.format == "xyz 3 columns");
   CHECK_FALSE(loaded.has_normals);
@@ -63,19 +62,13 @@ TEST_CASE("bad XYZ lines raise IoErrors naming the file and the line", "[xyz_io]
     return message;
   };
   CHECK_THAT(error("empty.xyz", ""), Catch::Contains("empty file"));
-  CHECK_THAT(error("four.xyz", "# c\n1 2 3 4\n"),
-             Catch::Contains("line 2") && Catch::Contains("4 columns"));
+  CHECK_THAT(error("four.xyz", "# c\n1 2 3 4\n"), Catch::Contains("line 2") && Catch::Contains("4 columns"));
   CHECK_THAT(error("mixed.xyz", "1 2 3\n4 5 6\n\n7 8 9 0 0 1\n"),
-             Catch::Contains("line 4") && Catch::Contains("6 columns") &&
-                 Catch::Contains("line 1"));
-  CHECK_THAT(error("word.xyz", "1 2 3\n4 5 six\n"),
-             Catch::Contains("line 2") && Catch::Contains("six"));
-  CHECK_THAT(error("label.xyz", "1 2 3 0 0 1 0.5\n"),
-             Catch::Contains("line 1") && Catch::Contains("cavity"));
-  CHECK_THAT(error("many.xyz", "1 2 3 4 5 6 7 8 9 10 11\n"),
-             Catch::Contains("11 columns"));
-  CHECK_THAT(error("binary.xyz", std::string("1 2 3\n\0", 7)),
-             Catch::Contains("binary"));
+             Catch::Contains("line 4") && Catch::Contains("6 columns") && Catch::Contains("line 1"));
+  CHECK_THAT(error("word.xyz", "1 2 3\n4 5 six\n"), Catch::Contains("line 2") && Catch::Contains("six"));
+  CHECK_THAT(error("label.xyz", "1 2 3 0 0 1 0.5\n"), Catch::Contains("line 1") && Catch::Contains("cavity"));
+  CHECK_THAT(error("many.xyz", "1 2 3 4 5 6 7 8 9 10 11\n"), Catch::Contains("11 columns"));
+  CHECK_THAT(error("binary.xyz", std::string("1 2 3\n\0", 7)), Catch::Contains("binary"));
 }
 
 TEST_CASE("XYZ with decimal commas is refused naming the line; comma-separated columns are fine", "[xyz_io]")

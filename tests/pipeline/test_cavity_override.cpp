@@ -19,7 +19,7 @@ TEST_CASE("cavity overrides select by id, sphere and box", "[cavity_override]")
   CHECK(overrides[0].selects(c3, far, 1.0));
   CHECK(!overrides[0].selects(c4, far, 1.0));
   CHECK(overrides[1].selects(c4, near, 1.0));
-  CHECK(!overrides[1].selects(c4, near, 0.4)); // radius 2 amd = 0.8 < 1
+  CHECK(!overrides[1].selects(c4, near, 0.4));  // radius 2 amd = 0.8 < 1
   CHECK(overrides[2].selects(c4, inside, 1.0)); // corners given in any order
   CHECK(!overrides[2].selects(c4, far, 1.0));
 

@@ -18,20 +18,17 @@ writeText(const std::string& path, const std::string& text)
   std::ofstream(path, std::ios::binary) << text;
 }
 
-const char* kAsciiHeader =
-    "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
-    "property float z\nproperty double alpha_max\nproperty float centroid_offset\n"
-    "property uchar boundary\nproperty short cavity\nproperty float "
-    "extra\nend_header\n";
+const char* kAsciiHeader = "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
+                           "property float z\nproperty double alpha_max\nproperty float centroid_offset\n"
+                           "property uchar boundary\nproperty short cavity\nproperty float "
+                           "extra\nend_header\n";
 
 } // namespace
 
-TEST_CASE("loadMaps reads ascii and big-endian maps, without normals too",
-          "[maps_file]")
+TEST_CASE("loadMaps reads ascii and big-endian maps, without normals too", "[maps_file]")
 {
   crass::test::TempDir dir;
-  writeText(dir.file("a.ply"),
-            std::string(kAsciiHeader) + "1 2 3 0.5 nan 1 4 9\n4 5 6 nan 0.25 0 -1 9\n");
+  writeText(dir.file("a.ply"), std::string(kAsciiHeader) + "1 2 3 0.5 nan 1 4 9\n4 5 6 nan 0.25 0 -1 9\n");
   const crass::PointMaps a = crass::loadMaps(dir.file("a.ply"));
   REQUIRE(a.size() == 2);
   CHECK(!a.has_normals);
@@ -44,13 +41,12 @@ TEST_CASE("loadMaps reads ascii and big-endian maps, without normals too",
   CHECK(a.cavity == std::vector<int>{4, -1});
 
   // Big endian: one vertex, float x y z nx ny nz alpha_max centroid_offset, uchar, int.
-  std::string data =
-      "ply\nformat binary_big_endian 1.0\nelement vertex 1\nproperty float x\nproperty "
-      "float y\n"
-      "property float z\nproperty float nx\nproperty float ny\nproperty float nz\n"
-      "property float alpha_max\nproperty float centroid_offset\nproperty uchar "
-      "boundary\n"
-      "property int cavity\nend_header\n";
+  std::string data = "ply\nformat binary_big_endian 1.0\nelement vertex 1\nproperty float x\nproperty "
+                     "float y\n"
+                     "property float z\nproperty float nx\nproperty float ny\nproperty float nz\n"
+                     "property float alpha_max\nproperty float centroid_offset\nproperty uchar "
+                     "boundary\n"
+                     "property int cavity\nend_header\n";
   const auto be = [&](const void* value, int bytes) {
     const unsigned char* b = static_cast<const unsigned char*>(value);
     for (int k = bytes - 1; k >= 0; --k)
@@ -76,8 +72,7 @@ TEST_CASE("loadMaps reads ascii and big-endian maps, without normals too",
 TEST_CASE("loadMaps refuses bad files with one line naming the file", "[maps_file]")
 {
   crass::test::TempDir dir;
-  const auto refused = [&](const std::string& name, const std::string& text,
-                           const std::string& why) {
+  const auto refused = [&](const std::string& name, const std::string& text, const std::string& why) {
     writeText(dir.file(name), text);
     try {
       crass::loadMaps(dir.file(name));
@@ -100,11 +95,8 @@ TEST_CASE("loadMaps refuses bad files with one line naming the file", "[maps_fil
           "y\nproperty float z\n"
           "end_header\n1 2 3\n",
           "alpha_max, centroid_offset, boundary, cavity");
-  refused("short.ply", std::string(kAsciiHeader) + "1 2 3 0.5 0.1 1 4 9\n",
-          "unexpected end of file");
-  refused("word.ply",
-          std::string(kAsciiHeader) + "1 2 3 0.5 0.1 1 4 9\n1 2 x 0.5 0.1 1 4 9\n",
-          "bad value 'x'");
+  refused("short.ply", std::string(kAsciiHeader) + "1 2 3 0.5 0.1 1 4 9\n", "unexpected end of file");
+  refused("word.ply", std::string(kAsciiHeader) + "1 2 3 0.5 0.1 1 4 9\n1 2 x 0.5 0.1 1 4 9\n", "bad value 'x'");
   std::string truncated = kAsciiHeader;
   truncated.replace(truncated.find("ascii"), 5, "binary_little_endian");
   refused("truncated.ply", truncated + std::string(10, '\0'), "truncated");
@@ -114,8 +106,7 @@ TEST_CASE("loadMaps refuses bad files with one line naming the file", "[maps_fil
           "'x' is a list");
 }
 
-TEST_CASE("loadMaps reads the robust test's maps where the file has them",
-          "[maps_file]")
+TEST_CASE("loadMaps reads the robust test's maps where the file has them", "[maps_file]")
 {
   crass::test::TempDir dir;
   const float nan = std::numeric_limits<float>::quiet_NaN();
@@ -180,12 +171,11 @@ TEST_CASE("loadMaps reads the robust test's maps where the file has them",
   CHECK(o.cavity == written.cavity);
 
   // Any one of them alone, in any type; a strength outside 0-255 reads as unknown.
-  writeText(dir.file("some.ply"),
-            "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty "
-            "float y\nproperty float z\nproperty float alpha_max\nproperty float "
-            "centroid_offset\nproperty uchar boundary\nproperty int cavity\nproperty "
-            "int strength\nend_header\n0 0 0 1 0 0 -1 2\n1 0 0 1 0 0 -1 300\n"
-            "2 0 0 1 0 0 -1 -1\n");
+  writeText(dir.file("some.ply"), "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty "
+                                  "float y\nproperty float z\nproperty float alpha_max\nproperty float "
+                                  "centroid_offset\nproperty uchar boundary\nproperty int cavity\nproperty "
+                                  "int strength\nend_header\n0 0 0 1 0 0 -1 2\n1 0 0 1 0 0 -1 300\n"
+                                  "2 0 0 1 0 0 -1 -1\n");
   const crass::PointMaps some = crass::loadMaps(dir.file("some.ply"));
   CHECK(some.empty_circle.empty());
   CHECK(some.local_spacing.empty());

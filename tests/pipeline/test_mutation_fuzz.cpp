@@ -40,10 +40,13 @@ void
 mutate(std::string& data, const std::vector<crass::test::Seed>& donors, std::mt19937_64& random)
 {
   const auto pick = [&](std::size_t n) { return n == 0 ? std::size_t(0) : std::size_t(random() % n); };
+  // A table: clang-format would put one token a line.
+  // clang-format off
   static const char* const tokens[] = {"-1", "0", "4294967295", "18446744073709551616", "nan", "inf", "1e39",
                                        "-3e38", "\n", " ", ",", "0,5", "end_header\n", "element vertex 1000000000\n",
                                        "property list uchar int x\n", "DATA binary_compressed\n", "POINTS 99999999\n",
                                        "{", "[", "]", "}", ":", "- ", "&a", "*a", "!!binary", "\t", "\r\n", "\x00"};
+  // clang-format on
   switch (random() % 8) {
   case 0: // flip one byte
     if (!data.empty())
@@ -153,8 +156,7 @@ runCases(const std::vector<crass::test::Seed>& seeds, const std::string& dir, lo
 
 } // namespace
 
-TEST_CASE("mutated files: every reader and the config parser succeed or throw their own error",
-          "[fuzz][io][config]")
+TEST_CASE("mutated files: every reader and the config parser succeed or throw their own error", "[fuzz][io][config]")
 {
   crass::test::TempDir dir("crass_fuzz");
   const std::vector<crass::test::Seed> seeds = crass::test::fuzzSeeds(dir.path().string());
@@ -189,7 +191,9 @@ TEST_CASE("mutated files: every reader and the config parser succeed or throw th
       std::fclose(statm);
     }
     const rlim_t limit = rlim_t(pages) * rlim_t(::sysconf(_SC_PAGESIZE)) + (rlim_t(1) << 30);
-    const struct rlimit bound {limit, limit};
+    const struct rlimit bound {
+      limit, limit
+    };
     ::setrlimit(RLIMIT_AS, &bound);
 #endif
     const bool ok = runCases(seeds, dir.path().string(), kPerSeed, *progress);

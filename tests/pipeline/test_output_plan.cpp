@@ -32,7 +32,8 @@ touch(const fs::path& root, std::initializer_list<const char*> names)
 }
 
 std::string
-messageOf(const crass::PipelineConfig& config, const std::vector<std::string>& inputs,
+messageOf(const crass::PipelineConfig& config,
+          const std::vector<std::string>& inputs,
           const crass::OutputPlanOptions& options = {})
 {
   try {

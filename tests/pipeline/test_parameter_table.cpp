@@ -62,8 +62,8 @@ sameValue(const Value& a, const Value& b)
 bool
 numeric(KeyType type)
 {
-  return type == KeyType::Length || type == KeyType::Angle || type == KeyType::Integer ||
-         type == KeyType::Number || type == KeyType::Point;
+  return type == KeyType::Length || type == KeyType::Angle || type == KeyType::Integer || type == KeyType::Number ||
+         type == KeyType::Point;
 }
 
 } // namespace

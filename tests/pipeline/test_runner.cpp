@@ -85,8 +85,8 @@ TEST_CASE("runScan refuses, before any stage, values the scan's AMD puts out of 
   crass::saveCloud((dir / "scan.pcd").string(), scan);
 
   // Issue 11: 1e-6 in cloud units on a scan of AMD ~1 asked for 10^17 patch samples.
-  crass::PipelineConfig config =
-      crass::parseConfig(crass::defaultConfigText(), "default", {"fill.fit=paper", "fill.sampling_step=1e-6"});
+  crass::PipelineConfig config = crass::parseConfig(crass::defaultConfigText(), "default",
+                                                    {"fill.fit=paper", "fill.sampling_step=1e-6"});
   config.outputs.cloud = (dir / "{stem}_out.ply").string();
   config.outputs.report = (dir / "{stem}_out.json").string();
   std::vector<std::string> stages;
@@ -103,8 +103,8 @@ TEST_CASE("runScan refuses, before any stage, values the scan's AMD puts out of 
   CHECK(!fs::exists(dir / "scan_out.json"));
 
   const crass::ScanSummary leaf = crass::runScan(
-      crass::parseConfig("pipeline:\n  - stage: voxel_grid\n    leaf_size: 0\n", "v.yaml"),
-      (dir / "scan.pcd").string(), options);
+      crass::parseConfig("pipeline:\n  - stage: voxel_grid\n    leaf_size: 0\n", "v.yaml"), (dir / "scan.pcd").string(),
+      options);
   CHECK(!leaf.ok);
   CHECK(leaf.config_error);
   CHECK_THAT(leaf.error, Catch::Contains("v.yaml:3: stage 'voxel_grid': key 'leaf_size'"));

@@ -77,7 +77,7 @@ TEST_CASE("ranges are checked before any conversion; enums list their choices", 
                     Catch::Contains("'0 amd' is out of range (0, 20] amd"));
   CHECK_THROWS_WITH(crass::parseValue(YAML::Load("0"), radius, kAt), Catch::Contains("(0, 20] amd"));
   const crass::Value cloud = crass::parseValue(YAML::Load("50"), radius, kAt); // in cloud units
-  CHECK_NOTHROW(crass::checkLength(cloud, radius, 10.0));                            // 5 amd
+  CHECK_NOTHROW(crass::checkLength(cloud, radius, 10.0));                      // 5 amd
   CHECK_THROWS_WITH(crass::checkLength(cloud, radius, 1.0),
                     "t.yaml:1: key 'r': 50 (50 amd for this scan's AMD 1) is out of range (0, 20] amd");
 

@@ -16,7 +16,7 @@
 namespace crass::test {
 
 struct Seed {
-  std::string name;      ///< file name with the extension that picks the reader
+  std::string name; ///< file name with the extension that picks the reader
   std::string content;
 };
 
@@ -64,20 +64,21 @@ fuzzSeeds(const std::string& scratch_dir)
   written("ascii.pcd", false, true);
   written("points.obj", false, true);
   written("points.xyz", false, false);
-  seeds.push_back({"big_endian.ply",
-                   std::string("ply\nformat binary_big_endian 1.0\nelement vertex 2\nproperty float x\n"
-                               "property float y\nproperty float z\nproperty list uchar int idx\n"
-                               "element face 0\nproperty list uchar int vertex_indices\nend_header\n") +
-                       std::string("\x3f\x80\x00\x00\x40\x00\x00\x00\x40\x40\x00\x00\x01\x00\x00\x00\x05"
-                                   "\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00",
-                                   30)});
+  seeds.push_back(
+      {"big_endian.ply", std::string("ply\nformat binary_big_endian 1.0\nelement vertex 2\nproperty float x\n"
+                                     "property float y\nproperty float z\nproperty list uchar int idx\n"
+                                     "element face 0\nproperty list uchar int vertex_indices\nend_header\n") +
+                             std::string("\x3f\x80\x00\x00\x40\x00\x00\x00\x40\x40\x00\x00\x01\x00\x00\x00\x05"
+                                         "\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00",
+                                         30)});
   seeds.push_back({"columns.xyz", "# x y z nx ny nz cavity\n1 2 3 0 0 1 -1\n4,5,6,0,0,1,2\n\n7 8 9 0 1 0 0\n"});
   seeds.push_back({"mesh.obj", "# a face\nv 0 0 0\nv 1 0 0 0.5 0.5 0.5\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\n"});
   seeds.push_back({"config.yaml", defaultConfigText()});
-  seeds.push_back({"small.yaml",
-                   "amd:\n  sample_size: 100\n  seed: 3\noutputs:\n  cloud: \"{stem}_x.ply\"\npipeline:\n"
-                   "  - stage: smoothing\n    radius: 2 amd\n  - stage: fill\n    degree: 3\n"
-                   "cavities:\n  - id: 1\n    degree: [4, 4]\n  - sphere: {centre: [1, 2, 3], radius: 6}\n    skip: true\n"});
+  seeds.push_back(
+      {"small.yaml",
+       "amd:\n  sample_size: 100\n  seed: 3\noutputs:\n  cloud: \"{stem}_x.ply\"\npipeline:\n"
+       "  - stage: smoothing\n    radius: 2 amd\n  - stage: fill\n    degree: 3\n"
+       "cavities:\n  - id: 1\n    degree: [4, 4]\n  - sphere: {centre: [1, 2, 3], radius: 6}\n    skip: true\n"});
   return seeds;
 }
 

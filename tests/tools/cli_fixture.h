@@ -23,7 +23,6 @@
 
 namespace crass::test {
 
-
 class Sandbox {
 public:
   Sandbox() : temp_("crass_cli"), dir_(temp_.path()) {}

@@ -8,8 +8,8 @@
 // CRASS_E2E_SEED=S replaces every test's seed, and CRASS_E2E_FILL_ARGS="--set ..."
 // is added to every `crass fill` (to check that a broken fill fails the bounds).
 
-#include "cli_fixture.h"
 #include "../support/shared_data.h"
+#include "cli_fixture.h"
 
 #include <crass/assess/artificial_cavities.h>
 

@@ -11,8 +11,8 @@ namespace {
 void
 checkMeasures(const YAML::Node& node)
 {
-  for (const char* key : {"coverage", "density_ratio", "spill", "originals_changed", "paper_error", "shape_error",
-                          "normal_jump"}) {
+  for (const char* key :
+       {"coverage", "density_ratio", "spill", "originals_changed", "paper_error", "shape_error", "normal_jump"}) {
     INFO(key);
     REQUIRE(node[key]);
     for (const char* stat : {"min", "max", "mean", "median", "p95"})
@@ -59,8 +59,7 @@ gridMeshWithHole(int n, int lo, int hi, std::size_t& vertices, bool normals = fa
   return "ply\nformat ascii 1.0\nelement vertex " + std::to_string(count) +
          "\nproperty float x\nproperty float y\nproperty float z\n" +
          (normals ? "property float nx\nproperty float ny\nproperty float nz\n" : "") + "element face " +
-         std::to_string(faces) +
-         "\nproperty list uchar int vertex_indices\nend_header\n" + v + f;
+         std::to_string(faces) + "\nproperty list uchar int vertex_indices\nend_header\n" + v + f;
 }
 
 } // namespace

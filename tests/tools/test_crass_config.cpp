@@ -13,12 +13,13 @@ namespace {
 std::string
 configWith(const std::string& fill_line)
 {
-  return "pipeline:\n"              // 1
+  return "pipeline:\n"                     // 1
          "  - stage: boundary_selection\n" // 2
          "    distance_radius: 1.5 amd\n"  // 3
          "  - stage: fill\n"               // 4
          "    degree: [2, 2]\n"            // 5
-         "    " + fill_line + "\n";        // 6
+         "    " +
+         fill_line + "\n"; // 6
 }
 
 } // namespace
@@ -178,7 +179,8 @@ TEST_CASE("hostile values of issue 11 are one-line usage errors naming key and v
   CHECK(!box.exists("out.ply"));
 
   // crass run: the same, exit status 2.
-  box.write("batch.yaml", "pipeline:\n  - stage: fill\n    max_cavity_diameter: 5e4\noutputs:\n  cloud: \"{stem}_x.ply\"\n");
+  box.write("batch.yaml",
+            "pipeline:\n  - stage: fill\n    max_cavity_diameter: 5e4\noutputs:\n  cloud: \"{stem}_x.ply\"\n");
   const auto run = box.crass("run batch.yaml scan.ply -q");
   CHECK(run.status == 2);
   CHECK(run.output.find("batch.yaml:3: stage 'fill': key 'max_cavity_diameter'") != std::string::npos);

@@ -18,8 +18,10 @@ slurp(const std::string& path)
 
 /// The common checks of a filled output against its input.
 void
-checkFilled(const pcl::PointCloud<pcl::PointXYZRGBNormal>& input, const crass::LoadedCloud& out,
-            float tolerance, bool labels)
+checkFilled(const pcl::PointCloud<pcl::PointXYZRGBNormal>& input,
+            const crass::LoadedCloud& out,
+            float tolerance,
+            bool labels)
 {
   REQUIRE(out.cloud->size() > input.size());
   for (std::size_t i = 0; i < input.size(); ++i) {
@@ -72,7 +74,8 @@ TEST_CASE("a set option changes a parameter and the report shows it", "[cli][fil
 {
   Sandbox box;
   crass::test::writeScan(box.path("scan.ply"), *crass::test::scanWithHoles(30000, 2, 5));
-  const auto r = box.crass("fill scan.ply -o out.ply -q --set fill.degree=3 --set boundary_selection.distance_threshold=\"0.35 amd\"");
+  const auto r = box.crass(
+      "fill scan.ply -o out.ply -q --set fill.degree=3 --set boundary_selection.distance_threshold=\"0.35 amd\"");
   INFO(r.output);
   REQUIRE(r.status == 0);
   const YAML::Node report = YAML::LoadFile(box.path("out_report.json"));
@@ -96,7 +99,8 @@ TEST_CASE("a per-cavity override changes that cavity's degree only", "[cli][fill
   REQUIRE(target >= 0);
 
   std::string config = slurp(CRASS_SOURCE_DIR "/config/default.yaml");
-  config.replace(config.find("cavities: []"), 12, "cavities:\n  - id: " + std::to_string(target) + "\n    degree: [4, 4]\n");
+  config.replace(config.find("cavities: []"), 12,
+                 "cavities:\n  - id: " + std::to_string(target) + "\n    degree: [4, 4]\n");
   box.write("override.yaml", config);
   const auto r = box.crass("fill scan.ply -o second.ply -q -c override.yaml");
   INFO(r.output);

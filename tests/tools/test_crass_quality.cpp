@@ -39,7 +39,8 @@ percentOf(const std::string& cell)
 TEST_CASE("crass-quality --smoke writes the quality table", "[cli][quality]")
 {
   Sandbox box;
-  const auto r = crass::test::runCommand("cd '" + box.path("") + "' && '" CRASS_QUALITY_BINARY
+  const auto r = crass::test::runCommand("cd '" + box.path("") +
+                                         "' && '" CRASS_QUALITY_BINARY
                                          "' --smoke --points 20000 --cavities 4 --threads 2 -o q.md");
   INFO(r.output);
   REQUIRE(r.status == 0);
@@ -61,8 +62,9 @@ TEST_CASE("crass-quality --smoke writes the quality table", "[cli][quality]")
   REQUIRE(!header.empty());
   REQUIRE(!row.empty());
   const std::vector<std::string> h = cells(header), v = cells(row);
-  const std::vector<std::string> wanted{"cut", "found as one closed loop", "filled", "false fills", "coverage",
-                                        "spill", "off-surface", "past open rims", "fill time"};
+  const std::vector<std::string> wanted{
+      "cut",         "found as one closed loop", "filled",   "false fills", "coverage", "spill",
+      "off-surface", "past open rims",           "fill time"};
   std::map<std::string, std::string> at;
   REQUIRE(v.size() == h.size());
   for (std::size_t k = 0; k < h.size(); ++k)

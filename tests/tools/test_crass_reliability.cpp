@@ -128,7 +128,8 @@ TEST_CASE("a dash reads standard input and writes standard output with --format"
   CHECK(r.status == 0);
   CHECK(box.exists("out.pcd"));
   // runCommand adds 2>&1 after the command: the braces keep stderr out of the cloud.
-  r = crass::test::runCommand("cd '" + box.path("") + "' && { '" CRASS_BINARY
+  r = crass::test::runCommand("cd '" + box.path("") +
+                              "' && { '" CRASS_BINARY
                               "' fill scan.ply -o - --format xyz > stdout.xyz 2> stderr.txt; }");
   CHECK(r.status == 0);
   const crass::LoadedCloud back = crass::loadCloud(box.path("stdout.xyz"));

@@ -35,11 +35,16 @@ struct Bounds {
 /// cavities of 4-12 AMD with `seed`, fills and assesses. `recut`: cut again over 2.5
 /// AMD links (see recutOnSheet).
 FillMeasures
-runBody(const Sandbox& box, const std::string& label, const std::string& synth, int seed, bool strip_normals = false,
+runBody(const Sandbox& box,
+        const std::string& label,
+        const std::string& synth,
+        int seed,
+        bool strip_normals = false,
         bool recut = false)
 {
   seed = crass::test::seedFor(seed);
-  auto r = box.crass("synth body -o body.ply --points 60000 --threads 2 --quiet --seed " + std::to_string(seed) + " " + synth);
+  auto r = box.crass("synth body -o body.ply --points 60000 --threads 2 --quiet --seed " + std::to_string(seed) + " " +
+                     synth);
   {
     INFO(r.output);
     REQUIRE(r.status == 0);

@@ -39,20 +39,20 @@ realScan(const std::string& name)
 }
 
 struct CutBounds {
-  double coverage;    // at least
-  double spill;       // at most
-  double off_surface; // at most, of the new points within 2 AMD of a removed original
-  int past_rim;       // at most
-  std::size_t filled; // cut cavities filled, at least
+  double coverage;     // at least
+  double spill;        // at most
+  double off_surface;  // at most, of the new points within 2 AMD of a removed original
+  int past_rim;        // at most
+  std::size_t filled;  // cut cavities filled, at least
   std::size_t cut = 5; // cavities of 12 points or more, at least (5 are asked for)
 };
 
 /// Bounds on the fill of the uncut scan against its own mesh (`crass assess --mesh`).
 struct MeshBounds {
-  double added_share; // new points over the scan's points, at most
-  int past_rim;       // at most
-  int false_fill;     // new points in no hole, at most
-  int holes_filled;   // at least
+  double added_share;   // new points over the scan's points, at most
+  int past_rim;         // at most
+  int false_fill;       // new points in no hole, at most
+  int holes_filled;     // at least
   double hole_coverage; // every hole's coverage, at least (when holes_filled > 0)
 };
 
@@ -69,7 +69,8 @@ runCut(const Sandbox& box, const std::string& path, const std::string& label, in
     INFO(r.output);
     REQUIRE(r.status == 0);
   }
-  const bool file_normals = YAML::LoadFile(box.path("scan_report.json"))["input"]["normals"].as<std::string>() == "file";
+  const bool file_normals = YAML::LoadFile(box.path("scan_report.json"))["input"]["normals"].as<std::string>() ==
+                            "file";
   crass::test::cutRandom(box, "scan.ply", 5, "4amd:10amd", seed);
   // As crass-quality does: irregular meshes break crass cut's 1.5 AMD neighbour graph.
   const auto [crass_cut, sheet_cut] = crass::test::recutOnSheet(box, "scan.ply", 2.5);

@@ -20,8 +20,7 @@ TEST_CASE("the Poisson baseline fills cut sphere cavities near the sphere", "[qu
   std::vector<crass::ArtificialCavity> cavities;
   const Eigen::Vector3d at[2] = {{0, 0, 100}, {100, 0, 0}};
   for (int k = 0; k < 2; ++k) {
-    crass::ArtificialCavity c =
-        crass::cavityAt(complete, at[k], crass::CavityShape::Disc, 10.0 * amd, 0.0, 1);
+    crass::ArtificialCavity c = crass::cavityAt(complete, at[k], crass::CavityShape::Disc, 10.0 * amd, 0.0, 1);
     c.id = k;
     cavities.push_back(c);
   }

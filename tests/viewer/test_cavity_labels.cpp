@@ -26,13 +26,12 @@ manyCavitiesReport(int count, bool with_kinds)
   std::string json = "{\"amd\": {\"value\": 2.0}, \"cavities\": [\n";
   for (int id = 0; id < count; ++id) {
     const bool filled = id % 25 == 0;
-    json += std::string(id ? ",\n" : "") + "{\"id\": " + std::to_string(id) +
-            ", \"status\": \"" + (filled ? "filled" : statuses[id % 3]) + "\"";
+    json += std::string(id ? ",\n" : "") + "{\"id\": " + std::to_string(id) + ", \"status\": \"" +
+            (filled ? "filled" : statuses[id % 3]) + "\"";
     if (with_kinds)
       json += std::string(", \"kind\": \"") + (filled ? "hole" : kKinds[id % 4]) + "\"";
     json += ", \"boundary_points\": " + std::to_string(10 + id) +
-            ", \"closed\": true, \"diameter\": 8.0, \"points_added\": " +
-            std::to_string(filled ? 40 : 0) + "}";
+            ", \"closed\": true, \"diameter\": 8.0, \"points_added\": " + std::to_string(filled ? 40 : 0) + "}";
   }
   return json + "\n]}\n";
 }
@@ -54,8 +53,7 @@ viewerDataOf(const crass::RunReport& report)
 
 } // namespace
 
-TEST_CASE("labels: filled and selected cavities only by default, all on demand",
-          "[cavity_labels]")
+TEST_CASE("labels: filled and selected cavities only by default, all on demand", "[cavity_labels]")
 {
   crass::test::TempDir dir;
   const int count = 400;
@@ -77,18 +75,14 @@ TEST_CASE("labels: filled and selected cavities only by default, all on demand",
   CHECK(crass::labelledCavities(data, crass::LabelMode::Filled, {}) == filled);
   // The selected cavities (framed, picked) get theirs too, even when skipped.
   std::vector<int> with_selected = filled;
-  with_selected.insert(std::upper_bound(with_selected.begin(), with_selected.end(), 7),
-                       7);
-  with_selected.insert(
-      std::upper_bound(with_selected.begin(), with_selected.end(), 333), 333);
-  CHECK(crass::labelledCavities(data, crass::LabelMode::Filled, {333, 7}) ==
-        with_selected);
+  with_selected.insert(std::upper_bound(with_selected.begin(), with_selected.end(), 7), 7);
+  with_selected.insert(std::upper_bound(with_selected.begin(), with_selected.end(), 333), 333);
+  CHECK(crass::labelledCavities(data, crass::LabelMode::Filled, {333, 7}) == with_selected);
   // A selected cavity that is filled anyway is not labelled twice; an unknown id
   // labels nothing.
   CHECK(crass::labelledCavities(data, crass::LabelMode::Filled, {25, 9999}) == filled);
   // All, on demand; none.
-  const std::vector<int> all =
-      crass::labelledCavities(data, crass::LabelMode::All, {});
+  const std::vector<int> all = crass::labelledCavities(data, crass::LabelMode::All, {});
   REQUIRE(all.size() == std::size_t(count));
   CHECK(std::set<int>(all.begin(), all.end()).size() == std::size_t(count));
   CHECK(crass::labelledCavities(data, crass::LabelMode::None, {333}).empty());
@@ -96,20 +90,16 @@ TEST_CASE("labels: filled and selected cavities only by default, all on demand",
   // Without statuses (maps without a report) every cavity counts as filled.
   crass::ViewerData unknown = data;
   unknown.has_status = false;
-  CHECK(crass::labelledCavities(unknown, crass::LabelMode::Filled, {}).size() ==
-        std::size_t(count));
+  CHECK(crass::labelledCavities(unknown, crass::LabelMode::Filled, {}).size() == std::size_t(count));
 }
 
-TEST_CASE("labels and cavity info show the kind where the report has one",
-          "[cavity_labels]")
+TEST_CASE("labels and cavity info show the kind where the report has one", "[cavity_labels]")
 {
   crass::test::TempDir dir;
   std::ofstream(dir.file("kinds.json")) << manyCavitiesReport(30, true);
   std::ofstream(dir.file("old.json")) << manyCavitiesReport(30, false);
-  const crass::ViewerData data =
-      viewerDataOf(crass::loadRunReport(dir.file("kinds.json")));
-  const crass::ViewerData old =
-      viewerDataOf(crass::loadRunReport(dir.file("old.json")));
+  const crass::ViewerData data = viewerDataOf(crass::loadRunReport(dir.file("kinds.json")));
+  const crass::ViewerData old = viewerDataOf(crass::loadRunReport(dir.file("old.json")));
 
   // A filled hole: its id alone. A skipped loop: id, reason, kind.
   CHECK(crass::cavityLabel(data.cavities[0], true) == "0");

@@ -38,8 +38,6 @@ TEST_CASE("black-red-white clamps t outside [0, 1] and NaN", "[colour_map]")
 {
   CHECK(crass::blackRedWhite(-3.0) == crass::blackRedWhite(0.0));
   CHECK(crass::blackRedWhite(7.0) == crass::blackRedWhite(1.0));
-  CHECK(crass::blackRedWhite(std::numeric_limits<double>::quiet_NaN()) ==
-        crass::Rgb{0, 0, 0});
-  CHECK(crass::blackRedWhite(std::numeric_limits<double>::infinity()) ==
-        crass::blackRedWhite(1.0));
+  CHECK(crass::blackRedWhite(std::numeric_limits<double>::quiet_NaN()) == crass::Rgb{0, 0, 0});
+  CHECK(crass::blackRedWhite(std::numeric_limits<double>::infinity()) == crass::blackRedWhite(1.0));
 }

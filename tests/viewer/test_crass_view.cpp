@@ -60,13 +60,11 @@ TEST_CASE("crass-view: usage errors exit 2, --help exits 0", "[crass_view]")
   CHECK(both.output.find("crass-view: ") == 0);
 }
 
-TEST_CASE("crass-view: bad input is one line naming the file, exit 1, never a crash",
-          "[crass_view]")
+TEST_CASE("crass-view: bad input is one line naming the file, exit 1, never a crash", "[crass_view]")
 {
   const crass::test::DemoFiles& demo = crass::test::demoFiles();
   crass::test::TempDir dir;
-  const auto refused = [&](const std::string& args, const std::string& file,
-                           int status = 1) {
+  const auto refused = [&](const std::string& args, const std::string& file, int status = 1) {
     const Result r = crassView(args + " --screenshot " + quote(dir.file("never.png")));
     INFO(args << "\n" << r.output);
     CHECK(r.status == status);
@@ -75,13 +73,11 @@ TEST_CASE("crass-view: bad input is one line naming the file, exit 1, never a cr
     CHECK(line.find(file) != std::string::npos);
     CHECK(!std::filesystem::exists(dir.file("never.png")));
   };
-  const std::string maps =
-      " --maps " + quote(demo.maps) + " --report " + quote(demo.report);
+  const std::string maps = " --maps " + quote(demo.maps) + " --report " + quote(demo.report);
 
   refused(quote(dir.file("missing.ply")) + maps, dir.file("missing.ply"));
   refused(quote(dir.file("missing.ply")), dir.file("missing.ply")); // pipeline mode
-  refused(quote(demo.scan) + " --maps " + quote(dir.file("missing_maps.ply")),
-          dir.file("missing_maps.ply"));
+  refused(quote(demo.scan) + " --maps " + quote(dir.file("missing_maps.ply")), dir.file("missing_maps.ply"));
 
   // Maps whose point count does not match the cloud.
   const crass::LoadedCloud scan = crass::loadCloud(demo.scan);
@@ -98,18 +94,14 @@ TEST_CASE("crass-view: bad input is one line naming the file, exit 1, never a cr
          "property float alpha_max\nproperty float centroid_offset\nproperty uchar "
          "boundary\nproperty int cavity\n"
          "end_header\n0 0 0 1 0 0 -1\n1 0 0 1 0 0 -1\n0 1 0 1 0 0 -1\n";
-  refused(quote(dir.file("three.xyz")) + " --maps " + quote(dir.file("three_maps.ply")),
-          dir.file("three.xyz"));
+  refused(quote(dir.file("three.xyz")) + " --maps " + quote(dir.file("three_maps.ply")), dir.file("three.xyz"));
 
   // Not a maps file, not a report, a filled cloud without labels, a bad config.
   refused(quote(demo.scan) + " --maps " + quote(demo.scan), demo.scan);
-  refused(quote(demo.scan) + " --maps " + quote(demo.maps) + " --report " +
-              quote(demo.scan),
-          demo.scan);
+  refused(quote(demo.scan) + " --maps " + quote(demo.maps) + " --report " + quote(demo.scan), demo.scan);
   refused(quote(demo.scan) + maps + " --filled " + quote(demo.scan), demo.scan);
   std::ofstream(dir.file("bad.yaml")) << "pipeline:\n  - stage: fill\n    degree: 9\n";
-  refused(quote(demo.scan) + " --config " + quote(dir.file("bad.yaml")),
-          dir.file("bad.yaml"), 2);
+  refused(quote(demo.scan) + " --config " + quote(dir.file("bad.yaml")), dir.file("bad.yaml"), 2);
   refused(quote(demo.scan) + " --set fill.nokey=1", "nokey", 2);
   refused(quote(demo.scan) + maps + " --camera cavity:999", "cavity 999", 2);
 }
@@ -124,11 +116,9 @@ TEST_CASE("crass-view --screenshot writes the PNG and exits", "[display][screens
   const crass::test::DemoFiles& demo = crass::test::demoFiles();
   crass::test::TempDir dir;
   const std::string out = dir.file("view.png");
-  const Result r = crassView(
-      quote(demo.scan) + " --maps " + quote(demo.maps) + " --report " +
-      quote(demo.report) + " --filled " + quote(demo.filled) + " --truth " +
-      quote(demo.truth) + " --screenshot " + quote(out) +
-      " --size 400x300 --camera cavity:0 --layer cloud patches truth cavities");
+  const Result r = crassView(quote(demo.scan) + " --maps " + quote(demo.maps) + " --report " + quote(demo.report) +
+                             " --filled " + quote(demo.filled) + " --truth " + quote(demo.truth) + " --screenshot " +
+                             quote(out) + " --size 400x300 --camera cavity:0 --layer cloud patches truth cavities");
   INFO(r.output);
   REQUIRE(r.status == 0);
   vtkNew<vtkPNGReader> reader;
@@ -146,24 +136,20 @@ TEST_CASE("crass-view --screenshot writes the PNG and exits", "[display][screens
 
   // The robust test's maps, every label mode, from below.
   for (const char* layer : {"strength", "circle", "spacing"}) {
-    const Result m = crassView(
-        quote(demo.scan) + " --maps " + quote(crass::test::demoRobustMaps().path) +
-        " --report " + quote(demo.report) + " --screenshot " + quote(out) +
-        " --size 200x150 --camera bottom --labels all --layer cavities skipped " +
-        layer);
+    const Result m = crassView(quote(demo.scan) + " --maps " + quote(crass::test::demoRobustMaps().path) +
+                               " --report " + quote(demo.report) + " --screenshot " + quote(out) +
+                               " --size 200x150 --camera bottom --labels all --layer cavities skipped " + layer);
     INFO(m.output);
     CHECK(m.status == 0);
-    CHECK(m.output.find(std::string("layers ") + layer + ",cavities,skipped") !=
-          std::string::npos);
+    CHECK(m.output.find(std::string("layers ") + layer + ",cavities,skipped") != std::string::npos);
   }
-  CHECK(crassView(quote(demo.scan) + " --maps " + quote(demo.maps) + " --screenshot " +
-                  quote(out) + " --labels some")
+  CHECK(crassView(quote(demo.scan) + " --maps " + quote(demo.maps) + " --screenshot " + quote(out) + " --labels some")
             .status == 2);
 
   // The pipeline mode, every camera preset.
   for (const char* camera : {"front", "back", "left", "right", "top", "bottom"}) {
-    const Result p = crassView(quote(demo.scan) + " --screenshot " + quote(out) +
-                               " --size 200x150 --camera " + camera + " --threads 1");
+    const Result p = crassView(quote(demo.scan) + " --screenshot " + quote(out) + " --size 200x150 --camera " + camera +
+                               " --threads 1");
     INFO(p.output);
     CHECK(p.status == 0);
   }

@@ -17,8 +17,7 @@ TEST_CASE("every layer has a unique name and key, and the help lists them", "[la
     CHECK(crass::layerFromName(info.name) == info.layer);
     CHECK(crass::layerFromKey(info.key) == info.layer);
     CHECK(&crass::layerInfo(info.layer) == &info);
-    const std::string line = std::string(visible.has(info.layer) ? "[x] " : "[ ] ") +
-                             info.key + "  " + info.doc;
+    const std::string line = std::string(visible.has(info.layer) ? "[x] " : "[ ] ") + info.key + "  " + info.doc;
     CHECK(help.find(line) != std::string::npos);
   }
   CHECK(names.size() == crass::kLayerCount);
@@ -36,8 +35,7 @@ TEST_CASE("every layer has a unique name and key, and the help lists them", "[la
   CHECK(crass::layerFromKey('d') == crass::Layer::Spacing);
   CHECK(crass::layerFromKey('g') == crass::Layer::Strength);
   CHECK(help.find("l  labels: filled") != std::string::npos);
-  CHECK(crass::helpText(visible, crass::LabelMode::All).find("l  labels: all") !=
-        std::string::npos);
+  CHECK(crass::helpText(visible, crass::LabelMode::All).find("l  labels: all") != std::string::npos);
   CHECK(!crass::layerFromName("nope"));
 }
 
@@ -55,8 +53,7 @@ TEST_CASE("the colouring layers exclude each other", "[layers]")
   CHECK(s.describe() == "cloud,cavities");
   s.toggle(crass::Layer::Cloud);
   CHECK(s.describe() == "cavities");
-  for (crass::Layer layer : {crass::Layer::Circle, crass::Layer::Spacing,
-                             crass::Layer::Strength}) {
+  for (crass::Layer layer : {crass::Layer::Circle, crass::Layer::Spacing, crass::Layer::Strength}) {
     CHECK(crass::isColouringLayer(layer));
     s.set(crass::Layer::Alpha, true);
     s.set(layer, true);
@@ -70,8 +67,7 @@ TEST_CASE("the colouring layers exclude each other", "[layers]")
 
 TEST_CASE("label modes parse and cycle", "[layers]")
 {
-  for (crass::LabelMode mode :
-       {crass::LabelMode::Filled, crass::LabelMode::All, crass::LabelMode::None})
+  for (crass::LabelMode mode : {crass::LabelMode::Filled, crass::LabelMode::All, crass::LabelMode::None})
     CHECK(crass::labelModeFromName(crass::toString(mode)) == mode);
   CHECK(!crass::labelModeFromName("some"));
   CHECK(crass::nextLabelMode(crass::LabelMode::Filled) == crass::LabelMode::All);

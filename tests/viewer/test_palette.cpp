@@ -38,8 +38,7 @@ TEST_CASE("the cavity palette gives distinct colours", "[palette]")
   double closest = 1e9;
   for (int a = 0; a < 12; ++a)
     for (int b = a + 1; b < 12; ++b)
-      closest =
-          std::min(closest, distance(crass::cavityColour(a), crass::cavityColour(b)));
+      closest = std::min(closest, distance(crass::cavityColour(a), crass::cavityColour(b)));
   CHECK(closest > 40.0);
   // Consecutive ids always differ clearly.
   for (int id = 0; id < 1000; ++id)
@@ -60,8 +59,7 @@ TEST_CASE("cavity colours are saturated and stay off the wedge-angle map", "[pal
 
 TEST_CASE("the strength layer's categorical colours", "[palette]")
 {
-  const crass::Rgb none = crass::strengthColour(0), weak = crass::strengthColour(1),
-                   strong = crass::strengthColour(2);
+  const crass::Rgb none = crass::strengthColour(0), weak = crass::strengthColour(1), strong = crass::strengthColour(2);
   CHECK(none == crass::kStrengthNoneColour);
   CHECK(weak == crass::kStrengthWeakColour);
   CHECK(strong == crass::kStrengthStrongColour);

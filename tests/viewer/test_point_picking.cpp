@@ -7,8 +7,7 @@
 #include <cstdio>
 #include <limits>
 
-TEST_CASE("the nearest point of a picked location, and what picking prints",
-          "[picking]")
+TEST_CASE("the nearest point of a picked location, and what picking prints", "[picking]")
 {
   const crass::test::DemoFiles& demo = crass::test::demoFiles();
   crass::ViewerInputs in;
@@ -22,8 +21,7 @@ TEST_CASE("the nearest point of a picked location, and what picking prints",
   // A boundary point of a filled cavity, slightly off its position.
   const crass::ViewerCavity& c = data.cavities.front();
   const std::size_t i = static_cast<std::size_t>(c.points.front());
-  const Eigen::Vector3d at = data.cloud->at(i).getVector3fMap().cast<double>() +
-                             0.05 * Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d at = data.cloud->at(i).getVector3fMap().cast<double>() + 0.05 * Eigen::Vector3d::UnitX();
   const crass::PickResult hit = locator.nearest(at, false);
   REQUIRE(hit.found);
   CHECK(!hit.patch);
@@ -38,8 +36,8 @@ TEST_CASE("the nearest point of a picked location, and what picking prints",
   CHECK(text.find(" amd)") != std::string::npos);
   CHECK(text.find(", boundary") != std::string::npos);
   // "(status" then ")" or ", kind)" once reports carry kinds.
-  CHECK(text.find("cavity " + std::to_string(c.report.id) + " (" +
-                  crass::toString(c.report.status)) != std::string::npos);
+  CHECK(text.find("cavity " + std::to_string(c.report.id) + " (" + crass::toString(c.report.status)) !=
+        std::string::npos);
 
   // At the centre of a filled cavity the nearest point is a patch point, when patches
   // count.
@@ -73,19 +71,17 @@ TEST_CASE("picking prints the robust test's maps and the cavity's kind", "[picki
   c.kind = "hole";
   const std::size_t i = static_cast<std::size_t>(c.points.front());
   REQUIRE(data.strength[i] == 2);
-  const crass::PickResult hit =
-      locator.nearest(data.cloud->at(i).getVector3fMap().cast<double>(), false);
+  const crass::PickResult hit = locator.nearest(data.cloud->at(i).getVector3fMap().cast<double>(), false);
   REQUIRE(hit.index == i);
   std::string text = crass::describePick(hit, data);
   INFO(text);
   char expected[64];
-  std::snprintf(expected, sizeof expected, ", empty circle %.3g h",
-                data.empty_circle[i]);
+  std::snprintf(expected, sizeof expected, ", empty circle %.3g h", data.empty_circle[i]);
   CHECK(text.find(expected) != std::string::npos);
   CHECK(text.find(", local spacing ") != std::string::npos);
   CHECK(text.find(" amd), boundary, strength strong") != std::string::npos);
-  CHECK(text.find("cavity " + std::to_string(c.report.id) + " (" +
-                  crass::toString(c.report.status) + ", hole)") != std::string::npos);
+  CHECK(text.find("cavity " + std::to_string(c.report.id) + " (" + crass::toString(c.report.status) + ", hole)") !=
+        std::string::npos);
 
   // Not computed, an unknown strength, and maps without them.
   data.empty_circle[i] = std::numeric_limits<float>::quiet_NaN();

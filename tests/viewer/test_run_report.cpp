@@ -13,8 +13,7 @@ TEST_CASE("loadRunReport reads the report crass writes", "[run_report]")
   CHECK(r.input == demo.scan);
   CHECK(r.maps == demo.maps);
   CHECK(r.cloud == demo.filled);
-  CHECK(r.amd ==
-        Approx(0.95).epsilon(0.1)); // the sphere is sampled at about unit spacing
+  CHECK(r.amd == Approx(0.95).epsilon(0.1)); // the sphere is sampled at about unit spacing
   REQUIRE(r.wedge_angle_threshold);
   CHECK(*r.wedge_angle_threshold == Approx(0.48 * EIGEN_PI));
   REQUIRE(r.distance_threshold);
@@ -39,8 +38,7 @@ TEST_CASE("loadRunReport reads the report crass writes", "[run_report]")
   CHECK(filled == demo.cavities_cut);
 }
 
-TEST_CASE("status names round-trip, bad reports are refused naming the file",
-          "[run_report]")
+TEST_CASE("status names round-trip, bad reports are refused naming the file", "[run_report]")
 {
   // Every status, the outer rim and the opening of the robust method included.
   for (crass::CavityStatus s : crass::kCavityStatuses)
@@ -54,9 +52,8 @@ TEST_CASE("status names round-trip, bad reports are refused naming the file",
     std::ofstream(dir.file(name)) << text;
     return dir.file(name);
   };
-  for (const std::string& path :
-       {dir.file("missing.json"), write("broken.json", "{\"cavities\": [ {\"id\": 1,"),
-        write("other.json", "{\"points\": 3}")}) {
+  for (const std::string& path : {dir.file("missing.json"), write("broken.json", "{\"cavities\": [ {\"id\": 1,"),
+                                  write("other.json", "{\"points\": 3}")}) {
     try {
       crass::loadRunReport(path);
       FAIL("no error for " << path);
@@ -66,9 +63,8 @@ TEST_CASE("status names round-trip, bad reports are refused naming the file",
     }
   }
   // A newer status reads as skipped, with its name kept; null (NaN) numbers are 0.
-  const crass::RunReport r = crass::loadRunReport(write(
-      "new.json",
-      "{\"cavities\": [{\"id\": 4, \"status\": \"merged\", \"diameter\": null}]}"));
+  const crass::RunReport r = crass::loadRunReport(
+      write("new.json", "{\"cavities\": [{\"id\": 4, \"status\": \"merged\", \"diameter\": null}]}"));
   REQUIRE(r.cavities.size() == 1);
   CHECK(r.cavities[0].id == 4);
   CHECK(r.cavities[0].status == crass::CavityStatus::Skipped);

@@ -11,8 +11,7 @@ const float kNan = std::numeric_limits<float>::quiet_NaN();
 
 TEST_CASE("finiteRange ignores NaN and Inf", "[scalar_colours]")
 {
-  const crass::ScalarRange r = crass::finiteRange(
-      {kNan, 2.0f, -1.0f, std::numeric_limits<float>::infinity(), 5.0f});
+  const crass::ScalarRange r = crass::finiteRange({kNan, 2.0f, -1.0f, std::numeric_limits<float>::infinity(), 5.0f});
   CHECK(r.valid());
   CHECK(r.min == -1.0);
   CHECK(r.max == 5.0);

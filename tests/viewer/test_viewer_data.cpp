@@ -49,8 +49,7 @@ checkRefused(F load, const std::string& file, const std::string& why)
 
 } // namespace
 
-TEST_CASE("the maps mode gathers cloud, maps, report, patches and truth",
-          "[viewer_data]")
+TEST_CASE("the maps mode gathers cloud, maps, report, patches and truth", "[viewer_data]")
 {
   const crass::test::DemoFiles& demo = crass::test::demoFiles();
   const crass::ViewerData data = crass::loadViewerData(demoInputs());
@@ -106,17 +105,14 @@ TEST_CASE("the pipeline mode computes what crass fill wrote", "[viewer_data]")
   CHECK(run.patches->size() == files.patches->size());
 
   // A configuration without a boundary_selection stage still gives the whole map.
-  const crass::PipelineConfig fill_only =
-      crass::parseConfig("pipeline:\n  - stage: fill\n", "fill.yaml");
+  const crass::PipelineConfig fill_only = crass::parseConfig("pipeline:\n  - stage: fill\n", "fill.yaml");
   const crass::ViewerData fill = crass::runViewerPipeline(demo.scan, fill_only, 1);
   CHECK(fill.alpha_max == run.alpha_max);
   CHECK(fill.cavities.size() == run.cavities.size());
   CHECK(fill.source == "pipeline fill.yaml");
 }
 
-TEST_CASE(
-    "clouds without normals: from the maps, estimated by the pipeline, or refused",
-    "[viewer_data]")
+TEST_CASE("clouds without normals: from the maps, estimated by the pipeline, or refused", "[viewer_data]")
 {
   const crass::test::DemoFiles& demo = crass::test::demoFiles();
   crass::test::TempDir dir;
@@ -129,13 +125,11 @@ TEST_CASE(
   in.cloud = dir.file("plain.ply");
   const crass::ViewerData data = crass::loadViewerData(in);
   REQUIRE(data.cloud->size() == scan.cloud->size());
-  CHECK(data.cloud->at(0).getNormalVector3fMap() ==
-        scan.cloud->at(0).getNormalVector3fMap());
+  CHECK(data.cloud->at(0).getNormalVector3fMap() == scan.cloud->at(0).getNormalVector3fMap());
   CHECK(!data.notes.empty());
 
   const crass::ViewerData estimated = crass::runViewerPipeline(
-      dir.file("plain.ply"),
-      crass::parseConfig(crass::defaultConfigText(), "built-in default"), 1);
+      dir.file("plain.ply"), crass::parseConfig(crass::defaultConfigText(), "built-in default"), 1);
   CHECK(estimated.cloud->size() == scan.cloud->size());
   CHECK(std::isfinite(estimated.cloud->at(0).normal_x));
 
@@ -153,8 +147,7 @@ TEST_CASE(
   checkRefused([&] { crass::loadViewerData(in); }, in.cloud, "no normals");
 }
 
-TEST_CASE("mismatched or unreadable inputs are refused naming the file",
-          "[viewer_data]")
+TEST_CASE("mismatched or unreadable inputs are refused naming the file", "[viewer_data]")
 {
   const crass::test::DemoFiles& demo = crass::test::demoFiles();
   crass::test::TempDir dir;
@@ -192,14 +185,12 @@ TEST_CASE("mismatched or unreadable inputs are refused naming the file",
   std::ofstream(in.report) << "{\"cavities\": []}\n";
   checkRefused([&] { crass::loadViewerData(in); }, in.report, "not the report");
 
-  CHECK_THROWS_AS(crass::runViewerPipeline(
-                      dir.file("nothere.ply"),
-                      crass::parseConfig(crass::defaultConfigText(), "default")),
+  CHECK_THROWS_AS(crass::runViewerPipeline(dir.file("nothere.ply"),
+                                           crass::parseConfig(crass::defaultConfigText(), "default")),
                   crass::IoError);
   std::ofstream(dir.file("tiny.xyz")) << "0 0 0\n1 0 0\n";
-  CHECK_THROWS_AS(crass::runViewerPipeline(
-                      dir.file("tiny.xyz"),
-                      crass::parseConfig(crass::defaultConfigText(), "default")),
+  CHECK_THROWS_AS(crass::runViewerPipeline(dir.file("tiny.xyz"),
+                                           crass::parseConfig(crass::defaultConfigText(), "default")),
                   crass::RunError);
 }
 
@@ -211,8 +202,7 @@ std::string
 reportWithKinds(const crass::test::TempDir& dir, const std::string& kind)
 {
   std::ifstream in(crass::test::demoFiles().report);
-  std::string text((std::istreambuf_iterator<char>(in)),
-                   std::istreambuf_iterator<char>());
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::string status = "\"status\":";
   for (std::size_t at = text.find(status); at != std::string::npos;
        at = text.find(status, at + status.size() + kind.size() + 12))
@@ -224,8 +214,7 @@ reportWithKinds(const crass::test::TempDir& dir, const std::string& kind)
 
 } // namespace
 
-TEST_CASE("the maps mode carries the robust test's maps and the cavities' kinds",
-          "[viewer_data]")
+TEST_CASE("the maps mode carries the robust test's maps and the cavities' kinds", "[viewer_data]")
 {
   const crass::test::RobustMaps& robust = crass::test::demoRobustMaps();
   crass::test::TempDir dir;
@@ -266,8 +255,7 @@ TEST_CASE("the maps mode carries the robust test's maps and the cavities' kinds"
   CHECK(std::isnan(some.local_spacing[0]));
   CHECK(some.local_spacing[1] == robust.maps.local_spacing[1]);
   const std::size_t computed = partial.size() - (partial.size() + 9) / 10;
-  const std::string expected = "local_spacing computed for " +
-                               std::to_string(computed) + " of " +
+  const std::string expected = "local_spacing computed for " + std::to_string(computed) + " of " +
                                std::to_string(partial.size());
   bool noted = false;
   for (const std::string& note : some.notes)
@@ -299,8 +287,7 @@ TEST_CASE("loadMaps reads the maps PLY that crass writes", "[maps_file]")
   }
   CHECK(finite_alpha == maps.size()); // all_wedge_angles was set
   // The robust test's maps: absent, or one entry per point once crass writes them.
-  for (std::size_t size :
-       {maps.empty_circle.size(), maps.local_spacing.size(), maps.strength.size()})
+  for (std::size_t size : {maps.empty_circle.size(), maps.local_spacing.size(), maps.strength.size()})
     CHECK((size == 0 || size == maps.size()));
   CHECK(boundary > 0);
   CHECK(in_cavity > 0);

@@ -14,12 +14,10 @@ parse(std::vector<std::string> args)
 
 TEST_CASE("crass-view options: modes and values", "[options]")
 {
-  const auto o =
-      parse({"scan.ply",      "--maps",      "m.ply",           "--report", "r.json",
-             "--filled",      "f.ply",       "--screenshot",    "out.png",  "--size",
-             "640x480",       "--camera",    "cavity:3",        "--layer",  "alpha",
-             "cavities",      "--layer",     "skipped,patches", "--up",     "z",
-             "--alpha-range", "0.25pi:1.5pi"});
+  const auto o = parse(
+      {"scan.ply", "--maps",          "m.ply",   "--report", "r.json",        "--filled",    "f.ply", "--screenshot",
+       "out.png",  "--size",          "640x480", "--camera", "cavity:3",      "--layer",     "alpha", "cavities",
+       "--layer",  "skipped,patches", "--up",    "z",        "--alpha-range", "0.25pi:1.5pi"});
   CHECK(o.cloud == "scan.ply");
   CHECK(!o.pipelineMode());
   CHECK(o.maps == "m.ply");
@@ -30,9 +28,8 @@ TEST_CASE("crass-view options: modes and values", "[options]")
   CHECK(o.height == 480);
   REQUIRE(o.camera);
   CHECK(o.camera->cavity == 3);
-  CHECK(o.layers ==
-        std::vector<crass::Layer>{crass::Layer::Alpha, crass::Layer::Cavities,
-                                  crass::Layer::Skipped, crass::Layer::Patches});
+  CHECK(o.layers == std::vector<crass::Layer>{crass::Layer::Alpha, crass::Layer::Cavities, crass::Layer::Skipped,
+                                              crass::Layer::Patches});
   CHECK(o.up_axis == 2);
   REQUIRE(o.alpha_range);
   CHECK(o.alpha_range->min == Approx(0.25 * EIGEN_PI));
@@ -40,13 +37,9 @@ TEST_CASE("crass-view options: modes and values", "[options]")
   CHECK(o.labels == crass::LabelMode::Filled); // the default
   CHECK(!o.circle_range);
 
-  const auto r = parse({"scan.ply", "--maps", "m.ply", "--layer", "strength",
-                        "empty_circle", "spacing", "--labels", "all", "--camera",
-                        "bottom", "--circle-range", "0.5:4", "--spacing-range",
-                        "0.25:2"});
-  CHECK(r.layers == std::vector<crass::Layer>{crass::Layer::Strength,
-                                              crass::Layer::Circle,
-                                              crass::Layer::Spacing});
+  const auto r = parse({"scan.ply", "--maps", "m.ply", "--layer", "strength", "empty_circle", "spacing", "--labels",
+                        "all", "--camera", "bottom", "--circle-range", "0.5:4", "--spacing-range", "0.25:2"});
+  CHECK(r.layers == std::vector<crass::Layer>{crass::Layer::Strength, crass::Layer::Circle, crass::Layer::Spacing});
   CHECK(r.labels == crass::LabelMode::All);
   REQUIRE(r.camera);
   CHECK(r.camera->preset == crass::CameraPreset::Bottom);
@@ -59,8 +52,8 @@ TEST_CASE("crass-view options: modes and values", "[options]")
   CHECK(crass::viewerUsage().find("--labels filled|all|none") != std::string::npos);
 
   // --layer stops at the first word that is not a layer: here the CLOUD.
-  const auto p = parse({"--layer", "alpha", "scan.ply", "--config", "c.yaml", "--set",
-                        "fill.degree=3", "--set", "amd.seed=1", "--threads", "2"});
+  const auto p = parse({"--layer", "alpha", "scan.ply", "--config", "c.yaml", "--set", "fill.degree=3", "--set",
+                        "amd.seed=1", "--threads", "2"});
   CHECK(p.cloud == "scan.ply");
   CHECK(p.pipelineMode());
   CHECK(p.config == "c.yaml");
@@ -74,19 +67,27 @@ TEST_CASE("crass-view options: modes and values", "[options]")
 TEST_CASE("crass-view options: mistakes are usage errors", "[options]")
 {
   using Args = std::vector<std::string>;
-  for (const Args& bad :
-       {Args{}, Args{"a.ply", "b.ply"}, Args{"a.ply", "--maps"},
-        Args{"a.ply", "--bogus", "1"},
-        Args{"a.ply", "--maps", "m.ply", "--config", "c.yaml"},
-        Args{"a.ply", "--report", "r.json"},
-        Args{"a.ply", "--maps", "m.ply", "--set", "fill.degree=3"},
-        Args{"a.ply", "--size", "640"}, Args{"a.ply", "--size", "0x480"},
-        Args{"a.ply", "--size", "64x"}, Args{"a.ply", "--camera", "diagonal"},
-        Args{"a.ply", "--layer", "nope"}, Args{"a.ply", "--layer", "alpha,"},
-        Args{"a.ply", "--up", "w"}, Args{"a.ply", "--point-size", "0"},
-        Args{"a.ply", "--alpha-range", "2:1"}, Args{"a.ply", "--alpha-range", "x:1"},
-        Args{"a.ply", "--threads", "-1"}, Args{"a.ply", "--labels", "some"},
-        Args{"a.ply", "--labels"}, Args{"a.ply", "--circle-range", "3:1"},
-        Args{"a.ply", "--spacing-range", "1pi:2pi"}})
+  for (const Args& bad : {Args{},
+                          Args{"a.ply", "b.ply"},
+                          Args{"a.ply", "--maps"},
+                          Args{"a.ply", "--bogus", "1"},
+                          Args{"a.ply", "--maps", "m.ply", "--config", "c.yaml"},
+                          Args{"a.ply", "--report", "r.json"},
+                          Args{"a.ply", "--maps", "m.ply", "--set", "fill.degree=3"},
+                          Args{"a.ply", "--size", "640"},
+                          Args{"a.ply", "--size", "0x480"},
+                          Args{"a.ply", "--size", "64x"},
+                          Args{"a.ply", "--camera", "diagonal"},
+                          Args{"a.ply", "--layer", "nope"},
+                          Args{"a.ply", "--layer", "alpha,"},
+                          Args{"a.ply", "--up", "w"},
+                          Args{"a.ply", "--point-size", "0"},
+                          Args{"a.ply", "--alpha-range", "2:1"},
+                          Args{"a.ply", "--alpha-range", "x:1"},
+                          Args{"a.ply", "--threads", "-1"},
+                          Args{"a.ply", "--labels", "some"},
+                          Args{"a.ply", "--labels"},
+                          Args{"a.ply", "--circle-range", "3:1"},
+                          Args{"a.ply", "--spacing-range", "1pi:2pi"}})
     CHECK_THROWS_AS(crass::parseViewerOptions(bad), crass::UsageError);
 }

@@ -96,8 +96,7 @@ const crass::Rgb kBackground{82, 87, 110}; // the scene's background (0.32, 0.34
 bool
 isBackground(const crass::Rgb& c)
 {
-  return std::abs(c.r - kBackground.r) <= 2 && std::abs(c.g - kBackground.g) <= 2 &&
-         std::abs(c.b - kBackground.b) <= 2;
+  return std::abs(c.r - kBackground.r) <= 2 && std::abs(c.g - kBackground.g) <= 2 && std::abs(c.b - kBackground.b) <= 2;
 }
 
 /// Scene options for an image of this size.
@@ -134,10 +133,7 @@ colourDistance(const crass::Rgb& a, const crass::Rgb& b)
 /// image away from its edges and the bar or legend on the right.
 template <typename Wanted>
 std::vector<crass::Rgb>
-pixelsOfPoints(const crass::ViewerScene& scene,
-               const crass::ViewerData& data,
-               const Image& image,
-               Wanted wanted)
+pixelsOfPoints(const crass::ViewerScene& scene, const crass::ViewerData& data, const Image& image, Wanted wanted)
 {
   std::vector<crass::Rgb> out;
   const Eigen::Vector3d eye = scene.camera().position;
@@ -146,13 +142,11 @@ pixelsOfPoints(const crass::ViewerScene& scene,
       continue;
     const pcl::PointNormal& p = data.cloud->at(i);
     const Eigen::Vector3d position = p.getVector3fMap().cast<double>();
-    if (p.getNormalVector3fMap().cast<double>().dot((eye - position).normalized()) <
-        0.5)
+    if (p.getNormalVector3fMap().cast<double>().dot((eye - position).normalized()) < 0.5)
       continue;
     const Eigen::Vector3d d = scene.worldToDisplay(position);
     const int x = int(std::lround(d.x())), y = int(std::lround(d.y()));
-    if (x < 2 || y < 2 || x >= image.width - 2 || y >= image.height - 2 ||
-        x > 0.8 * image.width)
+    if (x < 2 || y < 2 || x >= image.width - 2 || y >= image.height - 2 || x > 0.8 * image.width)
       continue;
     out.push_back(image.at(x, y));
   }
@@ -179,8 +173,7 @@ meanRed(const std::vector<crass::Rgb>& pixels)
 
 } // namespace
 
-TEST_CASE("a wedge-angle screenshot shows the map where the points are",
-          "[display][screenshot]")
+TEST_CASE("a wedge-angle screenshot shows the map where the points are", "[display][screenshot]")
 {
   if (!haveDisplay())
     return;
@@ -226,8 +219,7 @@ TEST_CASE("a wedge-angle screenshot shows the map where the points are",
       bright_red += c.r > 200 && c.r >= c.g;
     }
   const std::size_t total = std::size_t(image.width) * image.height;
-  INFO("foreground " << foreground << ", dark " << dark << ", red/white "
-                     << bright_red);
+  INFO("foreground " << foreground << ", dark " << dark << ", red/white " << bright_red);
   CHECK(foreground > total / 3);
   CHECK(dark > total / 20);
   CHECK(bright_red > 100);
@@ -237,15 +229,11 @@ TEST_CASE("a wedge-angle screenshot shows the map where the points are",
   // alpha_max in the lowest quarter of the range), on points facing the camera.
   const crass::ScalarRange range = scene.alphaRange();
   CHECK((scene.camera().focal_point - framed->centre).norm() < 1e-9);
-  const auto high = pixelsOfPoints(scene, data, image, [&](std::size_t i) {
-    return data.cavity[i] == id;
-  });
+  const auto high = pixelsOfPoints(scene, data, image, [&](std::size_t i) { return data.cavity[i] == id; });
   const auto low = pixelsOfPoints(scene, data, image, [&](std::size_t i) {
-    return !data.boundary[i] &&
-           crass::normaliseScalar(data.alpha_max[i], range) <= 0.25;
+    return !data.boundary[i] && crass::normaliseScalar(data.alpha_max[i], range) <= 0.25;
   });
-  const auto high_matching = std::count_if(
-      high.begin(), high.end(), [](const crass::Rgb& c) { return c.r > 150; });
+  const auto high_matching = std::count_if(high.begin(), high.end(), [](const crass::Rgb& c) { return c.r > 150; });
   INFO("high " << high.size() << " low " << low.size());
   REQUIRE(high.size() >= 5);
   REQUIRE(low.size() >= 100);
@@ -256,13 +244,11 @@ TEST_CASE("a wedge-angle screenshot shows the map where the points are",
   // Picking at a rim pixel finds a point near the one drawn there.
   bool picked = false;
   for (pcl::index_t i : framed->points) {
-    const Eigen::Vector3d position =
-        data.cloud->at(std::size_t(i)).getVector3fMap().cast<double>();
+    const Eigen::Vector3d position = data.cloud->at(std::size_t(i)).getVector3fMap().cast<double>();
     const Eigen::Vector3d d = scene.worldToDisplay(position);
     if (d.x() < 0 || d.y() < 0 || d.x() >= 0.8 * image.width || d.y() >= image.height)
       continue;
-    const crass::PickResult r =
-        scene.pick(int(std::lround(d.x())), int(std::lround(d.y())));
+    const crass::PickResult r = scene.pick(int(std::lround(d.x())), int(std::lround(d.y())));
     REQUIRE(r.found);
     CHECK((r.position.cast<double>() - position).norm() < 2.0 * data.amd);
     picked = true;
@@ -285,12 +271,9 @@ TEST_CASE("layer keys and views change the rendered image", "[display][screensho
   CHECK(crass::ViewerScene::defaultLayers(data, true).has(crass::Layer::Help));
 
   crass::test::TempDir dir;
-  const auto foreground = [&](const std::string& name) {
-    return foregroundPixels(scene, dir.file(name));
-  };
+  const auto foreground = [&](const std::string& name) { return foregroundPixels(scene, dir.file(name)); };
   const std::size_t with_map = foreground("a.png");
-  CHECK(
-      !scene.pick(0, 0).found); // a corner of the background (front view of the sphere)
+  CHECK(!scene.pick(0, 0).found);    // a corner of the background (front view of the sphere)
   CHECK(scene.pick(160, 120).found); // its centre
   CHECK(scene.handleKey("a"));       // hides the map; only the cavity overlays are left
   CHECK(!scene.layers().has(crass::Layer::Alpha));
@@ -305,8 +288,7 @@ TEST_CASE("layer keys and views change the rendered image", "[display][screensho
   CHECK(scene.handleKey("bracketright"));
   CHECK(scene.handleKey("plus"));
   CHECK(!scene.handleKey("w"));
-  CHECK_THROWS_AS(scene.setCamera(crass::parseCamera("cavity:999")),
-                  std::invalid_argument);
+  CHECK_THROWS_AS(scene.setCamera(crass::parseCamera("cavity:999")), std::invalid_argument);
   CHECK_THROWS_AS(scene.writeScreenshot(dir.file("no/such/dir/x.png")), crass::IoError);
 }
 
@@ -315,8 +297,7 @@ TEST_CASE("a scene refuses data whose maps do not fit the cloud", "[scene]")
   // Refused before any VTK object is made, so no display is needed.
   crass::ViewerData data = demoData();
   crass::SceneOptions options;
-  CHECK_THROWS_AS(crass::ViewerScene(crass::ViewerData(), options),
-                  std::invalid_argument);
+  CHECK_THROWS_AS(crass::ViewerScene(crass::ViewerData(), options), std::invalid_argument);
   data.alpha_max.pop_back();
   CHECK_THROWS_AS(crass::ViewerScene(data, options), std::invalid_argument);
   data = demoData();
@@ -362,9 +343,7 @@ TEST_CASE("the robust test's layers: strength in its categories, the empty-circl
   Image image = readPng(dir.file("strength.png"));
   const auto in_framed = [&](std::size_t i) { return data.cavity[i] == id; };
   const auto strong = pixelsOfPoints(scene, data, image, in_framed);
-  const auto none = pixelsOfPoints(scene, data, image, [&](std::size_t i) {
-    return data.strength[i] == 0;
-  });
+  const auto none = pixelsOfPoints(scene, data, image, [&](std::size_t i) { return data.strength[i] == 0; });
   INFO("strong " << strong.size() << ", none " << none.size());
   REQUIRE(strong.size() >= 5);
   REQUIRE(none.size() >= 100);
@@ -389,8 +368,7 @@ TEST_CASE("the robust test's layers: strength in its categories, the empty-circl
   image = readPng(dir.file("circle.png"));
   const auto rim = pixelsOfPoints(scene, data, image, in_framed);
   const auto surface = pixelsOfPoints(scene, data, image, [&](std::size_t i) {
-    return !data.boundary[i] &&
-           crass::normaliseScalar(data.empty_circle[i], circle) <= 0.25;
+    return !data.boundary[i] && crass::normaliseScalar(data.empty_circle[i], circle) <= 0.25;
   });
   REQUIRE(rim.size() >= 5);
   REQUIRE(surface.size() >= 100);
@@ -408,12 +386,10 @@ TEST_CASE("the robust test's layers: strength in its categories, the empty-circl
     lo = std::min(lo, p.x);
     hi = std::max(hi, p.x);
   }
-  const auto left = pixelsOfPoints(scene, data, image, [&](std::size_t i) {
-    return data.cloud->at(i).x < lo + 0.3f * (hi - lo);
-  });
-  const auto right = pixelsOfPoints(scene, data, image, [&](std::size_t i) {
-    return data.cloud->at(i).x > hi - 0.3f * (hi - lo);
-  });
+  const auto left = pixelsOfPoints(scene, data, image,
+                                   [&](std::size_t i) { return data.cloud->at(i).x < lo + 0.3f * (hi - lo); });
+  const auto right = pixelsOfPoints(scene, data, image,
+                                    [&](std::size_t i) { return data.cloud->at(i).x > hi - 0.3f * (hi - lo); });
   INFO("left " << left.size() << ", right " << right.size());
   REQUIRE(left.size() > 500);
   REQUIRE(right.size() > 500);
@@ -426,8 +402,7 @@ TEST_CASE("the robust test's layers: strength in its categories, the empty-circl
   CHECK(!fixed.mapRange(crass::Layer::Cavities).valid());
 }
 
-TEST_CASE("labels: filled ones by default, the selected cavity, all or none on demand",
-          "[display][screenshot]")
+TEST_CASE("labels: filled ones by default, the selected cavity, all or none on demand", "[display][screenshot]")
 {
   if (!haveDisplay())
     return;
@@ -462,8 +437,7 @@ TEST_CASE("labels: filled ones by default, the selected cavity, all or none on d
 
   // Framing a skipped cavity labels it; leaving it takes the label away again.
   scene.setCamera(crass::parseCamera("cavity:" + std::to_string(skipped)));
-  const std::vector<int> with_skipped =
-      crass::labelledCavities(data, crass::LabelMode::Filled, {skipped});
+  const std::vector<int> with_skipped = crass::labelledCavities(data, crass::LabelMode::Filled, {skipped});
   CHECK(with_skipped.size() == filled.size() + 1);
   CHECK(scene.labelledCavities() == with_skipped);
   scene.setCamera(crass::parseCamera("bottom"));
@@ -500,8 +474,7 @@ TEST_CASE("the bottom view renders the scan from below", "[display][screenshot]"
   for (std::size_t i = 0; i < data.cloud->size(); ++i)
     if (data.cloud->at(i).y < data.cloud->at(lowest).y)
       lowest = i;
-  const Eigen::Vector3d d =
-      scene.worldToDisplay(data.cloud->at(lowest).getVector3fMap().cast<double>());
+  const Eigen::Vector3d d = scene.worldToDisplay(data.cloud->at(lowest).getVector3fMap().cast<double>());
   CHECK(std::abs(d.x() - 160.0) < 30.0);
   CHECK(std::abs(d.y() - 120.0) < 30.0);
   crass::test::TempDir dir;

@@ -9,8 +9,8 @@
 #include <crass/assess/artificial_cavities.h>
 #include <crass/assess/synthetic.h>
 #include <crass/io/cloud_io.h>
-#include <crass/pipeline/runner.h>
 #include <crass/pipeline/maps_file.h>
+#include <crass/pipeline/runner.h>
 
 #include <pcl/common/io.h>
 
@@ -34,7 +34,6 @@ struct DemoFiles {
   std::size_t points = 0;
   std::size_t cavities_cut = 0;
 };
-
 
 /// The demo scan and what `crass fill --set outputs.maps=...` (the library's runScan,
 /// with the whole alpha_max map) writes for it.
@@ -107,9 +106,7 @@ demoRobustMaps()
       const float alpha = r.maps.alpha_max[i];
       r.maps.empty_circle[i] = float(2.0 * alpha / EIGEN_PI);
       r.maps.local_spacing[i] = float(0.5 + (r.maps.points[i].x - lo) / (hi - lo));
-      r.maps.strength[i] = r.maps.cavity[i] >= 0 ? 2
-                           : r.maps.boundary[i] || alpha > 0.8 * EIGEN_PI ? 1
-                                                                          : 0;
+      r.maps.strength[i] = r.maps.cavity[i] >= 0 ? 2 : r.maps.boundary[i] || alpha > 0.8 * EIGEN_PI ? 1 : 0;
     }
     r.path = (demo.dir / "demo_maps_robust.ply").string();
     saveMaps(r.path, r.maps.points, r.maps);

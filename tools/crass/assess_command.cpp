@@ -63,9 +63,9 @@ assessMesh(const Arguments& a, double amd, unsigned threads)
   }
   const bool quiet = a.has("--quiet") || a.has("-q");
   if (!quiet) {
-    std::printf("%s: %zu triangles (%s), %zu boundary loops; AMD %.4g; %s: %zu new points (%s)\n\n",
-                mesh_path.c_str(), result.triangles, faces.c_str(), result.loops.size(), result.amd,
-                a.value("--filled").c_str(), result.new_points, result.new_points_from.c_str());
+    std::printf("%s: %zu triangles (%s), %zu boundary loops; AMD %.4g; %s: %zu new points (%s)\n\n", mesh_path.c_str(),
+                result.triangles, faces.c_str(), result.loops.size(), result.amd, a.value("--filled").c_str(),
+                result.new_points, result.new_points_from.c_str());
     std::fputs(formatMeshAssessmentTable(result).c_str(), stdout);
   }
   Json report = meshAssessmentJson(result);
@@ -95,54 +95,54 @@ printShapeSummary(const Assessment& r)
 int
 assessCommand(const std::vector<std::string>& args)
 {
-  const Arguments a(args, {"--cut", "--truth", "--cavities", "--filled", "--json", "--plots", "--analytic", "--amd",
-                           "--threads", "--mesh", "--surface"},
+  const Arguments a(args,
+                    {"--cut", "--truth", "--cavities", "--filled", "--json", "--plots", "--analytic", "--amd",
+                     "--threads", "--mesh", "--surface"},
                     {"--quiet", "-q", "--help", "-h"});
   if (a.has("--help") || a.has("-h")) {
-    std::printf(
-        "usage: crass assess --cut CUT --truth TRUTH.ply [--cavities CAVITIES.json] --filled OUT\n"
-        "                    [--json REPORT.json] [--plots DIR] [--analytic SURFACE | --surface MESH]\n"
-        "                    [--amd A] [--threads T] [--quiet]\n"
-        "       crass assess --mesh SCAN --filled OUT [--json REPORT.json] [--amd A] [--threads T]\n\n"
-        "Measures a fill of artificial cavities against the removed points (TRUTH: x y z\n"
-        "nx ny nz and the int field cavity; without --cavities the cavities are its groups).\n"
-        "OUT must start with CUT's points in order; its new points are those with cavity >= 0,\n"
-        "or those beyond CUT's count when it has no labels. Lengths are in AMD of CUT.\n"
-        "  paper_error  the paper's relative error (Sec. 4.1): the original nearest in the new\n"
-        "               point's tangent frame with the sqrt(5) xy privilege, distance / AMD\n"
-        "  shape_error  distance to the true surface: --analytic SURFACE, exact:\n"
-        "                 sphere:R, sphere:R@x,y,z or sphere:x,y,z,R (centre default 0,0,0)\n"
-        "                 cylinder:R, cylinder:R@x,y,z[,ax,ay,az] or cylinder:x,y,z,ax,ay,az,R\n"
-        "                   (a point on the axis, default the origin; the axis, default z)\n"
-        "                 plane:z=H or plane:nx,ny,nz,d\n"
-        "               else --surface MESH, the complete scan's faces or range grid (distance\n"
-        "               to the nearest triangle), else the PCA plane of the 10 nearest removed\n"
-        "               originals. Mean, median, p95 over the new points; cavity_median: the\n"
-        "               median over the cavities of each one's mean\n"
-        "  coverage     removed originals with a new point within 1 AMD\n"
-        "  density_ratio new points per removed original\n"
-        "  sampling_density new points per covered removed original: 1 at the scan's own\n"
-        "               sampling, whatever the coverage\n"
-        "  normal_jump  degrees between the normal of each new point within 2 AMD of a kept\n"
-        "               rim point (a CUT point within 2 AMD of a removed original) and that\n"
-        "               rim point's normal (CUT's, else OUT's, else PCA), unoriented\n"
-        "  spill        new points farther than 2 AMD from every removed original\n"
-        "  off_surface  new points with a shape error above 1 AMD (bulges, dents, bridges)\n"
-        "  past_rim     new points farther than 2 AMD from every point of CUT + TRUTH and\n"
-        "               displaced along its local PCA plane more than along its normal:\n"
-        "               beyond where anything was scanned (an open rim, a real hole)\n"
-        "  originals_changed  points of CUT missing or moved in OUT\n"
-        "Prints a table like the paper's Table 2; --json writes every measure (min, max,\n"
-        "mean, median) overall and per cavity; --plots writes the error histograms and maps\n"
-        "(PNG, VTK offscreen; without $DISPLAY a private Xvfb is started).\n\n"
-        "--mesh SCAN measures a fill of SCAN's real holes (no ground truth) against its own\n"
-        "faces (PLY face / tristrips, OBJ f) or range grid (PLY range_grid, triangulated with\n"
-        "edges up to 4 times the median grid step). Its boundary loops (open edges) are holes,\n"
-        "except the outer rim: the longest loop when it holds half the open edges and spans a\n"
-        "quarter of the bounding box. Per loop: filled (a new point inside it: in its PCA plane\n"
-        "within the loop, near the plane), coverage (interior samples at 0.5 AMD with a new\n"
-        "point within 1 AMD in the plane); new points in no hole are false fills, and those\n"
-        "of them off the scan's footprint (as past_rim above) lie past the open rim.\n");
+    std::printf("usage: crass assess --cut CUT --truth TRUTH.ply [--cavities CAVITIES.json] --filled OUT\n"
+                "                    [--json REPORT.json] [--plots DIR] [--analytic SURFACE | --surface MESH]\n"
+                "                    [--amd A] [--threads T] [--quiet]\n"
+                "       crass assess --mesh SCAN --filled OUT [--json REPORT.json] [--amd A] [--threads T]\n\n"
+                "Measures a fill of artificial cavities against the removed points (TRUTH: x y z\n"
+                "nx ny nz and the int field cavity; without --cavities the cavities are its groups).\n"
+                "OUT must start with CUT's points in order; its new points are those with cavity >= 0,\n"
+                "or those beyond CUT's count when it has no labels. Lengths are in AMD of CUT.\n"
+                "  paper_error  the paper's relative error (Sec. 4.1): the original nearest in the new\n"
+                "               point's tangent frame with the sqrt(5) xy privilege, distance / AMD\n"
+                "  shape_error  distance to the true surface: --analytic SURFACE, exact:\n"
+                "                 sphere:R, sphere:R@x,y,z or sphere:x,y,z,R (centre default 0,0,0)\n"
+                "                 cylinder:R, cylinder:R@x,y,z[,ax,ay,az] or cylinder:x,y,z,ax,ay,az,R\n"
+                "                   (a point on the axis, default the origin; the axis, default z)\n"
+                "                 plane:z=H or plane:nx,ny,nz,d\n"
+                "               else --surface MESH, the complete scan's faces or range grid (distance\n"
+                "               to the nearest triangle), else the PCA plane of the 10 nearest removed\n"
+                "               originals. Mean, median, p95 over the new points; cavity_median: the\n"
+                "               median over the cavities of each one's mean\n"
+                "  coverage     removed originals with a new point within 1 AMD\n"
+                "  density_ratio new points per removed original\n"
+                "  sampling_density new points per covered removed original: 1 at the scan's own\n"
+                "               sampling, whatever the coverage\n"
+                "  normal_jump  degrees between the normal of each new point within 2 AMD of a kept\n"
+                "               rim point (a CUT point within 2 AMD of a removed original) and that\n"
+                "               rim point's normal (CUT's, else OUT's, else PCA), unoriented\n"
+                "  spill        new points farther than 2 AMD from every removed original\n"
+                "  off_surface  new points with a shape error above 1 AMD (bulges, dents, bridges)\n"
+                "  past_rim     new points farther than 2 AMD from every point of CUT + TRUTH and\n"
+                "               displaced along its local PCA plane more than along its normal:\n"
+                "               beyond where anything was scanned (an open rim, a real hole)\n"
+                "  originals_changed  points of CUT missing or moved in OUT\n"
+                "Prints a table like the paper's Table 2; --json writes every measure (min, max,\n"
+                "mean, median) overall and per cavity; --plots writes the error histograms and maps\n"
+                "(PNG, VTK offscreen; without $DISPLAY a private Xvfb is started).\n\n"
+                "--mesh SCAN measures a fill of SCAN's real holes (no ground truth) against its own\n"
+                "faces (PLY face / tristrips, OBJ f) or range grid (PLY range_grid, triangulated with\n"
+                "edges up to 4 times the median grid step). Its boundary loops (open edges) are holes,\n"
+                "except the outer rim: the longest loop when it holds half the open edges and spans a\n"
+                "quarter of the bounding box. Per loop: filled (a new point inside it: in its PCA plane\n"
+                "within the loop, near the plane), coverage (interior samples at 0.5 AMD with a new\n"
+                "point within 1 AMD in the plane); new points in no hole are false fills, and those\n"
+                "of them off the scan's footprint (as past_rim above) lie past the open rim.\n");
     return kOk;
   }
   if (!a.positional().empty())
@@ -227,8 +227,8 @@ assessCommand(const std::vector<std::string>& args)
   if (!quiet) {
     std::printf("%s: %zu new points (%s) against %zu removed originals in %zu cavities; AMD %.4g; shape error "
                 "from the %s\n\n",
-                a.value("--filled").c_str(), result.points.size(), result.new_points_from.c_str(),
-                result.truth_points, result.cavities.size(), result.amd, result.shape_reference.c_str());
+                a.value("--filled").c_str(), result.points.size(), result.new_points_from.c_str(), result.truth_points,
+                result.cavities.size(), result.amd, result.shape_reference.c_str());
     std::fputs(formatAssessmentTable(result).c_str(), stdout);
     std::printf("\ncoverage %.1f %%, density ratio %.3f, spill %zu (%.2f %%), off the surface %zu (%.2f %%), "
                 "past open rims %zu, originals changed %zu (moved %zu, missing %zu)\n",

@@ -51,7 +51,8 @@ loadScanFaces(const std::string& path)
   out.triangles = mesh.triangles;
   out.faces = "faces";
   if (!mesh.grid.empty()) {
-    const std::vector<MeshTriangle> grid = rangeGridTriangles(mesh.grid, mesh.grid_columns, mesh.grid_rows, out.vertices);
+    const std::vector<MeshTriangle> grid = rangeGridTriangles(mesh.grid, mesh.grid_columns, mesh.grid_rows,
+                                                              out.vertices);
     out.triangles.insert(out.triangles.end(), grid.begin(), grid.end());
     out.faces = "range grid " + std::to_string(mesh.grid_columns) + " x " + std::to_string(mesh.grid_rows);
   }

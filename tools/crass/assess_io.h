@@ -7,9 +7,9 @@
 #include <crass/assess/assessment.h>
 #include <crass/assess/assessment_mesh.h>
 #include <crass/assess/cavity_list.h>
+#include <crass/io/json.h>
 #include <crass/io/loaded_cloud.h>
 #include <crass/io/point_conversion.h>
-#include <crass/io/json.h>
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>

@@ -58,27 +58,27 @@ parseAt(const pcl::PointCloud<pcl::PointNormal>& cloud, const std::string& spec,
 int
 cutCommand(const std::vector<std::string>& args)
 {
-  const Arguments a(args, {"-o", "--truth", "--cavities", "--at", "--random", "--radius", "--seed", "--shape", "--gap", "--link"},
-                    {"--quiet", "-q", "--help", "-h"});
+  const Arguments a(
+      args, {"-o", "--truth", "--cavities", "--at", "--random", "--radius", "--seed", "--shape", "--gap", "--link"},
+      {"--quiet", "-q", "--help", "-h"});
   if (a.has("--help") || a.has("-h")) {
-    std::printf(
-        "usage: crass cut IN -o CUT --truth TRUTH.ply --cavities CAVITIES.json\n"
-        "                 (--at x,y,z:r[,r2][:disc|ellipse|blob] ... |\n"
-        "                  --random K --radius MIN:MAX [--shape disc|ellipse|blob|mixed] [--gap G])\n"
-        "                 [--link L] [--seed S] [--quiet]\n\n"
-        "Cuts artificial cavities out of a complete scan with normals (paper Sec. 4.1): around\n"
-        "each centre, the outline (disc, ellipse of semi-axes r and r2, or an irregular blob\n"
-        "of mean radius r) in the tangent plane, removing only the sheet of points connected\n"
-        "to the centre and facing its normal, never the far side. Lengths are cloud units, or\n"
-        "AMD with the suffix amd (5amd). Random cavities are centred on random points, their\n"
-        "outlines at least --gap apart (default 12amd) and never overlapping; --shape mixed\n"
-        "(default) cycles disc, ellipse, blob. --link: points closer than L are neighbours on\n"
-        "the sheet (default 1.5amd). Irregular samplings need more, or the cut removes\n"
-        "fragments only: about 2.5amd for random points or real mesh vertices, more than the\n"
-        "line spacing for scan lines (3amd for lines 2.5 AMD apart).\n"
-        "Writes CUT (the scan without the cavities, in input order), TRUTH (the removed points\n"
-        "with x y z nx ny nz and the int field cavity = cavity id) and CAVITIES (id, shape,\n"
-        "centre, normal, axis, radii, point count).\n");
+    std::printf("usage: crass cut IN -o CUT --truth TRUTH.ply --cavities CAVITIES.json\n"
+                "                 (--at x,y,z:r[,r2][:disc|ellipse|blob] ... |\n"
+                "                  --random K --radius MIN:MAX [--shape disc|ellipse|blob|mixed] [--gap G])\n"
+                "                 [--link L] [--seed S] [--quiet]\n\n"
+                "Cuts artificial cavities out of a complete scan with normals (paper Sec. 4.1): around\n"
+                "each centre, the outline (disc, ellipse of semi-axes r and r2, or an irregular blob\n"
+                "of mean radius r) in the tangent plane, removing only the sheet of points connected\n"
+                "to the centre and facing its normal, never the far side. Lengths are cloud units, or\n"
+                "AMD with the suffix amd (5amd). Random cavities are centred on random points, their\n"
+                "outlines at least --gap apart (default 12amd) and never overlapping; --shape mixed\n"
+                "(default) cycles disc, ellipse, blob. --link: points closer than L are neighbours on\n"
+                "the sheet (default 1.5amd). Irregular samplings need more, or the cut removes\n"
+                "fragments only: about 2.5amd for random points or real mesh vertices, more than the\n"
+                "line spacing for scan lines (3amd for lines 2.5 AMD apart).\n"
+                "Writes CUT (the scan without the cavities, in input order), TRUTH (the removed points\n"
+                "with x y z nx ny nz and the int field cavity = cavity id) and CAVITIES (id, shape,\n"
+                "centre, normal, axis, radii, point count).\n");
     return kOk;
   }
   if (a.positional().size() != 1)
@@ -102,8 +102,8 @@ cutCommand(const std::vector<std::string>& args)
   const pcl::PointCloud<pcl::PointNormal> cloud = convertCloud<pcl::PointNormal>(*loaded.cloud);
   const pcl::Indices finite = finiteIndices(cloud);
   const auto shared = cloud.makeShared();
-  const double amd =
-      finite.size() >= 2 ? estimateAmd(cloud, finite, *makeSearch<pcl::PointNormal>(shared, finite)) : 0.0;
+  const double amd = finite.size() >= 2 ? estimateAmd(cloud, finite, *makeSearch<pcl::PointNormal>(shared, finite))
+                                        : 0.0;
   if (!(amd > 0.0))
     throw UsageError(input + ": cannot estimate the average minimum distance");
   const std::uint64_t seed = parseSize(a.value("--seed", "1"), "--seed");
@@ -169,8 +169,8 @@ cutCommand(const std::vector<std::string>& args)
   writeCavityList(a.value("--cavities"), cut.cavities, input, amd);
 
   if (!(a.has("--quiet") || a.has("-q"))) {
-    std::printf("%s: %zu points, AMD %.4g; %zu cavities, %zu points removed, %zu kept\n", input.c_str(),
-                cloud.size(), amd, cut.cavities.size(), cut.removed.size(), cut.kept.size());
+    std::printf("%s: %zu points, AMD %.4g; %zu cavities, %zu points removed, %zu kept\n", input.c_str(), cloud.size(),
+                amd, cut.cavities.size(), cut.removed.size(), cut.kept.size());
     for (const ArtificialCavity& c : cut.cavities)
       std::printf("  cavity %d: %-7s at %.2f,%.2f,%.2f radii %.3g,%.3g: %zu points\n", c.id, toString(c.shape),
                   c.centre.x(), c.centre.y(), c.centre.z(), c.radius, c.radius2, c.points);

@@ -43,8 +43,7 @@ fillCommand(const std::vector<std::string>& args)
   const bool from_stdin = input == "-";
   const std::string format = a.value("--format");
   if ((to_stdout || from_stdin) && format.empty())
-    throw UsageError(std::string(from_stdin ? "input" : "output") +
-                     " \"-\" needs --format ply|pcd|obj|xyz");
+    throw UsageError(std::string(from_stdin ? "input" : "output") + " \"-\" needs --format ply|pcd|obj|xyz");
   if (!format.empty()) {
     try {
       formatFromName(format);

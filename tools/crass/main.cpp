@@ -19,20 +19,19 @@ namespace {
 void
 printHelp()
 {
-  std::printf(
-      "usage: crass COMMAND [OPTIONS]\n\n"
-      "commands:\n"
-      "  fill IN -o OUT [-c CONFIG] [--set stage.key=value ...] [--threads N]   fill one scan\n"
-      "  run CONFIG [INPUTS ...] [--jobs N] [--threads N] [--set ...]          fill a batch\n"
-      "  stages                                                               list the stages and keys\n"
-      "  amd IN [-c CONFIG]                                                   AMD and resolved parameters\n"
-      "  synth sphere|body|plane -o OUT [--points N] [--noise SIGMA] [--seed S] a synthetic scan\n"
-      "  cut IN -o CUT --truth T.ply --cavities C.json (--at ... | --random K)  cut artificial cavities\n"
-      "  assess --cut CUT --truth T.ply --filled OUT [--json R] [--plots DIR]   measure a fill\n"
-      "  --version                                                            print the version\n\n"
-      "`crass COMMAND --help` shows the options of a command. Formats: .ply (ascii, binary),\n"
-      ".pcd, .obj (v, vn), .xyz / .txt (3, 6 or 7 columns); the output format follows the\n"
-      "output file's extension.\n");
+  std::printf("usage: crass COMMAND [OPTIONS]\n\n"
+              "commands:\n"
+              "  fill IN -o OUT [-c CONFIG] [--set stage.key=value ...] [--threads N]   fill one scan\n"
+              "  run CONFIG [INPUTS ...] [--jobs N] [--threads N] [--set ...]          fill a batch\n"
+              "  stages                                                               list the stages and keys\n"
+              "  amd IN [-c CONFIG]                                                   AMD and resolved parameters\n"
+              "  synth sphere|body|plane -o OUT [--points N] [--noise SIGMA] [--seed S] a synthetic scan\n"
+              "  cut IN -o CUT --truth T.ply --cavities C.json (--at ... | --random K)  cut artificial cavities\n"
+              "  assess --cut CUT --truth T.ply --filled OUT [--json R] [--plots DIR]   measure a fill\n"
+              "  --version                                                            print the version\n\n"
+              "`crass COMMAND --help` shows the options of a command. Formats: .ply (ascii, binary),\n"
+              ".pcd, .obj (v, vn), .xyz / .txt (3, 6 or 7 columns); the output format follows the\n"
+              "output file's extension.\n");
 }
 
 } // namespace

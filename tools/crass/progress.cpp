@@ -6,7 +6,8 @@
 
 namespace crass::cli {
 
-Progress::Progress(bool quiet) : quiet_(quiet), terminal_(::isatty(2) != 0) {}
+Progress::Progress(bool quiet) : quiet_(quiet), terminal_(::isatty(2) != 0)
+{}
 
 void
 Progress::update(const std::string& stage, double fraction)

@@ -125,8 +125,8 @@ runCommand(const std::vector<std::string>& args)
 
   std::size_t failed = 0, skipped = 0;
   bool config_error = false;
-  std::printf("%-32s %-6s %9s %9s %7s %7s %8s  %s\n", "input", "status", "points", "added", "found",
-              "filled", "time s", "output / error");
+  std::printf("%-32s %-6s %9s %9s %7s %7s %8s  %s\n", "input", "status", "points", "added", "found", "filled", "time s",
+              "output / error");
   for (std::size_t k = 0; k < results.size(); ++k) {
     const ScanSummary& s = results[k];
     failed += !s.ok;
@@ -137,8 +137,8 @@ runCommand(const std::vector<std::string>& args)
       std::printf("%-32s %-7s %8s %9s %7s %7s %8s  %s\n", name.c_str(), "skipped", "-", "-", "-", "-", "-",
                   s.cloud_path.c_str());
     else if (s.ok)
-      std::printf("%-32s %-6s %9zu %9zu %7zu %7zu %8.2f  %s\n", name.c_str(), "ok", s.input_points, s.added,
-                  s.cavities, s.filled, s.seconds, s.cloud_path.c_str());
+      std::printf("%-32s %-6s %9zu %9zu %7zu %7zu %8.2f  %s\n", name.c_str(), "ok", s.input_points, s.added, s.cavities,
+                  s.filled, s.seconds, s.cloud_path.c_str());
     else
       std::printf("%-32s %-6s %9s %9s %7s %7s %8.2f  %s\n", name.c_str(), "FAILED", "-", "-", "-", "-", s.seconds,
                   s.error.c_str());

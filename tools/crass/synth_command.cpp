@@ -21,43 +21,42 @@ int
 synthCommand(const std::vector<std::string>& args)
 {
   const Arguments a(args,
-                    {"-o", "--points", "--noise", "--seed", "--radius", "--length", "--sampling", "--relax", "--line-spacing",
-                     "--contrast", "--threads"},
+                    {"-o", "--points", "--noise", "--seed", "--radius", "--length", "--sampling", "--relax",
+                     "--line-spacing", "--contrast", "--threads"},
                     {"--quiet", "-q", "--help", "-h"});
   if (a.has("--help") || a.has("-h")) {
-    std::printf(
-        "usage: crass synth sphere|cylinder|body|plane -o OUT [--points N] [--noise SIGMA]\n"
-        "                   [--seed S] [--radius R] [--length L] [--sampling MODE]\n"
-        "                   [--relax ITERATIONS]\n"
-        "                   [--line-spacing R] [--contrast C] [--threads T] [--quiet]\n\n"
-        "Writes a synthetic scan with exact normals (the format follows OUT's extension):\n"
-        "  sphere  the paper's test sphere: a Fibonacci lattice, radius 100 (--radius),\n"
-        "          500000 points (AMD about 0.5)\n"
-        "  cylinder  the side of a cylinder around the z axis, no caps (two open rims),\n"
-        "          radius 50 (--radius), length 200 (--length), rings of a near-hexagonal\n"
-        "          lattice, 300000 points (AMD about 0.45): an analytic curved surface that\n"
-        "          is no height field over a plane at large angles\n"
-        "  body    a closed torso in millimetres with a navel-like dent, muscle-like bumps\n"
-        "          and a neck, 1000000 points on about 0.62 m^2, sampled by --sampling\n"
-        "          (nearest-neighbour distances on 1M points: std/mean, 1-99 %% range):\n"
-        "    relaxed    (default) dart throwing, then --relax repulsion steps (default\n"
-        "               16): near-hexagonal like a structured-light scan. 4 %%, 0.91-1.09\n"
-        "               AMD; AMD 0.755 mm\n"
-        "    poisson    the dart throwing alone (Poisson-disk blue noise; = --relax 0).\n"
-        "               9 %%, 0.90-1.29 AMD\n"
-        "    random     independent uniform points (a Poisson process). 52 %%, 0.11-2.42 AMD\n"
-        "    scanlines  closed scan lines around the body, --line-spacing R times farther\n"
-        "               apart than the points along them (default 2.5; 0.5 to 20), with\n"
-        "               a little jitter: a laser-line body scanner. Along a line 6 %%,\n"
-        "               0.87-1.13 AMD; the next line R AMD away\n"
-        "    adaptive   Poisson-disk at a spacing varying smoothly over the body, the\n"
-        "               density --contrast C times higher at the chest and neck than at\n"
-        "               the lower back and hips (default 4; 1 to 100): an adaptively\n"
-        "               decimated mesh. 20 %%, 0.69-1.55 AMD (C = 16: 36 %%)\n"
-        "  plane   a hexagonal grid at spacing 1 in z = 0, normals +z, 200000 points\n"
-        "--noise moves each point along its normal by a Gaussian of SIGMA AMD (normals\n"
-        "stay exact); --seed seeds the body's sampling and the noise (default 1). The\n"
-        "output does not depend on --threads.\n");
+    std::printf("usage: crass synth sphere|cylinder|body|plane -o OUT [--points N] [--noise SIGMA]\n"
+                "                   [--seed S] [--radius R] [--length L] [--sampling MODE]\n"
+                "                   [--relax ITERATIONS]\n"
+                "                   [--line-spacing R] [--contrast C] [--threads T] [--quiet]\n\n"
+                "Writes a synthetic scan with exact normals (the format follows OUT's extension):\n"
+                "  sphere  the paper's test sphere: a Fibonacci lattice, radius 100 (--radius),\n"
+                "          500000 points (AMD about 0.5)\n"
+                "  cylinder  the side of a cylinder around the z axis, no caps (two open rims),\n"
+                "          radius 50 (--radius), length 200 (--length), rings of a near-hexagonal\n"
+                "          lattice, 300000 points (AMD about 0.45): an analytic curved surface that\n"
+                "          is no height field over a plane at large angles\n"
+                "  body    a closed torso in millimetres with a navel-like dent, muscle-like bumps\n"
+                "          and a neck, 1000000 points on about 0.62 m^2, sampled by --sampling\n"
+                "          (nearest-neighbour distances on 1M points: std/mean, 1-99 %% range):\n"
+                "    relaxed    (default) dart throwing, then --relax repulsion steps (default\n"
+                "               16): near-hexagonal like a structured-light scan. 4 %%, 0.91-1.09\n"
+                "               AMD; AMD 0.755 mm\n"
+                "    poisson    the dart throwing alone (Poisson-disk blue noise; = --relax 0).\n"
+                "               9 %%, 0.90-1.29 AMD\n"
+                "    random     independent uniform points (a Poisson process). 52 %%, 0.11-2.42 AMD\n"
+                "    scanlines  closed scan lines around the body, --line-spacing R times farther\n"
+                "               apart than the points along them (default 2.5; 0.5 to 20), with\n"
+                "               a little jitter: a laser-line body scanner. Along a line 6 %%,\n"
+                "               0.87-1.13 AMD; the next line R AMD away\n"
+                "    adaptive   Poisson-disk at a spacing varying smoothly over the body, the\n"
+                "               density --contrast C times higher at the chest and neck than at\n"
+                "               the lower back and hips (default 4; 1 to 100): an adaptively\n"
+                "               decimated mesh. 20 %%, 0.69-1.55 AMD (C = 16: 36 %%)\n"
+                "  plane   a hexagonal grid at spacing 1 in z = 0, normals +z, 200000 points\n"
+                "--noise moves each point along its normal by a Gaussian of SIGMA AMD (normals\n"
+                "stay exact); --seed seeds the body's sampling and the noise (default 1). The\n"
+                "output does not depend on --threads.\n");
     return kOk;
   }
   if (a.positional().size() != 1)

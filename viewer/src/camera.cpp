@@ -9,12 +9,8 @@ CameraChoice
 parseCamera(const std::string& text)
 {
   static const std::pair<const char*, CameraPreset> names[] = {
-      {"front", CameraPreset::Front},
-      {"back", CameraPreset::Back},
-      {"left", CameraPreset::Left},
-      {"right", CameraPreset::Right},
-      {"top", CameraPreset::Top},
-      {"bottom", CameraPreset::Bottom}};
+      {"front", CameraPreset::Front}, {"back", CameraPreset::Back}, {"left", CameraPreset::Left},
+      {"right", CameraPreset::Right}, {"top", CameraPreset::Top},   {"bottom", CameraPreset::Bottom}};
   for (const auto& [name, preset] : names)
     if (text == name)
       return {preset, -1};
@@ -32,9 +28,7 @@ parseCamera(const std::string& text)
     if (!id.empty() && used == id.size() && value >= 0 && value <= 1000000000)
       return {CameraPreset::Cavity, static_cast<int>(value)};
   }
-  throw std::invalid_argument(
-      "bad camera '" + text +
-      "': expected front, back, left, right, top, bottom or cavity:ID");
+  throw std::invalid_argument("bad camera '" + text + "': expected front, back, left, right, top, bottom or cavity:ID");
 }
 
 const char*
@@ -64,17 +58,13 @@ distanceFor(double radius, double view_angle_deg)
 } // namespace
 
 CameraPose
-presetPose(CameraPreset preset,
-           const Eigen::AlignedBox3d& bounds,
-           int up_axis,
-           double view_angle_deg)
+presetPose(CameraPreset preset, const Eigen::AlignedBox3d& bounds, int up_axis, double view_angle_deg)
 {
   const Eigen::Vector3d up = Eigen::Vector3d::Unit(up_axis);
   const Eigen::Vector3d front = Eigen::Vector3d::Unit((up_axis + 1) % 3);
   const Eigen::Vector3d right = up.cross(front);
-  const Eigen::Vector3d centre = bounds.isEmpty()
-                                     ? Eigen::Vector3d(Eigen::Vector3d::Zero())
-                                     : Eigen::Vector3d(bounds.center());
+  const Eigen::Vector3d centre = bounds.isEmpty() ? Eigen::Vector3d(Eigen::Vector3d::Zero())
+                                                  : Eigen::Vector3d(bounds.center());
   double radius = bounds.isEmpty() ? 1.0 : 0.5 * bounds.diagonal().norm();
   if (!(radius > 0.0))
     radius = 1.0;
@@ -103,11 +93,8 @@ presetPose(CameraPreset preset,
 }
 
 CameraPose
-cavityPose(const Eigen::Vector3d& centre,
-           const Eigen::Vector3d& normal,
-           double radius,
-           int up_axis,
-           double view_angle_deg)
+cavityPose(
+    const Eigen::Vector3d& centre, const Eigen::Vector3d& normal, double radius, int up_axis, double view_angle_deg)
 {
   Eigen::Vector3d n = Eigen::Vector3d::Unit((up_axis + 1) % 3);
   if (normal.allFinite() && normal.norm() > 1e-12)

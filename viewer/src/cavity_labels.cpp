@@ -6,24 +6,18 @@
 namespace crass {
 
 bool
-isLabelled(const ViewerCavity& c,
-           bool has_status,
-           LabelMode mode,
-           const std::vector<int>& selected)
+isLabelled(const ViewerCavity& c, bool has_status, LabelMode mode, const std::vector<int>& selected)
 {
   switch (mode) {
   case LabelMode::All: return true;
   case LabelMode::None: return false;
   case LabelMode::Filled: break;
   }
-  return !has_status || c.filled() ||
-         std::find(selected.begin(), selected.end(), c.report.id) != selected.end();
+  return !has_status || c.filled() || std::find(selected.begin(), selected.end(), c.report.id) != selected.end();
 }
 
 std::vector<int>
-labelledCavities(const ViewerData& data,
-                 LabelMode mode,
-                 const std::vector<int>& selected)
+labelledCavities(const ViewerData& data, LabelMode mode, const std::vector<int>& selected)
 {
   std::vector<int> ids;
   for (const ViewerCavity& c : data.cavities)
@@ -64,14 +58,12 @@ describeCavity(const ViewerCavity& c, const ViewerData& data)
   const std::string status = cavityStatusText(c, data.has_status);
   if (!status.empty())
     out += ": " + status;
-  const std::size_t points =
-      c.points.empty() ? c.report.boundary_points : c.points.size();
+  const std::size_t points = c.points.empty() ? c.report.boundary_points : c.points.size();
   out += ", " + std::to_string(points) + " boundary points";
   const double diameter = c.report.diameter > 0.0 ? c.report.diameter : 2.0 * c.radius;
   char buffer[96];
   if (data.amd > 0.0)
-    std::snprintf(buffer, sizeof buffer, ", diameter %.4g (%.1f amd)", diameter,
-                  diameter / data.amd);
+    std::snprintf(buffer, sizeof buffer, ", diameter %.4g (%.1f amd)", diameter, diameter / data.amd);
   else
     std::snprintf(buffer, sizeof buffer, ", diameter %.4g", diameter);
   out += buffer;

@@ -44,8 +44,7 @@ lightness(const Rgb& colour)
 double
 luminance(const Rgb& colour)
 {
-  return 0.2126 * linear(colour.r) + 0.7152 * linear(colour.g) +
-         0.0722 * linear(colour.b);
+  return 0.2126 * linear(colour.r) + 0.7152 * linear(colour.g) + 0.0722 * linear(colour.b);
 }
 
 } // namespace crass

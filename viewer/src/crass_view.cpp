@@ -28,15 +28,12 @@ run(const crass::ViewerOptions& o)
 {
   crass::ViewerData data;
   if (o.pipelineMode()) {
-    const crass::PipelineConfig config =
-        o.config.empty()
-            ? crass::parseConfig(crass::defaultConfigText(), "built-in default", o.sets)
-            : crass::loadConfig(o.config, o.sets);
-    data = crass::runViewerPipeline(
-        o.cloud, config, o.threads, [&](const std::string& stage, double s) {
-          std::fprintf(stderr, "crass-view: %s: %s %.2f s\n", o.cloud.c_str(),
-                       stage.c_str(), s);
-        });
+    const crass::PipelineConfig config = o.config.empty() ? crass::parseConfig(crass::defaultConfigText(),
+                                                                               "built-in default", o.sets)
+                                                          : crass::loadConfig(o.config, o.sets);
+    data = crass::runViewerPipeline(o.cloud, config, o.threads, [&](const std::string& stage, double s) {
+      std::fprintf(stderr, "crass-view: %s: %s %.2f s\n", o.cloud.c_str(), stage.c_str(), s);
+    });
     if (!o.filled.empty())
       crass::loadFilledCloud(data, o.filled);
     if (!o.truth.empty())
@@ -54,8 +51,7 @@ run(const crass::ViewerOptions& o)
   for (const std::string& note : data.notes)
     std::fprintf(stderr, "crass-view: note: %s\n", note.c_str());
 
-  if (o.camera && o.camera->preset == crass::CameraPreset::Cavity &&
-      !data.findCavity(o.camera->cavity)) {
+  if (o.camera && o.camera->preset == crass::CameraPreset::Cavity && !data.findCavity(o.camera->cavity)) {
     std::string ids = " (there are no cavities)";
     if (!data.cavities.empty())
       ids = " (ids " + std::to_string(data.cavities.front().report.id) + "-" +
@@ -96,9 +92,8 @@ run(const crass::ViewerOptions& o)
   }
   if (screenshot) {
     scene.writeScreenshot(o.screenshot);
-    std::fprintf(stderr, "crass-view: wrote %s (%dx%d, layers %s)\n",
-                 o.screenshot.c_str(), scene_options.width, scene_options.height,
-                 scene.layers().describe().c_str());
+    std::fprintf(stderr, "crass-view: wrote %s (%dx%d, layers %s)\n", o.screenshot.c_str(), scene_options.width,
+                 scene_options.height, scene.layers().describe().c_str());
     return 0;
   }
   scene.interact();
@@ -112,12 +107,10 @@ main(int argc, char** argv)
 {
   crass::ViewerOptions options;
   try {
-    options =
-        crass::parseViewerOptions(std::vector<std::string>(argv + 1, argv + argc));
+    options = crass::parseViewerOptions(std::vector<std::string>(argv + 1, argv + argc));
   }
   catch (const crass::UsageError& e) {
-    std::fprintf(stderr, "crass-view: %s\n%s", e.what(),
-                 "usage: crass-view CLOUD [options]; crass-view --help\n");
+    std::fprintf(stderr, "crass-view: %s\n%s", e.what(), "usage: crass-view CLOUD [options]; crass-view --help\n");
     return 2;
   }
   if (options.help) {

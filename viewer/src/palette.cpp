@@ -16,12 +16,9 @@ fromHsv(double h, double s, double v)
   const int sector = static_cast<int>(h6) % 6;
   const double f = h6 - std::floor(h6);
   const double p = v * (1.0 - s), q = v * (1.0 - s * f), t = v * (1.0 - s * (1.0 - f));
-  const double rgb[6][3] = {{v, t, p}, {q, v, p}, {p, v, t},
-                            {p, q, v}, {t, p, v}, {v, p, q}};
+  const double rgb[6][3] = {{v, t, p}, {q, v, p}, {p, v, t}, {p, q, v}, {t, p, v}, {v, p, q}};
   const double r = rgb[sector][0], g = rgb[sector][1], b = rgb[sector][2];
-  const auto c = [](double x) {
-    return static_cast<std::uint8_t>(std::lround(255.0 * x));
-  };
+  const auto c = [](double x) { return static_cast<std::uint8_t>(std::lround(255.0 * x)); };
   return {c(r), c(g), c(b)};
 }
 

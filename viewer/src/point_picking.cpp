@@ -10,22 +10,19 @@
 
 namespace crass {
 
-PointLocator::PointLocator(const ViewerData& data)
-: data_(data), cloud_tree_(true), patch_tree_(true)
+PointLocator::PointLocator(const ViewerData& data) : data_(data), cloud_tree_(true), patch_tree_(true)
 {
   if (data.cloud && !data.cloud->empty()) {
     const pcl::Indices finite = finiteIndices(*data.cloud);
     if (!finite.empty()) {
-      cloud_tree_.setInputCloud(data.cloud,
-                                std::make_shared<const pcl::Indices>(finite));
+      cloud_tree_.setInputCloud(data.cloud, std::make_shared<const pcl::Indices>(finite));
       have_cloud_ = true;
     }
   }
   if (data.patches && !data.patches->empty()) {
     const pcl::Indices finite = finiteIndices(*data.patches);
     if (!finite.empty()) {
-      patch_tree_.setInputCloud(data.patches,
-                                std::make_shared<const pcl::Indices>(finite));
+      patch_tree_.setInputCloud(data.patches, std::make_shared<const pcl::Indices>(finite));
       have_patches_ = true;
     }
   }
@@ -88,19 +85,14 @@ cavityText(const ViewerData& data, int id)
 /// ", NAME VALUE UNIT" of an optional map, ", NAME not computed" for NaN, nothing
 /// when the map is absent.
 std::string
-optionalMapText(const std::vector<float>& values,
-                std::size_t index,
-                const char* name,
-                const char* pattern,
-                double amd)
+optionalMapText(const std::vector<float>& values, std::size_t index, const char* name, const char* pattern, double amd)
 {
   if (index >= values.size())
     return {};
   const float value = values[index];
   if (!std::isfinite(value))
     return std::string(", ") + name + " not computed";
-  return std::string(", ") + name + " " +
-         format(pattern, value, amd > 0.0 ? value / amd : 0.0);
+  return std::string(", ") + name + " " + format(pattern, value, amd > 0.0 ? value / amd : 0.0);
 }
 
 } // namespace
@@ -110,21 +102,17 @@ describePick(const PickResult& pick, const ViewerData& data)
 {
   if (!pick.found)
     return "nothing picked";
-  const std::string where = format("(%.6g, %.6g, %.6g)", pick.position.x(),
-                                   pick.position.y(), pick.position.z());
+  const std::string where = format("(%.6g, %.6g, %.6g)", pick.position.x(), pick.position.y(), pick.position.z());
   if (pick.patch) {
-    const int id =
-        pick.index < data.patch_cavity.size() ? data.patch_cavity[pick.index] : -1;
-    return "patch point " + std::to_string(pick.index) + " " + where + ", " +
-           cavityText(data, id);
+    const int id = pick.index < data.patch_cavity.size() ? data.patch_cavity[pick.index] : -1;
+    return "patch point " + std::to_string(pick.index) + " " + where + ", " + cavityText(data, id);
   }
   std::string out = "point " + std::to_string(pick.index) + " " + where;
   if (!data.hasMaps())
     return out + ", no maps";
   const float alpha = data.alpha_max[pick.index];
-  out += std::isfinite(alpha)
-             ? format(", alpha_max %.4f rad (%.3f pi)", alpha, alpha / EIGEN_PI)
-             : std::string(", alpha_max not computed");
+  out += std::isfinite(alpha) ? format(", alpha_max %.4f rad (%.3f pi)", alpha, alpha / EIGEN_PI)
+                              : std::string(", alpha_max not computed");
   const float offset = data.centroid_offset[pick.index];
   if (!std::isfinite(offset))
     out += ", centroid offset not computed";
@@ -133,14 +121,13 @@ describePick(const PickResult& pick, const ViewerData& data)
   else
     out += format(", centroid offset %.4g", offset);
   out += optionalMapText(data.empty_circle, pick.index, "empty circle", "%.3g h", 0.0);
-  out += optionalMapText(data.local_spacing, pick.index, "local spacing",
-                         data.amd > 0.0 ? "%.4g (%.3f amd)" : "%.4g", data.amd);
+  out += optionalMapText(data.local_spacing, pick.index, "local spacing", data.amd > 0.0 ? "%.4g (%.3f amd)" : "%.4g",
+                         data.amd);
   out += data.boundary[pick.index] ? ", boundary" : ", not boundary";
   if (pick.index < data.strength.size()) {
     const std::uint8_t s = data.strength[pick.index];
     const char* name = strengthName(s);
-    out += name ? std::string(", strength ") + name
-                : ", strength " + std::to_string(int(s)) + " (unknown)";
+    out += name ? std::string(", strength ") + name : ", strength " + std::to_string(int(s)) + " (unknown)";
   }
   const int id = data.cavity[pick.index];
   out += id >= 0 ? ", " + cavityText(data, id) : std::string(", cavity -1");

@@ -47,8 +47,7 @@ loadRunReport(const std::string& path)
     root = YAML::LoadFile(path);
   }
   catch (const YAML::Exception& e) {
-    throw IoError(path + ": not a JSON report: line " +
-                  std::to_string(e.mark.line + 1) + ": " + e.msg);
+    throw IoError(path + ": not a JSON report: line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
   if (!root.IsMap() || !root["cavities"] || !root["cavities"].IsSequence())
     throw IoError(path + ": not a crass run report (no \"cavities\" list)");
@@ -59,8 +58,7 @@ loadRunReport(const std::string& path)
     report.cloud = text(root["output"]["cloud"]);
     report.maps = text(root["output"]["maps"]);
     report.amd = number(root["amd"]["value"]);
-    if (const YAML::Node parameters = root["parameters"];
-        parameters && parameters.IsMap())
+    if (const YAML::Node parameters = root["parameters"]; parameters && parameters.IsMap())
       for (const auto& entry : parameters) {
         const YAML::Node stage = entry.second;
         if (!stage.IsMap() || text(stage["stage"]) != "boundary_selection")
@@ -87,12 +85,10 @@ loadRunReport(const std::string& path)
       c.boundary_points = static_cast<std::size_t>(number(row["boundary_points"]));
       c.closed = row["closed"] && row["closed"].as<bool>();
       c.diameter = number(row["diameter"]);
-      if (const YAML::Node centroid = row["centroid"];
-          centroid && centroid.IsSequence() && centroid.size() == 3)
+      if (const YAML::Node centroid = row["centroid"]; centroid && centroid.IsSequence() && centroid.size() == 3)
         for (int k = 0; k < 3; ++k)
           c.centroid(k) = number(centroid[k], std::numeric_limits<double>::quiet_NaN());
-      if (const YAML::Node degree = row["degree"];
-          degree && degree.IsSequence() && degree.size() == 2) {
+      if (const YAML::Node degree = row["degree"]; degree && degree.IsSequence() && degree.size() == 2) {
         c.degree_u = degree[0].as<int>();
         c.degree_v = degree[1].as<int>();
       }
@@ -102,8 +98,7 @@ loadRunReport(const std::string& path)
     }
   }
   catch (const YAML::Exception& e) {
-    throw IoError(path + ": unexpected value in the report (line " +
-                  std::to_string(e.mark.line + 1) + "): " + e.msg);
+    throw IoError(path + ": unexpected value in the report (line " + std::to_string(e.mark.line + 1) + "): " + e.msg);
   }
   return report;
 }

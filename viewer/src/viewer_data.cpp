@@ -31,9 +31,8 @@ ViewerData::findCavity(int id) const
 
 namespace {
 
-constexpr double kDefaultWedgeAngleThreshold =
-    0.48 * EIGEN_PI;                              // BoundarySelectionParameters
-constexpr double kDefaultDistanceThreshold = 0.3; // AMD
+constexpr double kDefaultWedgeAngleThreshold = 0.48 * EIGEN_PI; // BoundarySelectionParameters
+constexpr double kDefaultDistanceThreshold = 0.3;               // AMD
 
 pcl::PointCloud<pcl::PointNormal>::Ptr
 emptyCloud()
@@ -53,9 +52,7 @@ estimateAmdOf(const pcl::PointCloud<pcl::PointNormal>::ConstPtr& cloud)
 
 /// A stage entry of `name` with every key at its default, except those in `set`.
 StageConfig
-stageWith(const StageConfig* base,
-          const std::string& name,
-          const std::map<std::string, bool>& set)
+stageWith(const StageConfig* base, const std::string& name, const std::map<std::string, bool>& set)
 {
   const StageInfo* info = findStage(name);
   if (!info)
@@ -70,18 +67,13 @@ stageWith(const StageConfig* base,
 
 /// A note when a map (not empty) has values that were not computed.
 void
-noteNotComputed(ViewerData& data,
-                const std::string& name,
-                const std::vector<float>& values,
-                const std::string& hint)
+noteNotComputed(ViewerData& data, const std::string& name, const std::vector<float>& values, const std::string& hint)
 {
   const auto finite = [](float v) { return std::isfinite(v); };
-  const auto computed =
-      static_cast<std::size_t>(std::count_if(values.begin(), values.end(), finite));
+  const auto computed = static_cast<std::size_t>(std::count_if(values.begin(), values.end(), finite));
   if (computed < values.size())
-    data.notes.push_back(name + " computed for " + std::to_string(computed) + " of " +
-                         std::to_string(values.size()) + " points (grey: not computed" +
-                         hint + ")");
+    data.notes.push_back(name + " computed for " + std::to_string(computed) + " of " + std::to_string(values.size()) +
+                         " points (grey: not computed" + hint + ")");
 }
 
 } // namespace
@@ -152,9 +144,8 @@ mappedPoints(const LoadedCloud& loaded, const PointMaps& maps, const ViewerInput
   }
   if (maps.size() == finite.size())
     return finite;
-  throw IoError(inputs.maps + ": " + std::to_string(maps.size()) + " points, but " +
-                inputs.cloud + " has " + std::to_string(loaded.cloud->size()) + " (" +
-                std::to_string(finite.size()) +
+  throw IoError(inputs.maps + ": " + std::to_string(maps.size()) + " points, but " + inputs.cloud + " has " +
+                std::to_string(loaded.cloud->size()) + " (" + std::to_string(finite.size()) +
                 " finite): these are not its maps (or a pre-processing stage changed "
                 "the points; "
                 "view the cloud that stage wrote)");
@@ -184,8 +175,7 @@ copyMappedPoints(ViewerData& data,
   std::size_t from_maps = 0, moved = 0;
   const double extent = extentOf(loaded, used);
   for (std::size_t k = 0; k < used.size(); ++k) {
-    const pcl::PointXYZRGBNormal& src =
-        (*loaded.cloud)[static_cast<std::size_t>(used[k])];
+    const pcl::PointXYZRGBNormal& src = (*loaded.cloud)[static_cast<std::size_t>(used[k])];
     const pcl::PointNormal& m = maps.points[k];
     pcl::PointNormal& p = (*data.cloud)[k];
     p.x = src.x;
@@ -201,17 +191,14 @@ copyMappedPoints(ViewerData& data,
       ++moved;
   }
   if (from_maps > 0 && !maps.has_normals)
-    throw IoError(
-        inputs.cloud + ": the cloud has no normals (for " + std::to_string(from_maps) +
-        " points) and neither has " + inputs.maps +
-        "; give the cloud crass filled (it writes normals), or run without --maps");
+    throw IoError(inputs.cloud + ": the cloud has no normals (for " + std::to_string(from_maps) +
+                  " points) and neither has " + inputs.maps +
+                  "; give the cloud crass filled (it writes normals), or run without --maps");
   if (from_maps > 0)
-    data.notes.push_back("normals of " + std::to_string(from_maps) +
-                         " points taken from " + inputs.maps);
+    data.notes.push_back("normals of " + std::to_string(from_maps) + " points taken from " + inputs.maps);
   if (moved > 0)
-    data.notes.push_back(std::to_string(moved) + " points of " + inputs.maps +
-                         " lie elsewhere than in " + inputs.cloud +
-                         " (a smoothing stage before the selection?)");
+    data.notes.push_back(std::to_string(moved) + " points of " + inputs.maps + " lie elsewhere than in " +
+                         inputs.cloud + " (a smoothing stage before the selection?)");
   data.cloud->width = static_cast<std::uint32_t>(data.cloud->size());
   data.cloud->height = 1;
 }
@@ -232,15 +219,12 @@ applyRunReport(ViewerData& data, const ViewerInputs& inputs)
   }
   for (int id : data.cavity)
     if (id >= 0 && !ids.count(id))
-      throw IoError(inputs.report + ": no cavity " + std::to_string(id) +
-                    " although " + inputs.maps +
+      throw IoError(inputs.report + ": no cavity " + std::to_string(id) + " although " + inputs.maps +
                     " has one: not the report of the run that wrote these maps");
   data.has_status = true;
   data.amd = report.amd;
-  data.wedge_angle_threshold =
-      report.wedge_angle_threshold.value_or(kDefaultWedgeAngleThreshold);
-  data.distance_threshold =
-      report.distance_threshold.value_or(kDefaultDistanceThreshold * report.amd);
+  data.wedge_angle_threshold = report.wedge_angle_threshold.value_or(kDefaultWedgeAngleThreshold);
+  data.distance_threshold = report.distance_threshold.value_or(kDefaultDistanceThreshold * report.amd);
 }
 
 } // namespace
@@ -281,10 +265,8 @@ loadFilledCloud(ViewerData& data, const std::string& path)
 {
   const LoadedCloud filled = loadCloud(path);
   if (filled.cavity.empty())
-    throw IoError(
-        path +
-        ": no per-point `cavity` field, so the patch points cannot be told apart (a "
-        "filled cloud is what `crass fill` writes, as PLY, PCD or XYZ)");
+    throw IoError(path + ": no per-point `cavity` field, so the patch points cannot be told apart (a "
+                         "filled cloud is what `crass fill` writes, as PLY, PCD or XYZ)");
   data.patches = emptyCloud();
   data.patch_cavity.clear();
   for (std::size_t i = 0; i < filled.cloud->size(); ++i)
@@ -318,15 +300,13 @@ runViewerPipeline(const std::string& cloud_path,
   bool selection_before_fill = false, have_fill = false;
   for (const StageConfig& s : config.stages) {
     if (s.stage() == "boundary_selection") {
-      stages.push_back(
-          stageWith(&s, "boundary_selection", {{"all_wedge_angles", true}}));
+      stages.push_back(stageWith(&s, "boundary_selection", {{"all_wedge_angles", true}}));
       selection_before_fill = selection_before_fill || !have_fill;
       continue;
     }
     if (s.stage() == "fill" && !have_fill) {
       if (!selection_before_fill)
-        stages.push_back(
-            stageWith(nullptr, "boundary_selection", {{"all_wedge_angles", true}}));
+        stages.push_back(stageWith(nullptr, "boundary_selection", {{"all_wedge_angles", true}}));
       selection_before_fill = true;
       have_fill = true;
     }
@@ -334,8 +314,7 @@ runViewerPipeline(const std::string& cloud_path,
   }
   if (!have_fill) {
     if (!selection_before_fill)
-      stages.push_back(
-          stageWith(nullptr, "boundary_selection", {{"all_wedge_angles", true}}));
+      stages.push_back(stageWith(nullptr, "boundary_selection", {{"all_wedge_angles", true}}));
     stages.push_back(stageWith(nullptr, "fill", {}));
   }
 

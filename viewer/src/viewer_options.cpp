@@ -107,8 +107,7 @@ parseViewerOptions(const std::vector<std::string>& args)
     else if (arg == "--threads") {
       const double t = parseNumber(value, arg, false);
       if (t < 0 || t != std::floor(t) || t > 4096)
-        throw UsageError("--threads: expected a whole number >= 0, got '" + value +
-                         "'");
+        throw UsageError("--threads: expected a whole number >= 0, got '" + value + "'");
       o.threads = static_cast<unsigned>(t);
     }
     else if (arg == "--screenshot")
@@ -116,15 +115,11 @@ parseViewerOptions(const std::vector<std::string>& args)
     else if (arg == "--size") {
       const std::size_t x = value.find('x');
       char* end = nullptr;
-      const long w = x == std::string::npos
-                         ? 0
-                         : std::strtol(value.substr(0, x).c_str(), &end, 10);
+      const long w = x == std::string::npos ? 0 : std::strtol(value.substr(0, x).c_str(), &end, 10);
       const bool w_ok = x != std::string::npos && end && *end == '\0' && x > 0;
       const long h = w_ok ? std::strtol(value.substr(x + 1).c_str(), &end, 10) : 0;
-      if (!w_ok || !end || *end != '\0' || x + 1 >= value.size() || w < 16 || h < 16 ||
-          w > 16384 || h > 16384)
-        throw UsageError("--size: expected WxH with 16 <= W, H <= 16384, got '" +
-                         value + "'");
+      if (!w_ok || !end || *end != '\0' || x + 1 >= value.size() || w < 16 || h < 16 || w > 16384 || h > 16384)
+        throw UsageError("--size: expected WxH with 16 <= W, H <= 16384, got '" + value + "'");
       o.width = static_cast<int>(w);
       o.height = static_cast<int>(h);
     }
@@ -171,15 +166,13 @@ parseViewerOptions(const std::vector<std::string>& args)
   if (positional.empty())
     throw UsageError("no CLOUD given");
   if (positional.size() > 1)
-    throw UsageError("one CLOUD only, got '" + positional[0] + "' and '" +
-                     positional[1] + "'");
+    throw UsageError("one CLOUD only, got '" + positional[0] + "' and '" + positional[1] + "'");
   o.cloud = positional[0];
   if (!o.maps.empty() && !o.config.empty())
     throw UsageError("--config runs the pipeline and --maps reads what crass fill "
                      "wrote: give one of them");
   if (!o.report.empty() && o.maps.empty())
-    throw UsageError(
-        "--report needs --maps (without --maps the viewer runs the pipeline itself)");
+    throw UsageError("--report needs --maps (without --maps the viewer runs the pipeline itself)");
   if (!o.sets.empty() && !o.maps.empty())
     throw UsageError("--set changes the configuration of the pipeline mode; it does "
                      "not go with --maps");
@@ -191,8 +184,8 @@ viewerUsage()
 {
   std::string layers;
   for (const LayerInfo& info : layerTable())
-    layers += std::string("  ") + info.key + "  " + info.name +
-              std::string(10 - std::string(info.name).size(), ' ') + info.doc + "\n";
+    layers += std::string("  ") + info.key + "  " + info.name + std::string(10 - std::string(info.name).size(), ' ') +
+              info.doc + "\n";
   return R"(usage: crass-view CLOUD [--maps MAPS.ply [--report REPORT.json]]
          [--filled FILLED.ply] [--truth TRUTH.ply]
          [--config CONFIG.yaml] [--set stage.key=value ...] [--threads N]

@@ -53,9 +53,7 @@ const Rgb kPickColour{255, 255, 0};
 
 /// The points `subset` of `cloud` as VTK vertices, with their normals when asked.
 vtkSmartPointer<vtkPolyData>
-makePolyData(const pcl::PointCloud<pcl::PointNormal>& cloud,
-             const std::vector<std::size_t>& subset,
-             bool with_normals)
+makePolyData(const pcl::PointCloud<pcl::PointNormal>& cloud, const std::vector<std::size_t>& subset, bool with_normals)
 {
   vtkNew<vtkPoints> points;
   points->SetDataTypeToFloat();
@@ -66,8 +64,7 @@ makePolyData(const pcl::PointCloud<pcl::PointNormal>& cloud,
   if (with_normals)
     normals->SetNumberOfTuples(static_cast<vtkIdType>(subset.size()));
   vtkNew<vtkCellArray> vertices;
-  vertices->AllocateExact(static_cast<vtkIdType>(subset.size()),
-                          static_cast<vtkIdType>(subset.size()));
+  vertices->AllocateExact(static_cast<vtkIdType>(subset.size()), static_cast<vtkIdType>(subset.size()));
   for (std::size_t k = 0; k < subset.size(); ++k) {
     const pcl::PointNormal& p = cloud[subset[k]];
     const vtkIdType id = static_cast<vtkIdType>(k);
@@ -89,8 +86,7 @@ makePolyData(const pcl::PointCloud<pcl::PointNormal>& cloud,
 }
 
 std::vector<std::size_t>
-finitePoints(const pcl::PointCloud<pcl::PointNormal>& cloud,
-             const std::vector<std::size_t>* among = nullptr)
+finitePoints(const pcl::PointCloud<pcl::PointNormal>& cloud, const std::vector<std::size_t>* among = nullptr)
 {
   std::vector<std::size_t> out;
   const auto keep = [&](std::size_t i) {
@@ -129,10 +125,7 @@ enum class Lighting { Flat, Light, Full };
 
 /// An actor drawing `poly` as points; per-point colours when `colours` is given.
 vtkSmartPointer<vtkActor>
-makeActor(const vtkSmartPointer<vtkPolyData>& poly,
-          const std::vector<Rgb>* colours,
-          Lighting lighting,
-          bool round)
+makeActor(const vtkSmartPointer<vtkPolyData>& poly, const std::vector<Rgb>* colours, Lighting lighting, bool round)
 {
   if (colours)
     poly->GetPointData()->SetScalars(colourArray(*colours));
@@ -173,11 +166,9 @@ blackRedWhiteTable(const ScalarRange& range)
     const Rgb c = blackRedWhite(k / 255.0);
     table->SetTableValue(k, c.r / 255.0, c.g / 255.0, c.b / 255.0, 1.0);
   }
-  table->SetNanColor(kNanColour.r / 255.0, kNanColour.g / 255.0, kNanColour.b / 255.0,
-                     1.0);
+  table->SetNanColor(kNanColour.r / 255.0, kNanColour.g / 255.0, kNanColour.b / 255.0, 1.0);
   if (range.valid())
-    table->SetTableRange(range.min,
-                         range.max < range.min + 1e-12 ? range.min + 1e-12 : range.max);
+    table->SetTableRange(range.min, range.max < range.min + 1e-12 ? range.min + 1e-12 : range.max);
   return table;
 }
 
@@ -193,8 +184,7 @@ strengthTable()
     table->SetTableValue(k, c.r / 255.0, c.g / 255.0, c.b / 255.0, 1.0);
     table->SetAnnotation(vtkVariant(int(k)), strengthName(k));
   }
-  table->SetNanColor(kNanColour.r / 255.0, kNanColour.g / 255.0, kNanColour.b / 255.0,
-                     1.0);
+  table->SetNanColor(kNanColour.r / 255.0, kNanColour.g / 255.0, kNanColour.b / 255.0, 1.0);
   return table;
 }
 
@@ -222,8 +212,8 @@ makeBar(const vtkSmartPointer<vtkLookupTable>& table, const std::string& title)
   bar->SetHeight(0.84);
   bar->SetMaximumWidthInPixels(110);
   bar->SetUnconstrainedFontSize(true);
-  for (vtkTextProperty* t : {bar->GetTitleTextProperty(), bar->GetLabelTextProperty(),
-                             bar->GetAnnotationTextProperty()}) {
+  for (vtkTextProperty* t :
+       {bar->GetTitleTextProperty(), bar->GetLabelTextProperty(), bar->GetAnnotationTextProperty()}) {
     styleText(t, 13);
     t->ItalicOff();
     t->BoldOff();
@@ -308,8 +298,7 @@ struct ViewerScene::Impl {
   void
   buildWindow();
   void
-  buildMaps(const vtkSmartPointer<vtkPolyData>& base,
-            const std::vector<std::size_t>& shown);
+  buildMaps(const vtkSmartPointer<vtkPolyData>& base, const std::vector<std::size_t>& shown);
   void
   buildBoundary();
   void
@@ -400,8 +389,7 @@ ViewerScene::Impl::build()
   const std::vector<std::size_t> shown = finitePoints(cloud);
   auto base = makePolyData(cloud, shown, true);
   actors[int(Layer::Cloud)] = makeActor(base, nullptr, Lighting::Full, false);
-  actors[int(Layer::Cloud)]->GetProperty()->SetColor(kCloudColour[0], kCloudColour[1],
-                                                     kCloudColour[2]);
+  actors[int(Layer::Cloud)]->GetProperty()->SetColor(kCloudColour[0], kCloudColour[1], kCloudColour[2]);
   buildMaps(base, shown);
   buildBoundary();
   buildCavities();
@@ -441,8 +429,8 @@ ViewerScene::Impl::buildBoundary()
       boundary.push_back(i);
   boundary = finitePoints(*data.cloud, &boundary);
   std::vector<Rgb> boundary_colours(boundary.size(), kBoundaryColour);
-  actors[int(Layer::Boundary)] = makeActor(makePolyData(*data.cloud, boundary, false),
-                                           &boundary_colours, Lighting::Flat, true);
+  actors[int(Layer::Boundary)] = makeActor(makePolyData(*data.cloud, boundary, false), &boundary_colours,
+                                           Lighting::Flat, true);
 }
 
 void
@@ -452,25 +440,21 @@ ViewerScene::Impl::buildPatchesAndTruth()
   const std::vector<std::size_t> shown_patches = finitePoints(*data.patches);
   std::vector<Rgb> colours;
   for (std::size_t i : shown_patches)
-    colours.push_back(
-        cavityColour(i < data.patch_cavity.size() ? data.patch_cavity[i] : 0));
-  actors[int(Layer::Patches)] =
-      makeActor(makePolyData(*data.patches, shown_patches, true), &colours,
-                Lighting::Full, false);
+    colours.push_back(cavityColour(i < data.patch_cavity.size() ? data.patch_cavity[i] : 0));
+  actors[int(Layer::Patches)] = makeActor(makePolyData(*data.patches, shown_patches, true), &colours, Lighting::Full,
+                                          false);
   const std::vector<std::size_t> shown_truth = finitePoints(*data.truth);
   std::vector<Rgb> truth_colours(shown_truth.size(), kTruthColour);
-  actors[int(Layer::Truth)] = makeActor(makePolyData(*data.truth, shown_truth, false),
-                                        &truth_colours, Lighting::Flat, true);
+  actors[int(Layer::Truth)] = makeActor(makePolyData(*data.truth, shown_truth, false), &truth_colours, Lighting::Flat,
+                                        true);
 }
 
 void
 ViewerScene::Impl::buildPickActor()
 {
   pcl::PointCloud<pcl::PointNormal> one(1, 1);
-  pick_actor =
-      makeActor(makePolyData(one, {0}, false), nullptr, Lighting::Flat, true);
-  pick_actor->GetProperty()->SetColor(kPickColour.r / 255.0, kPickColour.g / 255.0,
-                                      kPickColour.b / 255.0);
+  pick_actor = makeActor(makePolyData(one, {0}, false), nullptr, Lighting::Flat, true);
+  pick_actor->GetProperty()->SetColor(kPickColour.r / 255.0, kPickColour.g / 255.0, kPickColour.b / 255.0);
   pick_actor->GetProperty()->SetPointSize(12.0);
   pick_actor->VisibilityOff();
   renderer->AddActor(pick_actor);
@@ -497,8 +481,7 @@ ViewerScene::Impl::buildTexts()
 }
 
 void
-ViewerScene::Impl::buildMaps(const vtkSmartPointer<vtkPolyData>& base,
-                             const std::vector<std::size_t>& shown)
+ViewerScene::Impl::buildMaps(const vtkSmartPointer<vtkPolyData>& base, const std::vector<std::size_t>& shown)
 {
   const auto colouringActor = [&](Layer layer, const std::vector<Rgb>& colours) {
     auto poly = vtkSmartPointer<vtkPolyData>::New();
@@ -508,21 +491,18 @@ ViewerScene::Impl::buildMaps(const vtkSmartPointer<vtkPolyData>& base,
     actors[int(layer)] = makeActor(poly, &colours, Lighting::Light, false);
   };
   for (ScalarRange& r : ranges)
-    r = {std::numeric_limits<double>::quiet_NaN(),
-         std::numeric_limits<double>::quiet_NaN()};
+    r = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
 
   const double nan = std::numeric_limits<double>::quiet_NaN();
   scalar_maps = {
-      {Layer::Alpha, &data.alpha_max, options.alpha_range, "alpha_max (rad)", "%.2f",
-       EIGEN_PI, "pi", data.wedge_angle_threshold, "eps_bangle", "alpha_max", "%.3f",
-       EIGEN_PI, " pi"},
-      {Layer::Offset, &data.centroid_offset, options.offset_range, "centroid offset",
-       "%.3g", data.amd, "amd", data.distance_threshold, "eps_dist", "centroid offset",
-       "%.4g", 1.0, ""},
-      {Layer::Circle, &data.empty_circle, options.circle_range, "empty circle (h)",
-       "%.2f", 0.0, "", nan, "", "empty circle", "%.3g", 1.0, " h"},
-      {Layer::Spacing, &data.local_spacing, options.spacing_range, "local spacing",
-       "%.3g", data.amd, "amd", nan, "", "local spacing", "%.4g", 1.0, ""},
+      {Layer::Alpha, &data.alpha_max, options.alpha_range, "alpha_max (rad)", "%.2f", EIGEN_PI, "pi",
+       data.wedge_angle_threshold, "eps_bangle", "alpha_max", "%.3f", EIGEN_PI, " pi"},
+      {Layer::Offset, &data.centroid_offset, options.offset_range, "centroid offset", "%.3g", data.amd, "amd",
+       data.distance_threshold, "eps_dist", "centroid offset", "%.4g", 1.0, ""},
+      {Layer::Circle, &data.empty_circle, options.circle_range, "empty circle (h)", "%.2f", 0.0, "", nan, "",
+       "empty circle", "%.3g", 1.0, " h"},
+      {Layer::Spacing, &data.local_spacing, options.spacing_range, "local spacing", "%.3g", data.amd, "amd", nan, "",
+       "local spacing", "%.4g", 1.0, ""},
   };
   for (const ScalarMapSpec& map : scalar_maps) {
     const int layer = int(map.layer);
@@ -533,13 +513,11 @@ ViewerScene::Impl::buildMaps(const vtkSmartPointer<vtkPolyData>& base,
     std::vector<Rgb> colours;
     colours.reserve(shown.size());
     for (std::size_t i : shown)
-      colours.push_back(i < values.size() ? scalarColour(values[i], range)
-                                          : kNanColour);
+      colours.push_back(i < values.size() ? scalarColour(values[i], range) : kNanColour);
     colouringActor(map.layer, colours);
 
     auto table = blackRedWhiteTable(range);
-    if (std::isfinite(map.threshold) && range.valid() && map.threshold >= range.min &&
-        map.threshold <= range.max)
+    if (std::isfinite(map.threshold) && range.valid() && map.threshold >= range.min && map.threshold <= range.max)
       table->SetAnnotation(vtkVariant(map.threshold), map.threshold_name);
     std::string title = map.title;
     if (map.title_scale > 0.0 && range.valid())
@@ -612,10 +590,10 @@ ViewerScene::Impl::buildCavities()
     renderer->AddViewProp(label);
   }
   // The loops' points index the cloud: build their poly data directly.
-  actors[int(Layer::Cavities)] = makeActor(makePolyData(cloud, loop_points, false),
-                                           &loop_colours, Lighting::Flat, true);
-  actors[int(Layer::Skipped)] = makeActor(makePolyData(cloud, skipped_points, false),
-                                          &skipped_colours, Lighting::Flat, true);
+  actors[int(Layer::Cavities)] = makeActor(makePolyData(cloud, loop_points, false), &loop_colours, Lighting::Flat,
+                                           true);
+  actors[int(Layer::Skipped)] = makeActor(makePolyData(cloud, skipped_points, false), &skipped_colours, Lighting::Flat,
+                                          true);
 }
 
 void
@@ -626,8 +604,7 @@ ViewerScene::Impl::applyLayers()
       actors[int(info.layer)]->SetVisibility(layers.has(info.layer));
   for (const LayerInfo& info : layerTable())
     if (bars[int(info.layer)])
-      bars[int(info.layer)]->SetVisibility(layers.has(info.layer) &&
-                                           has_values[int(info.layer)]);
+      bars[int(info.layer)]->SetVisibility(layers.has(info.layer) && has_values[int(info.layer)]);
   help_text->SetVisibility(layers.has(Layer::Help));
   status_text->SetVisibility(layers.has(Layer::Help));
   applyLabels();
@@ -649,9 +626,8 @@ ViewerScene::Impl::applyLabels()
 {
   const std::vector<int> selected = selectedCavities();
   for (const Label& label : labels)
-    label.actor->SetVisibility(
-        layers.has(label.skipped ? Layer::Skipped : Layer::Cavities) &&
-        isLabelled(*label.cavity, data.has_status, label_mode, selected));
+    label.actor->SetVisibility(layers.has(label.skipped ? Layer::Skipped : Layer::Cavities) &&
+                               isLabelled(*label.cavity, data.has_status, label_mode, selected));
   updateTexts();
 }
 
@@ -665,8 +641,7 @@ ViewerScene::Impl::updatePointSizes()
     vtkCamera* cam = renderer->GetActiveCamera();
     const double distance = cam->GetDistance();
     const int height = std::max(1, window->GetSize()[1]);
-    const double visible =
-        2.0 * distance * std::tan(0.5 * cam->GetViewAngle() * EIGEN_PI / 180.0);
+    const double visible = 2.0 * distance * std::tan(0.5 * cam->GetViewAngle() * EIGEN_PI / 180.0);
     const double amd = data.amd > 0.0 ? data.amd : 0.0;
     base = visible > 0.0 && amd > 0.0 ? 1.4 * amd * height / visible : 2.0;
     base = std::clamp(base, 2.0, 12.0);
@@ -678,13 +653,10 @@ ViewerScene::Impl::updatePointSizes()
       actors[int(info.layer)]->GetProperty()->SetPointSize(float(base));
   actors[int(Layer::Patches)]->GetProperty()->SetPointSize(float(base));
   actors[int(Layer::Truth)]->GetProperty()->SetPointSize(float(std::max(3.0, base)));
-  actors[int(Layer::Boundary)]->GetProperty()->SetPointSize(
-      float(std::max(3.0, 1.5 * base)));
+  actors[int(Layer::Boundary)]->GetProperty()->SetPointSize(float(std::max(3.0, 1.5 * base)));
   // Skipped rims are drawn smaller: on sparse scans they can cover much of the cloud.
-  actors[int(Layer::Cavities)]->GetProperty()->SetPointSize(
-      float(std::max(4.0, 2.0 * base)));
-  actors[int(Layer::Skipped)]->GetProperty()->SetPointSize(
-      float(std::max(3.0, 1.5 * base)));
+  actors[int(Layer::Cavities)]->GetProperty()->SetPointSize(float(std::max(4.0, 2.0 * base)));
+  actors[int(Layer::Skipped)]->GetProperty()->SetPointSize(float(std::max(3.0, 1.5 * base)));
   pick_actor->GetProperty()->SetPointSize(float(std::max(10.0, 3.0 * base)));
 }
 
@@ -712,12 +684,11 @@ ViewerScene::Impl::updateTexts()
     if (layers.has(map.layer) && range.valid())
       status += std::string(", ") + map.status_name + " " +
                 formatNumber(map.status_format, range.min / map.status_scale) + "-" +
-                formatNumber(map.status_format, range.max / map.status_scale) +
-                map.status_unit;
+                formatNumber(map.status_format, range.max / map.status_scale) + map.status_unit;
   }
   if (layers.has(Layer::Strength) && has_values[int(Layer::Strength)])
-    status += ", strength " + std::to_string(strength_counts[2]) + " strong, " +
-              std::to_string(strength_counts[1]) + " weak";
+    status += ", strength " + std::to_string(strength_counts[2]) + " strong, " + std::to_string(strength_counts[1]) +
+              " weak";
   if (camera.preset == CameraPreset::Cavity)
     if (const ViewerCavity* c = data.findCavity(camera.cavity))
       status += "\n" + describeCavity(*c, data);
@@ -741,8 +712,7 @@ ViewerScene::Impl::setCamera(const CameraChoice& choice)
         ids = " (there are no cavities)";
       throw std::invalid_argument("no cavity " + std::to_string(choice.cavity) + ids);
     }
-    pose = cavityPose(c->centre, c->normal, std::max(c->radius, 3.0 * data.amd),
-                      options.up_axis, kViewAngle);
+    pose = cavityPose(c->centre, c->normal, std::max(c->radius, 3.0 * data.amd), options.up_axis, kViewAngle);
   }
   else {
     Eigen::AlignedBox3d box;
@@ -793,8 +763,7 @@ ViewerScene::Impl::showPick(const PickResult& result)
   std::printf("%s\n", picked.c_str());
   std::fflush(stdout);
   if (result.found) {
-    pick_actor->SetPosition(result.position.x(), result.position.y(),
-                            result.position.z());
+    pick_actor->SetPosition(result.position.x(), result.position.y(), result.position.z());
     pick_actor->VisibilityOn();
   }
   else
@@ -809,27 +778,22 @@ namespace {
 const ViewerData&
 checked(const ViewerData& data)
 {
-  const auto fail = [](const std::string& what) {
-    throw std::invalid_argument("crass::ViewerScene: " + what);
-  };
+  const auto fail = [](const std::string& what) { throw std::invalid_argument("crass::ViewerScene: " + what); };
   if (!data.cloud || !data.patches || !data.truth)
     fail("the data has no cloud, patch or truth cloud (make it with loadViewerData or "
          "runViewerPipeline)");
   const std::size_t n = data.cloud->size();
-  if (data.hasMaps() &&
-      (data.alpha_max.size() != n || data.centroid_offset.size() != n ||
-       data.boundary.size() != n || data.cavity.size() != n))
+  if (data.hasMaps() && (data.alpha_max.size() != n || data.centroid_offset.size() != n || data.boundary.size() != n ||
+                         data.cavity.size() != n))
     fail("the maps do not have one entry per cloud point");
-  for (std::size_t size :
-       {data.empty_circle.size(), data.local_spacing.size(), data.strength.size()})
+  for (std::size_t size : {data.empty_circle.size(), data.local_spacing.size(), data.strength.size()})
     if (size != 0 && size != n)
       fail("an optional map (empty_circle, local_spacing, strength) does not have one "
            "entry per cloud point");
   for (const ViewerCavity& c : data.cavities)
     for (pcl::index_t i : c.points)
       if (i < 0 || static_cast<std::size_t>(i) >= n)
-        fail("cavity " + std::to_string(c.report.id) +
-             " has a point outside the cloud");
+        fail("cavity " + std::to_string(c.report.id) + " has a point outside the cloud");
   if (data.patch_cavity.size() != data.patches->size())
     fail("patch_cavity does not have one entry per patch point");
   return data;
@@ -850,9 +814,7 @@ LayerSet
 ViewerScene::defaultLayers(const ViewerData& data, bool interactive)
 {
   LayerSet set;
-  set.set(data.hasMaps() && finiteRange(data.alpha_max).valid() ? Layer::Alpha
-                                                                : Layer::Cloud,
-          true);
+  set.set(data.hasMaps() && finiteRange(data.alpha_max).valid() ? Layer::Alpha : Layer::Cloud, true);
   set.set(Layer::Cavities, true);
   set.set(Layer::Skipped, true);
   set.set(Layer::Patches, data.patches && !data.patches->empty());
@@ -885,9 +847,8 @@ ViewerScene::handleKey(const std::string& key)
       return true;
     }
   }
-  static const CameraPreset cycle[] = {CameraPreset::Front, CameraPreset::Right,
-                                       CameraPreset::Back,  CameraPreset::Left,
-                                       CameraPreset::Top,   CameraPreset::Bottom};
+  static const CameraPreset cycle[] = {CameraPreset::Front, CameraPreset::Right, CameraPreset::Back,
+                                       CameraPreset::Left,  CameraPreset::Top,   CameraPreset::Bottom};
   if (key == "v") {
     s.preset_step = (s.preset_step + 1) % std::size(cycle);
     s.setCamera({cycle[s.preset_step], -1});
@@ -907,10 +868,8 @@ ViewerScene::handleKey(const std::string& key)
       return true;
     const int n = static_cast<int>(s.data.cavities.size());
     const bool next = key == "]" || key == "bracketright";
-    s.cavity_step = s.cavity_step < 0 ? (next ? 0 : n - 1)
-                                      : (s.cavity_step + (next ? 1 : n - 1)) % n;
-    s.setCamera({CameraPreset::Cavity,
-                 s.data.cavities[static_cast<std::size_t>(s.cavity_step)].report.id});
+    s.cavity_step = s.cavity_step < 0 ? (next ? 0 : n - 1) : (s.cavity_step + (next ? 1 : n - 1)) % n;
+    s.setCamera({CameraPreset::Cavity, s.data.cavities[static_cast<std::size_t>(s.cavity_step)].report.id});
     return true;
   }
   if (key == "+" || key == "plus" || key == "KP_Add" || key == "=") {
@@ -1008,8 +967,8 @@ ViewerScene::writeScreenshot(const std::string& path)
   if (!bytes || bytes->GetNumberOfTuples() == 0)
     throw IoError(path + ": the PNG could not be encoded");
   const char* begin = reinterpret_cast<const char*>(bytes->GetPointer(0));
-  const std::streamsize size = static_cast<std::streamsize>(
-      bytes->GetNumberOfTuples() * bytes->GetNumberOfComponents());
+  const std::streamsize size = static_cast<std::streamsize>(bytes->GetNumberOfTuples() *
+                                                            bytes->GetNumberOfComponents());
   writeFileAtomically(path, [&](std::ostream& out) { out.write(begin, size); });
 }
 

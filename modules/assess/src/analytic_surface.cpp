@@ -12,16 +12,13 @@ double
 AnalyticSurface::signedDistance(const Eigen::Vector3d& p) const
 {
   switch (kind) {
-  case Kind::Sphere:
-    return (p - centre).norm() - radius;
-  case Kind::Plane:
-    return normal.dot(p) - offset;
+  case Kind::Sphere: return (p - centre).norm() - radius;
+  case Kind::Plane: return normal.dot(p) - offset;
   case Kind::Cylinder: {
     const Eigen::Vector3d d = p - centre;
     return (d - d.dot(axis) * axis).norm() - radius;
   }
-  case Kind::None:
-    break;
+  case Kind::None: break;
   }
   return 0.0;
 }
@@ -31,13 +28,10 @@ AnalyticSurface::normalAt(const Eigen::Vector3d& p) const
 {
   const Eigen::Vector3d d = p - centre;
   switch (kind) {
-  case Kind::Sphere:
-    return d.normalized();
-  case Kind::Cylinder:
-    return (d - d.dot(axis) * axis).normalized();
+  case Kind::Sphere: return d.normalized();
+  case Kind::Cylinder: return (d - d.dot(axis) * axis).normalized();
   case Kind::Plane:
-  case Kind::None:
-    break;
+  case Kind::None: break;
   }
   return normal;
 }
@@ -56,11 +50,10 @@ AnalyticSurface::describe() const
                   offset);
     return text;
   case Kind::Cylinder:
-    std::snprintf(text, sizeof text, "analytic cylinder r=%g, axis (%g, %g, %g) through (%g, %g, %g)", radius,
-                  axis.x(), axis.y(), axis.z(), centre.x(), centre.y(), centre.z());
+    std::snprintf(text, sizeof text, "analytic cylinder r=%g, axis (%g, %g, %g) through (%g, %g, %g)", radius, axis.x(),
+                  axis.y(), axis.z(), centre.x(), centre.y(), centre.z());
     return text;
-  case Kind::None:
-    break;
+  case Kind::None: break;
   }
   return "";
 }

@@ -82,12 +82,9 @@ const char*
 toString(CavityShape shape)
 {
   switch (shape) {
-  case CavityShape::Disc:
-    return "disc";
-  case CavityShape::Ellipse:
-    return "ellipse";
-  case CavityShape::Blob:
-    return "blob";
+  case CavityShape::Disc: return "disc";
+  case CavityShape::Ellipse: return "ellipse";
+  case CavityShape::Blob: return "blob";
   }
   return "disc";
 }
@@ -108,10 +105,8 @@ double
 ArtificialCavity::reach() const
 {
   switch (shape) {
-  case CavityShape::Disc:
-    return radius;
-  case CavityShape::Ellipse:
-    return std::max(radius, radius2);
+  case CavityShape::Disc: return radius;
+  case CavityShape::Ellipse: return std::max(radius, radius2);
   case CavityShape::Blob: {
     double sum = 0.0;
     for (double a : harmonics)
@@ -126,8 +121,7 @@ bool
 ArtificialCavity::contains(double x, double y) const
 {
   switch (shape) {
-  case CavityShape::Disc:
-    return x * x + y * y <= radius * radius;
+  case CavityShape::Disc: return x * x + y * y <= radius * radius;
   case CavityShape::Ellipse: {
     const double a = x / radius;
     const double b = y / radius2;
@@ -223,8 +217,7 @@ cutArtificialCavities(const pcl::PointCloud<pcl::PointNormal>& cloud,
         search->radiusSearch(cloud[i], link, nn, d2);
         for (pcl::index_t jj : nn) {
           const std::size_t j = static_cast<std::size_t>(jj);
-          if (owner[j] >= 0 || !accepts(j) ||
-              normalOf(cloud[j]).normalized().dot(ni) < parameters.neighbour_agreement)
+          if (owner[j] >= 0 || !accepts(j) || normalOf(cloud[j]).normalized().dot(ni) < parameters.neighbour_agreement)
             continue;
           owner[j] = mark;
           queue.push_back(j);

@@ -236,8 +236,7 @@ shapeReference(const AssessmentParameters& parameters, const SurfaceMesh& surfac
 {
   return analytic ? parameters.analytic.describe()
          : mesh   ? "mesh of " + std::to_string(surface.triangles->size()) + " triangles"
-                  : "pca plane of the " + std::to_string(parameters.plane_neighbours) +
-                      " nearest removed originals";
+                  : "pca plane of the " + std::to_string(parameters.plane_neighbours) + " nearest removed originals";
 }
 
 /// The truth's points by cavity: the finite removed originals of each cavity, and the
@@ -479,8 +478,7 @@ measureNormalJump(const pcl::PointNormal& q, const PointContext& c, NewPointErro
 /// Paper Sec. 4.1: the distance (AMD) from `q` to the original nearest in its tangent
 /// frame (normal `n`), xy privileged; infinite without one.
 double
-paperError(const pcl::PointNormal& q, const Eigen::Vector3d& position, const Eigen::Vector3d& n,
-           const PointContext& c)
+paperError(const pcl::PointNormal& q, const Eigen::Vector3d& position, const Eigen::Vector3d& n, const PointContext& c)
 {
   const Cloud& complete = *c.searches.complete;
   const auto& search = *c.searches.complete_search;
@@ -771,8 +769,9 @@ assessFill(const AssessmentInput& input, const AssessmentParameters& parameters)
     ++a.cavities[static_cast<std::size_t>(r.cavity)].rim_points;
 
   // Per new point: nearest removed original, shape error, the paper's error.
-  const PointContext context{parameters, amd,   k_plane_of(parameters), analytic, mesh.get(), truth, members.truth_cav,
-                             searches,   rim, unroll, a.cavities};
+  const PointContext context{
+      parameters, amd,       k_plane_of(parameters), analytic, mesh.get(), truth, members.truth_cav, searches, rim,
+      unroll,     a.cavities};
   a.points = measureNewPoints(*fresh, context, threads);
 
   // Per removed original: the gap to the nearest new point, the local density ratio;

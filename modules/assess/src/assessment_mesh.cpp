@@ -99,9 +99,7 @@ rangeGridTriangles(const std::vector<std::int32_t>& grid,
                                 " needs as many cells, not " + std::to_string(grid.size()));
   const auto cell = [&](std::size_t r, std::size_t c) -> std::int32_t {
     const std::int32_t v = grid[r * columns + c];
-    return v >= 0 && static_cast<std::size_t>(v) < vertices.size() && pcl::isFinite(vertices[std::size_t(v)])
-               ? v
-               : -1;
+    return v >= 0 && static_cast<std::size_t>(v) < vertices.size() && pcl::isFinite(vertices[std::size_t(v)]) ? v : -1;
   };
   const auto length = [&](std::int32_t a, std::int32_t b) {
     return (positionOf(vertices[std::size_t(a)]) - positionOf(vertices[std::size_t(b)])).norm();
@@ -383,8 +381,7 @@ formatMeshAssessmentTable(const MeshAssessment& m, std::size_t max_rows)
     std::size_t filled = 0;
     for (std::size_t k = max_rows; k < m.loops.size(); ++k)
       filled += m.loops[k].filled;
-    std::snprintf(line, sizeof line, "... %zu smaller loops, %zu of them filled\n", m.loops.size() - max_rows,
-                  filled);
+    std::snprintf(line, sizeof line, "... %zu smaller loops, %zu of them filled\n", m.loops.size() - max_rows, filled);
     out += line;
   }
   std::snprintf(line, sizeof line,

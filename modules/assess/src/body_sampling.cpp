@@ -47,8 +47,8 @@ ParameterTable::ParameterTable(const BodySurface& body, int threads, const Weigh
 #pragma omp parallel for num_threads(threads) schedule(static)
     for (int i = 0; i < n; ++i)
       for (int k = 0; k < n; ++k)
-        cell_weight[static_cast<std::size_t>(i) * n + static_cast<std::size_t>(k)] =
-            weight(body.point((i + 0.5) / n, (k + 0.5) * (2.0 * kPi / n)));
+        cell_weight[static_cast<std::size_t>(i) * n + static_cast<std::size_t>(k)] = weight(
+            body.point((i + 0.5) / n, (k + 0.5) * (2.0 * kPi / n)));
   }
   // Serial sums, so that the table does not depend on the thread count.
   cumulative_.resize(cell_area.size());
@@ -64,8 +64,8 @@ Eigen::Vector2d
 ParameterTable::draw(SplitMix64& random) const
 {
   const double pick = random.uniform() * cumulative_.back();
-  const std::size_t cell = static_cast<std::size_t>(
-      std::lower_bound(cumulative_.begin(), cumulative_.end(), pick) - cumulative_.begin());
+  const std::size_t cell = static_cast<std::size_t>(std::lower_bound(cumulative_.begin(), cumulative_.end(), pick) -
+                                                    cumulative_.begin());
   const std::size_t c = std::min(cell, cumulative_.size() - 1);
   const std::size_t nv = kTableSteps;
   const double t = (double(c / nv) + random.uniform()) / kTableSteps;
@@ -242,8 +242,7 @@ throwAdaptiveDarts(const BodySurface& body, std::size_t wanted, double contrast,
   // spacing is hexSpacing(weightedArea, wanted) / sqrt(exp(log density)).
   const double spacing = hexSpacing(table.weightedArea(), double(wanted));
   const auto radius = [&](const Eigen::Vector3d& p) { return 0.7 * spacing * std::exp(-0.5 * log_density(p)); };
-  BodySamples samples =
-      throwDarts(body, table, wanted, seed, 0.7 * spacing * std::exp(0.5 * half_log), radius);
+  BodySamples samples = throwDarts(body, table, wanted, seed, 0.7 * spacing * std::exp(0.5 * half_log), radius);
   sortForLocality(samples, spacing);
   return samples;
 }

@@ -91,11 +91,7 @@ throwAdaptiveDarts(const BodySurface& body, std::size_t wanted, double contrast,
 /// Closed scan lines around the body with `line_ratio` x farther apart than the points
 /// along them, `wanted` points in all (see crass::BodySampling::Scanlines).
 BodySamples
-traceScanlines(const BodySurface& body,
-               double area,
-               std::size_t wanted,
-               double line_ratio,
-               std::uint64_t seed,
-               int threads);
+traceScanlines(
+    const BodySurface& body, double area, std::size_t wanted, double line_ratio, std::uint64_t seed, int threads);
 
 } // namespace crass::detail

@@ -18,8 +18,7 @@ public:
   static constexpr int kMeridians = 512;
   static constexpr int kSteps = 2048;
 
-  MeridianTable(const BodySurface& body, int threads)
-      : arc_(static_cast<std::size_t>(kMeridians) * (kSteps + 1))
+  MeridianTable(const BodySurface& body, int threads) : arc_(static_cast<std::size_t>(kMeridians) * (kSteps + 1))
   {
 #pragma omp parallel for num_threads(threads) schedule(static)
     for (int j = 0; j < kMeridians; ++j) {
@@ -124,12 +123,8 @@ lineRandom(std::uint64_t seed, std::size_t line)
 } // namespace
 
 BodySamples
-traceScanlines(const BodySurface& body,
-               double area,
-               std::size_t wanted,
-               double line_ratio,
-               std::uint64_t seed,
-               int threads)
+traceScanlines(
+    const BodySurface& body, double area, std::size_t wanted, double line_ratio, std::uint64_t seed, int threads)
 {
   BodySamples out;
   if (wanted == 0)
@@ -152,7 +147,8 @@ traceScanlines(const BodySurface& body,
   double cumulated = 0.0;
   for (std::size_t k = 0; k < count; ++k) {
     cumulated += lines[k].length();
-    first[k + 1] = std::min<std::size_t>(wanted, static_cast<std::size_t>(std::llround(cumulated / total * double(wanted))));
+    first[k + 1] = std::min<std::size_t>(wanted,
+                                         static_cast<std::size_t>(std::llround(cumulated / total * double(wanted))));
   }
   first[count] = wanted;
 

@@ -95,8 +95,7 @@ private:
   Eigen::Vector3i
   cellOf(const Eigen::Vector3d& p) const
   {
-    return Eigen::Vector3i(static_cast<int>(std::floor(p.x() / cell_)),
-                           static_cast<int>(std::floor(p.y() / cell_)),
+    return Eigen::Vector3i(static_cast<int>(std::floor(p.x() / cell_)), static_cast<int>(std::floor(p.y() / cell_)),
                            static_cast<int>(std::floor(p.z() / cell_)));
   }
 

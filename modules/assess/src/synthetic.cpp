@@ -115,8 +115,7 @@ spacingStatistics(const pcl::PointCloud<pcl::PointNormal>& cloud, std::size_t sa
     return s;
   pcl::KdTreeFLANN<pcl::PointNormal> tree;
   tree.setInputCloud(cloud.makeShared());
-  const std::vector<std::size_t> picked =
-      sampleIndices(cloud.size(), sample == 0 ? cloud.size() : sample, 7);
+  const std::vector<std::size_t> picked = sampleIndices(cloud.size(), sample == 0 ? cloud.size() : sample, 7);
   std::vector<double> d;
   d.reserve(picked.size());
   pcl::Indices nn;

@@ -30,7 +30,7 @@ struct Section {
   double a, b, z;
 };
 
-constexpr double kBottom = 70.0;   // bottom dome: heights 0-70
+constexpr double kBottom = 70.0;    // bottom dome: heights 0-70
 constexpr double kShoulder = 560.0; // torso wall: 70-560
 constexpr double kNeckRadius = 55.0;
 constexpr double kFillet = 20.0;
@@ -101,8 +101,7 @@ section(double t)
     const double rho = ring + kFillet * std::cos(beta);
     return {rho, rho, kNeckBase + kFillet * std::sin(beta)};
   }
-  case 4:
-    return {kNeckRadius, kNeckRadius, kNeckBase + s * (kNeckTop - kNeckBase)};
+  case 4: return {kNeckRadius, kNeckRadius, kNeckBase + s * (kNeckTop - kNeckBase)};
   default: { // top dome
     const double alpha = s * 0.5 * kPi;
     const double rho = kNeckRadius * std::cos(alpha);
@@ -220,16 +219,11 @@ const char*
 toString(BodySampling sampling)
 {
   switch (sampling) {
-  case BodySampling::Relaxed:
-    return "relaxed";
-  case BodySampling::Poisson:
-    return "poisson";
-  case BodySampling::Random:
-    return "random";
-  case BodySampling::Scanlines:
-    return "scanlines";
-  case BodySampling::Adaptive:
-    return "adaptive";
+  case BodySampling::Relaxed: return "relaxed";
+  case BodySampling::Poisson: return "poisson";
+  case BodySampling::Random: return "random";
+  case BodySampling::Scanlines: return "scanlines";
+  case BodySampling::Adaptive: return "adaptive";
   }
   return "relaxed";
 }
@@ -237,12 +231,11 @@ toString(BodySampling sampling)
 BodySampling
 bodySamplingFromString(const std::string& name)
 {
-  for (BodySampling s : {BodySampling::Relaxed, BodySampling::Poisson, BodySampling::Random,
-                         BodySampling::Scanlines, BodySampling::Adaptive})
+  for (BodySampling s : {BodySampling::Relaxed, BodySampling::Poisson, BodySampling::Random, BodySampling::Scanlines,
+                         BodySampling::Adaptive})
     if (name == toString(s))
       return s;
-  throw std::invalid_argument("unknown body sampling '" + name +
-                              "' (relaxed, poisson, random, scanlines or adaptive)");
+  throw std::invalid_argument("unknown body sampling '" + name + "' (relaxed, poisson, random, scanlines or adaptive)");
 }
 
 pcl::PointCloud<pcl::PointNormal>

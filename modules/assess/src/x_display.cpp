@@ -32,14 +32,12 @@ displayAvailable(std::string* reason)
                "offscreen: run under `xvfb-run -a`");
   Display* display = XOpenDisplay(nullptr);
   if (!display)
-    return why(std::string("cannot open the X display '") + name +
-               "'; run under `xvfb-run -a`");
+    return why(std::string("cannot open the X display '") + name + "'; run under `xvfb-run -a`");
   int opcode = 0, event = 0, error = 0;
   const bool glx = XQueryExtension(display, "GLX", &opcode, &event, &error);
   XCloseDisplay(display);
   if (!glx)
-    return why(std::string("the X display '") + name +
-               "' has no GLX extension (OpenGL)");
+    return why(std::string("the X display '") + name + "' has no GLX extension (OpenGL)");
   if (reason)
     reason->clear();
   return true;

@@ -20,7 +20,6 @@ averageMinimumDistance(const std::vector<double>& nearest_distances)
   return used == 0 ? 0.0 : sum / double(used);
 }
 
-
 std::vector<std::size_t>
 sampleIndices(std::size_t population, std::size_t count, std::uint64_t seed)
 {

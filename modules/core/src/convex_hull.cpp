@@ -27,8 +27,7 @@ convexHull2d(const Eigen::Ref<const Eigen::Matrix2Xd>& points)
     return a < b;
   });
   // Drop exact duplicates so they cannot become two hull vertices.
-  order.erase(std::unique(order.begin(), order.end(),
-                          [&](int a, int b) { return points.col(a) == points.col(b); }),
+  order.erase(std::unique(order.begin(), order.end(), [&](int a, int b) { return points.col(a) == points.col(b); }),
               order.end());
   if (order.size() < 3)
     return order;
@@ -36,15 +35,13 @@ convexHull2d(const Eigen::Ref<const Eigen::Matrix2Xd>& points)
   std::vector<int> hull(2 * order.size());
   std::size_t k = 0;
   for (int idx : order) { // lower chain
-    while (k >= 2 && cross(points.col(hull[k - 2]), points.col(hull[k - 1]),
-                           points.col(idx)) <= 0.0)
+    while (k >= 2 && cross(points.col(hull[k - 2]), points.col(hull[k - 1]), points.col(idx)) <= 0.0)
       --k;
     hull[k++] = idx;
   }
   const std::size_t lower_size = k + 1;
   for (auto it = order.rbegin() + 1; it != order.rend(); ++it) { // upper chain
-    while (k >= lower_size && cross(points.col(hull[k - 2]), points.col(hull[k - 1]),
-                                    points.col(*it)) <= 0.0)
+    while (k >= lower_size && cross(points.col(hull[k - 2]), points.col(hull[k - 1]), points.col(*it)) <= 0.0)
       --k;
     hull[k++] = *it;
   }

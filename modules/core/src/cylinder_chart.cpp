@@ -26,7 +26,9 @@ CylinderChart::toWorld(const Eigen::Vector3d& chart) const
 }
 
 bool
-CylinderChart::normalToSlopes(const Eigen::Vector3d& chart, const Eigen::Vector3d& normal, Eigen::Vector2d& slopes) const
+CylinderChart::normalToSlopes(const Eigen::Vector3d& chart,
+                              const Eigen::Vector3d& normal,
+                              Eigen::Vector2d& slopes) const
 {
   // The surface rho(theta, t) has normal along radial - (rho_theta / rho) tangential
   // - rho_t axis; with x = R theta, dz/dx = rho_theta / R.

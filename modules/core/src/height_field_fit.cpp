@@ -4,8 +4,8 @@
 #include <Eigen/Cholesky>
 
 #include <algorithm>
-#include <deque>
 #include <cmath>
+#include <deque>
 #include <limits>
 
 namespace crass {
@@ -95,11 +95,11 @@ struct Degrees {
 struct DegreeSystem {
   int degree_u = 0;
   int degree_v = 0;
-  Eigen::MatrixXd rows;       // R x unknowns
-  Eigen::VectorXd rhs;        // R
+  Eigen::MatrixXd rows;            // R x unknowns
+  Eigen::VectorXd rhs;             // R
   std::vector<Eigen::Index> point; // the point each row belongs to
-  std::vector<bool> slope;    // whether the row is a slope row
-  Eigen::MatrixXd bending;    // unknowns x unknowns, xy units
+  std::vector<bool> slope;         // whether the row is a slope row
+  Eigen::MatrixXd bending;         // unknowns x unknowns, xy units
 };
 
 DegreeSystem
@@ -233,7 +233,7 @@ struct FoldSystems {
 class Fitter {
 public:
   Fitter(const HeightFieldData& data, const UvDomain& domain, const HeightFieldFitOptions& options)
-    : data_(data), domain_(domain), options_(options)
+  : data_(data), domain_(domain), options_(options)
   {
     const Eigen::Index n = data.points.cols();
     uv_.resize(2, n);
@@ -341,8 +341,8 @@ public:
     std::vector<double> residual(static_cast<std::size_t>(n), 0.0);
     for (Eigen::Index r = 0; r < s.rows.rows(); ++r)
       if (!s.slope[static_cast<std::size_t>(r)])
-        residual[static_cast<std::size_t>(s.point[static_cast<std::size_t>(r)])] =
-            std::abs(s.rows.row(r).dot(heights) - s.rhs(r));
+        residual[static_cast<std::size_t>(s.point[static_cast<std::size_t>(r)])] = std::abs(s.rows.row(r).dot(heights) -
+                                                                                            s.rhs(r));
     scale_ = std::max(1.4826 * median(residual), options_.scale_floor * options_.spacing);
     const double threshold = options_.huber_threshold * scale_;
     for (Eigen::Index k = 0; k < n; ++k) {
@@ -398,7 +398,7 @@ private:
   Eigen::VectorXd robust_;
   double mean_weight_ = 1.0;
   double scale_ = 0.0;
-  std::deque<DegreeSystem> systems_; // references to its elements stay valid
+  std::deque<DegreeSystem> systems_;     // references to its elements stay valid
   std::deque<FoldSystems> fold_systems_; // for the robust weights of the competition
 };
 

@@ -70,9 +70,8 @@ narrowestNormalCone(const Eigen::Ref<const Eigen::Matrix3Xd>& normals, double tr
     return cone;
   // Keep the normals nearest the first axis (ties by index: deterministic).
   const Eigen::Vector3d axis = cone.axis;
-  std::stable_sort(use.begin(), use.end(), [&](Eigen::Index a, Eigen::Index b) {
-    return normals.col(a).dot(axis) > normals.col(b).dot(axis);
-  });
+  std::stable_sort(use.begin(), use.end(),
+                   [&](Eigen::Index a, Eigen::Index b) { return normals.col(a).dot(axis) > normals.col(b).dot(axis); });
   use.resize(use.size() - drop);
   std::sort(use.begin(), use.end());
   return coneOf(normals, use);

@@ -16,8 +16,7 @@ fitBezierPatch(int degree_u,
                const LocalFrame& frame)
 {
   PatchFitResult result;
-  if (degree_u < 1 || degree_u > kMaxBezierDegree || degree_v < 1 ||
-      degree_v > kMaxBezierDegree) {
+  if (degree_u < 1 || degree_u > kMaxBezierDegree || degree_v < 1 || degree_v > kMaxBezierDegree) {
     result.error = "degree out of range [1, " + std::to_string(kMaxBezierDegree) + "]";
     return result;
   }
@@ -47,8 +46,8 @@ fitBezierPatch(int degree_u,
 
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(design);
   if (qr.rank() < unknowns) {
-    result.error = "fitting points do not determine the patch (rank " +
-                   std::to_string(qr.rank()) + " of " + std::to_string(unknowns) + ")";
+    result.error = "fitting points do not determine the patch (rank " + std::to_string(qr.rank()) + " of " +
+                   std::to_string(unknowns) + ")";
     return result;
   }
   const Eigen::MatrixXd solution = qr.solve(rhs); // unknowns x 3

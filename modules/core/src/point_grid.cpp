@@ -16,8 +16,7 @@ constexpr std::int64_t kKeyLimit = std::int64_t(1) << kKeyBits; // cells per axi
 std::uint64_t
 packKey(const Eigen::Array3i& c)
 {
-  return (std::uint64_t(c.x()) << (2 * kKeyBits)) | (std::uint64_t(c.y()) << kKeyBits) |
-         std::uint64_t(c.z());
+  return (std::uint64_t(c.x()) << (2 * kKeyBits)) | (std::uint64_t(c.y()) << kKeyBits) | std::uint64_t(c.z());
 }
 
 std::uint64_t
@@ -30,8 +29,7 @@ struct Closer {
   bool
   operator()(const GridNeighbour& a, const GridNeighbour& b) const
   {
-    return a.squared_distance < b.squared_distance ||
-           (a.squared_distance == b.squared_distance && a.id < b.id);
+    return a.squared_distance < b.squared_distance || (a.squared_distance == b.squared_distance && a.id < b.id);
   }
 };
 constexpr Closer closer{};
@@ -88,8 +86,7 @@ chooseCellSize(const std::vector<Eigen::Vector3f>& positions,
   const std::size_t sampled = (n + stride - 1) / stride;
   const float widest = std::max(span.maxCoeff(), std::numeric_limits<float>::min());
   // Start from a volume-filling guess; never finer than the extent allows for the keys.
-  const double volume = double(std::max(span.x(), widest * 1e-3f)) *
-                        double(std::max(span.y(), widest * 1e-3f)) *
+  const double volume = double(std::max(span.x(), widest * 1e-3f)) * double(std::max(span.y(), widest * 1e-3f)) *
                         double(std::max(span.z(), widest * 1e-3f));
   const float floor_cell = widest / float(kKeyLimit - 2);
   float cell = std::max(floor_cell, float(std::cbrt(volume / double(sampled))));
@@ -134,9 +131,7 @@ PointGrid::findCell(const Cell& c) const
 }
 
 void
-PointGrid::build(const std::vector<Eigen::Vector3f>& positions,
-                 const std::vector<std::int32_t>& ids,
-                 float cell_size)
+PointGrid::build(const std::vector<Eigen::Vector3f>& positions, const std::vector<std::int32_t>& ids, float cell_size)
 {
   positions_.clear();
   ids_.clear();
@@ -214,10 +209,7 @@ PointGrid::build(const std::vector<Eigen::Vector3f>& positions,
 }
 
 void
-PointGrid::gather(const Cell& c,
-                  const Eigen::Vector3f& query,
-                  float limit,
-                  std::vector<GridNeighbour>& out) const
+PointGrid::gather(const Cell& c, const Eigen::Vector3f& query, float limit, std::vector<GridNeighbour>& out) const
 {
   const std::int64_t cell = findCell(c);
   if (cell < 0)
@@ -231,8 +223,8 @@ PointGrid::gather(const Cell& c,
 }
 
 void
-PointGrid::gatherRun(int x, int y, int z_lo, int z_hi, const Eigen::Vector3f& query, float limit,
-                     std::vector<GridNeighbour>& out) const
+PointGrid::gatherRun(
+    int x, int y, int z_lo, int z_hi, const Eigen::Vector3f& query, float limit, std::vector<GridNeighbour>& out) const
 {
   const std::uint64_t first = packKey(Cell(x, y, z_lo));
   const std::uint64_t last = packKey(Cell(x, y, z_hi));
@@ -301,8 +293,7 @@ PointGrid::nearestInGroup(const QueryGroups& groups,
   for (int dx = -1; dx <= 1; ++dx)
     for (int dy = -1; dy <= 1; ++dy) {
       const Cell lo = centre + Cell(dx, dy, -1);
-      if ((lo < 0).head<2>().any() || (lo >= extent_).head<2>().any() || lo.z() + 2 < 0 ||
-          lo.z() >= extent_.z())
+      if ((lo < 0).head<2>().any() || (lo >= extent_).head<2>().any() || lo.z() + 2 < 0 || lo.z() >= extent_.z())
         continue;
       const std::uint64_t first = packKey(Cell(lo.x(), lo.y(), std::max(lo.z(), 0)));
       const std::uint64_t last = packKey(Cell(lo.x(), lo.y(), std::min(lo.z() + 2, extent_.z() - 1)));
@@ -373,10 +364,7 @@ PointGrid::clearance(const Eigen::Vector3f& query, const Cell& centre, int ring)
 }
 
 bool
-PointGrid::nearestNear(const Eigen::Vector3f& query,
-                       std::size_t k,
-                       std::vector<GridNeighbour>& out,
-                       int max_ring) const
+PointGrid::nearestNear(const Eigen::Vector3f& query, std::size_t k, std::vector<GridNeighbour>& out, int max_ring) const
 {
   out.clear();
   if (k == 0 || positions_.empty() || !query.allFinite())

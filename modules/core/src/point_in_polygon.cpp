@@ -8,9 +8,7 @@
 namespace crass {
 
 bool
-pointInPolygon(const Eigen::Ref<const Eigen::Matrix2Xd>& polygon,
-               const Eigen::Vector2d& p,
-               double tolerance)
+pointInPolygon(const Eigen::Ref<const Eigen::Matrix2Xd>& polygon, const Eigen::Vector2d& p, double tolerance)
 {
   const Eigen::Index n = polygon.cols();
   if (n == 0)

@@ -22,7 +22,8 @@ polarAngle(double x, double y)
   const bool steep = ay > ax;
   const double t = steep ? ax / ay : ay / ax;
   const double t2 = t * t;
-  double a = t * (0.99997726 + t2 * (-0.33262347 + t2 * (0.19354346 + t2 * (-0.11643287 + t2 * (0.05265332 + t2 * -0.01172120)))));
+  double a = t * (0.99997726 +
+                  t2 * (-0.33262347 + t2 * (0.19354346 + t2 * (-0.11643287 + t2 * (0.05265332 + t2 * -0.01172120)))));
   if (steep)
     a = 0.5 * EIGEN_PI - a;
   if (x < 0.0)
@@ -115,9 +116,7 @@ largestTangentGap(const Eigen::Ref<const Eigen::Matrix2Xd>& offsets, std::vector
 }
 
 double
-emptyCircleRadius(const Eigen::Ref<const Eigen::Matrix2Xd>& offsets,
-                  const Eigen::Vector2d& direction,
-                  double limit)
+emptyCircleRadius(const Eigen::Ref<const Eigen::Matrix2Xd>& offsets, const Eigen::Vector2d& direction, double limit)
 {
   // The circle of radius r centred at r d contains q when |q|^2 < 2 r (q . d).
   double radius = limit;

@@ -10,7 +10,9 @@
 namespace crass {
 
 double
-pointTriangleDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+pointTriangleDistance(const Eigen::Vector3d& p,
+                      const Eigen::Vector3d& a,
+                      const Eigen::Vector3d& b,
                       const Eigen::Vector3d& c)
 {
   const Eigen::Vector3d n = (b - a).cross(c - a);
@@ -24,7 +26,8 @@ pointTriangleDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const 
     if (u >= 0.0 && v >= 0.0 && w >= 0.0)
       return std::abs(n.dot(p - a)) / std::sqrt(area2);
   }
-  return std::min({detail::segmentDistance(p, a, b), detail::segmentDistance(p, b, c), detail::segmentDistance(p, c, a)});
+  return std::min(
+      {detail::segmentDistance(p, a, b), detail::segmentDistance(p, b, c), detail::segmentDistance(p, c, a)});
 }
 
 } // namespace crass

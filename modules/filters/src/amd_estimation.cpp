@@ -2,9 +2,8 @@
 
 #include <pcl/point_types.h>
 
-#define CRASS_INSTANTIATE_AMD(T)                                                           \
-  template double crass::estimateAmd<T>(const pcl::PointCloud<T>&, const pcl::Indices&,    \
-                                        const pcl::search::Search<T>&,                     \
+#define CRASS_INSTANTIATE_AMD(T)                                                                                       \
+  template double crass::estimateAmd<T>(const pcl::PointCloud<T>&, const pcl::Indices&, const pcl::search::Search<T>&, \
                                         const crass::AmdParameters&);
 CRASS_INSTANTIATE_AMD(pcl::PointXYZ)
 CRASS_INSTANTIATE_AMD(pcl::PointNormal)

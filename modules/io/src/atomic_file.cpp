@@ -217,8 +217,7 @@ writeToStdout(const std::function<void(std::ostream&)>& write)
   write(out);
   out.flush();
   if (!out || buffer.error() != 0)
-    throw IoError("standard output: write failed: " +
-                  errnoText(buffer.error() != 0 ? buffer.error() : EIO));
+    throw IoError("standard output: write failed: " + errnoText(buffer.error() != 0 ? buffer.error() : EIO));
 }
 
 } // namespace
@@ -252,8 +251,7 @@ removeStaleTemporaries(const std::string& directory)
 }
 
 void
-writeFileAtomically(const std::string& path,
-                    const std::function<void(std::ostream&)>& write)
+writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write)
 {
   if (path == kStdoutPath) {
     writeToStdout(write);
@@ -273,8 +271,8 @@ writeFileAtomically(const std::string& path,
     throw IoError(path + ": is a directory");
 
   static std::atomic<unsigned long> serial{0};
-  std::mt19937_64 random(static_cast<std::uint64_t>(::getpid()) * 0x9e3779b97f4a7c15ull ^
-                         (serial++ << 20) ^ static_cast<std::uint64_t>(::time(nullptr)));
+  std::mt19937_64 random(static_cast<std::uint64_t>(::getpid()) * 0x9e3779b97f4a7c15ull ^ (serial++ << 20) ^
+                         static_cast<std::uint64_t>(::time(nullptr)));
   static constexpr char kAlphabet[] = "abcdefghijklmnopqrstuvwxyz0123456789";
   Descriptor file;
   std::string temporary;
@@ -290,8 +288,7 @@ writeFileAtomically(const std::string& path,
       if (error == ENOENT)
         throw IoError(path + ": the output directory " + directory + " does not exist");
       if (error == EACCES || error == EROFS || error == EPERM)
-        throw IoError(path + ": the output directory " + directory + " is not writable (" +
-                      errnoText(error) + ")");
+        throw IoError(path + ": the output directory " + directory + " is not writable (" + errnoText(error) + ")");
       throw IoError(path + ": cannot create a temporary file in " + directory + ": " + errnoText(error));
     }
   }

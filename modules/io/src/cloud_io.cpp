@@ -25,9 +25,7 @@ formatFromPath(const std::string& path)
   catch (const std::exception&) {
     extension.clear();
   }
-  std::transform(extension.begin(),
-                 extension.end(),
-                 extension.begin(),
+  std::transform(extension.begin(), extension.end(), extension.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (extension == ".ply")
     return CloudFormat::Ply;
@@ -37,11 +35,10 @@ formatFromPath(const std::string& path)
     return CloudFormat::Obj;
   if (extension == ".xyz" || extension == ".txt" || extension == ".pts")
     return CloudFormat::Xyz;
-  throw IoError(path + ": " +
-                (extension.empty()
-                     ? std::string("no file extension")
-                     : "unknown point cloud extension '" + extension + "'") +
-                " (expected .ply, .pcd, .obj, .xyz, .txt or .pts)");
+  throw IoError(
+      path + ": " +
+      (extension.empty() ? std::string("no file extension") : "unknown point cloud extension '" + extension + "'") +
+      " (expected .ply, .pcd, .obj, .xyz, .txt or .pts)");
 }
 
 CloudFormat
@@ -61,14 +58,10 @@ loadCloud(const std::string& path, CloudFormat format)
   const std::string& source = path == "-" ? kStdinPath : path;
   return detail::guarded(source, [&] {
     switch (format) {
-    case CloudFormat::Ply:
-      return loadPly(source);
-    case CloudFormat::Pcd:
-      return loadPcd(source);
-    case CloudFormat::Obj:
-      return loadObj(source);
-    case CloudFormat::Xyz:
-      break;
+    case CloudFormat::Ply: return loadPly(source);
+    case CloudFormat::Pcd: return loadPcd(source);
+    case CloudFormat::Obj: return loadObj(source);
+    case CloudFormat::Xyz: break;
     }
     return loadXyz(source);
   });
@@ -90,23 +83,17 @@ saveCloud(const std::string& path,
   detail::guarded(target, [&] {
     detail::checkCavityLabels(target, cloud.size(), options.cavity);
     switch (format) {
-    case CloudFormat::Ply:
-      return detail::writePlyCloud(target, cloud, options);
-    case CloudFormat::Pcd:
-      return detail::writePcdCloud(target, cloud, options);
-    case CloudFormat::Obj:
-      return detail::writeObjCloud(target, cloud, options);
-    case CloudFormat::Xyz:
-      break;
+    case CloudFormat::Ply: return detail::writePlyCloud(target, cloud, options);
+    case CloudFormat::Pcd: return detail::writePcdCloud(target, cloud, options);
+    case CloudFormat::Obj: return detail::writeObjCloud(target, cloud, options);
+    case CloudFormat::Xyz: break;
     }
     detail::writeXyzCloud(target, cloud, options);
   });
 }
 
 void
-saveCloud(const std::string& path,
-          const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
-          const SaveOptions& options)
+saveCloud(const std::string& path, const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud, const SaveOptions& options)
 {
   saveCloud(path, cloud, options, formatFromPath(path));
 }

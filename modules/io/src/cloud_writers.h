@@ -14,12 +14,20 @@
 namespace crass::detail {
 
 void
-writePlyCloud(const std::string& path, const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud, const SaveOptions& options);
+writePlyCloud(const std::string& path,
+              const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
+              const SaveOptions& options);
 void
-writePcdCloud(const std::string& path, const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud, const SaveOptions& options);
+writePcdCloud(const std::string& path,
+              const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
+              const SaveOptions& options);
 void
-writeObjCloud(const std::string& path, const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud, const SaveOptions& options);
+writeObjCloud(const std::string& path,
+              const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
+              const SaveOptions& options);
 void
-writeXyzCloud(const std::string& path, const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud, const SaveOptions& options);
+writeXyzCloud(const std::string& path,
+              const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
+              const SaveOptions& options);
 
 } // namespace crass::detail

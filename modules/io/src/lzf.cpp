@@ -32,8 +32,7 @@ lzfDecompress(const char* in, std::size_t in_size, char* out, std::size_t capaci
     length += 2;
     if (ip >= in_size)
       return {op, "back reference past the end of the input"};
-    const std::size_t distance =
-        ((static_cast<std::size_t>(control & 0x1f) << 8) | input[ip++]) + 1;
+    const std::size_t distance = ((static_cast<std::size_t>(control & 0x1f) << 8) | input[ip++]) + 1;
     if (distance > op)
       return {op, "back reference before the start of the output"};
     if (length > capacity - op)

@@ -8,16 +8,14 @@
 namespace crass {
 
 void
-detail::appendPolygon(const std::vector<long long>& corners,
-                      std::vector<std::array<long long, 3>>& triangles)
+detail::appendPolygon(const std::vector<long long>& corners, std::vector<std::array<long long, 3>>& triangles)
 {
   for (std::size_t k = 1; k + 1 < corners.size(); ++k)
     triangles.push_back({corners[0], corners[k], corners[k + 1]});
 }
 
 void
-detail::appendStrips(const std::vector<long long>& strips,
-                     std::vector<std::array<long long, 3>>& triangles)
+detail::appendStrips(const std::vector<long long>& strips, std::vector<std::array<long long, 3>>& triangles)
 {
   std::size_t start = 0;
   for (std::size_t i = 0; i <= strips.size(); ++i) {
@@ -42,12 +40,9 @@ loadMesh(const std::string& path)
 {
   return detail::guarded(path, [&] {
     switch (formatFromPath(path)) {
-    case CloudFormat::Ply:
-      return detail::loadPlyMesh(path);
-    case CloudFormat::Obj:
-      return detail::loadObjMesh(path);
-    default:
-      break;
+    case CloudFormat::Ply: return detail::loadPlyMesh(path);
+    case CloudFormat::Obj: return detail::loadObjMesh(path);
+    default: break;
     }
     throw IoError(path + ": meshes are read from PLY or OBJ files only");
   });

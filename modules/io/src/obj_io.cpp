@@ -48,8 +48,8 @@ resolveIndex(std::string_view token, std::size_t count, long long& index)
     return true;
   }
   long long value = 0;
-  if (token.empty() || token[0] != '-' || !detail::parseNumber(token, value) ||
-      value >= 0 || token.find_first_of(".eE") != std::string_view::npos)
+  if (token.empty() || token[0] != '-' || !detail::parseNumber(token, value) || value >= 0 ||
+      token.find_first_of(".eE") != std::string_view::npos)
     return false;
   index = static_cast<long long>(count) + value;
   return index >= 0;
@@ -98,10 +98,7 @@ readObj(const std::string& path,
         ++count;
       }
       if (count < 3 || count == 5)
-        failAt(path,
-               number,
-               "a 'v' line needs x y z [w] or x y z r g b, not " +
-                   std::to_string(count) + " values");
+        failAt(path, number, "a 'v' line needs x y z [w] or x y z r g b, not " + std::to_string(count) + " values");
       Point p = start;
       p.x = values[0];
       p.y = values[1];
@@ -139,8 +136,7 @@ readObj(const std::string& path,
         if (!resolveIndex(token.substr(second + 1), normals.size(), normal))
           failAt(path, number, "bad face normal index in " + detail::quoted(token));
         face_normals = true;
-        if (static_cast<std::size_t>(vertex) < points.size() &&
-            static_cast<std::size_t>(normal) < normals.size()) {
+        if (static_cast<std::size_t>(vertex) < points.size() && static_cast<std::size_t>(normal) < normals.size()) {
           if (normal_of[static_cast<std::size_t>(vertex)] < 0)
             normal_of[static_cast<std::size_t>(vertex)] = normal;
         }
@@ -160,24 +156,21 @@ readObj(const std::string& path,
     for (std::size_t t = 0; t < triangles->size(); ++t)
       for (long long v : (*triangles)[t])
         if (static_cast<std::size_t>(v) >= points.size())
-          failAt(path,
-                 (*triangle_lines)[t],
-                 "face vertex " + std::to_string(v + 1) + " does not exist (" +
-                     std::to_string(points.size()) + " vertices)");
+          failAt(path, (*triangle_lines)[t],
+                 "face vertex " + std::to_string(v + 1) + " does not exist (" + std::to_string(points.size()) +
+                     " vertices)");
 
   const std::size_t count = points.size();
   if (face_normals) {
     for (const DeferredCorner& corner : deferred) {
       if (static_cast<std::size_t>(corner.vertex) >= count)
-        failAt(path,
-               corner.line,
-               "face vertex " + std::to_string(corner.vertex + 1) +
-                   " does not exist (" + std::to_string(count) + " vertices)");
+        failAt(path, corner.line,
+               "face vertex " + std::to_string(corner.vertex + 1) + " does not exist (" + std::to_string(count) +
+                   " vertices)");
       if (static_cast<std::size_t>(corner.normal) >= normals.size())
-        failAt(path,
-               corner.line,
-               "face normal " + std::to_string(corner.normal + 1) +
-                   " does not exist (" + std::to_string(normals.size()) + " normals)");
+        failAt(path, corner.line,
+               "face normal " + std::to_string(corner.normal + 1) + " does not exist (" +
+                   std::to_string(normals.size()) + " normals)");
       if (normal_of[static_cast<std::size_t>(corner.vertex)] < 0)
         normal_of[static_cast<std::size_t>(corner.vertex)] = corner.normal;
     }
@@ -208,13 +201,10 @@ readObj(const std::string& path,
 }
 
 void
-writeObjFile(const std::string& path,
-             const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
-             const SaveOptions& options)
+writeObjFile(const std::string& path, const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud, const SaveOptions& options)
 {
   writeFileAtomically(path, [&](std::ostream& out) {
-    std::string text =
-        "# written by crass: " + std::to_string(cloud.size()) + " vertices\n";
+    std::string text = "# written by crass: " + std::to_string(cloud.size()) + " vertices\n";
     if (options.cavity)
       text += "# crass cavity labels not stored in OBJ\n";
     constexpr std::size_t block = 65536;
@@ -265,9 +255,8 @@ detail::loadObjMesh(const std::string& path)
   mesh.vertices = readObj(path, &triangles, &lines);
   mesh.triangles.reserve(triangles.size());
   for (const auto& t : triangles)
-    mesh.triangles.push_back({static_cast<std::uint32_t>(t[0]),
-                              static_cast<std::uint32_t>(t[1]),
-                              static_cast<std::uint32_t>(t[2])});
+    mesh.triangles.push_back(
+        {static_cast<std::uint32_t>(t[0]), static_cast<std::uint32_t>(t[1]), static_cast<std::uint32_t>(t[2])});
   return mesh;
 }
 
@@ -286,9 +275,7 @@ detail::writeObjCloud(const std::string& path,
 }
 
 void
-saveObj(const std::string& path,
-        const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
-        const SaveOptions& options)
+saveObj(const std::string& path, const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud, const SaveOptions& options)
 {
   saveCloud(path, cloud, options, CloudFormat::Obj);
 }

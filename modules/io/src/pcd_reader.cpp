@@ -68,16 +68,11 @@ pcdType(std::string_view type, std::uint64_t size)
   if (!is_signed && type != "U")
     return std::nullopt;
   switch (size) {
-  case 1:
-    return is_signed ? ScalarType::Int8 : ScalarType::UInt8;
-  case 2:
-    return is_signed ? ScalarType::Int16 : ScalarType::UInt16;
-  case 4:
-    return is_signed ? ScalarType::Int32 : ScalarType::UInt32;
-  case 8:
-    return is_signed ? ScalarType::Int64 : ScalarType::UInt64;
-  default:
-    return std::nullopt;
+  case 1: return is_signed ? ScalarType::Int8 : ScalarType::UInt8;
+  case 2: return is_signed ? ScalarType::Int16 : ScalarType::UInt16;
+  case 4: return is_signed ? ScalarType::Int32 : ScalarType::UInt32;
+  case 8: return is_signed ? ScalarType::Int64 : ScalarType::UInt64;
+  default: return std::nullopt;
   }
 }
 
@@ -170,30 +165,22 @@ parseHeader(std::string_view data, const std::string& path)
       break;
     }
     else
-      failAt(path,
-             number,
-             "unknown PCD header keyword " + detail::quoted(key) +
-                 (number == 1 ? " (not a PCD file?)" : ""));
+      failAt(path, number,
+             "unknown PCD header keyword " + detail::quoted(key) + (number == 1 ? " (not a PCD file?)" : ""));
   }
   if (!ended)
     fail(path, "the PCD header has no DATA line (truncated or not a PCD file)");
   if (names.empty())
     fail(path, "the PCD header has no FIELDS line");
   if (sizes.size() != names.size())
-    failAt(path,
-           sizes_line ? sizes_line : names_line,
-           "SIZE has " + std::to_string(sizes.size()) + " entries for " +
-               std::to_string(names.size()) + " fields");
+    failAt(path, sizes_line ? sizes_line : names_line,
+           "SIZE has " + std::to_string(sizes.size()) + " entries for " + std::to_string(names.size()) + " fields");
   if (types.size() != names.size())
-    failAt(path,
-           types_line ? types_line : names_line,
-           "TYPE has " + std::to_string(types.size()) + " entries for " +
-               std::to_string(names.size()) + " fields");
+    failAt(path, types_line ? types_line : names_line,
+           "TYPE has " + std::to_string(types.size()) + " entries for " + std::to_string(names.size()) + " fields");
   if (!counts.empty() && counts.size() != names.size())
-    failAt(path,
-           counts_line,
-           "COUNT has " + std::to_string(counts.size()) + " entries for " +
-               std::to_string(names.size()) + " fields");
+    failAt(path, counts_line,
+           "COUNT has " + std::to_string(counts.size()) + " entries for " + std::to_string(names.size()) + " fields");
   if (!have_width)
     fail(path, "the PCD header has no WIDTH line");
   if (header.height == 0 && header.width != 0)
@@ -204,9 +191,8 @@ parseHeader(std::string_view data, const std::string& path)
   if (!have_points)
     header.points = cells;
   else if (header.points != cells)
-    fail(path,
-         "POINTS " + std::to_string(header.points) + " is not WIDTH x HEIGHT = " +
-             std::to_string(header.width) + " x " + std::to_string(header.height));
+    fail(path, "POINTS " + std::to_string(header.points) + " is not WIDTH x HEIGHT = " + std::to_string(header.width) +
+                   " x " + std::to_string(header.height));
 
   for (std::size_t i = 0; i < names.size(); ++i) {
     PcdField field;
@@ -216,16 +202,11 @@ parseHeader(std::string_view data, const std::string& path)
       failAt(path, sizes_line, "bad SIZE " + detail::quoted(sizes[i]));
     const auto type = pcdType(types[i], size);
     if (!type)
-      failAt(path,
-             types_line,
-             "field '" + field.name + "': TYPE " + std::string(types[i]) +
-                 " with SIZE " + std::string(sizes[i]) + " is not a PCD type");
-    if (!counts.empty() &&
-        (!detail::parseCount(counts[i], count) || count == 0 || count > 1000000))
-      failAt(path,
-             counts_line,
-             "bad COUNT " + detail::quoted(counts[i]) + " for field '" + field.name +
-                 "'");
+      failAt(path, types_line,
+             "field '" + field.name + "': TYPE " + std::string(types[i]) + " with SIZE " + std::string(sizes[i]) +
+                 " is not a PCD type");
+    if (!counts.empty() && (!detail::parseCount(counts[i], count) || count == 0 || count > 1000000))
+      failAt(path, counts_line, "bad COUNT " + detail::quoted(counts[i]) + " for field '" + field.name + "'");
     field.type = *type;
     field.count = static_cast<std::size_t>(count);
     field.offset = header.point_size;
@@ -277,9 +258,7 @@ decodeRecords(const std::vector<BinarySlot>& slots,
     int cavity = 0;
     for (std::size_t s = 0; s < slots.size(); ++s)
       if (!detail::decodeBinary(record(i, s), slots[s], swap, p, cavity))
-        fail(path,
-             "point " + std::to_string(i) +
-                 ": the cavity value is not an integer that fits an int");
+        fail(path, "point " + std::to_string(i) + ": the cavity value is not an integer that fits an int");
     cloud.push_back(p);
     if (has_cavity)
       out.cavity.push_back(cavity);
@@ -295,15 +274,12 @@ readBinary(std::string_view data,
 {
   const std::size_t left = data.size() - header.data_offset;
   if (header.points > left / header.point_size)
-    fail(path,
-         "truncated: " + std::to_string(header.points) + " points of " +
-             std::to_string(header.point_size) + " bytes declared, but only " +
-             std::to_string(left) + " bytes follow the header");
+    fail(path, "truncated: " + std::to_string(header.points) + " points of " + std::to_string(header.point_size) +
+                   " bytes declared, but only " + std::to_string(left) + " bytes follow the header");
   std::vector<BinarySlot> slots;
   for (std::size_t f = 0; f < header.fields.size(); ++f)
     if (layout.field_of[f])
-      slots.push_back(
-          {*layout.field_of[f], header.fields[f].type, header.fields[f].offset});
+      slots.push_back({*layout.field_of[f], header.fields[f].type, header.fields[f].offset});
   const detail::RecordDecoder decoder(slots, !detail::host_is_little_endian);
   const std::size_t points = static_cast<std::size_t>(header.points);
   auto& cloud = out.cloud->points;
@@ -316,9 +292,7 @@ readBinary(std::string_view data,
     Point p = start;
     int cavity = 0;
     if (!decoder.decode(record, p, cavity))
-      fail(path,
-           "point " + std::to_string(i) +
-               ": the cavity value is not an integer that fits an int");
+      fail(path, "point " + std::to_string(i) + ": the cavity value is not an integer that fits an int");
     cloud.push_back(p);
     if (layout.has_cavity)
       out.cavity.push_back(cavity);
@@ -336,41 +310,31 @@ readCompressed(std::string_view data,
   if (left < 8)
     fail(path, "truncated: binary_compressed data needs an 8-byte size header");
   const char* at = data.data() + header.data_offset;
-  const std::uint32_t compressed =
-      detail::loadRaw<std::uint32_t>(at, !detail::host_is_little_endian);
-  const std::uint32_t expanded =
-      detail::loadRaw<std::uint32_t>(at + 4, !detail::host_is_little_endian);
+  const std::uint32_t compressed = detail::loadRaw<std::uint32_t>(at, !detail::host_is_little_endian);
+  const std::uint32_t expanded = detail::loadRaw<std::uint32_t>(at + 4, !detail::host_is_little_endian);
   if (header.points > UINT32_MAX / header.point_size)
-    fail(path,
-         std::to_string(header.points) + " points of " +
-             std::to_string(header.point_size) +
-             " bytes are too many for binary_compressed (4 GB at most)");
+    fail(path, std::to_string(header.points) + " points of " + std::to_string(header.point_size) +
+                   " bytes are too many for binary_compressed (4 GB at most)");
   const std::uint64_t expected = header.points * header.point_size;
   if (expanded != expected)
-    fail(path,
-         "binary_compressed data expands to " + std::to_string(expanded) +
-             " bytes, but " + std::to_string(header.points) + " points of " +
-             std::to_string(header.point_size) + " bytes need " +
-             std::to_string(expected));
+    fail(path, "binary_compressed data expands to " + std::to_string(expanded) + " bytes, but " +
+                   std::to_string(header.points) + " points of " + std::to_string(header.point_size) + " bytes need " +
+                   std::to_string(expected));
   if (compressed > left - 8)
-    fail(path,
-         "truncated: " + std::to_string(compressed) +
-             " bytes of compressed data declared, " + std::to_string(left - 8) +
-             " present");
+    fail(path, "truncated: " + std::to_string(compressed) + " bytes of compressed data declared, " +
+                   std::to_string(left - 8) + " present");
   // One LZF chunk of at most 3 bytes yields at most 264: a size above that ratio is a
   // lie.
   if (expected > std::uint64_t(compressed) * 88)
-    fail(path,
-         "binary_compressed sizes are inconsistent (" + std::to_string(compressed) +
-             " bytes cannot expand to " + std::to_string(expected) + ")");
+    fail(path, "binary_compressed sizes are inconsistent (" + std::to_string(compressed) + " bytes cannot expand to " +
+                   std::to_string(expected) + ")");
   std::unique_ptr<char[]> buffer(new char[expected == 0 ? 1 : expected]);
   const LzfResult result = lzfDecompress(at + 8, compressed, buffer.get(), expected);
   if (result.error)
     fail(path, std::string("bad binary_compressed data: ") + result.error);
   if (result.size != expected)
-    fail(path,
-         "binary_compressed data expands to " + std::to_string(result.size) +
-             " bytes, not " + std::to_string(expected));
+    fail(path, "binary_compressed data expands to " + std::to_string(result.size) + " bytes, not " +
+                   std::to_string(expected));
   // Decompressed, the fields are stored one after the other: all x, then all y, ...
   const std::size_t points = static_cast<std::size_t>(header.points);
   std::vector<BinarySlot> slots;
@@ -378,18 +342,12 @@ readCompressed(std::string_view data,
   for (std::size_t f = 0; f < header.fields.size(); ++f)
     if (layout.field_of[f]) {
       slots.push_back({*layout.field_of[f], header.fields[f].type, 0});
-      strides.push_back(detail::scalarSize(header.fields[f].type) *
-                        header.fields[f].count);
+      strides.push_back(detail::scalarSize(header.fields[f].type) * header.fields[f].count);
       slots.back().offset = points * header.fields[f].offset;
     }
   const char* base = buffer.get();
   decodeRecords(
-      slots,
-      points,
-      layout.has_cavity,
-      [&](std::size_t i, std::size_t s) { return base + i * strides[s]; },
-      out,
-      path);
+      slots, points, layout.has_cavity, [&](std::size_t i, std::size_t s) { return base + i * strides[s]; }, out, path);
 }
 
 void
@@ -406,18 +364,15 @@ readAscii(std::string_view data,
   auto& cloud = out.cloud->points;
   // Each point takes at least two characters, so a lying count cannot reserve more.
   const std::size_t left = data.size() - header.data_offset;
-  cloud.reserve(
-      static_cast<std::size_t>(std::min<std::uint64_t>(header.points, left / 2 + 1)));
+  cloud.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(header.points, left / 2 + 1)));
   const Point start = detail::defaultPoint();
   std::string_view line, token;
   for (std::uint64_t i = 0; i < header.points; ++i) {
     do {
       if (!lines.next(line))
-        fail(path,
-             "unexpected end of file: point " + std::to_string(i) + " of " +
-                 std::to_string(header.points) + " is missing");
-    }
-    while (detail::isBlankLine(line));
+        fail(path, "unexpected end of file: point " + std::to_string(i) + " of " + std::to_string(header.points) +
+                       " is missing");
+    } while (detail::isBlankLine(line));
     const std::size_t number = lines.lineNumber();
     Tokens tokens(line);
     Point p = start;
@@ -426,32 +381,22 @@ readAscii(std::string_view data,
       const PcdField& field = header.fields[f];
       for (std::size_t c = 0; c < field.count; ++c) {
         if (!tokens.next(token))
-          failAt(path,
-                 number,
-                 "point " + std::to_string(i) + " has fewer than the header's " +
-                     std::to_string(values) + " values");
-        if (c == 0 && layout.field_of[f] &&
-            !detail::decodeText(token, *layout.field_of[f], field.type, p, cavity))
-          failAt(path,
-                 number,
-                 "bad value " + detail::quoted(token) + " for field '" + field.name +
-                     "'");
+          failAt(path, number,
+                 "point " + std::to_string(i) + " has fewer than the header's " + std::to_string(values) + " values");
+        if (c == 0 && layout.field_of[f] && !detail::decodeText(token, *layout.field_of[f], field.type, p, cavity))
+          failAt(path, number, "bad value " + detail::quoted(token) + " for field '" + field.name + "'");
       }
     }
     if (tokens.next(token))
-      failAt(path,
-             number,
-             "point " + std::to_string(i) + " has more than the header's " +
-                 std::to_string(values) + " values");
+      failAt(path, number,
+             "point " + std::to_string(i) + " has more than the header's " + std::to_string(values) + " values");
     cloud.push_back(p);
     if (layout.has_cavity)
       out.cavity.push_back(cavity);
   }
   while (lines.next(line))
     if (!detail::isBlankLine(line))
-      failAt(path,
-             lines.lineNumber(),
-             "data after the header's " + std::to_string(header.points) + " points");
+      failAt(path, lines.lineNumber(), "data after the header's " + std::to_string(header.points) + " points");
 }
 
 LoadedCloud
@@ -483,8 +428,7 @@ readPcd(const std::string& path)
   if (header.points == 0)
     detail::finishCloud(*out.cloud, 0, 1);
   else
-    detail::finishCloud(*out.cloud,
-                        static_cast<std::uint32_t>(header.width),
+    detail::finishCloud(*out.cloud, static_cast<std::uint32_t>(header.width),
                         static_cast<std::uint32_t>(header.height));
   return out;
 }

@@ -19,18 +19,14 @@ constexpr std::size_t block_points = 65536;
 std::uint32_t
 packedColour(const pcl::PointXYZRGBNormal& p)
 {
-  return (std::uint32_t(p.a) << 24) | (std::uint32_t(p.r) << 16) |
-         (std::uint32_t(p.g) << 8) | std::uint32_t(p.b);
+  return (std::uint32_t(p.a) << 24) | (std::uint32_t(p.r) << 16) | (std::uint32_t(p.g) << 8) | std::uint32_t(p.b);
 }
 
 void
-writePcdFile(const std::string& path,
-             const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
-             const SaveOptions& options)
+writePcdFile(const std::string& path, const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud, const SaveOptions& options)
 {
   const std::vector<int>* cavity = options.cavity; // checked by saveCloud
-  const bool organised =
-      !cloud.empty() && std::size_t(cloud.width) * cloud.height == cloud.size();
+  const bool organised = !cloud.empty() && std::size_t(cloud.width) * cloud.height == cloud.size();
   std::ostringstream header;
   header << "# .PCD v0.7 - Point Cloud Data file format (written by crass)\nVERSION "
             "0.7\nFIELDS x y z";
@@ -40,18 +36,17 @@ writePcdFile(const std::string& path,
     header << " rgb";
   if (cavity)
     header << " cavity";
-  const int fields =
-      3 + (options.normals ? 3 : 0) + (options.colour ? 1 : 0) + (cavity ? 1 : 0);
+  const int fields = 3 + (options.normals ? 3 : 0) + (options.colour ? 1 : 0) + (cavity ? 1 : 0);
   header << "\nSIZE";
   for (int i = 0; i < fields; ++i)
     header << " 4";
-  header << "\nTYPE F F F" << (options.normals ? " F F F" : "")
-         << (options.colour ? " U" : "") << (cavity ? " I" : "") << "\nCOUNT";
+  header << "\nTYPE F F F" << (options.normals ? " F F F" : "") << (options.colour ? " U" : "") << (cavity ? " I" : "")
+         << "\nCOUNT";
   for (int i = 0; i < fields; ++i)
     header << " 1";
-  header << "\nWIDTH " << (organised ? cloud.width : cloud.size()) << "\nHEIGHT "
-         << (organised ? cloud.height : 1u) << "\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS "
-         << cloud.size() << "\nDATA " << (options.binary ? "binary" : "ascii") << "\n";
+  header << "\nWIDTH " << (organised ? cloud.width : cloud.size()) << "\nHEIGHT " << (organised ? cloud.height : 1u)
+         << "\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << cloud.size() << "\nDATA " << (options.binary ? "binary" : "ascii")
+         << "\n";
 
   writeFileAtomically(path, [&](std::ostream& out) {
     const std::string text = header.str();
@@ -130,9 +125,7 @@ detail::writePcdCloud(const std::string& path,
 }
 
 void
-savePcd(const std::string& path,
-        const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
-        const SaveOptions& options)
+savePcd(const std::string& path, const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud, const SaveOptions& options)
 {
   saveCloud(path, cloud, options, CloudFormat::Pcd);
 }

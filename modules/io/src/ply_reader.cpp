@@ -168,8 +168,7 @@ parseHeader(std::string_view data, const std::string& path)
     else if (key == "element") {
       std::string_view name, count;
       PlyElement element;
-      if (!tokens.next(name) || !tokens.next(count) ||
-          !detail::parseCount(count, element.count))
+      if (!tokens.next(name) || !tokens.next(count) || !detail::parseCount(count, element.count))
         failAt(path, number, "element line needs a name and a non-negative count");
       element.name = std::string(name);
       header.elements.push_back(std::move(element));
@@ -184,9 +183,7 @@ parseHeader(std::string_view data, const std::string& path)
       if (type == "list") {
         std::string_view count_type, item_type;
         if (!tokens.next(count_type) || !tokens.next(item_type) || !tokens.next(name))
-          failAt(path,
-                 number,
-                 "list property needs a count type, an item type and a name");
+          failAt(path, number, "list property needs a count type, an item type and a name");
         const auto count = plyType(count_type);
         const auto item = plyType(item_type);
         if (!count || detail::isFloating(*count))
@@ -245,9 +242,7 @@ vertexLayout(const PlyElement& vertex, const std::string& path)
 
 class BinaryData {
 public:
-  BinaryData(std::string_view data, bool swap, const std::string& path)
-  : data_(data), swap_(swap), path_(path)
-  {}
+  BinaryData(std::string_view data, bool swap, const std::string& path) : data_(data), swap_(swap), path_(path) {}
 
   /// Bytes from `pos` to the end.
   std::size_t
@@ -270,10 +265,7 @@ public:
 
   /// Walks one instance of an element from `pos`; returns its size in bytes.
   std::size_t
-  instanceSize(const PlyElement& element,
-               std::size_t pos,
-               std::uint64_t index,
-               std::size_t* property_offsets) const
+  instanceSize(const PlyElement& element, std::size_t pos, std::uint64_t index, std::size_t* property_offsets) const
   {
     std::size_t size = 0;
     for (std::size_t k = 0; k < element.properties.size(); ++k) {
@@ -291,8 +283,7 @@ public:
       detail::loadInteger(at(pos + size), property.count_type, swap_, count);
       if (count < 0)
         fail(path_,
-             "negative list length " + std::to_string(count) + " in " + element.name +
-                 " " + std::to_string(index));
+             "negative list length " + std::to_string(count) + " in " + element.name + " " + std::to_string(index));
       size += count_size;
       const std::size_t item = detail::scalarSize(property.type);
       if (static_cast<unsigned long long>(count) > left(pos + size) / item)
@@ -336,10 +327,8 @@ public:
   [[noreturn]] void
   truncated(const PlyElement& element, std::uint64_t index) const
   {
-    fail(path_,
-         "truncated: the data ends in " + element.name + " " + std::to_string(index) +
-             " of " + std::to_string(element.count) + " (the file has " +
-             std::to_string(data_.size()) + " bytes)");
+    fail(path_, "truncated: the data ends in " + element.name + " " + std::to_string(index) + " of " +
+                    std::to_string(element.count) + " (the file has " + std::to_string(data_.size()) + " bytes)");
   }
 
 private:
@@ -353,20 +342,15 @@ private:
 /// the vertex element.
 template <typename Visit>
 std::size_t
-forEachBinaryVertex(const BinaryData& data,
-                    std::size_t pos,
-                    const PlyElement& vertex,
-                    const std::string& path,
-                    Visit&& visit)
+forEachBinaryVertex(
+    const BinaryData& data, std::size_t pos, const PlyElement& vertex, const std::string& path, Visit&& visit)
 {
   std::vector<std::size_t> offsets(vertex.properties.size());
   const std::size_t count = static_cast<std::size_t>(vertex.count);
   if (const std::size_t fixed = BinaryData::fixedSize(vertex)) {
     if (vertex.count > data.left(pos) / fixed)
-      fail(path,
-           "truncated: the header declares " + std::to_string(vertex.count) +
-               " vertices of " + std::to_string(fixed) + " bytes, but only " +
-               std::to_string(data.left(pos)) + " bytes follow it");
+      fail(path, "truncated: the header declares " + std::to_string(vertex.count) + " vertices of " +
+                     std::to_string(fixed) + " bytes, but only " + std::to_string(data.left(pos)) + " bytes follow it");
     for (std::size_t k = 1; k < offsets.size(); ++k)
       offsets[k] = offsets[k - 1] + detail::scalarSize(vertex.properties[k - 1].type);
     const char* record = data.at(pos);
@@ -405,16 +389,15 @@ readBinaryVertices(const BinaryData& data,
   const std::size_t fixed = BinaryData::fixedSize(vertex);
   auto& points = out.cloud->points;
   // A lying count cannot reserve more than the data can hold.
-  points.reserve(std::min<std::size_t>(static_cast<std::size_t>(vertex.count),
-                                       data.left(pos) / std::max<std::size_t>(fixed, 1)));
+  points.reserve(
+      std::min<std::size_t>(static_cast<std::size_t>(vertex.count), data.left(pos) / std::max<std::size_t>(fixed, 1)));
   if (layout.has_cavity)
     out.cavity.reserve(points.capacity());
   const Point start = detail::defaultPoint();
   const bool swap = data.swap();
   const detail::RecordDecoder decoder(slots, swap); // fixed records only
   return forEachBinaryVertex(
-      data, pos, vertex, path,
-      [&](std::size_t i, const char* record, const std::vector<std::size_t>& offsets) {
+      data, pos, vertex, path, [&](std::size_t i, const char* record, const std::vector<std::size_t>& offsets) {
         Point p = start;
         int cavity = 0;
         bool ok = true;
@@ -426,9 +409,7 @@ readBinaryVertices(const BinaryData& data,
             ok = detail::decodeBinary(record, slots[s], swap, p, cavity);
           }
         if (!ok)
-          fail(path,
-               "vertex " + std::to_string(i) +
-                   ": the cavity value is not an integer that fits an int");
+          fail(path, "vertex " + std::to_string(i) + ": the cavity value is not an integer that fits an int");
         points.push_back(p);
         if (layout.has_cavity)
           out.cavity.push_back(cavity);
@@ -451,9 +432,8 @@ public:
     while (lines_.next(line))
       if (!detail::isBlankLine(line))
         return line;
-    fail(path_,
-         "unexpected end of file: " + element.name + " " + std::to_string(index) +
-             " of " + std::to_string(element.count) + " is missing");
+    fail(path_, "unexpected end of file: " + element.name + " " + std::to_string(index) + " of " +
+                    std::to_string(element.count) + " is missing");
   }
 
   /// Fails when anything but blank lines is left.
@@ -463,10 +443,9 @@ public:
     std::string_view line;
     while (lines_.next(line))
       if (!detail::isBlankLine(line))
-        failAt(path_,
-               lines_.lineNumber(),
-               "data after the last element (the header declares " +
-                   std::to_string(last.count) + " " + last.name + ")");
+        failAt(path_, lines_.lineNumber(),
+               "data after the last element (the header declares " + std::to_string(last.count) + " " + last.name +
+                   ")");
   }
 
   std::size_t
@@ -484,11 +463,7 @@ private:
 /// (false: not a valid value), `done(i)` follows the last property of vertex i.
 template <typename Take, typename Done>
 void
-forEachAsciiVertex(AsciiData& text,
-                   const PlyElement& vertex,
-                   const std::string& path,
-                   Take&& take,
-                   Done&& done)
+forEachAsciiVertex(AsciiData& text, const PlyElement& vertex, const std::string& path, Take&& take, Done&& done)
 {
   for (std::uint64_t i = 0; i < vertex.count; ++i) {
     Tokens tokens(text.next(vertex, i));
@@ -497,32 +472,23 @@ forEachAsciiVertex(AsciiData& text,
     for (std::size_t k = 0; k < vertex.properties.size(); ++k) {
       const PlyProperty& property = vertex.properties[k];
       if (!tokens.next(token))
-        failAt(path,
-               line,
+        failAt(path, line,
                "vertex " + std::to_string(i) + " has fewer values than the header's " +
                    std::to_string(vertex.properties.size()) + " properties");
       if (property.is_list) {
         std::uint64_t length = 0;
         if (!detail::parseCount(token, length))
-          failAt(path,
-                 line,
-                 "bad list length " + detail::quoted(token) + " for property '" +
-                     property.name + "'");
+          failAt(path, line, "bad list length " + detail::quoted(token) + " for property '" + property.name + "'");
         for (std::uint64_t j = 0; j < length; ++j)
           if (!tokens.next(token))
-            failAt(
-                path, line, "list '" + property.name + "' is shorter than its length");
+            failAt(path, line, "list '" + property.name + "' is shorter than its length");
         continue;
       }
       if (!take(k, token))
-        failAt(path,
-               line,
-               "bad value " + detail::quoted(token) + " for property '" +
-                   property.name + "'");
+        failAt(path, line, "bad value " + detail::quoted(token) + " for property '" + property.name + "'");
     }
     if (tokens.next(token))
-      failAt(path,
-             line,
+      failAt(path, line,
              "vertex " + std::to_string(i) + " has more values than the header's " +
                  std::to_string(vertex.properties.size()) + " properties");
     done(static_cast<std::size_t>(i));
@@ -539,8 +505,7 @@ readAsciiVertices(AsciiData& text,
 {
   auto& points = out.cloud->points;
   // Each vertex takes at least two characters, so a lying count cannot reserve more.
-  points.reserve(static_cast<std::size_t>(
-      std::min<std::uint64_t>(vertex.count, bytes_left / 2 + 1)));
+  points.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(vertex.count, bytes_left / 2 + 1)));
   const Point start = detail::defaultPoint();
   Point p = start;
   int cavity = 0;
@@ -548,8 +513,7 @@ readAsciiVertices(AsciiData& text,
       text, vertex, path,
       [&](std::size_t k, std::string_view token) {
         return !layout.field_of[k] ||
-               detail::decodeText(token, *layout.field_of[k], vertex.properties[k].type, p,
-                                  cavity);
+               detail::decodeText(token, *layout.field_of[k], vertex.properties[k].type, p, cavity);
       },
       [&](std::size_t) {
         points.push_back(p);
@@ -610,24 +574,19 @@ public:
     switch (role) {
     case ListRole::Polygon:
       if (items.size() < 3)
-        fail(path_,
-             "face " + std::to_string(instance) + " has " +
-                 std::to_string(items.size()) + " corners (at least 3 needed)");
+        fail(path_, "face " + std::to_string(instance) + " has " + std::to_string(items.size()) +
+                        " corners (at least 3 needed)");
       detail::appendPolygon(items, triangles_);
       break;
-    case ListRole::Strip:
-      detail::appendStrips(items, triangles_);
-      break;
+    case ListRole::Strip: detail::appendStrips(items, triangles_); break;
     case ListRole::GridCell:
       if (items.size() > 1)
-        fail(path_,
-             "range_grid cell " + std::to_string(instance) + " has " +
-                 std::to_string(items.size()) + " vertex indices (0 or 1 expected)");
+        fail(path_, "range_grid cell " + std::to_string(instance) + " has " + std::to_string(items.size()) +
+                        " vertex indices (0 or 1 expected)");
       grid_.push_back(items.empty() ? -1 : items[0]);
       has_grid_ = true;
       break;
-    case ListRole::None:
-      break;
+    case ListRole::None: break;
     }
   }
 
@@ -640,11 +599,9 @@ public:
       for (long long v : t)
         if (v < 0 || static_cast<unsigned long long>(v) >= count)
           fail(path_,
-               "face vertex index " + std::to_string(v) + " out of range (" +
-                   std::to_string(count) + " vertices)");
-      mesh.triangles.push_back({static_cast<std::uint32_t>(t[0]),
-                                static_cast<std::uint32_t>(t[1]),
-                                static_cast<std::uint32_t>(t[2])});
+               "face vertex index " + std::to_string(v) + " out of range (" + std::to_string(count) + " vertices)");
+      mesh.triangles.push_back(
+          {static_cast<std::uint32_t>(t[0]), static_cast<std::uint32_t>(t[1]), static_cast<std::uint32_t>(t[2])});
     }
     if (!has_grid_)
       return;
@@ -662,15 +619,15 @@ public:
     if (columns == 0 || rows == 0)
       fail(path_, "range_grid without 'obj_info num_cols' and 'obj_info num_rows'");
     if (columns * rows != grid_.size())
-      fail(path_,
-           "range_grid has " + std::to_string(grid_.size()) + " cells, not num_cols x "
-               "num_rows = " + std::to_string(columns * rows));
+      fail(path_, "range_grid has " + std::to_string(grid_.size()) +
+                      " cells, not num_cols x "
+                      "num_rows = " +
+                      std::to_string(columns * rows));
     mesh.grid.reserve(grid_.size());
     for (long long v : grid_) {
       if (v >= 0 && static_cast<unsigned long long>(v) >= count)
         fail(path_,
-             "range_grid vertex index " + std::to_string(v) + " out of range (" +
-                 std::to_string(count) + " vertices)");
+             "range_grid vertex index " + std::to_string(v) + " out of range (" + std::to_string(count) + " vertices)");
       mesh.grid.push_back(v < 0 ? -1 : static_cast<std::int32_t>(v));
     }
     mesh.grid_columns = static_cast<std::size_t>(columns);
@@ -686,10 +643,7 @@ private:
 
 /// Reads every instance of a non-vertex ascii element, keeping its index list.
 void
-readAsciiLists(AsciiData& text,
-               const PlyElement& element,
-               MeshLists* lists,
-               const std::string& path)
+readAsciiLists(AsciiData& text, const PlyElement& element, MeshLists* lists, const std::string& path)
 {
   if (element.properties.empty())
     return; // its instances have no line
@@ -704,28 +658,24 @@ readAsciiLists(AsciiData& text,
     for (std::size_t k = 0; k < element.properties.size(); ++k) {
       const PlyProperty& property = element.properties[k];
       if (!tokens.next(token))
-        failAt(path, text.lineNumber(), element.name + " " + std::to_string(i) +
-                                            " has fewer values than its properties");
+        failAt(path, text.lineNumber(),
+               element.name + " " + std::to_string(i) + " has fewer values than its properties");
       if (!property.is_list)
         continue;
       std::uint64_t length = 0;
       if (!detail::parseCount(token, length))
         failAt(path, text.lineNumber(),
-               "bad list length " + detail::quoted(token) + " for property '" +
-                   property.name + "'");
+               "bad list length " + detail::quoted(token) + " for property '" + property.name + "'");
       if (k == target.property)
         items.clear();
       for (std::uint64_t j = 0; j < length; ++j) {
         long long value = 0;
         if (!tokens.next(token))
-          failAt(path, text.lineNumber(),
-                 "list '" + property.name + "' is shorter than its length");
+          failAt(path, text.lineNumber(), "list '" + property.name + "' is shorter than its length");
         if (k != target.property)
           continue;
         if (!detail::parseNumber(token, value))
-          failAt(path, text.lineNumber(),
-                 "bad vertex index " + detail::quoted(token) + " in '" +
-                     property.name + "'");
+          failAt(path, text.lineNumber(), "bad vertex index " + detail::quoted(token) + " in '" + property.name + "'");
         items.push_back(value);
       }
     }
@@ -736,11 +686,8 @@ readAsciiLists(AsciiData& text,
 /// Walks a non-vertex binary element from `pos`, keeping its index list; returns the
 /// position after it.
 std::size_t
-readBinaryLists(const BinaryData& data,
-                std::size_t pos,
-                const PlyElement& element,
-                MeshLists* lists,
-                const std::string& path)
+readBinaryLists(
+    const BinaryData& data, std::size_t pos, const PlyElement& element, MeshLists* lists, const std::string& path)
 {
   const ListTarget target = lists ? listTarget(element) : ListTarget();
   if (target.role == ListRole::None)
@@ -770,10 +717,8 @@ readBinaryLists(const BinaryData& data,
 std::size_t
 vertexElement(const PlyHeader& header, const std::string& path)
 {
-  const auto vertex_it =
-      std::find_if(header.elements.begin(),
-                   header.elements.end(),
-                   [](const PlyElement& e) { return e.name == "vertex"; });
+  const auto vertex_it = std::find_if(header.elements.begin(), header.elements.end(),
+                                      [](const PlyElement& e) { return e.name == "vertex"; });
   if (vertex_it == header.elements.end())
     fail(path, "the PLY header has no vertex element");
   return static_cast<std::size_t>(vertex_it - header.elements.begin());
@@ -841,9 +786,7 @@ readPly(const std::string& path, LoadedMesh* mesh = nullptr)
                                                            : "ply binary_big_endian";
   walkElements(
       data, header, vertex_index, last, lists ? &*lists : nullptr, path,
-      [&](AsciiData& text) {
-        readAsciiVertices(text, vertex, layout, out, data.size() - header.data_offset, path);
-      },
+      [&](AsciiData& text) { readAsciiVertices(text, vertex, layout, out, data.size() - header.data_offset, path); },
       [&](const BinaryData& binary, std::size_t pos) {
         return readBinaryVertices(binary, pos, vertex, layout, out, path);
       });
@@ -904,12 +847,10 @@ readColumns(const std::string& path, const std::vector<std::string>& names)
       },
       [&](const BinaryData& binary, std::size_t pos) {
         return forEachBinaryVertex(
-            binary, pos, vertex, path,
-            [&](std::size_t, const char* record, const std::vector<std::size_t>& offsets) {
+            binary, pos, vertex, path, [&](std::size_t, const char* record, const std::vector<std::size_t>& offsets) {
               for (std::size_t k = 0; k < column_of.size(); ++k)
                 if (column_of[k])
-                  keep(k, detail::loadDouble(record + offsets[k], vertex.properties[k].type,
-                                             binary.swap()));
+                  keep(k, detail::loadDouble(record + offsets[k], vertex.properties[k].type, binary.swap()));
             });
       });
   return out;

@@ -25,22 +25,14 @@ detail::ScalarType
 scalarOf(PlyType type)
 {
   switch (type) {
-  case PlyType::Int8:
-    return detail::ScalarType::Int8;
-  case PlyType::UInt8:
-    return detail::ScalarType::UInt8;
-  case PlyType::Int16:
-    return detail::ScalarType::Int16;
-  case PlyType::UInt16:
-    return detail::ScalarType::UInt16;
-  case PlyType::Int32:
-    return detail::ScalarType::Int32;
-  case PlyType::UInt32:
-    return detail::ScalarType::UInt32;
-  case PlyType::Float32:
-    return detail::ScalarType::Float32;
-  case PlyType::Float64:
-    return detail::ScalarType::Float64;
+  case PlyType::Int8: return detail::ScalarType::Int8;
+  case PlyType::UInt8: return detail::ScalarType::UInt8;
+  case PlyType::Int16: return detail::ScalarType::Int16;
+  case PlyType::UInt16: return detail::ScalarType::UInt16;
+  case PlyType::Int32: return detail::ScalarType::Int32;
+  case PlyType::UInt32: return detail::ScalarType::UInt32;
+  case PlyType::Float32: return detail::ScalarType::Float32;
+  case PlyType::Float64: return detail::ScalarType::Float64;
   }
   return detail::ScalarType::Float32;
 }
@@ -55,22 +47,14 @@ const char*
 typeName(PlyType type)
 {
   switch (type) {
-  case PlyType::Int8:
-    return "char";
-  case PlyType::UInt8:
-    return "uchar";
-  case PlyType::Int16:
-    return "short";
-  case PlyType::UInt16:
-    return "ushort";
-  case PlyType::Int32:
-    return "int";
-  case PlyType::UInt32:
-    return "uint";
-  case PlyType::Float32:
-    return "float";
-  case PlyType::Float64:
-    return "double";
+  case PlyType::Int8: return "char";
+  case PlyType::UInt8: return "uchar";
+  case PlyType::Int16: return "short";
+  case PlyType::UInt16: return "ushort";
+  case PlyType::Int32: return "int";
+  case PlyType::UInt32: return "uint";
+  case PlyType::Float32: return "float";
+  case PlyType::Float64: return "double";
   }
   return "float";
 }
@@ -145,8 +129,7 @@ writeColumns(const std::string& path,
                          : detail::host_is_little_endian ? "binary_little_endian"
                                                          : "binary_big_endian";
   std::ostringstream header;
-  header << "ply\nformat " << encoding << " 1.0\ncomment " << options.comment
-         << "\nelement vertex " << count << "\n";
+  header << "ply\nformat " << encoding << " 1.0\ncomment " << options.comment << "\nelement vertex " << count << "\n";
   for (const PlyColumn& column : columns)
     header << "property " << typeName(column.type) << " " << column.name << "\n";
   header << "end_header\n";
@@ -172,12 +155,9 @@ struct PlyLayout {
 
 template <typename PointT>
 void
-writePlyFile(const std::string& path,
-             const pcl::PointCloud<PointT>& cloud,
-             const PlyLayout& layout)
+writePlyFile(const std::string& path, const pcl::PointCloud<PointT>& cloud, const PlyLayout& layout)
 {
-  std::vector<PlyColumn> columns = {plyColumn("x", cloud, &PointT::x),
-                                    plyColumn("y", cloud, &PointT::y),
+  std::vector<PlyColumn> columns = {plyColumn("x", cloud, &PointT::x), plyColumn("y", cloud, &PointT::y),
                                     plyColumn("z", cloud, &PointT::z)};
   if constexpr (pcl::traits::has_normal_v<PointT>) {
     if (layout.normals) {
@@ -213,9 +193,7 @@ writePlyColumns(const std::string& path,
 
 template <typename PointT>
 void
-writePly(const std::string& path,
-         const pcl::PointCloud<PointT>& cloud,
-         const std::vector<int>* cavity_labels)
+writePly(const std::string& path, const pcl::PointCloud<PointT>& cloud, const std::vector<int>* cavity_labels)
 {
   detail::guarded(path, [&] {
     detail::checkCavityLabels(path, cloud.size(), cavity_labels);
@@ -224,9 +202,7 @@ writePly(const std::string& path,
 }
 
 void
-savePly(const std::string& path,
-        const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
-        const SaveOptions& options)
+savePly(const std::string& path, const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud, const SaveOptions& options)
 {
   saveCloud(path, cloud, options, CloudFormat::Ply);
 }
@@ -240,16 +216,10 @@ detail::writePlyCloud(const std::string& path,
 }
 
 template void
-writePly(const std::string&,
-         const pcl::PointCloud<pcl::PointXYZ>&,
-         const std::vector<int>*);
+writePly(const std::string&, const pcl::PointCloud<pcl::PointXYZ>&, const std::vector<int>*);
 template void
-writePly(const std::string&,
-         const pcl::PointCloud<pcl::PointNormal>&,
-         const std::vector<int>*);
+writePly(const std::string&, const pcl::PointCloud<pcl::PointNormal>&, const std::vector<int>*);
 template void
-writePly(const std::string&,
-         const pcl::PointCloud<pcl::PointXYZRGBNormal>&,
-         const std::vector<int>*);
+writePly(const std::string&, const pcl::PointCloud<pcl::PointXYZRGBNormal>&, const std::vector<int>*);
 
 } // namespace crass

@@ -67,8 +67,11 @@ takeField(FieldLayout& layout, std::vector<bool>& seen, std::size_t i, Field fie
 /// IoError "PATH: the WHAT has no 'x' UNIT"), and a partial normal or colour set (a
 /// lone nx or red) is dropped rather than read as half a normal.
 inline void
-completeLayout(FieldLayout& layout, const std::vector<bool>& seen, const std::string& path,
-               const std::string& what, const std::string& unit)
+completeLayout(FieldLayout& layout,
+               const std::vector<bool>& seen,
+               const std::string& path,
+               const std::string& what,
+               const std::string& unit)
 {
   const auto has = [&](Field f) { return bool(seen[static_cast<std::size_t>(f)]); };
   for (const auto& [field, name] : {std::pair{Field::X, "x"}, {Field::Y, "y"}, {Field::Z, "z"}})
@@ -81,8 +84,7 @@ completeLayout(FieldLayout& layout, const std::vector<bool>& seen, const std::st
   for (auto& field : layout.field_of) {
     if (!field)
       continue;
-    const bool normal =
-        *field == Field::NormalX || *field == Field::NormalY || *field == Field::NormalZ;
+    const bool normal = *field == Field::NormalX || *field == Field::NormalY || *field == Field::NormalZ;
     const bool colour = *field == Field::Red || *field == Field::Green || *field == Field::Blue;
     if ((normal && !layout.has_normals) || (colour && !rgb))
       field.reset();
@@ -141,56 +143,35 @@ struct BinarySlot {
 /// Decodes one field of a binary record into `p` (or `cavity`); false only when a
 /// cavity value is not an integer that fits an int.
 inline bool
-decodeBinary(
-    const char* record, const BinarySlot& slot, bool swap, Point& p, int& cavity)
+decodeBinary(const char* record, const BinarySlot& slot, bool swap, Point& p, int& cavity)
 {
   const char* at = record + slot.offset;
   switch (slot.field) {
-  case Field::X:
-    p.x = loadFloat(at, slot.type, swap);
-    return true;
-  case Field::Y:
-    p.y = loadFloat(at, slot.type, swap);
-    return true;
-  case Field::Z:
-    p.z = loadFloat(at, slot.type, swap);
-    return true;
-  case Field::NormalX:
-    p.normal_x = loadFloat(at, slot.type, swap);
-    return true;
-  case Field::NormalY:
-    p.normal_y = loadFloat(at, slot.type, swap);
-    return true;
-  case Field::NormalZ:
-    p.normal_z = loadFloat(at, slot.type, swap);
-    return true;
-  case Field::Curvature:
-    p.curvature = loadFloat(at, slot.type, swap);
-    return true;
+  case Field::X: p.x = loadFloat(at, slot.type, swap); return true;
+  case Field::Y: p.y = loadFloat(at, slot.type, swap); return true;
+  case Field::Z: p.z = loadFloat(at, slot.type, swap); return true;
+  case Field::NormalX: p.normal_x = loadFloat(at, slot.type, swap); return true;
+  case Field::NormalY: p.normal_y = loadFloat(at, slot.type, swap); return true;
+  case Field::NormalZ: p.normal_z = loadFloat(at, slot.type, swap); return true;
+  case Field::Curvature: p.curvature = loadFloat(at, slot.type, swap); return true;
   case Field::Red:
-    p.r = slot.type == ScalarType::UInt8
-              ? static_cast<std::uint8_t>(*at)
-              : colourChannel(loadDouble(at, slot.type, swap), isFloating(slot.type));
+    p.r = slot.type == ScalarType::UInt8 ? static_cast<std::uint8_t>(*at)
+                                         : colourChannel(loadDouble(at, slot.type, swap), isFloating(slot.type));
     return true;
   case Field::Green:
-    p.g = slot.type == ScalarType::UInt8
-              ? static_cast<std::uint8_t>(*at)
-              : colourChannel(loadDouble(at, slot.type, swap), isFloating(slot.type));
+    p.g = slot.type == ScalarType::UInt8 ? static_cast<std::uint8_t>(*at)
+                                         : colourChannel(loadDouble(at, slot.type, swap), isFloating(slot.type));
     return true;
   case Field::Blue:
-    p.b = slot.type == ScalarType::UInt8
-              ? static_cast<std::uint8_t>(*at)
-              : colourChannel(loadDouble(at, slot.type, swap), isFloating(slot.type));
+    p.b = slot.type == ScalarType::UInt8 ? static_cast<std::uint8_t>(*at)
+                                         : colourChannel(loadDouble(at, slot.type, swap), isFloating(slot.type));
     return true;
   case Field::Alpha:
-    p.a = slot.type == ScalarType::UInt8
-              ? static_cast<std::uint8_t>(*at)
-              : colourChannel(loadDouble(at, slot.type, swap), isFloating(slot.type));
+    p.a = slot.type == ScalarType::UInt8 ? static_cast<std::uint8_t>(*at)
+                                         : colourChannel(loadDouble(at, slot.type, swap), isFloating(slot.type));
     return true;
   case Field::PackedRgb:
-  case Field::PackedRgba:
-    setPacked(p, loadRaw<std::uint32_t>(at, swap), slot.field == Field::PackedRgba);
-    return true;
+  case Field::PackedRgba: setPacked(p, loadRaw<std::uint32_t>(at, swap), slot.field == Field::PackedRgba); return true;
   case Field::Cavity: {
     long long value = 0;
     if (!loadInteger(at, slot.type, swap, value) || !fitsInt(value))
@@ -218,41 +199,18 @@ public:
       const void* member = nullptr;
       bool is_float = true;
       switch (slot.field) {
-      case Field::X:
-        member = &probe.x;
-        break;
-      case Field::Y:
-        member = &probe.y;
-        break;
-      case Field::Z:
-        member = &probe.z;
-        break;
-      case Field::NormalX:
-        member = &probe.normal_x;
-        break;
-      case Field::NormalY:
-        member = &probe.normal_y;
-        break;
-      case Field::NormalZ:
-        member = &probe.normal_z;
-        break;
-      case Field::Curvature:
-        member = &probe.curvature;
-        break;
-      case Field::Red:
-        member = &probe.r, is_float = false;
-        break;
-      case Field::Green:
-        member = &probe.g, is_float = false;
-        break;
-      case Field::Blue:
-        member = &probe.b, is_float = false;
-        break;
-      case Field::Alpha:
-        member = &probe.a, is_float = false;
-        break;
-      default:
-        break;
+      case Field::X: member = &probe.x; break;
+      case Field::Y: member = &probe.y; break;
+      case Field::Z: member = &probe.z; break;
+      case Field::NormalX: member = &probe.normal_x; break;
+      case Field::NormalY: member = &probe.normal_y; break;
+      case Field::NormalZ: member = &probe.normal_z; break;
+      case Field::Curvature: member = &probe.curvature; break;
+      case Field::Red: member = &probe.r, is_float = false; break;
+      case Field::Green: member = &probe.g, is_float = false; break;
+      case Field::Blue: member = &probe.b, is_float = false; break;
+      case Field::Alpha: member = &probe.a, is_float = false; break;
+      default: break;
       }
       if (member && is_float && slot.type == ScalarType::Float32 && !swap)
         floats_.push_back({slot.offset, at(member)});
@@ -294,20 +252,13 @@ inline bool
 decodeText(std::string_view token, Field field, ScalarType type, Point& p, int& cavity)
 {
   switch (field) {
-  case Field::X:
-    return parseNumber(token, p.x);
-  case Field::Y:
-    return parseNumber(token, p.y);
-  case Field::Z:
-    return parseNumber(token, p.z);
-  case Field::NormalX:
-    return parseNumber(token, p.normal_x);
-  case Field::NormalY:
-    return parseNumber(token, p.normal_y);
-  case Field::NormalZ:
-    return parseNumber(token, p.normal_z);
-  case Field::Curvature:
-    return parseNumber(token, p.curvature);
+  case Field::X: return parseNumber(token, p.x);
+  case Field::Y: return parseNumber(token, p.y);
+  case Field::Z: return parseNumber(token, p.z);
+  case Field::NormalX: return parseNumber(token, p.normal_x);
+  case Field::NormalY: return parseNumber(token, p.normal_y);
+  case Field::NormalZ: return parseNumber(token, p.normal_z);
+  case Field::Curvature: return parseNumber(token, p.curvature);
   case Field::Red:
   case Field::Green:
   case Field::Blue:
@@ -316,10 +267,7 @@ decodeText(std::string_view token, Field field, ScalarType type, Point& p, int& 
     if (!parseNumber(token, value))
       return false;
     const std::uint8_t channel = colourChannel(value, isFloating(type));
-    (field == Field::Red     ? p.r
-     : field == Field::Green ? p.g
-     : field == Field::Blue  ? p.b
-                             : p.a) = channel;
+    (field == Field::Red ? p.r : field == Field::Green ? p.g : field == Field::Blue ? p.b : p.a) = channel;
     return true;
   }
   case Field::PackedRgb:
@@ -332,8 +280,7 @@ decodeText(std::string_view token, Field field, ScalarType type, Point& p, int& 
       return true;
     }
     long long negative = 0;
-    if (!isFloating(type) && parseNumber(token, negative) && negative >= INT32_MIN &&
-        negative < 0) {
+    if (!isFloating(type) && parseNumber(token, negative) && negative >= INT32_MIN && negative < 0) {
       setPacked(p, static_cast<std::uint32_t>(negative), field == Field::PackedRgba);
       return true;
     }

@@ -8,37 +8,22 @@
 namespace crass::detail {
 
 /// The numeric types that PLY and PCD files store.
-enum class ScalarType : std::uint8_t {
-  Int8,
-  UInt8,
-  Int16,
-  UInt16,
-  Int32,
-  UInt32,
-  Int64,
-  UInt64,
-  Float32,
-  Float64
-};
+enum class ScalarType : std::uint8_t { Int8, UInt8, Int16, UInt16, Int32, UInt32, Int64, UInt64, Float32, Float64 };
 
 constexpr std::size_t
 scalarSize(ScalarType type)
 {
   switch (type) {
   case ScalarType::Int8:
-  case ScalarType::UInt8:
-    return 1;
+  case ScalarType::UInt8: return 1;
   case ScalarType::Int16:
-  case ScalarType::UInt16:
-    return 2;
+  case ScalarType::UInt16: return 2;
   case ScalarType::Int32:
   case ScalarType::UInt32:
-  case ScalarType::Float32:
-    return 4;
+  case ScalarType::Float32: return 4;
   case ScalarType::Int64:
   case ScalarType::UInt64:
-  case ScalarType::Float64:
-    return 8;
+  case ScalarType::Float64: return 8;
   }
   return 1;
 }
@@ -73,26 +58,16 @@ inline double
 loadDouble(const char* at, ScalarType type, bool swap)
 {
   switch (type) {
-  case ScalarType::Int8:
-    return loadRaw<std::int8_t>(at, false);
-  case ScalarType::UInt8:
-    return loadRaw<std::uint8_t>(at, false);
-  case ScalarType::Int16:
-    return loadRaw<std::int16_t>(at, swap);
-  case ScalarType::UInt16:
-    return loadRaw<std::uint16_t>(at, swap);
-  case ScalarType::Int32:
-    return loadRaw<std::int32_t>(at, swap);
-  case ScalarType::UInt32:
-    return loadRaw<std::uint32_t>(at, swap);
-  case ScalarType::Int64:
-    return static_cast<double>(loadRaw<std::int64_t>(at, swap));
-  case ScalarType::UInt64:
-    return static_cast<double>(loadRaw<std::uint64_t>(at, swap));
-  case ScalarType::Float32:
-    return loadRaw<float>(at, swap);
-  case ScalarType::Float64:
-    return loadRaw<double>(at, swap);
+  case ScalarType::Int8: return loadRaw<std::int8_t>(at, false);
+  case ScalarType::UInt8: return loadRaw<std::uint8_t>(at, false);
+  case ScalarType::Int16: return loadRaw<std::int16_t>(at, swap);
+  case ScalarType::UInt16: return loadRaw<std::uint16_t>(at, swap);
+  case ScalarType::Int32: return loadRaw<std::int32_t>(at, swap);
+  case ScalarType::UInt32: return loadRaw<std::uint32_t>(at, swap);
+  case ScalarType::Int64: return static_cast<double>(loadRaw<std::int64_t>(at, swap));
+  case ScalarType::UInt64: return static_cast<double>(loadRaw<std::uint64_t>(at, swap));
+  case ScalarType::Float32: return loadRaw<float>(at, swap);
+  case ScalarType::Float64: return loadRaw<double>(at, swap);
   }
   return 0.0;
 }
@@ -112,9 +87,7 @@ inline bool
 loadInteger(const char* at, ScalarType type, bool swap, long long& value)
 {
   switch (type) {
-  case ScalarType::Int64:
-    value = loadRaw<std::int64_t>(at, swap);
-    return true;
+  case ScalarType::Int64: value = loadRaw<std::int64_t>(at, swap); return true;
   case ScalarType::UInt64: {
     const std::uint64_t wide = loadRaw<std::uint64_t>(at, swap);
     value = static_cast<long long>(wide);
@@ -128,9 +101,7 @@ loadInteger(const char* at, ScalarType type, bool swap, long long& value)
     value = static_cast<long long>(wide);
     return true;
   }
-  default:
-    value = static_cast<long long>(loadDouble(at, type, swap));
-    return true;
+  default: value = static_cast<long long>(loadDouble(at, type, swap)); return true;
   }
 }
 

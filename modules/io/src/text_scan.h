@@ -15,9 +15,7 @@ namespace crass::detail {
 /// A trailing '\r' (Windows line ends) is removed from each line.
 class LineCursor {
 public:
-  explicit LineCursor(std::string_view text, std::size_t first_line = 1)
-  : text_(text), next_line_(first_line)
-  {}
+  explicit LineCursor(std::string_view text, std::size_t first_line = 1) : text_(text), next_line_(first_line) {}
 
   /// The next line, false at the end of the text.
   bool
@@ -65,9 +63,7 @@ isBlank(char c)
 /// Splits one line into tokens at blanks (and at commas when `commas` is set).
 class Tokens {
 public:
-  explicit Tokens(std::string_view line, bool commas = false)
-  : line_(line), commas_(commas)
-  {}
+  explicit Tokens(std::string_view line, bool commas = false) : line_(line), commas_(commas) {}
 
   bool
   next(std::string_view& token)
@@ -131,8 +127,7 @@ inline bool
 parseNumber(std::string_view token, double& value)
 {
   token = withoutPlus(token);
-  const auto [end, error] =
-      std::from_chars(token.data(), token.data() + token.size(), value);
+  const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), value);
   return error == std::errc() && end == token.data() + token.size();
 }
 
@@ -143,8 +138,7 @@ inline bool
 parseNumber(std::string_view token, float& value)
 {
   token = withoutPlus(token);
-  const auto [end, error] =
-      std::from_chars(token.data(), token.data() + token.size(), value);
+  const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), value);
   if (end != token.data() + token.size())
     return false;
   if (error == std::errc())
@@ -164,13 +158,11 @@ inline bool
 parseNumber(std::string_view token, long long& value)
 {
   token = withoutPlus(token);
-  const auto [end, error] =
-      std::from_chars(token.data(), token.data() + token.size(), value);
+  const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), value);
   if (error == std::errc() && end == token.data() + token.size())
     return true;
   double wide = 0.0;
-  if (!parseNumber(token, wide) || !std::isfinite(wide) || wide != std::floor(wide) ||
-      std::fabs(wide) > 9.0e15)
+  if (!parseNumber(token, wide) || !std::isfinite(wide) || wide != std::floor(wide) || std::fabs(wide) > 9.0e15)
     return false;
   value = static_cast<long long>(wide);
   return true;
@@ -180,8 +172,7 @@ parseNumber(std::string_view token, long long& value)
 inline bool
 parseCount(std::string_view token, std::uint64_t& value)
 {
-  const auto [end, error] =
-      std::from_chars(token.data(), token.data() + token.size(), value);
+  const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), value);
   return error == std::errc() && end == token.data() + token.size();
 }
 

@@ -82,43 +82,33 @@ readXyz(const std::string& path)
       continue;
     const std::size_t number = lines.lineNumber();
     if (hasDecimalComma(line))
-      failAt(path,
-             number,
+      failAt(path, number,
              "a comma inside a number between blank-separated columns: decimal commas "
              "are not read (write 0.5, not 0,5)");
     if (count == 8)
       count += tokens.remaining();
     if (columns == 0) {
       if (count != 3 && count != 6 && count != 7)
-        failAt(path,
-               number,
-               std::to_string(count) +
-                   " columns; expected 3 (x y z), 6 (x y z nx ny nz) or 7 "
-                   "(x y z nx ny nz cavity)");
+        failAt(path, number,
+               std::to_string(count) + " columns; expected 3 (x y z), 6 (x y z nx ny nz) or 7 "
+                                       "(x y z nx ny nz cavity)");
       columns = count;
       first_line = number;
     }
     else if (count != columns) {
-      failAt(path,
-             number,
-             std::to_string(count) + " columns, but the first data line (line " +
-                 std::to_string(first_line) + ") has " + std::to_string(columns));
+      failAt(path, number,
+             std::to_string(count) + " columns, but the first data line (line " + std::to_string(first_line) +
+                 ") has " + std::to_string(columns));
     }
     Point p = start;
     float* const targets[6] = {&p.x, &p.y, &p.z, &p.normal_x, &p.normal_y, &p.normal_z};
     for (std::size_t c = 0; c < count && c < 6; ++c)
       if (!detail::parseNumber(values[c], *targets[c]))
-        failAt(path,
-               number,
-               "column " + std::to_string(c + 1) + ": bad number " +
-                   detail::quoted(values[c]));
+        failAt(path, number, "column " + std::to_string(c + 1) + ": bad number " + detail::quoted(values[c]));
     if (count == 7) {
       long long label = 0;
       if (!detail::parseNumber(values[6], label) || !detail::fitsInt(label))
-        failAt(path,
-               number,
-               "column 7: the cavity label " + detail::quoted(values[6]) +
-                   " is not an integer");
+        failAt(path, number, "column 7: the cavity label " + detail::quoted(values[6]) + " is not an integer");
       out.cavity.push_back(static_cast<int>(label));
     }
     points.push_back(p);
@@ -132,16 +122,12 @@ readXyz(const std::string& path)
 }
 
 void
-writeXyzFile(const std::string& path,
-             const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
-             const SaveOptions& options)
+writeXyzFile(const std::string& path, const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud, const SaveOptions& options)
 {
   const std::vector<int>* cavity = options.cavity; // checked by saveCloud
   const bool normals = options.normals || cavity;
   writeFileAtomically(path, [&](std::ostream& out) {
-    std::string text =
-        normals ? (cavity ? "# x y z nx ny nz cavity\n" : "# x y z nx ny nz\n")
-                : "# x y z\n";
+    std::string text = normals ? (cavity ? "# x y z nx ny nz cavity\n" : "# x y z nx ny nz\n") : "# x y z\n";
     constexpr std::size_t block = 65536;
     for (std::size_t i = 0; i < cloud.size(); ++i) {
       const auto& p = cloud[i];
@@ -186,9 +172,7 @@ detail::writeXyzCloud(const std::string& path,
 }
 
 void
-saveXyz(const std::string& path,
-        const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
-        const SaveOptions& options)
+saveXyz(const std::string& path, const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud, const SaveOptions& options)
 {
   saveCloud(path, cloud, options, CloudFormat::Xyz);
 }

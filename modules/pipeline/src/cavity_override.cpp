@@ -14,9 +14,9 @@ overrideTable()
 {
   static const ParameterTable<PatchParameters> rows = [] {
     ParameterTable<PatchParameters> t = stages::patchTable();
-    t.push_back(bindField<PatchParameters>(
-        KeySpec{"skip", KeyType::Boolean, "false", "leave the selected cavities unfilled"}, "PatchParameters::skip",
-        &PatchParameters::skip));
+    t.push_back(
+        bindField<PatchParameters>(KeySpec{"skip", KeyType::Boolean, "false", "leave the selected cavities unfilled"},
+                                   "PatchParameters::skip", &PatchParameters::skip));
     return t;
   }();
   return rows;
@@ -30,8 +30,7 @@ CavityOverride::selects(const Cavity& cavity, const Eigen::Vector3d& centroid, d
   switch (selector) {
   case Selector::Id: return cavity.id == id;
   case Selector::Sphere: return (centroid - centre).norm() <= radius.resolve(amd);
-  case Selector::Box:
-    return (centroid.array() >= box_min.array()).all() && (centroid.array() <= box_max.array()).all();
+  case Selector::Box: return (centroid.array() >= box_min.array()).all() && (centroid.array() <= box_max.array()).all();
   }
   return false;
 }
@@ -119,8 +118,8 @@ parseCavityOverrides(const YAML::Node& node, const std::string& file)
                                 else if (inner == b.name)
                                   vb = parseValue(v, b, inner_at);
                                 else
-                                  throw keyError(inner_at, inner, "unknown (a " + key + " has '" + a.name + "' and '" +
-                                                                      b.name + "')");
+                                  throw keyError(inner_at, inner,
+                                                 "unknown (a " + key + " has '" + a.name + "' and '" + b.name + "')");
                               });
                    if (!va || !vb)
                      throw keyError(at, key, "needs exactly '" + a.name + "' and '" + b.name + "'");

@@ -7,8 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace crass {
@@ -43,14 +43,15 @@ amdTable()
       bindField<A>(KeySpec{"seed", KeyType::Integer, "5489", "seed of that sample (the same seed, the same AMD)"}.in(
                        Range::closed(0, 4294967295.0)),
                    "AmdParameters::seed", &AmdParameters::seed),
-      custom<A>(KeySpec{"value", KeyType::Number, "0", "a fixed AMD in cloud units instead of the estimate (0: estimate)"}
-                    .in(Range::closed(0, 1e12)),
-                "", [](A& a, const Value& v) { a.value = v.number > 0.0 ? std::optional<double>(v.number) : std::nullopt; },
-                [](const A& a) {
-                  Value v;
-                  v.number = a.value.value_or(0.0);
-                  return v;
-                })};
+      custom<A>(
+          KeySpec{"value", KeyType::Number, "0", "a fixed AMD in cloud units instead of the estimate (0: estimate)"}.in(
+              Range::closed(0, 1e12)),
+          "", [](A& a, const Value& v) { a.value = v.number > 0.0 ? std::optional<double>(v.number) : std::nullopt; },
+          [](const A& a) {
+            Value v;
+            v.number = a.value.value_or(0.0);
+            return v;
+          })};
   return rows;
 }
 
@@ -59,7 +60,8 @@ outputTable()
 {
   using O = OutputSettings;
   static const ParameterTable<O> rows{
-      bindField<O>(KeySpec{"cloud", KeyType::Text, "{stem}_filled.ply", "filled cloud; the format follows the extension"},
+      bindField<O>(KeySpec{"cloud", KeyType::Text, "{stem}_filled.ply",
+                           "filled cloud; the format follows the extension"},
                    "", &O::cloud),
       bindField<O>(KeySpec{"report", KeyType::Text, "{stem}_report.json", "run report (JSON)"}, "", &O::report),
       bindField<O>(KeySpec{"maps", KeyType::Text, "", "per-point maps for the viewer (PLY); empty: none"}, "",
@@ -185,8 +187,9 @@ refuseLargeGrid(double samples, const std::string& formula, const Blame& blame, 
       break;
     }
   throw keyError(culprit->second->where, culprit->first,
-                 writtenValue(*culprit->second) + " allows up to " + formatCount(samples) + " patch samples per cavity (" +
-                     formula + "), more than " + formatCount(kMaxPatchSamples) + ": " + advice);
+                 writtenValue(*culprit->second) + " allows up to " + formatCount(samples) +
+                     " patch samples per cavity (" + formula + "), more than " + formatCount(kMaxPatchSamples) + ": " +
+                     advice);
 }
 
 /// Two lengths in one unit: in AMD when the AMD is known, else as given when they
@@ -318,8 +321,8 @@ parseConfig(const std::string& yaml_text, const std::string& file, const std::ve
   if (root.IsNull())
     root = YAML::Node(YAML::NodeType::Map);
   if (!root.IsMap())
-    throw locationOf(file, YAML::Mark::null_mark()).error("the configuration must be a map with " +
-                                                          joined(configSections()));
+    throw locationOf(file, YAML::Mark::null_mark())
+        .error("the configuration must be a map with " + joined(configSections()));
   std::vector<SetOverride> sets;
   for (const std::string& text : set_texts)
     sets.push_back(parseSet(text));

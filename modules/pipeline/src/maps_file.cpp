@@ -43,20 +43,20 @@ struct PropertyInfo {
   const char* meaning;
 };
 
-constexpr PropertyInfo kSchema[] = {
-    {Property::X, "x", Group::Position, nullptr},
-    {Property::Y, "y", Group::Position, nullptr},
-    {Property::Z, "z", Group::Position, nullptr},
-    {Property::NormalX, "nx", Group::Normal, nullptr},
-    {Property::NormalY, "ny", Group::Normal, nullptr},
-    {Property::NormalZ, "nz", Group::Normal, nullptr},
-    {Property::AlphaMax, "alpha_max", Group::Selection, "radians"},
-    {Property::CentroidOffset, "centroid_offset", Group::Selection, "cloud units"},
-    {Property::Boundary, "boundary", Group::Selection, "0/1"},
-    {Property::Cavity, "cavity", Group::Selection, "-1 or the cavity id of a boundary point"},
-    {Property::EmptyCircle, "empty_circle", Group::Robust, "local spacings"},
-    {Property::LocalSpacing, "local_spacing", Group::Robust, "cloud units"},
-    {Property::Strength, "strength", Group::Robust, "0 none, 1 weak, 2 strong"}};
+constexpr PropertyInfo kSchema[] = {{Property::X, "x", Group::Position, nullptr},
+                                    {Property::Y, "y", Group::Position, nullptr},
+                                    {Property::Z, "z", Group::Position, nullptr},
+                                    {Property::NormalX, "nx", Group::Normal, nullptr},
+                                    {Property::NormalY, "ny", Group::Normal, nullptr},
+                                    {Property::NormalZ, "nz", Group::Normal, nullptr},
+                                    {Property::AlphaMax, "alpha_max", Group::Selection, "radians"},
+                                    {Property::CentroidOffset, "centroid_offset", Group::Selection, "cloud units"},
+                                    {Property::Boundary, "boundary", Group::Selection, "0/1"},
+                                    {Property::Cavity, "cavity", Group::Selection,
+                                     "-1 or the cavity id of a boundary point"},
+                                    {Property::EmptyCircle, "empty_circle", Group::Robust, "local spacings"},
+                                    {Property::LocalSpacing, "local_spacing", Group::Robust, "cloud units"},
+                                    {Property::Strength, "strength", Group::Robust, "0 none, 1 weak, 2 strong"}};
 
 constexpr std::size_t kProperties = sizeof(kSchema) / sizeof(kSchema[0]);
 
@@ -74,8 +74,7 @@ static_assert(schemaInOrder(), "kSchema must list the properties in enum order")
 bool
 hasRobust(const MapsValues& values)
 {
-  return !values.empty_circle.empty() || !values.local_spacing.empty() ||
-         !values.strength.empty();
+  return !values.empty_circle.empty() || !values.local_spacing.empty() || !values.strength.empty();
 }
 
 // --- writing ---------------------------------------------------------------------
@@ -85,32 +84,19 @@ PlyColumn
 column(const PropertyInfo& info, const pcl::PointCloud<PointT>& points, const MapsValues& v)
 {
   switch (info.property) {
-  case Property::X:
-    return plyColumn(info.name, points, &PointT::x);
-  case Property::Y:
-    return plyColumn(info.name, points, &PointT::y);
-  case Property::Z:
-    return plyColumn(info.name, points, &PointT::z);
-  case Property::NormalX:
-    return plyColumn(info.name, points, &PointT::normal_x);
-  case Property::NormalY:
-    return plyColumn(info.name, points, &PointT::normal_y);
-  case Property::NormalZ:
-    return plyColumn(info.name, points, &PointT::normal_z);
-  case Property::AlphaMax:
-    return plyColumn(info.name, v.alpha_max);
-  case Property::CentroidOffset:
-    return plyColumn(info.name, v.centroid_offset);
-  case Property::Boundary:
-    return plyColumn(info.name, v.boundary);
-  case Property::Cavity:
-    return plyColumn(info.name, v.cavity);
-  case Property::EmptyCircle:
-    return plyColumn(info.name, v.empty_circle);
-  case Property::LocalSpacing:
-    return plyColumn(info.name, v.local_spacing);
-  case Property::Strength:
-    return plyColumn(info.name, v.strength);
+  case Property::X: return plyColumn(info.name, points, &PointT::x);
+  case Property::Y: return plyColumn(info.name, points, &PointT::y);
+  case Property::Z: return plyColumn(info.name, points, &PointT::z);
+  case Property::NormalX: return plyColumn(info.name, points, &PointT::normal_x);
+  case Property::NormalY: return plyColumn(info.name, points, &PointT::normal_y);
+  case Property::NormalZ: return plyColumn(info.name, points, &PointT::normal_z);
+  case Property::AlphaMax: return plyColumn(info.name, v.alpha_max);
+  case Property::CentroidOffset: return plyColumn(info.name, v.centroid_offset);
+  case Property::Boundary: return plyColumn(info.name, v.boundary);
+  case Property::Cavity: return plyColumn(info.name, v.cavity);
+  case Property::EmptyCircle: return plyColumn(info.name, v.empty_circle);
+  case Property::LocalSpacing: return plyColumn(info.name, v.local_spacing);
+  case Property::Strength: return plyColumn(info.name, v.strength);
   }
   return {};
 }
@@ -120,22 +106,14 @@ std::size_t
 valueCount(Property property, const MapsValues& v)
 {
   switch (property) {
-  case Property::AlphaMax:
-    return v.alpha_max.size();
-  case Property::CentroidOffset:
-    return v.centroid_offset.size();
-  case Property::Boundary:
-    return v.boundary.size();
-  case Property::Cavity:
-    return v.cavity.size();
-  case Property::EmptyCircle:
-    return v.empty_circle.size();
-  case Property::LocalSpacing:
-    return v.local_spacing.size();
-  case Property::Strength:
-    return v.strength.size();
-  default:
-    return 0;
+  case Property::AlphaMax: return v.alpha_max.size();
+  case Property::CentroidOffset: return v.centroid_offset.size();
+  case Property::Boundary: return v.boundary.size();
+  case Property::Cavity: return v.cavity.size();
+  case Property::EmptyCircle: return v.empty_circle.size();
+  case Property::LocalSpacing: return v.local_spacing.size();
+  case Property::Strength: return v.strength.size();
+  default: return 0;
   }
 }
 
@@ -181,9 +159,7 @@ public:
       maps.local_spacing[i] = float(at(Property::LocalSpacing, i));
     if (has(Property::Strength)) {
       const double strength = at(Property::Strength, i);
-      maps.strength[i] = strength >= 0.0 && strength <= 255.0
-                             ? static_cast<std::uint8_t>(strength)
-                             : std::uint8_t(255);
+      maps.strength[i] = strength >= 0.0 && strength <= 255.0 ? static_cast<std::uint8_t>(strength) : std::uint8_t(255);
     }
   }
 
@@ -195,10 +171,7 @@ private:
 
 template <typename PointT>
 void
-saveMaps(const std::string& path,
-         const pcl::PointCloud<PointT>& points,
-         const MapsValues& values,
-         bool binary)
+saveMaps(const std::string& path, const pcl::PointCloud<PointT>& points, const MapsValues& values, bool binary)
 {
   const bool robust = hasRobust(values);
   std::vector<PlyColumn> columns;
@@ -211,9 +184,8 @@ saveMaps(const std::string& path,
       continue;
     if (info.group == Group::Selection || info.group == Group::Robust) {
       if (valueCount(info.property, values) != points.size())
-        throw IoError(path + ": " + std::to_string(valueCount(info.property, values)) +
-                      " values of " + info.name + " for " + std::to_string(points.size()) +
-                      " points");
+        throw IoError(path + ": " + std::to_string(valueCount(info.property, values)) + " values of " + info.name +
+                      " for " + std::to_string(points.size()) + " points");
       options.comment += std::string(first ? "" : ", ") + info.name + " (" + info.meaning + ")";
       first = false;
     }
@@ -225,10 +197,7 @@ saveMaps(const std::string& path,
 template void
 saveMaps(const std::string&, const pcl::PointCloud<pcl::PointNormal>&, const MapsValues&, bool);
 template void
-saveMaps(const std::string&,
-         const pcl::PointCloud<pcl::PointXYZRGBNormal>&,
-         const MapsValues&,
-         bool);
+saveMaps(const std::string&, const pcl::PointCloud<pcl::PointXYZRGBNormal>&, const MapsValues&, bool);
 
 PointMaps
 loadMaps(const std::string& path)
@@ -251,8 +220,7 @@ loadMaps(const std::string& path)
                   " (maps come from `crass fill --set outputs.maps=FILE`)");
 
   PointMaps maps;
-  maps.has_normals = row.has(Property::NormalX) && row.has(Property::NormalY) &&
-                     row.has(Property::NormalZ);
+  maps.has_normals = row.has(Property::NormalX) && row.has(Property::NormalY) && row.has(Property::NormalZ);
   const std::size_t n = columns.count;
   maps.points.resize(n);
   maps.alpha_max.resize(n);

@@ -113,9 +113,8 @@ planOutputs(const PipelineConfig& config, const std::vector<std::string>& inputs
     if (options.output_dir.empty())
       out_dirs.push_back(parent.empty() ? "." : parent.string());
     else
-      out_dirs.push_back((fs::path(options.output_dir) / input_dirs[k].lexically_relative(root))
-                             .lexically_normal()
-                             .string());
+      out_dirs.push_back(
+          (fs::path(options.output_dir) / input_dirs[k].lexically_relative(root)).lexically_normal().string());
   }
   const auto place = [&](const std::string& pattern, std::size_t k) -> std::string {
     if (pattern.empty())
@@ -151,9 +150,8 @@ planOutputs(const PipelineConfig& config, const std::vector<std::string>& inputs
     if (!config.outputs.maps.empty()) {
       if (explicit_paths) { // next to the cloud
         const std::string maps = expandOutputPattern(config.outputs.maps, inputs[k]);
-        s.maps = fs::path(maps).is_absolute() || s.cloud == "-"
-                     ? maps
-                     : (fs::path(s.cloud).parent_path() / maps).string();
+        s.maps = fs::path(maps).is_absolute() || s.cloud == "-" ? maps
+                                                                : (fs::path(s.cloud).parent_path() / maps).string();
       }
       else
         s.maps = place(config.outputs.maps, k);
@@ -182,8 +180,7 @@ planOutputs(const PipelineConfig& config, const std::vector<std::string>& inputs
                           ": refusing to overwrite an input");
     for (std::size_t b = a + 1; b < outputs.size(); ++b)
       if (same(outputs[a].id, outputs[b].id))
-        throw OutputError(describe(outputs[a], plan) + " and " + describe(outputs[b], plan) +
-                          " name the same file");
+        throw OutputError(describe(outputs[a], plan) + " and " + describe(outputs[b], plan) + " name the same file");
   }
 
   for (const Output& o : outputs) {

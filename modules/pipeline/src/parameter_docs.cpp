@@ -37,7 +37,11 @@ shownDefault(const KeySpec& k)
 }
 
 std::string
-line(const char* format, const std::string& a, const std::string& b, const std::string& c, const std::string& d,
+line(const char* format,
+     const std::string& a,
+     const std::string& b,
+     const std::string& c,
+     const std::string& d,
      const std::string& e)
 {
   char buffer[1024];

@@ -115,8 +115,8 @@ recordStage(RunState& state, const RunOptions& options, const std::string& stage
 
 /// Everything after loading: the AMD, the normals when missing, the configured stages.
 void
-runConfiguredStages(const PipelineConfig& config, RunState& state, const std::string& input,
-                    const RunOptions& options, LoadInfo& info)
+runConfiguredStages(
+    const PipelineConfig& config, RunState& state, const std::string& input, const RunOptions& options, LoadInfo& info)
 {
   const auto record = [&](const std::string& stage, Clock::time_point start) {
     recordStage(state, options, stage, start);
@@ -125,8 +125,7 @@ runConfiguredStages(const PipelineConfig& config, RunState& state, const std::st
   state.progress = options.progress;
   state.overrides = config.cavities;
   if (state.cloud->size() < 10)
-    throw RunError(input + ": " + std::to_string(state.cloud->size()) +
-                   " finite points; at least 10 are needed");
+    throw RunError(input + ": " + std::to_string(state.cloud->size()) + " finite points; at least 10 are needed");
 
   auto t0 = Clock::now();
   if (config.amd.value)
@@ -251,8 +250,8 @@ runScan(const PipelineConfig& config, const std::string& input, const RunOptions
     if (summary.cloud_path.empty())
       throw RunError(input + ": the output path is empty");
     if (summary.cloud_path == summary.report_path || samePath(summary.cloud_path, summary.report_path) ||
-        (!summary.maps_path.empty() && (samePath(summary.maps_path, summary.cloud_path) ||
-                                        samePath(summary.maps_path, summary.report_path))))
+        (!summary.maps_path.empty() &&
+         (samePath(summary.maps_path, summary.cloud_path) || samePath(summary.maps_path, summary.report_path))))
       throw RunError(input + ": two outputs (cloud, report, maps) would be written to the same file");
 
     LoadInfo info;

@@ -8,10 +8,14 @@ const std::vector<StageInfo>&
 builtinStages()
 {
   // The one list of built-in stages, in the order `crass stages` shows them.
-  static const std::vector<StageInfo> stages{
-      stages::normals(),       stages::voxelGrid(),         stages::statisticalOutlierRemoval(),
-      stages::radiusOutlierRemoval(), stages::smoothing(), stages::simplification(),
-      stages::boundarySelection(), stages::fill()};
+  static const std::vector<StageInfo> stages{stages::normals(),
+                                             stages::voxelGrid(),
+                                             stages::statisticalOutlierRemoval(),
+                                             stages::radiusOutlierRemoval(),
+                                             stages::smoothing(),
+                                             stages::simplification(),
+                                             stages::boundarySelection(),
+                                             stages::fill()};
   return stages;
 }
 

@@ -61,8 +61,8 @@ std::string
 Range::describe(KeyType type) const
 {
   const double scale = type == KeyType::Angle ? EIGEN_PI : 1.0;
-  std::string out = std::string(min_open ? "(" : "[") + formatNumber(min / scale) + ", " +
-                    formatNumber(max / scale) + "]";
+  std::string out = std::string(min_open ? "(" : "[") + formatNumber(min / scale) + ", " + formatNumber(max / scale) +
+                    "]";
   if (type == KeyType::Length)
     out += " amd";
   else if (type == KeyType::Angle)
@@ -138,7 +138,9 @@ forEachKey(const YAML::Node& node,
     const Where at = locationOf(file, item.first).within(context, stage);
     if (!item.first.IsScalar())
       throw at.error(std::string("a key must be a plain name, got a ") +
-                     (item.first.IsSequence() ? "list" : item.first.IsMap() ? "map" : "null") +
+                     (item.first.IsSequence() ? "list"
+                      : item.first.IsMap()    ? "map"
+                                              : "null") +
                      (context.empty() ? " as a section name" : ""));
     const std::string key = item.first.Scalar();
     const auto [first, fresh] = seen.emplace(key, item.first.Mark().line + 1);
@@ -346,19 +348,11 @@ describeValue(const Value& value, double amd)
   std::ostringstream out;
   out.precision(10);
   switch (value.type) {
-  case KeyType::Length:
-    out << value.length.resolve(amd);
-    break;
+  case KeyType::Length: out << value.length.resolve(amd); break;
   case KeyType::Angle:
-  case KeyType::Number:
-    out << value.number;
-    break;
-  case KeyType::Integer:
-    out << formatNumber(value.number);
-    break;
-  case KeyType::Boolean:
-    out << (value.boolean ? "true" : "false");
-    break;
+  case KeyType::Number: out << value.number; break;
+  case KeyType::Integer: out << formatNumber(value.number); break;
+  case KeyType::Boolean: out << (value.boolean ? "true" : "false"); break;
   case KeyType::Degree:
     if (value.degree[0] == 0)
       out << "auto";
@@ -366,9 +360,7 @@ describeValue(const Value& value, double amd)
       out << "[" << value.degree[0] << ", " << value.degree[1] << "]";
     break;
   case KeyType::Text:
-  case KeyType::Enum:
-    out << value.text;
-    break;
+  case KeyType::Enum: out << value.text; break;
   case KeyType::Point:
     out << "[" << value.point.x() << ", " << value.point.y() << ", " << value.point.z() << "]";
     break;
@@ -380,12 +372,9 @@ std::string
 writtenValue(const Value& value)
 {
   switch (value.type) {
-  case KeyType::Length:
-    return formatNumber(value.length.value) + (value.length.isAmd() ? " amd" : "");
-  case KeyType::Angle:
-    return formatNumber(value.number / EIGEN_PI) + " pi";
-  default:
-    return describeValue(value, 1.0);
+  case KeyType::Length: return formatNumber(value.length.value) + (value.length.isAmd() ? " amd" : "");
+  case KeyType::Angle: return formatNumber(value.number / EIGEN_PI) + " pi";
+  default: return describeValue(value, 1.0);
   }
 }
 

@@ -13,8 +13,9 @@ const ParameterTable<P>&
 normalsTable()
 {
   static const ParameterTable<P> rows{
-      own<P>(KeySpec{"when", KeyType::Enum, "missing", "missing: only for files without normals; always: recompute"}
-                 .oneOf({"missing", "always"})),
+      own<P>(
+          KeySpec{"when", KeyType::Enum, "missing", "missing: only for files without normals; always: recompute"}.oneOf(
+              {"missing", "always"})),
       bindField<P>(KeySpec{"radius", KeyType::Length, "2.5 amd", "PCA neighbourhood radius"}.in(Range::above(0, 20)),
                    "NormalEstimationParameters::radius", &P::radius),
       bindField<P>(KeySpec{"orient", KeyType::Boolean, "true", "propagate one orientation over each connected surface"},
@@ -27,8 +28,8 @@ normalsTable()
                                                                          {"viewpoint", NormalOrientation::Viewpoint},
                                                                          {"keep", NormalOrientation::Keep}},
                   &P::orientation),
-      bindField<P>(KeySpec{"viewpoint", KeyType::Point, "[0, 0, 0]", "scanner position, for orientation: viewpoint"}
-                       .in(Range::closed(-1e12, 1e12)),
+      bindField<P>(KeySpec{"viewpoint", KeyType::Point, "[0, 0, 0]", "scanner position, for orientation: viewpoint"}.in(
+                       Range::closed(-1e12, 1e12)),
                    "NormalEstimationParameters::viewpoint", &P::viewpoint)};
   return rows;
 }
@@ -72,9 +73,10 @@ private:
 StageInfo
 normals()
 {
-  return {"normals",
-          "estimate normals by PCA and orient them consistently (MST propagation); by default only when the file has none",
-          specsOf(normalsTable()), [](const StageConfig& c) { return std::make_unique<NormalsStage>(c); }};
+  return {
+      "normals",
+      "estimate normals by PCA and orient them consistently (MST propagation); by default only when the file has none",
+      specsOf(normalsTable()), [](const StageConfig& c) { return std::make_unique<NormalsStage>(c); }};
 }
 
 } // namespace crass::stages

@@ -4,7 +4,6 @@
 
 #include <crass/pipeline/errors.h>
 
-
 #include <pcl/filters/radius_outlier_removal.h>
 #include <pcl/filters/statistical_outlier_removal.h>
 #include <pcl/filters/voxel_grid.h>
@@ -136,10 +135,8 @@ private:
 StageInfo
 voxelGrid()
 {
-  return {"voxel_grid",
-          "PCL VoxelGrid: replace the points of each cubic voxel by their centroid (pre-processing only)",
-          specsOf(voxelGridTable()),
-          [](const StageConfig& c) { return std::make_unique<VoxelGridStage>(c); }};
+  return {"voxel_grid", "PCL VoxelGrid: replace the points of each cubic voxel by their centroid (pre-processing only)",
+          specsOf(voxelGridTable()), [](const StageConfig& c) { return std::make_unique<VoxelGridStage>(c); }};
 }
 
 StageInfo
@@ -154,10 +151,8 @@ statisticalOutlierRemoval()
 StageInfo
 radiusOutlierRemoval()
 {
-  return {"radius_outlier_removal",
-          "PCL RadiusOutlierRemoval: drop points with too few neighbours within a radius",
-          specsOf(radiusTable()),
-          [](const StageConfig& c) { return std::make_unique<RadiusOutlierStage>(c); }};
+  return {"radius_outlier_removal", "PCL RadiusOutlierRemoval: drop points with too few neighbours within a radius",
+          specsOf(radiusTable()), [](const StageConfig& c) { return std::make_unique<RadiusOutlierStage>(c); }};
 }
 
 } // namespace crass::stages

@@ -67,8 +67,7 @@ private:
     const float band2 = static_cast<float>(band * band);
     for (std::size_t i = 0; i < state.cloud->size(); ++i) {
       const auto& p = (*state.cloud)[i];
-      if (state.labels[i] >= 0 ||
-          (pcl::isXYZFinite(p) && tree.nearestKSearch(p, 1, nn, d2) == 1 && d2[0] <= band2))
+      if (state.labels[i] >= 0 || (pcl::isXYZFinite(p) && tree.nearestKSearch(p, 1, nn, d2) == 1 && d2[0] <= band2))
         indices->push_back(static_cast<pcl::index_t>(i));
     }
     return indices;
@@ -83,10 +82,8 @@ private:
 StageInfo
 smoothing()
 {
-  return {"smoothing",
-          "plane-fit smoothing: project points onto the PCA plane of their neighbourhood (paper 3.4, 3.8)",
-          specsOf(smoothingTable()),
-          [](const StageConfig& c) { return std::make_unique<SmoothingStage>(c); }};
+  return {"smoothing", "plane-fit smoothing: project points onto the PCA plane of their neighbourhood (paper 3.4, 3.8)",
+          specsOf(smoothingTable()), [](const StageConfig& c) { return std::make_unique<SmoothingStage>(c); }};
 }
 
 } // namespace crass::stages

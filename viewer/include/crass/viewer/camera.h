@@ -44,20 +44,14 @@ struct CameraPose {
 /// the box centre from the preset's side, far enough that the box's bounding sphere
 /// fits the vertical view angle (degrees) with a 5 % margin. `up_axis` is 0, 1 or 2.
 CameraPose
-presetPose(CameraPreset preset,
-           const Eigen::AlignedBox3d& bounds,
-           int up_axis,
-           double view_angle_deg);
+presetPose(CameraPreset preset, const Eigen::AlignedBox3d& bounds, int up_axis, double view_angle_deg);
 
 /// The pose that frames a cavity of this centre, outward normal and radius (half its
 /// diameter): on the normal's side, the cavity spanning about 40 % of the image height
 /// so its surroundings show; the up direction is the scene's up axis projected onto the
 /// view plane (another axis when the normal is along it).
 CameraPose
-cavityPose(const Eigen::Vector3d& centre,
-           const Eigen::Vector3d& normal,
-           double radius,
-           int up_axis,
-           double view_angle_deg);
+cavityPose(
+    const Eigen::Vector3d& centre, const Eigen::Vector3d& normal, double radius, int up_axis, double view_angle_deg);
 
 } // namespace crass

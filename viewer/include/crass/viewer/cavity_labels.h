@@ -13,10 +13,7 @@ namespace crass {
 /// whose id is in `selected`; All labels every cavity; None none. Whether the label
 /// shows also depends on its layer (cavities or skipped), which the scene checks.
 bool
-isLabelled(const ViewerCavity& c,
-           bool has_status,
-           LabelMode mode,
-           const std::vector<int>& selected);
+isLabelled(const ViewerCavity& c, bool has_status, LabelMode mode, const std::vector<int>& selected);
 
 /// The ids of the cavities of `data` labelled in `mode`, in the order of
 /// `data.cavities` (increasing id).
@@ -27,9 +24,7 @@ isLabelled(const ViewerCavity& c,
 ///     crass::labelledCavities(data, crass::LabelMode::Filled, {7});
 /// \endcode
 std::vector<int>
-labelledCavities(const ViewerData& data,
-                 LabelMode mode,
-                 const std::vector<int>& selected);
+labelledCavities(const ViewerData& data, LabelMode mode, const std::vector<int>& selected);
 
 /// Status and kind as picking and the status line print them: "filled, hole",
 /// "open, outer_rim", "skipped: DETAIL", "hole" (status unknown), "" (neither known).

@@ -19,9 +19,9 @@ enum class Layer {
   Boundary, ///< the boundary points of the selection
   Cavities, ///< each cavity's boundary points in its own colour, its id at its centroid
   Skipped,  ///< cavities that were not filled, in grey, with id and reason
-  Patches, ///< patch points (filled cloud's `cavity` >= 0) in their cavity's colour
-  Truth,   ///< the cut-away ground truth (--truth)
-  Help,    ///< the on-screen help and the status line
+  Patches,  ///< patch points (filled cloud's `cavity` >= 0) in their cavity's colour
+  Truth,    ///< the cut-away ground truth (--truth)
+  Help,     ///< the on-screen help and the status line
 };
 
 inline constexpr std::size_t kLayerCount = 12;

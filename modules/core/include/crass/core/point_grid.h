@@ -41,9 +41,7 @@ public:
   /// Builds the grid over `positions` (all finite) with the ids (>= 0) to report for them.
   /// `cell_size` > 0 fixes the cell edge; 0 chooses it from the points.
   void
-  build(const std::vector<Eigen::Vector3f>& positions,
-        const std::vector<std::int32_t>& ids,
-        float cell_size = 0.0f);
+  build(const std::vector<Eigen::Vector3f>& positions, const std::vector<std::int32_t>& ids, float cell_size = 0.0f);
 
   /// The `k` nearest points to `query` (fewer when the grid holds fewer), ascending by
   /// (squared distance, id). Returns their count.
@@ -55,25 +53,19 @@ public:
   /// them, as for a query in the middle of a hole. Rings cost their cube of cells, so
   /// a caller with a k-d tree at hand asks it instead for such queries.
   bool
-  nearestNear(const Eigen::Vector3f& query,
-              std::size_t k,
-              std::vector<GridNeighbour>& out,
-              int max_ring) const;
+  nearestNear(const Eigen::Vector3f& query, std::size_t k, std::vector<GridNeighbour>& out, int max_ring) const;
 
   /// Every point strictly within `radius` of `query` (squared distance below radius^2
   /// in float, as FLANN counts), ascending by (squared distance, id); only the
   /// `max_count` nearest when it is > 0.
   std::size_t
-  within(const Eigen::Vector3f& query,
-         double radius,
-         std::vector<GridNeighbour>& out,
-         std::size_t max_count = 0) const;
+  within(const Eigen::Vector3f& query, double radius, std::vector<GridNeighbour>& out, std::size_t max_count = 0) const;
 
   /// Queries grouped by the grid cell they fall in, for `nearestInGroup`.
   struct QueryGroups {
-    std::vector<std::uint32_t> order;  ///< query numbers, group by group
-    std::vector<std::uint32_t> start;  ///< group g holds order[start[g] .. start[g + 1])
-    std::vector<Eigen::Array3i> cell;  ///< the cell of group g
+    std::vector<std::uint32_t> order; ///< query numbers, group by group
+    std::vector<std::uint32_t> start; ///< group g holds order[start[g] .. start[g + 1])
+    std::vector<Eigen::Array3i> cell; ///< the cell of group g
   };
 
   /// Groups `queries` by cell (in cell order, queries in input order within a cell).
@@ -82,7 +74,7 @@ public:
 
   /// Reusable memory of `nearestInGroup`, one per thread.
   struct Scratch {
-    std::vector<float> x, y, z, d2;  // the gathered points, one array per coordinate
+    std::vector<float> x, y, z, d2; // the gathered points, one array per coordinate
     std::vector<std::int32_t> ids;
     std::vector<std::uint64_t> keys; // (squared distance bits, id): orders as `nearest`
     std::vector<GridNeighbour> found;
@@ -153,7 +145,12 @@ private:
   /// Appends the points of the cells (x, y, z_lo .. z_hi) within squared distance
   /// `limit` of `query`: one run of consecutive cells in key order.
   void
-  gatherRun(int x, int y, int z_lo, int z_hi, const Eigen::Vector3f& query, float limit,
+  gatherRun(int x,
+            int y,
+            int z_lo,
+            int z_hi,
+            const Eigen::Vector3f& query,
+            float limit,
             std::vector<GridNeighbour>& out) const;
 
   /// Distance from `query` to the nearest point outside the block of cells within

@@ -57,15 +57,14 @@ struct BoundarySelectionParameters {
 /// \endcode
 template <typename PointT>
 class BoundarySelection : public pcl::FilterIndices<PointT>,
-                 public FilterSettings<PointT, BoundarySelectionParameters> {
+                          public FilterSettings<PointT, BoundarySelectionParameters> {
 public:
   using Ptr = std::shared_ptr<BoundarySelection<PointT>>;
   using ConstPtr = std::shared_ptr<const BoundarySelection<PointT>>;
   using Parameters = BoundarySelectionParameters;
   using SearchPtr = typename pcl::search::Search<PointT>::Ptr;
 
-  explicit BoundarySelection(bool extract_removed_indices = false)
-  : pcl::FilterIndices<PointT>(extract_removed_indices)
+  explicit BoundarySelection(bool extract_removed_indices = false) : pcl::FilterIndices<PointT>(extract_removed_indices)
   {
     this->filter_name_ = "BoundarySelection";
   }

@@ -68,9 +68,9 @@ enum class CavityStatus {
 
 /// Every status, in the enum's order (for parsing the names back).
 inline constexpr CavityStatus kCavityStatuses[] = {
-    CavityStatus::Filled,       CavityStatus::Open,      CavityStatus::OuterRim,   CavityStatus::Opening,
-    CavityStatus::TooLarge,     CavityStatus::NotHeightField, CavityStatus::Covered, CavityStatus::TooFewPoints,
-    CavityStatus::FitFailed,    CavityStatus::NoSamples, CavityStatus::Skipped,    CavityStatus::NotAssessed};
+    CavityStatus::Filled,    CavityStatus::Open,           CavityStatus::OuterRim, CavityStatus::Opening,
+    CavityStatus::TooLarge,  CavityStatus::NotHeightField, CavityStatus::Covered,  CavityStatus::TooFewPoints,
+    CavityStatus::FitFailed, CavityStatus::NoSamples,      CavityStatus::Skipped,  CavityStatus::NotAssessed};
 
 /// Stable lower-case name of a status, as written in reports ("filled", "open", ...).
 const char*

@@ -2,11 +2,11 @@
 
 #include <crass/core/length.h>
 #include <crass/filters/amd_estimation.h>
-#include <crass/filters/filter_settings.h>
 #include <crass/filters/cavity.h>
+#include <crass/filters/filter_settings.h>
 
-#include <pcl/pcl_base.h>
 #include <pcl/PointIndices.h>
+#include <pcl/pcl_base.h>
 
 #include <vector>
 
@@ -56,8 +56,7 @@ struct CavityExtractionParameters {
 /// extraction.extract(cavities);
 /// \endcode
 template <typename PointT>
-class CavityExtraction : public pcl::PCLBase<PointT>,
-                 public FilterSettings<PointT, CavityExtractionParameters> {
+class CavityExtraction : public pcl::PCLBase<PointT>, public FilterSettings<PointT, CavityExtractionParameters> {
 public:
   using Ptr = std::shared_ptr<CavityExtraction<PointT>>;
   using ConstPtr = std::shared_ptr<const CavityExtraction<PointT>>;

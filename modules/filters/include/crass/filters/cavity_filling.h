@@ -2,13 +2,13 @@
 
 #include <crass/core/bezier_patch.h>
 #include <crass/core/cylinder_chart.h>
-#include <crass/core/patch_sampling.h>
 #include <crass/core/length.h>
+#include <crass/core/patch_sampling.h>
 #include <crass/filters/amd_estimation.h>
-#include <crass/filters/filter_settings.h>
 #include <crass/filters/boundary_selection.h>
 #include <crass/filters/cavity.h>
 #include <crass/filters/cavity_extraction.h>
+#include <crass/filters/filter_settings.h>
 #include <crass/filters/loop_extraction.h>
 #include <crass/filters/rim_maps.h>
 #include <crass/filters/robust_boundary_selection.h>
@@ -178,8 +178,7 @@ struct CavityFillingParameters {
 /// for (const auto& row : f.getReport()) ...
 /// \endcode
 template <typename PointT>
-class CavityFilling : public pcl::Filter<PointT>,
-                 public FilterSettings<PointT, CavityFillingParameters> {
+class CavityFilling : public pcl::Filter<PointT>, public FilterSettings<PointT, CavityFillingParameters> {
 public:
   using Ptr = std::shared_ptr<CavityFilling<PointT>>;
   using ConstPtr = std::shared_ptr<const CavityFilling<PointT>>;

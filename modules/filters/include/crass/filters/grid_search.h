@@ -37,14 +37,12 @@ public:
   using PointCloudConstPtr = typename pcl::search::Search<PointT>::PointCloudConstPtr;
 
   /// `cell_size` > 0 fixes the grid's cell edge (cloud units); 0 chooses it.
-  explicit GridSearch(float cell_size = 0.0f)
-  : pcl::search::Search<PointT>("GridSearch", true), cell_size_(cell_size)
+  explicit GridSearch(float cell_size = 0.0f) : pcl::search::Search<PointT>("GridSearch", true), cell_size_(cell_size)
   {}
 
   /// Builds the grid over the finite points of `cloud` (of `indices` when given).
   void
-  setInputCloud(const PointCloudConstPtr& cloud,
-                const pcl::IndicesConstPtr& indices = pcl::IndicesConstPtr()) override;
+  setInputCloud(const PointCloudConstPtr& cloud, const pcl::IndicesConstPtr& indices = pcl::IndicesConstPtr()) override;
 
   int
   nearestKSearch(const PointT& point,
@@ -75,9 +73,7 @@ public:
 
 private:
   int
-  copyOut(const std::vector<GridNeighbour>& found,
-          pcl::Indices& k_indices,
-          std::vector<float>& k_sqr_distances) const;
+  copyOut(const std::vector<GridNeighbour>& found, pcl::Indices& k_indices, std::vector<float>& k_sqr_distances) const;
 
   /// The k-d tree for far queries, built once, on first use, by whichever thread
   /// needs it first.

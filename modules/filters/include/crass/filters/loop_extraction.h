@@ -64,8 +64,7 @@ struct LoopExtractionParameters {
 /// loops.extract(cavities);
 /// \endcode
 template <typename PointT>
-class LoopExtraction : public pcl::PCLBase<PointT>,
-                       public FilterSettings<PointT, LoopExtractionParameters> {
+class LoopExtraction : public pcl::PCLBase<PointT>, public FilterSettings<PointT, LoopExtractionParameters> {
 public:
   using Ptr = std::shared_ptr<LoopExtraction<PointT>>;
   using ConstPtr = std::shared_ptr<const LoopExtraction<PointT>>;

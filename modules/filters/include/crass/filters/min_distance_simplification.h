@@ -31,7 +31,7 @@ struct MinDistanceSimplificationParameters {
 /// \endcode
 template <typename PointT>
 class MinDistanceSimplification : public pcl::FilterIndices<PointT>,
-                 public FilterSettings<PointT, MinDistanceSimplificationParameters> {
+                                  public FilterSettings<PointT, MinDistanceSimplificationParameters> {
 public:
   using Ptr = std::shared_ptr<MinDistanceSimplification<PointT>>;
   using ConstPtr = std::shared_ptr<const MinDistanceSimplification<PointT>>;

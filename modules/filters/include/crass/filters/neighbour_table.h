@@ -19,8 +19,8 @@ namespace crass {
 /// neighbour pass that the rim test, normal estimation and loop work share.
 struct NeighbourTable {
   std::size_t k = 0;
-  std::vector<pcl::index_t> index;    ///< row q: index[q * k ...], -1 pads short rows
-  std::vector<std::uint32_t> count;   ///< neighbours found for query q
+  std::vector<pcl::index_t> index;     ///< row q: index[q * k ...], -1 pads short rows
+  std::vector<std::uint32_t> count;    ///< neighbours found for query q
   std::vector<float> squared_distance; ///< like `index`, when asked for (else empty)
 
   const pcl::index_t*
@@ -90,8 +90,8 @@ nearestNeighbourTable(const pcl::PointCloud<PointT>& cloud,
 #pragma omp for schedule(dynamic, 256)
       for (std::ptrdiff_t g = 0; g < group_count; ++g)
         errors.run([&] {
-          grid->grid().nearestInGroup(groups, ix(g), positions, asked, ids.data(),
-                                      counts.data(), scratch, with_distances ? distances.data() : nullptr);
+          grid->grid().nearestInGroup(groups, ix(g), positions, asked, ids.data(), counts.data(), scratch,
+                                      with_distances ? distances.data() : nullptr);
         });
     }
     errors.rethrow();

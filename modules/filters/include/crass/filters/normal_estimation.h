@@ -104,10 +104,8 @@ struct NormalEstimationParameters {
 /// ne.filter(*with_normals);            // same points, same order, normals set
 /// \endcode
 template <typename PointT>
-class NormalEstimation : public pcl::Filter<PointT>,
-                 public FilterSettings<PointT, NormalEstimationParameters> {
-  static_assert(pcl::traits::has_normal_v<PointT>,
-                "crass::NormalEstimation needs a point type with normals");
+class NormalEstimation : public pcl::Filter<PointT>, public FilterSettings<PointT, NormalEstimationParameters> {
+  static_assert(pcl::traits::has_normal_v<PointT>, "crass::NormalEstimation needs a point type with normals");
 
 public:
   using Ptr = std::shared_ptr<NormalEstimation<PointT>>;
@@ -117,10 +115,7 @@ public:
   using PointCloud = pcl::PointCloud<PointT>;
   using SearchPtr = typename pcl::search::Search<PointT>::Ptr;
 
-  NormalEstimation() : pcl::Filter<PointT>(false)
-  {
-    this->filter_name_ = "NormalEstimation";
-  }
+  NormalEstimation() : pcl::Filter<PointT>(false) { this->filter_name_ = "NormalEstimation"; }
 
   /// Per input point, the connected component of the orientation graph it belongs to
   /// (0, 1, ... in the order of their first queried point), -1 where no normal was

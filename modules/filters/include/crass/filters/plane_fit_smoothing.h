@@ -34,8 +34,7 @@ struct PlaneFitSmoothingParameters {
 /// smooth.filter(smoothed);
 /// \endcode
 template <typename PointT>
-class PlaneFitSmoothing : public pcl::Filter<PointT>,
-                 public FilterSettings<PointT, PlaneFitSmoothingParameters> {
+class PlaneFitSmoothing : public pcl::Filter<PointT>, public FilterSettings<PointT, PlaneFitSmoothingParameters> {
 public:
   using Ptr = std::shared_ptr<PlaneFitSmoothing<PointT>>;
   using ConstPtr = std::shared_ptr<const PlaneFitSmoothing<PointT>>;

@@ -27,8 +27,7 @@ inline int
 resolveThreads(unsigned int requested)
 {
 #ifdef _OPENMP
-  return requested == 0 ? omp_get_num_procs()
-                        : static_cast<int>(std::min(requested, maxThreads()));
+  return requested == 0 ? omp_get_num_procs() : static_cast<int>(std::min(requested, maxThreads()));
 #else
   (void)requested;
   return 1;

@@ -37,8 +37,7 @@ inline const std::string kStdinPath = "/dev/stdin";
 ///
 /// `path` equal to kStdoutPath writes to standard output directly.
 void
-writeFileAtomically(const std::string& path,
-                    const std::function<void(std::ostream&)>& write);
+writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write);
 
 /// Removes the temporary files of writeFileAtomically in `directory` whose writing
 /// process no longer runs (left by SIGKILL). Returns how many were removed; errors are

@@ -39,8 +39,6 @@ loadObj(const std::string& path);
 /// the comment `# crass cavity labels not stored in OBJ`, so that a reader of the file
 /// can tell. `options.binary` is ignored. Atomic; throws IoError naming the file.
 void
-saveObj(const std::string& path,
-        const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
-        const SaveOptions& options = {});
+saveObj(const std::string& path, const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud, const SaveOptions& options = {});
 
 } // namespace crass

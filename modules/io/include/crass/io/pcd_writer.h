@@ -16,8 +16,6 @@ namespace crass {
 /// its WIDTH x HEIGHT. Atomic (saveCloud in the PCD format); throws IoError naming the
 /// file (also when the cavity labels' size differs from the cloud's). binary_compressed is read, not written.
 void
-savePcd(const std::string& path,
-        const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
-        const SaveOptions& options = {});
+savePcd(const std::string& path, const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud, const SaveOptions& options = {});
 
 } // namespace crass

@@ -62,8 +62,7 @@ template <typename PointT, typename Member>
 PlyColumn
 plyColumn(std::string name, const pcl::PointCloud<PointT>& cloud, Member member)
 {
-  using T = std::remove_cv_t<
-      std::remove_reference_t<decltype(std::declval<const PointT&>().*member)>>;
+  using T = std::remove_cv_t<std::remove_reference_t<decltype(std::declval<const PointT&>().*member)>>;
   const void* first = cloud.empty() ? nullptr : &(cloud.points.front().*member);
   return {std::move(name), plyTypeOf<T>(), first, sizeof(PointT)};
 }

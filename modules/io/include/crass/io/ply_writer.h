@@ -31,8 +31,6 @@ writePly(const std::string& path,
 /// same float. Atomic; throws IoError naming the file (also when the cavity labels'
 /// size differs from the cloud's).
 void
-savePly(const std::string& path,
-        const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
-        const SaveOptions& options = {});
+savePly(const std::string& path, const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud, const SaveOptions& options = {});
 
 } // namespace crass

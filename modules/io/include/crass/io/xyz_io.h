@@ -31,8 +31,6 @@ loadXyz(const std::string& path);
 /// `options.colour` and `options.binary` are ignored. Atomic; throws IoError naming
 /// the file.
 void
-saveXyz(const std::string& path,
-        const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud,
-        const SaveOptions& options = {});
+saveXyz(const std::string& path, const pcl::PointCloud<pcl::PointXYZRGBNormal>& cloud, const SaveOptions& options = {});
 
 } // namespace crass

@@ -29,8 +29,7 @@ class ConfigError : public std::runtime_error {
 public:
   ConfigError(const std::string& message, ConfigPlace place)
   : std::runtime_error(message), place_(std::make_shared<const ConfigPlace>(std::move(place)))
-  {
-  }
+  {}
 
   const ConfigPlace&
   place() const noexcept

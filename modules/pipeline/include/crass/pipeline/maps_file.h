@@ -70,10 +70,7 @@ struct PointMaps : MapsValues {
 /// \endcode
 template <typename PointT>
 void
-saveMaps(const std::string& path,
-         const pcl::PointCloud<PointT>& points,
-         const MapsValues& values,
-         bool binary = true);
+saveMaps(const std::string& path, const pcl::PointCloud<PointT>& points, const MapsValues& values, bool binary = true);
 
 /// Reads a maps file through crass::io's PLY reader (any encoding, any scalar types,
 /// properties in any order, other properties and elements ignored): x y z alpha_max

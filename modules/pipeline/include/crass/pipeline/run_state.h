@@ -4,8 +4,8 @@
 #include <crass/filters/cavity_filling.h>
 #include <crass/filters/neighbour_table.h>
 #include <crass/filters/rim_maps.h>
-#include <crass/pipeline/cavity_override.h>
 #include <crass/io/json.h>
+#include <crass/pipeline/cavity_override.h>
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>

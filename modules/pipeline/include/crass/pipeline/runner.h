@@ -91,7 +91,9 @@ struct CloudRun {
 /// std::string json = run.report.dump();
 /// \endcode
 CloudRun
-runCloud(const PipelineConfig& config, LoadedCloud scan, const std::string& name,
+runCloud(const PipelineConfig& config,
+         LoadedCloud scan,
+         const std::string& name,
          const RunOptions& options = RunOptions());
 
 /// Loads `input`, runs the configured stages and writes the filled cloud, the run

@@ -198,10 +198,8 @@ forEachKey(const YAML::Node& node,
            const std::string& file,
            const std::string& context,
            const std::string& stage,
-           const std::function<void(const std::string& key,
-                                    const YAML::Node& key_node,
-                                    const YAML::Node& value,
-                                    const Where& at)>& visit);
+           const std::function<void(
+               const std::string& key, const YAML::Node& key_node, const YAML::Node& value, const Where& at)>& visit);
 
 /// The spec named `name` in `keys`, or null.
 const KeySpec*

@@ -18,8 +18,7 @@ estimateAmd(const pcl::PointCloud<PointT>& cloud,
 {
   if (points.size() < 2)
     return 0.0;
-  const std::vector<std::size_t> sample =
-      sampleIndices(points.size(), parameters.sample_size, parameters.seed);
+  const std::vector<std::size_t> sample = sampleIndices(points.size(), parameters.sample_size, parameters.seed);
   std::vector<double> nearest(sample.size(), 0.0);
   pcl::Indices nn;
   std::vector<float> d2;

@@ -128,8 +128,7 @@ BoundarySelection<PointT>::applyFilter(pcl::Indices& indices)
           if (d2[k] <= r_ang2)
             in_angle = k + 1;
         }
-        const double offset =
-            count == 0 ? std::numeric_limits<double>::infinity() : (p - sum / double(count)).norm();
+        const double offset = count == 0 ? std::numeric_limits<double>::infinity() : (p - sum / double(count)).norm();
         centroid_offsets_[ix(idx)] = static_cast<float>(offset);
         const bool passes_distance = offset >= eps_dist;
         if (!passes_distance && !all_angles)

@@ -43,8 +43,7 @@ surroundsCentroid(const pcl::PointCloud<PointT>& cloud, const pcl::Indices& poin
   for (std::size_t k = 0; k < points.size(); ++k)
     xyz.col(static_cast<Eigen::Index>(k)) = positionOf(cloud[ix(points[k])]);
   const Plane plane = fitPlane(xyz);
-  const Eigen::Matrix2Xd offsets =
-      plane.axes.leftCols<2>().transpose() * (xyz.colwise() - plane.centroid);
+  const Eigen::Matrix2Xd offsets = plane.axes.leftCols<2>().transpose() * (xyz.colwise() - plane.centroid);
   return maxWedgeAngle(offsets) <= max_gap;
 }
 
@@ -93,15 +92,10 @@ CavityExtraction<PointT>::extract(std::vector<Cavity>& cavities)
   ParallelErrors errors;
 #pragma omp parallel for schedule(dynamic, 256) num_threads(resolveThreads(this->threads_))
   for (int k = 0; k < count; ++k) {
-    errors.run([&] {
-      search->radiusSearch(cloud[ix(boundary[ix(k)])], reach,
-                           near_ids[ix(k)], near_d2[ix(k)]);
-    });
+    errors.run([&] { search->radiusSearch(cloud[ix(boundary[ix(k)])], reach, near_ids[ix(k)], near_d2[ix(k)]); });
   }
   errors.rethrow();
-  const auto neighbours = [&](pcl::index_t i) -> std::size_t {
-    return ix(slot[ix(i)]);
-  };
+  const auto neighbours = [&](pcl::index_t i) -> std::size_t { return ix(slot[ix(i)]); };
 
   std::vector<unsigned char> free(cloud.size(), 0);
   for (pcl::index_t i : boundary)
@@ -142,8 +136,7 @@ CavityExtraction<PointT>::extract(std::vector<Cavity>& cavities)
       const std::vector<float>& d2 = near_d2[ke];
       for (std::size_t k = 0; k < nn.size() && d2[k] <= d_max2; ++k) {
         const pcl::index_t j = nn[k];
-        const bool is_other = j == other && line.size() >= 6 &&
-                              path_length > 3.0 * std::sqrt(double(d2[k]));
+        const bool is_other = j == other && line.size() >= 6 && path_length > 3.0 * std::sqrt(double(d2[k]));
         if (!is_other && !free[ix(j)])
           continue;
         const Eigen::Vector3d p_j = pos(j);

@@ -4,8 +4,8 @@
 #include <crass/core/convex_hull.h>
 #include <crass/core/degree_selection.h>
 #include <crass/core/height_field_fit.h>
-#include <crass/core/patch_fit.h>
 #include <crass/core/normal_cone.h>
+#include <crass/core/patch_fit.h>
 #include <crass/core/patch_sampling.h>
 #include <crass/core/plane_fit.h>
 #include <crass/core/point_in_polygon.h>
@@ -124,8 +124,7 @@ onMeasuredSurface(const pcl::PointCloud<PointT>& cloud,
   const Eigen::Matrix<double, 3, 2> tangent = tangentBasis(n);
   offsets.resize(2, found);
   for (int k = 0; k < found; ++k)
-    offsets.col(k) =
-        tangent.transpose() * (positionOf(cloud[ix(nn[ix(k)])]) - p);
+    offsets.col(k) = tangent.transpose() * (positionOf(cloud[ix(nn[ix(k)])]) - p);
   return largestTangentGap(offsets, angles).angle < 0.5 * EIGEN_PI;
 }
 
@@ -146,8 +145,8 @@ followsRim(double residual, double limit, double amd, const char* what, CavityRe
   if (residual <= limit)
     return true;
   r.status = CavityStatus::FitFailed;
-  r.detail = std::string(what) + " " + std::to_string(residual / amd) + " AMD above " +
-             std::to_string(limit / amd) + " AMD: the patch does not follow the rim";
+  r.detail = std::string(what) + " " + std::to_string(residual / amd) + " AMD above " + std::to_string(limit / amd) +
+             " AMD: the patch does not follow the rim";
   return false;
 }
 
@@ -224,9 +223,7 @@ CavityFilling<PointT>::surroundingPoints(const detail::CavityGeometry& g,
     if (!query.getVector3fMap().allFinite() || search.nearestKSearch(query, 1, nn, d2) < 1)
       continue;
     search.radiusSearch(query, privilegedSearchRadius(std::sqrt(double(d2[0])), amd), nn, d2);
-    const auto local = [&](std::size_t j) {
-      return g.frame.toLocal(positionOf(cloud[ix(nn[j])]));
-    };
+    const auto local = [&](std::size_t j) { return g.frame.toLocal(positionOf(cloud[ix(nn[j])])); };
     const std::size_t best = privilegedNearest(nn.size(), [&](std::size_t j) {
       const Eigen::Vector3d q = local(j);
       return LocalOffset{(q.head<2>() - border.col(k)).norm(), std::abs(q.z())};
@@ -405,7 +402,7 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
   // tube's end) a height field over one plane cannot continue it: the patch is then a
   // height field over the unrolled cylinder the band wraps round, if there is one.
   bool wraps = false;
-  double steep_cone = 0.0; // the half-angle of steepPlane's cone
+  double steep_cone = 0.0;                  // the half-angle of steepPlane's cone
   std::vector<Eigen::Vector3d> rim_normals; // turned to the cavity plane's side
   {
     std::vector<double> tilt;
@@ -471,8 +468,7 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
   fitted.side = 1.0;
   if (wraps) {
     std::string why;
-    if (!wrapCylinder(kept_ids, normals, g, fitted, why) &&
-        !steepPlane(g, rim_normals, fitted, why, steep_cone)) {
+    if (!wrapCylinder(kept_ids, normals, g, fitted, why) && !steepPlane(g, rim_normals, fitted, why, steep_cone)) {
       r.status = CavityStatus::NotHeightField;
       r.detail = why;
       return false;
@@ -502,8 +498,7 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
       double along = 0.0;
       if (fitted.cylinder) {
         const double theta = q.x() / fitted.cylinder->radius;
-        const Eigen::Vector3d radial =
-            std::cos(theta) * fitted.cylinder->e1 + std::sin(theta) * fitted.cylinder->e2;
+        const Eigen::Vector3d radial = std::cos(theta) * fitted.cylinder->e1 + std::sin(theta) * fitted.cylinder->e2;
         along = n.dot(radial) * fitted.side;
         has_slope = fitted.cylinder->normalToSlopes(q, n, slope);
       }
@@ -582,8 +577,8 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
   if (wraps && !fitted.cylinder)
     r.detail += std::string(r.detail.empty() ? "" : "; ") + "height field over the plane of the rim normals' " +
                 "narrowest cone (" + std::to_string(steep_cone * 180.0 / EIGEN_PI) + " deg)";
-  return detail::followsRim(fit.robust_scale, this->parameters_.max_fit_residual.resolve(amd), amd,
-                            "residual scale", r);
+  return detail::followsRim(fit.robust_scale, this->parameters_.max_fit_residual.resolve(amd), amd, "residual scale",
+                            r);
 }
 
 template <typename PointT>
@@ -615,8 +610,8 @@ CavityFilling<PointT>::fitPaper(const detail::CavityGeometry& g,
   const bool choose = patch.degree_u <= 0 || patch.degree_v <= 0;
   const int max_degree = std::clamp(patch.max_auto_degree, 1, kMaxBezierDegree);
   const int border_degree = choose ? max_degree : std::max(patch.degree_u, patch.degree_v);
-  const std::vector<Eigen::Vector3d> surrounding =
-      surroundingPoints(g, domain, std::max(8, (border_degree + 1) * (border_degree + 1)), search, amd);
+  const std::vector<Eigen::Vector3d> surrounding = surroundingPoints(
+      g, domain, std::max(8, (border_degree + 1) * (border_degree + 1)), search, amd);
 
   // Weighted least squares over boundary (mu_b) and surrounding (mu_r) points.
   const Eigen::Index nb = g.local.cols();
@@ -648,8 +643,7 @@ CavityFilling<PointT>::fitPaper(const detail::CavityGeometry& g,
   const int unknowns = (patch.degree_u + 1) * (patch.degree_v + 1);
   if (nb + ns < unknowns) {
     r.status = CavityStatus::TooFewPoints;
-    r.detail = std::to_string(nb + ns) + " fitting points for " + std::to_string(unknowns) +
-               " control points";
+    r.detail = std::to_string(nb + ns) + " fitting points for " + std::to_string(unknowns) + " control points";
     return false;
   }
   const PatchFitResult fit = fitBezierPatch(patch.degree_u, patch.degree_v, uv, targets, weights, g.frame);
@@ -663,8 +657,7 @@ CavityFilling<PointT>::fitPaper(const detail::CavityGeometry& g,
   fitted.step = patch.sampling_step.resolve(amd);
   r.rms_residual_amd = fit.rms_residual / amd;
   return this->parameters_.method != BoundaryMethod::Robust ||
-         detail::followsRim(fit.rms_residual, this->parameters_.max_fit_residual.resolve(amd), amd,
-                            "RMS residual", r);
+         detail::followsRim(fit.rms_residual, this->parameters_.max_fit_residual.resolve(amd), amd, "RMS residual", r);
 }
 
 template <typename PointT>
@@ -704,13 +697,12 @@ CavityFilling<PointT>::clipOutline(const Cavity& cavity,
   // else the convex hull of the boundary (the paper's clip), in patch coordinates.
   const auto& cloud = *this->input_;
   tolerance = 0.0;
-  const bool ordered =
-      this->parameters_.method == BoundaryMethod::Robust && cavity.ordered_outline && cavity.polyline.size() >= 3;
+  const bool ordered = this->parameters_.method == BoundaryMethod::Robust && cavity.ordered_outline &&
+                       cavity.polyline.size() >= 3;
   const pcl::Indices ring = ordered ? finiteIndices(cloud, &cavity.polyline) : g.indices;
   Eigen::Matrix2Xd xy(2, static_cast<Eigen::Index>(ring.size()));
   for (std::size_t k = 0; k < ring.size(); ++k)
-    xy.col(static_cast<Eigen::Index>(k)) =
-        fitted.toPatch(positionOf(cloud[ix(ring[k])])).template head<2>();
+    xy.col(static_cast<Eigen::Index>(k)) = fitted.toPatch(positionOf(cloud[ix(ring[k])])).template head<2>();
   if (ordered) {
     // The walk follows one line of a rim band a few points wide; siftSamples trims
     // what reaches over the band onto measured surface.
@@ -774,8 +766,8 @@ CavityFilling<PointT>::siftSamples(const PatchSamples& samples,
     const double spacing2 = spaced ? double(d2[1]) : 0.0;
     if (gap2 > amd2 && (!spaced || gap2 > spacing2))
       ++empty;
-    if (!robust || !detail::onMeasuredSurface(cloud, search, p, n, gap2, spacing2, rim_maps_.get(), nearest,
-                                              clearance, nn, d2, offsets, angles))
+    if (!robust || !detail::onMeasuredSurface(cloud, search, p, n, gap2, spacing2, rim_maps_.get(), nearest, clearance,
+                                              nn, d2, offsets, angles))
       kept.push_back(s);
   }
   return samples.positions.cols() ? double(empty) / double(samples.positions.cols()) : 0.0;
@@ -783,9 +775,7 @@ CavityFilling<PointT>::siftSamples(const PatchSamples& samples,
 
 template <typename PointT>
 typename CavityFilling<PointT>::Fill
-CavityFilling<PointT>::fillCavity(const Cavity& cavity,
-                                  const pcl::search::Search<PointT>& search,
-                                  double amd) const
+CavityFilling<PointT>::fillCavity(const Cavity& cavity, const pcl::search::Search<PointT>& search, double amd) const
 {
   const auto& cloud = *this->input_;
   Fill fill;
@@ -803,8 +793,8 @@ CavityFilling<PointT>::fillCavity(const Cavity& cavity,
   }
 
   // 1. Frame, outline and size of the cavity; per-cavity parameters.
-  const detail::CavityGeometry g =
-      detail::cavityGeometry(cloud, boundary, this->parameters_.method == BoundaryMethod::Robust);
+  const detail::CavityGeometry g = detail::cavityGeometry(cloud, boundary,
+                                                          this->parameters_.method == BoundaryMethod::Robust);
   r.centroid = g.frame.origin;
   const Eigen::Matrix2Xd xy = g.local.topRows<2>();
   const std::vector<int> hull_ids = convexHull2d(xy);
@@ -953,8 +943,8 @@ CavityFilling<PointT>::applyFilter(PointCloud& output)
       if (!acceptInput(problem, this->getClassName()))
         return;
     }
-  if (given_boundary_ && !acceptInput(indicesProblem(cloud, *given_boundary_, "the boundary indices"),
-                                      this->getClassName()))
+  if (given_boundary_ &&
+      !acceptInput(indicesProblem(cloud, *given_boundary_, "the boundary indices"), this->getClassName()))
     return;
   if (given_maps_ && given_maps_->size() != cloud.size() &&
       !acceptInput("the rim maps hold " + std::to_string(given_maps_->size()) + " points, the cloud " +
@@ -979,8 +969,7 @@ CavityFilling<PointT>::applyFilter(PointCloud& output)
   else
     findCavities(search);
   if (cavities_.empty()) {
-    PCL_WARN("[crass::%s::applyFilter] No cavities found; output equals input.\n",
-             this->getClassName().c_str());
+    PCL_WARN("[crass::%s::applyFilter] No cavities found; output equals input.\n", this->getClassName().c_str());
     return;
   }
 

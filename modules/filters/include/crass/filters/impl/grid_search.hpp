@@ -101,8 +101,7 @@ GridSearch<PointT>::nearestKSearch(const PointT& point,
   for (std::size_t j = 0; j < found.size(); ++j)
     found[j] = {k_sqr_distances[j], static_cast<std::int32_t>(k_indices[j])};
   std::sort(found.begin(), found.end(), [](const GridNeighbour& a, const GridNeighbour& b) {
-    return a.squared_distance < b.squared_distance ||
-           (a.squared_distance == b.squared_distance && a.id < b.id);
+    return a.squared_distance < b.squared_distance || (a.squared_distance == b.squared_distance && a.id < b.id);
   });
   return copyOut(found, k_indices, k_sqr_distances);
 }

@@ -2,8 +2,8 @@
 
 #include <crass/core/plane_fit.h>
 #include <crass/core/wedge_angle.h>
-#include <crass/filters/loop_extraction.h>
 #include <crass/filters/input_checks.h>
+#include <crass/filters/loop_extraction.h>
 #include <crass/filters/point_access.h>
 #include <crass/filters/search_factory.h>
 #include <crass/filters/threads.h>
@@ -180,8 +180,7 @@ LoopExtraction<PointT>::extract(std::vector<Cavity>& cavities)
     for (int k = 0; k < count; ++k) {
       errors.run([&] {
         const std::size_t i = ix(boundary[ix(k)]);
-        search->radiusSearch(cloud[i], par.link_radius * double(maps.local_spacing[i]),
-                             near[ix(k)], d2);
+        search->radiusSearch(cloud[i], par.link_radius * double(maps.local_spacing[i]), near[ix(k)], d2);
       });
     }
   }
@@ -330,8 +329,7 @@ LoopExtraction<PointT>::extract(std::vector<Cavity>& cavities)
       }
       else if (inward < 0.0) {
         cavity.kind = CavityKind::OuterRim;
-        why << "the void lies outside the loop (mean cosine of the void directions to the centre "
-            << inward << ")";
+        why << "the void lies outside the loop (mean cosine of the void directions to the centre " << inward << ")";
       }
       else if (aligned_share < 0.9) {
         cavity.kind = CavityKind::Opening;

@@ -1,8 +1,8 @@
 #pragma once
 
 #include <crass/filters/impl/amd_estimation.hpp>
-#include <crass/filters/min_distance_simplification.h>
 #include <crass/filters/input_checks.h>
+#include <crass/filters/min_distance_simplification.h>
 #include <crass/filters/point_access.h>
 #include <crass/filters/search_factory.h>
 #include <crass/filters/threads.h>

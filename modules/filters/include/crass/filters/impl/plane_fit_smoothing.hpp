@@ -2,8 +2,8 @@
 
 #include <crass/core/plane_fit.h>
 #include <crass/filters/impl/amd_estimation.hpp>
-#include <crass/filters/plane_fit_smoothing.h>
 #include <crass/filters/input_checks.h>
+#include <crass/filters/plane_fit_smoothing.h>
 #include <crass/filters/point_access.h>
 #include <crass/filters/search_factory.h>
 #include <crass/filters/threads.h>
