@@ -2,7 +2,8 @@
 # Sets crass up on a fresh Debian 12 machine: installs the missing Debian packages,
 # builds in ./build (Release, warnings as errors), then
 #   demo      generates a scan with cavities (no downloads) and fills it with `crass fill`,
-#   test      checks that `pip install .` works, then runs the whole test suite with ctest
+#   test      checks the C++ formatting (.ci/check_format.sh, when clang-format is there),
+#             checks that `pip install .` works, then runs the whole test suite with ctest
 #             (including the out-of-tree consumer and the Python package's pytest suites), or
 #   sanitize  builds in ./build-asan with -fsanitize=address,undefined (-O1, no viewer,
 #             bench or Python) and runs the C++ test suite there, the consumer included;
@@ -19,7 +20,8 @@ lap_start=$SECONDS
 lap() { echo "$mode: $1: $((SECONDS - lap_start)) s"; lap_start=$SECONDS; }
 
 packages=(g++ cmake ninja-build pkg-config libpcl-dev libeigen3-dev libflann-dev libboost-dev
-          libyaml-cpp-dev catch2 xvfb xauth libgl1-mesa-dri python3 python3-venv python3-dev ccache)
+          libyaml-cpp-dev catch2 xvfb xauth libgl1-mesa-dri python3 python3-venv python3-dev ccache
+          clang-format)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -80,6 +82,12 @@ fi
 venv=${CRASS_VENV:-$root/.venv}
 [ -x "$venv/bin/python" ] || /usr/bin/python3 -m venv "$venv"
 "$venv/bin/python" -m pip install --quiet --disable-pip-version-check -r "$root/python/requirements.txt"
+
+# The formatting check first: it takes seconds, the build minutes.
+if [ "$mode" = test ] && command -v clang-format > /dev/null; then
+  bash "$root/.ci/check_format.sh"
+  lap format
+fi
 
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCRASS_WERROR=ON "${launcher[@]}" \
       -DCRASS_BUILD_PYTHON=ON -DPython_EXECUTABLE="$venv/bin/python"

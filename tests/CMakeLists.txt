@@ -18,6 +18,16 @@ add_subdirectory(pipeline)
 add_test(NAME consumer.find_package
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${CMAKE_BINARY_DIR}
                  "${CRASS_SANITIZE}")
+# The C++ files are formatted as .clang-format says (.ci/check_format.sh), where
+# clang-format is installed and the sources are a git checkout (the script checks the
+# files git tracks).
+find_program(CRASS_CLANG_FORMAT clang-format)
+find_program(CRASS_GIT git)
+if(CRASS_CLANG_FORMAT AND CRASS_GIT AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
+  add_test(NAME format.clang_format
+           COMMAND ${CMAKE_COMMAND} -E env CLANG_FORMAT=${CRASS_CLANG_FORMAT}
+                   bash ${PROJECT_SOURCE_DIR}/.ci/check_format.sh)
+endif()
 if(TARGET crass)
   add_subdirectory(tools)
 endif()
