@@ -59,9 +59,7 @@ spreadAlongForest(const SpanningForest& forest,
 }
 
 std::vector<std::int32_t>
-renumberComponents(const SpanningForest& forest,
-                   const std::vector<unsigned char>& keep,
-                   std::size_t& count)
+renumberComponents(const SpanningForest& forest, const std::vector<unsigned char>& keep, std::size_t& count)
 {
   std::vector<std::int32_t> renumber(forest.components, -1);
   std::vector<std::int32_t> component(forest.component.size(), -1);

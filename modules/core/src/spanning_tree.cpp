@@ -9,15 +9,12 @@
 namespace crass {
 
 WeightedGraph
-symmetricGraph(std::size_t vertices,
-               const std::vector<std::int32_t>& neighbours,
-               std::size_t k)
+symmetricGraph(std::size_t vertices, const std::vector<std::int32_t>& neighbours, std::size_t k)
 {
   WeightedGraph graph;
   graph.offsets.assign(vertices + 1, 0);
   const auto usable = [&](std::size_t v, std::int32_t u) {
-    return u >= 0 && static_cast<std::size_t>(u) < vertices &&
-           static_cast<std::size_t>(u) != v;
+    return u >= 0 && static_cast<std::size_t>(u) < vertices && static_cast<std::size_t>(u) != v;
   };
   // Count both directions, place them, then sort and merge each row in place.
   std::vector<std::size_t> degree(vertices, 0);
@@ -126,8 +123,7 @@ minimumSpanningForest(const WeightedGraph& graph)
   for (std::size_t v = 0; v < n; ++v)
     for (std::size_t a = graph.offsets[v]; a < graph.offsets[v + 1]; ++a)
       if (graph.targets[a] >= 0 && static_cast<std::size_t>(graph.targets[a]) > v)
-        keys.push_back((std::uint64_t(sortableBits(graph.weights[a])) << number_bits) |
-                       e++);
+        keys.push_back((std::uint64_t(sortableBits(graph.weights[a])) << number_bits) | e++);
   radixSort(keys, 32 + number_bits);
   const std::uint64_t number_mask = (std::uint64_t(1) << number_bits) - 1;
 
@@ -138,8 +134,7 @@ minimumSpanningForest(const WeightedGraph& graph)
     root[v] = static_cast<std::int32_t>(v);
   const auto find = [&](std::int32_t v) {
     while (root[static_cast<std::size_t>(v)] != v) {
-      const std::int32_t up =
-          root[static_cast<std::size_t>(root[static_cast<std::size_t>(v)])];
+      const std::int32_t up = root[static_cast<std::size_t>(root[static_cast<std::size_t>(v)])];
       root[static_cast<std::size_t>(v)] = up;
       v = up;
     }

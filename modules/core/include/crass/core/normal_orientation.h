@@ -36,8 +36,6 @@ spreadAlongForest(const SpanningForest& forest,
 /// The components of `forest` renumbered 0, 1, ... over the vertices `keep` marks, in
 /// vertex order (-1 for the others), and their count.
 std::vector<std::int32_t>
-renumberComponents(const SpanningForest& forest,
-                   const std::vector<unsigned char>& keep,
-                   std::size_t& count);
+renumberComponents(const SpanningForest& forest, const std::vector<unsigned char>& keep, std::size_t& count);
 
 } // namespace crass

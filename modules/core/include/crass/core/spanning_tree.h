@@ -29,9 +29,7 @@ struct WeightedGraph {
 /// v and v by u) are merged, self loops and -1 entries dropped. Each vertex's
 /// neighbours come in ascending order. Weights are set to 0, for the caller to fill.
 WeightedGraph
-symmetricGraph(std::size_t vertices,
-               const std::vector<std::int32_t>& neighbours,
-               std::size_t k);
+symmetricGraph(std::size_t vertices, const std::vector<std::int32_t>& neighbours, std::size_t k);
 
 /// A spanning forest: one tree per connected component.
 struct SpanningForest {

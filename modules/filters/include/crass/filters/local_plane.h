@@ -34,17 +34,14 @@ struct LocalMoments {
 /// skipped, so a search result that lists the point itself can be passed as it is).
 template <typename PointT>
 LocalMoments
-localMoments(const pcl::PointCloud<PointT>& cloud,
-             pcl::index_t self,
-             const pcl::index_t* neighbours,
-             std::size_t count)
+localMoments(const pcl::PointCloud<PointT>& cloud, pcl::index_t self, const pcl::index_t* neighbours, std::size_t count)
 {
   LocalMoments m;
-  const Eigen::Vector3d p = positionOf(cloud[static_cast<std::size_t>(self)]);
+  const Eigen::Vector3d p = positionOf(cloud[ix(self)]);
   for (std::size_t k = 0; k < count; ++k) {
     if (neighbours[k] == self)
       continue;
-    const Eigen::Vector3d d = positionOf(cloud[static_cast<std::size_t>(neighbours[k])]) - p;
+    const Eigen::Vector3d d = positionOf(cloud[ix(neighbours[k])]) - p;
     m.sum += d;
     m.outer += d * d.transpose();
     ++m.used;

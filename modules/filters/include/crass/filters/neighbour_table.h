@@ -1,6 +1,7 @@
 #pragma once
 
 #include <crass/filters/grid_search.h>
+#include <crass/filters/point_access.h>
 #include <crass/filters/threads.h>
 
 #include <pcl/common/point_tests.h>
@@ -18,8 +19,8 @@ namespace crass {
 /// neighbour pass that the rim test, normal estimation and loop work share.
 struct NeighbourTable {
   std::size_t k = 0;
-  std::vector<pcl::index_t> index;    ///< row q: index[q * k ...], -1 pads short rows
-  std::vector<std::uint32_t> count;   ///< neighbours found for query q
+  std::vector<pcl::index_t> index;     ///< row q: index[q * k ...], -1 pads short rows
+  std::vector<std::uint32_t> count;    ///< neighbours found for query q
   std::vector<float> squared_distance; ///< like `index`, when asked for (else empty)
 
   const pcl::index_t*
@@ -76,7 +77,7 @@ nearestNeighbourTable(const pcl::PointCloud<PointT>& cloud,
   if (grid && grid->getInputCloud().get() == &cloud) {
     std::vector<Eigen::Vector3f> positions(queries.size());
     for (std::size_t q = 0; q < queries.size(); ++q)
-      positions[q] = cloud[static_cast<std::size_t>(queries[q])].getVector3fMap();
+      positions[q] = cloud[ix(queries[q])].getVector3fMap();
     const PointGrid::QueryGroups groups = grid->grid().group(positions);
     static_assert(std::is_same_v<pcl::index_t, std::int32_t>, "PointGrid ids are 32 bits");
     // The grid writes k + 1 per row into the table's own arrays, compacted in place
@@ -91,8 +92,7 @@ nearestNeighbourTable(const pcl::PointCloud<PointT>& cloud,
 #pragma omp for schedule(dynamic, 256)
       for (std::ptrdiff_t g = 0; g < group_count; ++g)
         errors.run([&] {
-          grid->grid().nearestInGroup(groups, static_cast<std::size_t>(g), positions, asked, table.index.data(),
-                                      table.count.data(), scratch,
+          grid->grid().nearestInGroup(groups, ix(g), positions, asked, table.index.data(), table.count.data(), scratch,
                                       with_distances ? table.squared_distance.data() : nullptr);
         });
     }
@@ -132,11 +132,11 @@ nearestNeighbourTable(const pcl::PointCloud<PointT>& cloud,
 #pragma omp for schedule(dynamic, 1024)
     for (std::ptrdiff_t q = 0; q < n; ++q)
       errors.run([&] {
-        const PointT& p = cloud[static_cast<std::size_t>(queries[static_cast<std::size_t>(q)])];
+        const PointT& p = cloud[ix(queries[ix(q)])];
         if (!pcl::isXYZFinite(p))
           return;
         search.nearestKSearch(p, static_cast<int>(asked), nn, d2);
-        keep(static_cast<std::size_t>(q), nn.data(), d2.data(), nn.size());
+        keep(ix(q), nn.data(), d2.data(), nn.size());
       });
   }
   errors.rethrow();

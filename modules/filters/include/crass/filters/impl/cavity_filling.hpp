@@ -4,8 +4,8 @@
 #include <crass/core/convex_hull.h>
 #include <crass/core/degree_selection.h>
 #include <crass/core/height_field_fit.h>
-#include <crass/core/patch_fit.h>
 #include <crass/core/normal_cone.h>
+#include <crass/core/patch_fit.h>
 #include <crass/core/patch_sampling.h>
 #include <crass/core/plane_fit.h>
 #include <crass/core/point_in_polygon.h>
@@ -59,7 +59,7 @@ cavityGeometry(const pcl::PointCloud<PointT>& cloud, const pcl::Indices& boundar
   const auto n = static_cast<Eigen::Index>(boundary.size());
   g.world.resize(3, n);
   for (Eigen::Index k = 0; k < n; ++k) {
-    const PointT& p = cloud[static_cast<std::size_t>(boundary[static_cast<std::size_t>(k)])];
+    const PointT& p = cloud[ix(boundary[ix(k)])];
     g.world.col(k) = positionOf(p);
     if (hasUsableNormal(p)) {
       g.mean_normal += normalOf(p).normalized();
@@ -124,8 +124,7 @@ onMeasuredSurface(const pcl::PointCloud<PointT>& cloud,
   const Eigen::Matrix<double, 3, 2> tangent = tangentBasis(n);
   offsets.resize(2, found);
   for (int k = 0; k < found; ++k)
-    offsets.col(k) =
-        tangent.transpose() * (positionOf(cloud[static_cast<std::size_t>(nn[static_cast<std::size_t>(k)])]) - p);
+    offsets.col(k) = tangent.transpose() * (positionOf(cloud[ix(nn[ix(k)])]) - p);
   return largestTangentGap(offsets, angles).angle < 0.5 * EIGEN_PI;
 }
 
@@ -146,8 +145,8 @@ followsRim(double residual, double limit, double amd, const char* what, CavityRe
   if (residual <= limit)
     return true;
   r.status = CavityStatus::FitFailed;
-  r.detail = std::string(what) + " " + std::to_string(residual / amd) + " AMD above " +
-             std::to_string(limit / amd) + " AMD: the patch does not follow the rim";
+  r.detail = std::string(what) + " " + std::to_string(residual / amd) + " AMD above " + std::to_string(limit / amd) +
+             " AMD: the patch does not follow the rim";
   return false;
 }
 
@@ -186,7 +185,7 @@ CavityFilling<PointT>::passesGate(const Cavity& cavity,
     const Eigen::Vector3d z = g.frame.axes.col(2);
     std::size_t aligned = 0;
     for (pcl::index_t i : g.indices) {
-      const PointT& p = cloud[static_cast<std::size_t>(i)];
+      const PointT& p = cloud[ix(i)];
       if (hasUsableNormal(p) && normalOf(p).normalized().dot(z) >= cos_max)
         ++aligned;
     }
@@ -224,9 +223,7 @@ CavityFilling<PointT>::surroundingPoints(const detail::CavityGeometry& g,
     if (!query.getVector3fMap().allFinite() || search.nearestKSearch(query, 1, nn, d2) < 1)
       continue;
     search.radiusSearch(query, privilegedSearchRadius(std::sqrt(double(d2[0])), amd), nn, d2);
-    const auto local = [&](std::size_t j) {
-      return g.frame.toLocal(positionOf(cloud[static_cast<std::size_t>(nn[j])]));
-    };
+    const auto local = [&](std::size_t j) { return g.frame.toLocal(positionOf(cloud[ix(nn[j])])); };
     const std::size_t best = privilegedNearest(nn.size(), [&](std::size_t j) {
       const Eigen::Vector3d q = local(j);
       return LocalOffset{(q.head<2>() - border.col(k)).norm(), std::abs(q.z())};
@@ -289,7 +286,7 @@ CavityFilling<PointT>::wrapCylinder(const pcl::Indices& band,
   Eigen::Index m = 0;
   for (std::size_t k = 0; k < band.size(); ++k)
     if (normals[k].squaredNorm() > 0.0) {
-      wp.col(m) = positionOf(cloud[static_cast<std::size_t>(band[k])]);
+      wp.col(m) = positionOf(cloud[ix(band[k])]);
       wn.col(m) = normals[k];
       ++m;
     }
@@ -313,12 +310,12 @@ CavityFilling<PointT>::wrapCylinder(const pcl::Indices& band,
     const auto at = std::lower_bound(band.begin(), band.end(), i);
     if (at == band.end() || *at != i)
       continue;
-    const Eigen::Vector3d& n = normals[static_cast<std::size_t>(at - band.begin())];
+    const Eigen::Vector3d& n = normals[ix(at - band.begin())];
     if (!(n.squaredNorm() > 0.0))
       continue;
-    const Eigen::Vector3d q = positionOf(cloud[static_cast<std::size_t>(i)]) - chart.origin;
+    const Eigen::Vector3d q = positionOf(cloud[ix(i)]) - chart.origin;
     const Eigen::Vector3d radial = (q - q.dot(chart.axis) * chart.axis).normalized();
-    const bool own = hasUsableNormal(cloud[static_cast<std::size_t>(i)]);
+    const bool own = hasUsableNormal(cloud[ix(i)]);
     const double along = own ? n.dot(radial) * side : std::abs(n.dot(radial));
     ++usable;
     steep += along < cos_tilt ? 1 : 0;
@@ -394,8 +391,8 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
   if (maps) {
     std::vector<double> spacing;
     for (pcl::index_t i : g.indices)
-      if (static_cast<std::size_t>(i) < maps->size() && maps->local_spacing[static_cast<std::size_t>(i)] > 0.0f)
-        spacing.push_back(maps->local_spacing[static_cast<std::size_t>(i)]);
+      if (ix(i) < maps->size() && maps->local_spacing[ix(i)] > 0.0f)
+        spacing.push_back(maps->local_spacing[ix(i)]);
     if (!spacing.empty())
       h = detail::median(spacing);
   }
@@ -405,18 +402,18 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
   // tube's end) a height field over one plane cannot continue it: the patch is then a
   // height field over the unrolled cylinder the band wraps round, if there is one.
   bool wraps = false;
-  double steep_cone = 0.0; // the half-angle of steepPlane's cone
+  double steep_cone = 0.0;                  // the half-angle of steepPlane's cone
   std::vector<Eigen::Vector3d> rim_normals; // turned to the cavity plane's side
   {
     std::vector<double> tilt;
     const Eigen::Vector3d z = g.frame.axes.col(2);
     for (pcl::index_t i : g.indices) {
-      const PointT& p = cloud[static_cast<std::size_t>(i)];
+      const PointT& p = cloud[ix(i)];
       Eigen::Vector3d n = Eigen::Vector3d::Zero();
       if (hasUsableNormal(p))
         n = normalOf(p).normalized();
-      else if (maps && static_cast<std::size_t>(i) < maps->size()) {
-        n = maps->surface_normal[static_cast<std::size_t>(i)].template cast<double>();
+      else if (maps && ix(i) < maps->size()) {
+        n = maps->surface_normal[ix(i)].template cast<double>();
         if (n.dot(z) < 0.0)
           n = -n; // a tangent plane's normal has no side
       }
@@ -436,7 +433,7 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
     pcl::Indices nn;
     std::vector<float> d2;
     for (pcl::index_t i : g.indices) {
-      search.radiusSearch(cloud[static_cast<std::size_t>(i)], radius, nn, d2);
+      search.radiusSearch(cloud[ix(i)], radius, nn, d2);
       band.insert(band.end(), nn.begin(), nn.end());
     }
     std::sort(band.begin(), band.end());
@@ -450,7 +447,7 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
   std::vector<Eigen::Vector3d> normals;
   std::vector<bool> own_normal;
   for (pcl::index_t i : band) {
-    const PointT& p = cloud[static_cast<std::size_t>(i)];
+    const PointT& p = cloud[ix(i)];
     if (!pcl::isFinite(p))
       continue;
     Eigen::Vector3d n = Eigen::Vector3d::Zero();
@@ -459,8 +456,8 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
       n = normalOf(p).normalized();
       own = true;
     }
-    else if (maps && static_cast<std::size_t>(i) < maps->size())
-      n = maps->surface_normal[static_cast<std::size_t>(i)].template cast<double>();
+    else if (maps && ix(i) < maps->size())
+      n = maps->surface_normal[ix(i)].template cast<double>();
     kept_ids.push_back(i);
     normals.push_back(n);
     own_normal.push_back(own);
@@ -471,8 +468,7 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
   fitted.side = 1.0;
   if (wraps) {
     std::string why;
-    if (!wrapCylinder(kept_ids, normals, g, fitted, why) &&
-        !steepPlane(g, rim_normals, fitted, why, steep_cone)) {
+    if (!wrapCylinder(kept_ids, normals, g, fitted, why) && !steepPlane(g, rim_normals, fitted, why, steep_cone)) {
       r.status = CavityStatus::NotHeightField;
       r.detail = why;
       return false;
@@ -491,7 +487,7 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
   for (std::size_t k = 0; k < kept_ids.size(); ++k) {
     const pcl::index_t i = kept_ids[k];
     const Eigen::Vector3d& n = normals[k];
-    const Eigen::Vector3d q = fitted.toPatch(positionOf(cloud[static_cast<std::size_t>(i)]));
+    const Eigen::Vector3d q = fitted.toPatch(positionOf(cloud[ix(i)]));
     const bool boundary = std::binary_search(rim.begin(), rim.end(), i);
     const double w = boundary ? patch.boundary_weight : 1.0;
     Eigen::Vector2d slope = Eigen::Vector2d::Zero();
@@ -502,8 +498,7 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
       double along = 0.0;
       if (fitted.cylinder) {
         const double theta = q.x() / fitted.cylinder->radius;
-        const Eigen::Vector3d radial =
-            std::cos(theta) * fitted.cylinder->e1 + std::sin(theta) * fitted.cylinder->e2;
+        const Eigen::Vector3d radial = std::cos(theta) * fitted.cylinder->e1 + std::sin(theta) * fitted.cylinder->e2;
         along = n.dot(radial) * fitted.side;
         has_slope = fitted.cylinder->normalToSlopes(q, n, slope);
       }
@@ -536,7 +531,7 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
   data.slope_weights.resize(count);
   data.fold.resize(points.size());
   for (Eigen::Index k = 0; k < count; ++k) {
-    const std::size_t ks = static_cast<std::size_t>(k);
+    const std::size_t ks = ix(k);
     data.points.col(k) = points[ks];
     data.weights(k) = weights[ks];
     data.slopes.col(k) = slopes[ks];
@@ -582,8 +577,8 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
   if (wraps && !fitted.cylinder)
     r.detail += std::string(r.detail.empty() ? "" : "; ") + "height field over the plane of the rim normals' " +
                 "narrowest cone (" + std::to_string(steep_cone * 180.0 / EIGEN_PI) + " deg)";
-  return detail::followsRim(fit.robust_scale, this->parameters_.max_fit_residual.resolve(amd), amd,
-                            "residual scale", r);
+  return detail::followsRim(fit.robust_scale, this->parameters_.max_fit_residual.resolve(amd), amd, "residual scale",
+                            r);
 }
 
 template <typename PointT>
@@ -615,8 +610,8 @@ CavityFilling<PointT>::fitPaper(const detail::CavityGeometry& g,
   const bool choose = patch.degree_u <= 0 || patch.degree_v <= 0;
   const int max_degree = std::clamp(patch.max_auto_degree, 1, kMaxBezierDegree);
   const int border_degree = choose ? max_degree : std::max(patch.degree_u, patch.degree_v);
-  const std::vector<Eigen::Vector3d> surrounding =
-      surroundingPoints(g, domain, std::max(8, (border_degree + 1) * (border_degree + 1)), search, amd);
+  const std::vector<Eigen::Vector3d> surrounding = surroundingPoints(
+      g, domain, std::max(8, (border_degree + 1) * (border_degree + 1)), search, amd);
 
   // Weighted least squares over boundary (mu_b) and surrounding (mu_r) points.
   const Eigen::Index nb = g.local.cols();
@@ -626,7 +621,7 @@ CavityFilling<PointT>::fitPaper(const detail::CavityGeometry& g,
   targets.leftCols(nb) = g.local;
   weights.head(nb).setConstant(patch.boundary_weight);
   for (Eigen::Index k = 0; k < ns; ++k)
-    targets.col(nb + k) = surrounding[static_cast<std::size_t>(k)];
+    targets.col(nb + k) = surrounding[ix(k)];
   weights.tail(ns).setConstant(patch.surrounding_weight);
   Eigen::Matrix2Xd uv(2, nb + ns);
   for (Eigen::Index k = 0; k < nb + ns; ++k)
@@ -638,7 +633,7 @@ CavityFilling<PointT>::fitPaper(const detail::CavityGeometry& g,
     std::vector<int> fold(static_cast<std::size_t>(nb + ns));
     for (Eigen::Index k = 0; k < nb + ns; ++k) {
       const double a = std::atan2(targets(1, k), targets(0, k)) + EIGEN_PI; // [0, 2 pi]
-      fold[static_cast<std::size_t>(k)] = std::min(11, static_cast<int>(a / (EIGEN_PI / 6.0))) % 4;
+      fold[ix(k)] = std::min(11, static_cast<int>(a / (EIGEN_PI / 6.0))) % 4;
     }
     const DegreeChoice chosen = chooseDegreeByCrossValidation(uv, targets, weights, fold, 4, 1, max_degree);
     r.degree_chosen = true;
@@ -648,8 +643,7 @@ CavityFilling<PointT>::fitPaper(const detail::CavityGeometry& g,
   const int unknowns = (patch.degree_u + 1) * (patch.degree_v + 1);
   if (nb + ns < unknowns) {
     r.status = CavityStatus::TooFewPoints;
-    r.detail = std::to_string(nb + ns) + " fitting points for " + std::to_string(unknowns) +
-               " control points";
+    r.detail = std::to_string(nb + ns) + " fitting points for " + std::to_string(unknowns) + " control points";
     return false;
   }
   const PatchFitResult fit = fitBezierPatch(patch.degree_u, patch.degree_v, uv, targets, weights, g.frame);
@@ -663,8 +657,7 @@ CavityFilling<PointT>::fitPaper(const detail::CavityGeometry& g,
   fitted.step = patch.sampling_step.resolve(amd);
   r.rms_residual_amd = fit.rms_residual / amd;
   return this->parameters_.method != BoundaryMethod::Robust ||
-         detail::followsRim(fit.rms_residual, this->parameters_.max_fit_residual.resolve(amd), amd,
-                            "RMS residual", r);
+         detail::followsRim(fit.rms_residual, this->parameters_.max_fit_residual.resolve(amd), amd, "RMS residual", r);
 }
 
 template <typename PointT>
@@ -676,7 +669,7 @@ CavityFilling<PointT>::rimNormalJump(const detail::CavityGeometry& g, const Fitt
   const auto& cloud = *this->input_;
   std::vector<double> angles;
   for (pcl::index_t i : g.indices) {
-    const PointT& p = cloud[static_cast<std::size_t>(i)];
+    const PointT& p = cloud[ix(i)];
     if (!hasUsableNormal(p))
       continue;
     const Eigen::Vector3d local = fitted.toPatch(positionOf(p));
@@ -704,13 +697,12 @@ CavityFilling<PointT>::clipOutline(const Cavity& cavity,
   // else the convex hull of the boundary (the paper's clip), in patch coordinates.
   const auto& cloud = *this->input_;
   tolerance = 0.0;
-  const bool ordered =
-      this->parameters_.method == BoundaryMethod::Robust && cavity.ordered_outline && cavity.polyline.size() >= 3;
+  const bool ordered = this->parameters_.method == BoundaryMethod::Robust && cavity.ordered_outline &&
+                       cavity.polyline.size() >= 3;
   const pcl::Indices ring = ordered ? finiteIndices(cloud, &cavity.polyline) : g.indices;
   Eigen::Matrix2Xd xy(2, static_cast<Eigen::Index>(ring.size()));
   for (std::size_t k = 0; k < ring.size(); ++k)
-    xy.col(static_cast<Eigen::Index>(k)) =
-        fitted.toPatch(positionOf(cloud[static_cast<std::size_t>(ring[k])])).template head<2>();
+    xy.col(static_cast<Eigen::Index>(k)) = fitted.toPatch(positionOf(cloud[ix(ring[k])])).template head<2>();
   if (ordered) {
     // The walk follows one line of a rim band a few points wide; siftSamples trims
     // what reaches over the band onto measured surface.
@@ -769,13 +761,13 @@ CavityFilling<PointT>::siftSamples(const PatchSamples& samples,
       kept.push_back(s);
       continue;
     }
-    const std::size_t nearest = static_cast<std::size_t>(nn[0]);
+    const std::size_t nearest = ix(nn[0]);
     const bool spaced = search.nearestKSearch(cloud[nearest], 2, nn, d2) >= 2;
     const double spacing2 = spaced ? double(d2[1]) : 0.0;
     if (gap2 > amd2 && (!spaced || gap2 > spacing2))
       ++empty;
-    if (!robust || !detail::onMeasuredSurface(cloud, search, p, n, gap2, spacing2, rim_maps_.get(), nearest,
-                                              clearance, nn, d2, offsets, angles))
+    if (!robust || !detail::onMeasuredSurface(cloud, search, p, n, gap2, spacing2, rim_maps_.get(), nearest, clearance,
+                                              nn, d2, offsets, angles))
       kept.push_back(s);
   }
   return samples.positions.cols() ? double(empty) / double(samples.positions.cols()) : 0.0;
@@ -783,9 +775,7 @@ CavityFilling<PointT>::siftSamples(const PatchSamples& samples,
 
 template <typename PointT>
 typename CavityFilling<PointT>::Fill
-CavityFilling<PointT>::fillCavity(const Cavity& cavity,
-                                  const pcl::search::Search<PointT>& search,
-                                  double amd) const
+CavityFilling<PointT>::fillCavity(const Cavity& cavity, const pcl::search::Search<PointT>& search, double amd) const
 {
   const auto& cloud = *this->input_;
   Fill fill;
@@ -803,8 +793,8 @@ CavityFilling<PointT>::fillCavity(const Cavity& cavity,
   }
 
   // 1. Frame, outline and size of the cavity; per-cavity parameters.
-  const detail::CavityGeometry g =
-      detail::cavityGeometry(cloud, boundary, this->parameters_.method == BoundaryMethod::Robust);
+  const detail::CavityGeometry g = detail::cavityGeometry(cloud, boundary,
+                                                          this->parameters_.method == BoundaryMethod::Robust);
   r.centroid = g.frame.origin;
   const Eigen::Matrix2Xd xy = g.local.topRows<2>();
   const std::vector<int> hull_ids = convexHull2d(xy);
@@ -855,7 +845,7 @@ CavityFilling<PointT>::fillCavity(const Cavity& cavity,
 
   if constexpr (pcl::traits::has_color_v<PointT>) {
     for (pcl::index_t i : boundary)
-      fill.colour += cloud[static_cast<std::size_t>(i)].getRGBVector3i().template cast<float>();
+      fill.colour += cloud[ix(i)].getRGBVector3i().template cast<float>();
     fill.colour /= float(boundary.size());
   }
   r.points_added = fill.samples.size();
@@ -953,8 +943,8 @@ CavityFilling<PointT>::applyFilter(PointCloud& output)
       if (!acceptInput(problem, this->getClassName()))
         return;
     }
-  if (given_boundary_ && !acceptInput(indicesProblem(cloud, *given_boundary_, "the boundary indices"),
-                                      this->getClassName()))
+  if (given_boundary_ &&
+      !acceptInput(indicesProblem(cloud, *given_boundary_, "the boundary indices"), this->getClassName()))
     return;
   if (given_maps_ && given_maps_->size() != cloud.size() &&
       !acceptInput("the rim maps hold " + std::to_string(given_maps_->size()) + " points, the cloud " +
@@ -979,8 +969,7 @@ CavityFilling<PointT>::applyFilter(PointCloud& output)
   else
     findCavities(search);
   if (cavities_.empty()) {
-    PCL_WARN("[crass::%s::applyFilter] No cavities found; output equals input.\n",
-             this->getClassName().c_str());
+    PCL_WARN("[crass::%s::applyFilter] No cavities found; output equals input.\n", this->getClassName().c_str());
     return;
   }
 
@@ -993,7 +982,7 @@ CavityFilling<PointT>::applyFilter(PointCloud& output)
 #pragma omp parallel for schedule(dynamic, 1) num_threads(resolveThreads(this->threads_))
   for (int c = 0; c < count; ++c) {
     errors.run([&] {
-      fills[static_cast<std::size_t>(c)] = fillCavity(cavities_[static_cast<std::size_t>(c)], *search, this->resolved_amd_);
+      fills[ix(c)] = fillCavity(cavities_[ix(c)], *search, this->resolved_amd_);
       if (progress_) {
 #pragma omp critical(crass_cavity_filling_progress)
         progress_(++done, cavities_.size());

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <crass/filters/grid_search.h>
+#include <crass/filters/point_access.h>
 
 #include <algorithm>
 #include <cmath>
@@ -28,7 +29,7 @@ GridSearch<PointT>::setInputCloud(const PointCloudConstPtr& cloud, const pcl::In
   std::vector<Eigen::Vector3f> positions;
   std::vector<std::int32_t> ids;
   const auto add = [&](pcl::index_t i) {
-    const PointT& p = (*cloud)[static_cast<std::size_t>(i)];
+    const PointT& p = (*cloud)[ix(i)];
     if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) {
       positions.emplace_back(p.x, p.y, p.z);
       ids.push_back(static_cast<std::int32_t>(i));
@@ -100,8 +101,7 @@ GridSearch<PointT>::nearestKSearch(const PointT& point,
   for (std::size_t j = 0; j < found.size(); ++j)
     found[j] = {k_sqr_distances[j], static_cast<std::int32_t>(k_indices[j])};
   std::sort(found.begin(), found.end(), [](const GridNeighbour& a, const GridNeighbour& b) {
-    return a.squared_distance < b.squared_distance ||
-           (a.squared_distance == b.squared_distance && a.id < b.id);
+    return a.squared_distance < b.squared_distance || (a.squared_distance == b.squared_distance && a.id < b.id);
   });
   return copyOut(found, k_indices, k_sqr_distances);
 }

@@ -1,13 +1,13 @@
 #pragma once
 
-#include <crass/core/plane_fit.h>
 #include <crass/core/normal_orientation.h>
+#include <crass/core/plane_fit.h>
 #include <crass/core/spanning_tree.h>
 #include <crass/filters/impl/amd_estimation.hpp>
-#include <crass/filters/normal_estimation.h>
 #include <crass/filters/input_checks.h>
 #include <crass/filters/local_plane.h>
 #include <crass/filters/neighbour_table.h>
+#include <crass/filters/normal_estimation.h>
 #include <crass/filters/point_access.h>
 #include <crass/filters/search_factory.h>
 #include <crass/filters/threads.h>
@@ -39,9 +39,7 @@ struct LocalNormal {
 /// origin.
 template <typename PointT>
 LocalNormal
-pcaNormalOf(const pcl::PointCloud<PointT>& cloud,
-            pcl::index_t self,
-            const pcl::Indices& nn)
+pcaNormalOf(const pcl::PointCloud<PointT>& cloud, pcl::index_t self, const pcl::Indices& nn)
 {
   const LocalMoments moments = localMoments(cloud, self, nn.data(), nn.size());
   LocalNormal out;
@@ -66,7 +64,7 @@ flipWhere(std::vector<Eigen::Vector3f>& normals,
           const std::vector<std::int32_t>& component)
 {
   for (std::size_t v = 0; v < normals.size(); ++v)
-    if (component[v] >= 0 && flip[static_cast<std::size_t>(component[v])])
+    if (component[v] >= 0 && flip[ix(component[v])])
       normals[v] = -normals[v];
 }
 
@@ -88,7 +86,7 @@ markVertices(const pcl::PointCloud<PointT>& cloud, const pcl::Indices& indices, 
   out.list.reserve(indices.size());
   const float nan = std::numeric_limits<float>::quiet_NaN();
   for (pcl::index_t i : indices) {
-    const auto s = static_cast<std::size_t>(i);
+    const auto s = ix(i);
     PointT& p = output[s];
     p.normal_x = p.normal_y = p.normal_z = p.curvature = nan;
     if (pcl::isXYZFinite(cloud[s]) && out.vertex_of[s] < 0) {
@@ -131,7 +129,7 @@ localNormals(const pcl::PointCloud<PointT>& cloud,
 #pragma omp for schedule(dynamic, 512)
     for (std::ptrdiff_t v = 0; v < static_cast<std::ptrdiff_t>(n); ++v) {
       errors.run([&] {
-        const std::size_t vs = static_cast<std::size_t>(v);
+        const std::size_t vs = ix(v);
         const pcl::index_t idx = vertices.list[vs];
         const std::size_t count = rows.count[vs];
         const pcl::index_t* row = rows.row(vs);
@@ -143,7 +141,7 @@ localNormals(const pcl::PointCloud<PointT>& cloud,
             nn.push_back(row[j]);
         }
         else {
-          search.radiusSearch(cloud[static_cast<std::size_t>(idx)], radius, nn, d2);
+          search.radiusSearch(cloud[ix(idx)], radius, nn, d2);
           nn.erase(std::remove(nn.begin(), nn.end(), idx), nn.end());
         }
         // Too few inside: the min_neighbours nearest, by (distance, index).
@@ -155,7 +153,7 @@ localNormals(const pcl::PointCloud<PointT>& cloud,
         // The k nearest queried neighbours, by (distance, vertex).
         std::size_t m = 0;
         for (std::size_t j = 0; j < count && m < k; ++j) {
-          const std::int32_t u = vertices.vertex_of[static_cast<std::size_t>(row[j])];
+          const std::int32_t u = vertices.vertex_of[ix(row[j])];
           if (u >= 0 && u != v)
             graph_table[vs * k + m++] = u;
         }
@@ -176,7 +174,7 @@ struct OrientationInput {
   const PointT&
   point(std::size_t v) const
   {
-    return cloud[static_cast<std::size_t>(vertices.list[v])];
+    return cloud[ix(vertices.list[v])];
   }
 
   Eigen::Vector3d
@@ -256,16 +254,14 @@ orientByGraph(const OrientationInput<PointT>& in,
   for (std::size_t v = 0; v < n; ++v)
     valid[v] = local[v].valid ? 1 : 0;
   for (std::size_t e = 0; e < graph_table.size(); ++e)
-    if (!valid[e / k] || (graph_table[e] >= 0 && !valid[static_cast<std::size_t>(graph_table[e])]))
+    if (!valid[e / k] || (graph_table[e] >= 0 && !valid[ix(graph_table[e])]))
       graph_table[e] = -1;
   WeightedGraph graph = symmetricGraph(n, graph_table, k);
   std::vector<std::int32_t>().swap(graph_table);
 #pragma omp parallel for num_threads(threads) schedule(static, 4096)
   for (std::ptrdiff_t v = 0; v < static_cast<std::ptrdiff_t>(n); ++v)
-    for (std::size_t a = graph.offsets[static_cast<std::size_t>(v)]; a < graph.offsets[static_cast<std::size_t>(v) + 1];
-         ++a)
-      graph.weights[a] =
-          normalEdgeWeight(normals[static_cast<std::size_t>(v)], normals[static_cast<std::size_t>(graph.targets[a])]);
+    for (std::size_t a = graph.offsets[ix(v)]; a < graph.offsets[ix(v) + 1]; ++a)
+      graph.weights[a] = normalEdgeWeight(normals[ix(v)], normals[ix(graph.targets[a])]);
   const SpanningForest forest = minimumSpanningForest(graph);
   orientAlongForest(forest, normals);
 
@@ -284,7 +280,7 @@ orientByGraph(const OrientationInput<PointT>& in,
         if (normals[v].dot(normalOf(p).template cast<float>().eval()) < 0.0f)
           normals[v] = -normals[v];
         seed[v] = 1;
-        settled[static_cast<std::size_t>(component[v])] = 1;
+        settled[ix(component[v])] = 1;
       }
     }
     spreadAlongForest(forest, seed, normals);
@@ -298,8 +294,8 @@ orientByGraph(const OrientationInput<PointT>& in,
   if (outward) {
     for (std::size_t v = 0; v < n; ++v)
       if (component[v] >= 0) {
-        centroid[static_cast<std::size_t>(component[v])] += position(v);
-        ++members[static_cast<std::size_t>(component[v])];
+        centroid[ix(component[v])] += position(v);
+        ++members[ix(component[v])];
       }
     for (std::size_t c = 0; c < nc; ++c)
       centroid[c] /= double(std::max<std::size_t>(members[c], 1));
@@ -308,7 +304,7 @@ orientByGraph(const OrientationInput<PointT>& in,
   for (std::size_t v = 0; v < n; ++v) {
     if (component[v] < 0)
       continue;
-    const auto c = static_cast<std::size_t>(component[v]);
+    const auto c = ix(component[v]);
     if (settled[c])
       continue;
     const Eigen::Vector3d towards = outward ? Eigen::Vector3d(position(v) - centroid[c])
@@ -333,9 +329,7 @@ NormalEstimation<PointT>::applyFilter(PointCloud& output)
     estimate(output);
   }
   catch (const std::exception& e) { // std::bad_alloc on a huge cloud, say
-    PCL_ERROR("[crass::%s::applyFilter] %s; output left unchanged.\n",
-              this->getClassName().c_str(),
-              e.what());
+    PCL_ERROR("[crass::%s::applyFilter] %s; output left unchanged.\n", this->getClassName().c_str(), e.what());
     output = *this->input_;
     component_labels_.assign(this->input_->size(), -1);
     component_count_ = 0;
@@ -365,8 +359,7 @@ NormalEstimation<PointT>::estimate(PointCloud& output)
     return;
   const double radius = this->parameters_.radius.resolve(this->resolved_amd_);
   const int min_neighbours = std::max(2, this->parameters_.min_neighbours);
-  const std::size_t k =
-      static_cast<std::size_t>(std::max(1, this->parameters_.graph_neighbours));
+  const std::size_t k = static_cast<std::size_t>(std::max(1, this->parameters_.graph_neighbours));
 
   // Vertices: the finite queried points, each once, in the order of *indices_.
   const detail::VertexSet vertices = detail::markVertices(cloud, *this->indices_, output);
@@ -382,8 +375,7 @@ NormalEstimation<PointT>::estimate(PointCloud& output)
   neighbour_queries_ = vertices.list;
   std::vector<detail::LocalNormal> local(n);
   std::vector<std::int32_t> graph_table(this->parameters_.orient ? n * k : 0, -1);
-  detail::localNormals(cloud, vertices, *neighbours_, *search, radius, min_neighbours, k, threads, local,
-                       graph_table);
+  detail::localNormals(cloud, vertices, *neighbours_, *search, radius, min_neighbours, k, threads, local, graph_table);
   std::vector<float>().swap(neighbours_->squared_distance); // only the indices are shared
 
   std::vector<Eigen::Vector3f> normals(n);
@@ -400,7 +392,7 @@ NormalEstimation<PointT>::estimate(PointCloud& output)
   for (std::size_t v = 0; v < n; ++v) {
     if (!local[v].valid)
       continue;
-    const auto i = static_cast<std::size_t>(vertices.list[v]);
+    const auto i = ix(vertices.list[v]);
     PointT& out = output[i];
     out.normal_x = normals[v].x();
     out.normal_y = normals[v].y();
