@@ -2,6 +2,7 @@
 #include "file_buffer.h"
 #include "mesh_readers.h"
 #include "point_fields.h"
+#include "read_error.h"
 #include "text_scan.h"
 
 #include <crass/io/atomic_file.h>
@@ -22,11 +23,7 @@ using detail::LineCursor;
 using detail::Point;
 using detail::Tokens;
 
-[[noreturn]] void
-failAt(const std::string& path, std::size_t line, const std::string& what)
-{
-  throw IoError(path + ": line " + std::to_string(line) + ": " + what);
-}
+using detail::failAt;
 
 /// A face corner whose indices could not be checked when it was read (it points past
 /// the vertices or normals read so far).

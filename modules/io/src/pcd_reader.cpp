@@ -1,5 +1,6 @@
 #include "file_buffer.h"
 #include "point_fields.h"
+#include "read_error.h"
 #include "scalar_type.h"
 #include "text_scan.h"
 
@@ -45,17 +46,8 @@ struct PcdHeader {
   std::size_t data_line = 0;
 };
 
-[[noreturn]] void
-fail(const std::string& path, const std::string& what)
-{
-  throw IoError(path + ": " + what);
-}
-
-[[noreturn]] void
-failAt(const std::string& path, std::size_t line, const std::string& what)
-{
-  throw IoError(path + ": line " + std::to_string(line) + ": " + what);
-}
+using detail::fail;
+using detail::failAt;
 
 std::optional<ScalarType>
 pcdType(std::string_view type, std::uint64_t size)

@@ -1,6 +1,7 @@
 #include "file_buffer.h"
 #include "mesh_readers.h"
 #include "point_fields.h"
+#include "read_error.h"
 #include "scalar_type.h"
 #include "text_scan.h"
 
@@ -50,17 +51,8 @@ struct PlyHeader {
   std::vector<std::string> obj_info;
 };
 
-[[noreturn]] void
-fail(const std::string& path, const std::string& what)
-{
-  throw IoError(path + ": " + what);
-}
-
-[[noreturn]] void
-failAt(const std::string& path, std::size_t line, const std::string& what)
-{
-  throw IoError(path + ": line " + std::to_string(line) + ": " + what);
-}
+using detail::fail;
+using detail::failAt;
 
 std::optional<ScalarType>
 plyType(std::string_view name)

@@ -1,6 +1,7 @@
 #include "cloud_writers.h"
 #include "file_buffer.h"
 #include "point_fields.h"
+#include "read_error.h"
 #include "text_scan.h"
 
 #include <crass/io/atomic_file.h>
@@ -18,11 +19,7 @@ using detail::LineCursor;
 using detail::Point;
 using detail::Tokens;
 
-[[noreturn]] void
-failAt(const std::string& path, std::size_t line, const std::string& what)
-{
-  throw IoError(path + ": line " + std::to_string(line) + ": " + what);
-}
+using detail::failAt;
 
 bool
 isDigit(char c)
