@@ -113,10 +113,9 @@ public:
       select.setParameters(p_.robust);
       configureFromState(select, state);
       if (state.neighbours && state.neighbours_cloud == state.cloud)
-        select.setNeighbourTable(state.neighbours, state.neighbour_queries);
+        select.setNeighbourTable(state.neighbours);
       select.filter(result.boundary);
       state.neighbours.reset(); // its memory (k indices per point) is not needed again
-      state.neighbour_queries.clear();
       result.rim_maps = select.getMaps();
       result.wedge_angles = result.rim_maps->gap_angle;
     }

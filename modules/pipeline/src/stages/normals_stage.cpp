@@ -57,7 +57,6 @@ public:
     state.replaceNormals(out);
     state.has_normals = true;
     state.neighbours = estimation.getNeighbourTable();
-    state.neighbour_queries = estimation.getNeighbourQueries();
     state.neighbours_cloud = state.cloud;
     state.notes.push_back("normals estimated (PCA radius " + std::to_string(parameters_.radius.resolve(state.amd)) +
                           ", " + (parameters_.orient ? "oriented consistently" : "not propagated") + ")");

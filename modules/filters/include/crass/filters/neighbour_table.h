@@ -19,6 +19,7 @@ namespace crass {
 /// neighbour pass that the rim test, normal estimation and loop work share.
 struct NeighbourTable {
   std::size_t k = 0;
+  pcl::Indices queries;                ///< the points the rows belong to, in row order
   std::vector<pcl::index_t> index;     ///< row q: index[q * k ...], -1 pads short rows
   std::vector<std::uint32_t> count;    ///< neighbours found for query q
   std::vector<float> squared_distance; ///< like `index`, when asked for (else empty)
@@ -53,6 +54,7 @@ nearestNeighbourTable(const pcl::PointCloud<PointT>& cloud,
 {
   NeighbourTable table;
   table.k = k;
+  table.queries = queries;
   table.index.assign(queries.size() * k, -1);
   table.count.assign(queries.size(), 0);
   if (with_distances)

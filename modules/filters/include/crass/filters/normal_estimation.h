@@ -155,13 +155,6 @@ public:
     return neighbours_;
   }
 
-  /// The finite queried points the rows of getNeighbourTable() belong to, in order.
-  const pcl::Indices&
-  getNeighbourQueries() const
-  {
-    return neighbour_queries_;
-  }
-
 protected:
   using pcl::Filter<PointT>::applyFilter;
   void
@@ -176,7 +169,6 @@ private:
   std::size_t component_count_ = 0;
   std::size_t table_width_ = 24;
   std::shared_ptr<NeighbourTable> neighbours_;
-  pcl::Indices neighbour_queries_;
 };
 
 } // namespace crass

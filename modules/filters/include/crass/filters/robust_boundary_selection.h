@@ -90,14 +90,13 @@ public:
   }
 
   /// Neighbour lists an earlier pass found over the same positions
-  /// (`NormalEstimation::getNeighbourTable`, with its `getNeighbourQueries`): taken
-  /// instead of a search when `queries` are exactly this filter's indices and the rows
-  /// hold at least `neighbours` points, else ignored. The result is the same either way.
+  /// (`NormalEstimation::getNeighbourTable`): taken instead of a search when its
+  /// queries are exactly this filter's indices and its rows hold at least `neighbours`
+  /// points, else ignored. The result is the same either way.
   void
-  setNeighbourTable(std::shared_ptr<const NeighbourTable> table, const pcl::Indices& queries)
+  setNeighbourTable(std::shared_ptr<const NeighbourTable> table)
   {
     table_ = std::move(table);
-    table_queries_ = queries;
   }
 
 protected:
@@ -108,7 +107,6 @@ protected:
 private:
   std::shared_ptr<RimMaps> maps_;
   std::shared_ptr<const NeighbourTable> table_;
-  pcl::Indices table_queries_;
 };
 
 } // namespace crass

@@ -75,10 +75,9 @@ struct RunState {
   std::vector<std::string> notes;
 
   /// The nearest-neighbour table of the last normal estimation (rows for
-  /// `neighbour_queries`) and the cloud it was found in: the rim test takes it while
+  /// its `queries`) and the cloud it was found in: the rim test takes it while
   /// `cloud` is still that cloud, instead of searching again.
   std::shared_ptr<const NeighbourTable> neighbours;
-  pcl::Indices neighbour_queries;
   PipelineCloud::ConstPtr neighbours_cloud;
 
   /// A search structure over the finite points of `cloud`, built on first use and

@@ -195,10 +195,8 @@ orientByRule(const OrientationInput<PointT>& in,
              std::vector<std::int32_t>& component)
 {
   using Orientation = NormalOrientation;
-  const auto& local = in.local;
-  const auto& parameters = in.parameters;
-  const std::size_t n = in.vertices.list.size();
-  const auto position = [&](std::size_t v) { return in.position(v); };
+  const auto& [cloud, vertices, local, parameters] = in;
+  const std::size_t n = vertices.list.size();
   component.assign(n, -1);
   for (std::size_t v = 0; v < n; ++v)
     if (local[v].valid)
@@ -208,7 +206,7 @@ orientByRule(const OrientationInput<PointT>& in,
   if (parameters.orientation == Orientation::Outward) {
     for (std::size_t v = 0; v < n; ++v)
       if (local[v].valid) {
-        centroid += position(v);
+        centroid += in.position(v);
         ++count;
       }
     centroid /= double(std::max<std::size_t>(count, 1));
@@ -220,9 +218,9 @@ orientByRule(const OrientationInput<PointT>& in,
     const Eigen::Vector3d nv = normals[v].template cast<double>();
     bool flip = false;
     if (parameters.orientation == Orientation::Outward)
-      flip = nv.dot(position(v) - centroid) < 0.0;
+      flip = nv.dot(in.position(v) - centroid) < 0.0;
     else if (parameters.orientation == Orientation::Viewpoint)
-      flip = nv.dot(parameters.viewpoint - position(v)) < 0.0;
+      flip = nv.dot(parameters.viewpoint - in.position(v)) < 0.0;
     else if (hasUsableNormal(p))
       flip = normals[v].dot(normalOf(p).template cast<float>().eval()) < 0.0f;
     if (flip)
@@ -246,10 +244,8 @@ orientByGraph(const OrientationInput<PointT>& in,
               std::vector<std::int32_t>& component)
 {
   using Orientation = NormalOrientation;
-  const auto& local = in.local;
-  const auto& parameters = in.parameters;
-  const std::size_t n = in.vertices.list.size();
-  const auto position = [&](std::size_t v) { return in.position(v); };
+  const auto& [cloud, vertices, local, parameters] = in;
+  const std::size_t n = vertices.list.size();
   std::vector<unsigned char> valid(n, 0);
   for (std::size_t v = 0; v < n; ++v)
     valid[v] = local[v].valid ? 1 : 0;
@@ -294,7 +290,7 @@ orientByGraph(const OrientationInput<PointT>& in,
   if (outward) {
     for (std::size_t v = 0; v < n; ++v)
       if (component[v] >= 0) {
-        centroid[ix(component[v])] += position(v);
+        centroid[ix(component[v])] += in.position(v);
         ++members[ix(component[v])];
       }
     for (std::size_t c = 0; c < nc; ++c)
@@ -307,8 +303,8 @@ orientByGraph(const OrientationInput<PointT>& in,
     const auto c = ix(component[v]);
     if (settled[c])
       continue;
-    const Eigen::Vector3d towards = outward ? Eigen::Vector3d(position(v) - centroid[c])
-                                            : Eigen::Vector3d(parameters.viewpoint - position(v));
+    const Eigen::Vector3d towards = outward ? Eigen::Vector3d(in.position(v) - centroid[c])
+                                            : Eigen::Vector3d(parameters.viewpoint - in.position(v));
     const double sign = normals[v].template cast<double>().dot(towards);
     votes[c] += sign > 0.0 ? 1 : (sign < 0.0 ? -1 : 0);
   }
@@ -334,7 +330,6 @@ NormalEstimation<PointT>::applyFilter(PointCloud& output)
     component_labels_.assign(this->input_->size(), -1);
     component_count_ = 0;
     neighbours_.reset();
-    neighbour_queries_.clear();
   }
 }
 
@@ -348,7 +343,6 @@ NormalEstimation<PointT>::estimate(PointCloud& output)
   component_labels_.assign(cloud.size(), -1);
   component_count_ = 0;
   neighbours_.reset();
-  neighbour_queries_.clear();
   if (!acceptCloud(cloud, *this->indices_, this->getClassName()))
     return;
   const pcl::Indices finite = finiteIndices(cloud);
@@ -372,7 +366,6 @@ NormalEstimation<PointT>::estimate(PointCloud& output)
   const int threads = resolveThreads(this->threads_);
   neighbours_ = std::make_shared<NeighbourTable>(
       nearestNeighbourTable(cloud, vertices.list, *search, wanted, threads, true));
-  neighbour_queries_ = vertices.list;
   std::vector<detail::LocalNormal> local(n);
   std::vector<std::int32_t> graph_table(this->parameters_.orient ? n * k : 0, -1);
   detail::localNormals(cloud, vertices, *neighbours_, *search, radius, min_neighbours, k, threads, local, graph_table);

@@ -104,7 +104,7 @@ RobustBoundarySelection<PointT>::applyFilter(pcl::Indices& indices)
   // below (-1 pads short lists); a table handed in (from normal estimation) serves
   // when it covers these queries.
   std::shared_ptr<const NeighbourTable> table = table_;
-  if (!table || table->k < k || table_queries_ != query) {
+  if (!table || table->k < k || table->queries != query) {
     const SearchPtr search = this->searchFor(this->input_);
     table = std::make_shared<NeighbourTable>(nearestNeighbourTable(cloud, query, *search, k, threads));
   }
