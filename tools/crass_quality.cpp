@@ -74,8 +74,25 @@ struct Options {
   std::vector<int> poisson_depths{10};
   bool poisson_vertices = false;
   bool analytic = true;
+  /// Overrides of the default configuration (`--set KEY=VALUE`, as `crass fill --set`),
+  /// for trying a parameter on every scan.
+  std::vector<std::string> sets;
+  /// Only the rows whose label contains one of these (empty: all).
+  std::vector<std::string> only;
   std::string command;
 };
+
+/// Whether the row `label` is one of those asked for with --only.
+bool
+wanted(const Options& o, const std::string& label)
+{
+  if (o.only.empty())
+    return true;
+  for (const std::string& part : o.only)
+    if (label.find(part) != std::string::npos)
+      return true;
+  return false;
+}
 
 /// One fill of one scan's cuts, measured (crass's, or a baseline's).
 struct MethodRow {
@@ -155,17 +172,17 @@ toPipeline(const Cloud& cloud, bool normals)
 
 /// The built-in default configuration, as `crass fill` uses it without -c.
 crass::PipelineConfig
-defaultConfig()
+defaultConfig(const std::vector<std::string>& sets)
 {
-  return crass::parseConfig(crass::defaultConfigText(), "built-in default");
+  return crass::parseConfig(crass::defaultConfigText(), "built-in default", sets);
 }
 
 /// The scan with normals: the file's, or estimated by the default configuration's
 /// normals stage (as `crass fill` does), non-finite points dropped.
 Cloud
-scanWithNormals(const std::string& path, bool& had_normals, unsigned threads)
+scanWithNormals(const std::string& path, bool& had_normals, const Options& o)
 {
-  crass::PipelineConfig config = defaultConfig();
+  crass::PipelineConfig config = defaultConfig(o.sets);
   std::vector<crass::StageConfig> normals;
   for (const crass::StageConfig& s : config.stages)
     if (s.stage() == "normals")
@@ -174,7 +191,7 @@ scanWithNormals(const std::string& path, bool& had_normals, unsigned threads)
     throw std::runtime_error("the default configuration has no normals stage");
   config.stages = normals;
   crass::RunOptions options;
-  options.threads = threads;
+  options.threads = o.threads;
   crass::LoadInfo info;
   const crass::RunState state = crass::runStages(config, path, options, info);
   had_normals = info.file_normals;
@@ -378,12 +395,18 @@ runCut(const std::string& name,
   crass::SaveOptions save;
   save.normals = write_normals;
   crass::saveCloud(cut_path, toPipeline(cut.kept, write_normals), save);
+  if (options.keep) { // the removed points beside the cut, for `crass assess --truth`
+    crass::SaveOptions truth;
+    truth.normals = true;
+    truth.cavity = &cut.removed_cavity;
+    crass::saveCloud(work + "/" + name + "_truth.ply", toPipeline(cut.removed, true), truth);
+  }
 
   crass::RunOptions run;
   run.threads = options.threads;
   crass::LoadInfo info;
   const auto t0 = Clock::now();
-  const crass::RunState state = crass::runStages(defaultConfig(), cut_path, run, info);
+  const crass::RunState state = crass::runStages(defaultConfig(options.sets), cut_path, run, info);
   row.fill_seconds = since(t0);
   row.amd = state.amd;
   const Cloud filled = crass::convertCloud<pcl::PointNormal>(*state.cloud);
@@ -477,7 +500,7 @@ runMesh(const std::string& name, const std::string& path, const ScanMesh& mesh, 
   run.threads = options.threads;
   crass::LoadInfo info;
   const auto t0 = Clock::now();
-  const crass::RunState state = crass::runStages(defaultConfig(), path, run, info);
+  const crass::RunState state = crass::runStages(defaultConfig(options.sets), path, run, info);
   row.fill_seconds = since(t0);
   const Cloud filled = crass::convertCloud<pcl::PointNormal>(*state.cloud);
   crass::MeshAssessmentInput in;
@@ -825,6 +848,8 @@ run(const Options& o)
   std::vector<std::string> notes;
 
   for (const BodyRow& b : bodyRows(o)) {
+    if (!wanted(o, b.label))
+      continue;
     std::fprintf(stderr, "crass-quality: %s (crass synth body %s)\n", b.label.c_str(), b.synth.c_str());
     const std::string body_path = work + "/" + b.label + ".ply";
     const std::string cmd = shellQuote(o.crass) + " synth body -o " + shellQuote(body_path) + " " + b.synth +
@@ -855,6 +880,8 @@ run(const Options& o)
 
   if (!o.smoke && o.analytic)
     for (const AnalyticRow& r : analyticRows(o)) {
+      if (!wanted(o, r.label))
+        continue;
       std::fprintf(stderr, "crass-quality: %s\n", r.label.c_str());
       const double amd = estimateAmdOf(r.cloud);
       std::vector<ArtificialCavity> cavities = randomCavities(r.cloud, amd, o.scan_cavities, 30.0 * amd, 7);
@@ -881,10 +908,12 @@ run(const Options& o)
                       "rows are skipped.");
     for (const fs::path& f : files) {
       const std::string name = f.stem().string();
+      if (!wanted(o, name))
+        continue;
       std::fprintf(stderr, "crass-quality: %s\n", name.c_str());
       try {
         bool had_normals = false;
-        const Cloud scan = scanWithNormals(f.string(), had_normals, o.threads);
+        const Cloud scan = scanWithNormals(f.string(), had_normals, o);
         const double amd = estimateAmdOf(scan);
         const double upper = std::min(30.0 * amd, 0.06 * diagonal(scan));
         std::vector<ArtificialCavity> cavities = randomCavities(scan, amd, o.scan_cavities, upper, 7);
@@ -977,19 +1006,23 @@ main(int argc, char** argv)
                   "                     [--big-points N] [--cavities K] [--big-cavities K]\n"
                   "                     [--scan-cavities K] [--threads T] [--smoke] [--keep]\n"
                   "                     [--details] [--poisson-depths D[,D...]|none]\n"
-                  "                     [--poisson-vertices] [--no-analytic]\n\n"
+                  "                     [--poisson-vertices] [--no-analytic]\n"
+                  "                     [--set KEY=VALUE]... [--only NAME[,NAME...]]\n\n"
                   "The quality benchmark of issue 9: cuts seeded cavities out of synthetic bodies\n"
                   "(crass synth body, N = 200000 points, one row of 1000000; --big-points 0 drops it)\n"
                   "and every scan of DIR (default ../shared/data or $CRASS_SHARED_DATA), fills them\n"
                   "with crass fill's built-in defaults, assesses, and writes one row per scan to\n"
                   "-o (default docs/quality.md) and stdout; scans with faces or a range grid also\n"
                   "get a real-holes row. --smoke: one small body only (for the test suite).\n"
-                  "--keep: keep the cut files; --details: every cut cavity's row on stderr.\n"
+                  "--keep: keep the cut files (and the removed points, NAME_truth.ply); --details: every cut cavity's "
+                  "row on stderr.\n"
                   "Every cut is also filled by Screened Poisson (PCL's pcl::Poisson on crops around\n"
                   "each cavity) at each of --poisson-depths (default 10; none: no baseline), sampled\n"
                   "at the scan's spacing (--poisson-vertices: the mesh's own vertices), and assessed\n"
                   "the same way. An analytic sphere and cylinder (shape error against the exact\n"
-                  "surface) come before the real scans; --no-analytic drops them.\n");
+                  "surface) come before the real scans; --no-analytic drops them.\n"
+                  "--set KEY=VALUE: override the default configuration as crass fill --set does\n"
+                  "(repeatable); --only: the rows whose name contains one of the given parts.\n");
       return 0;
     }
     if (a == "-o")
@@ -1020,6 +1053,14 @@ main(int argc, char** argv)
       o.poisson_vertices = true;
     else if (a == "--no-analytic")
       o.analytic = false;
+    else if (a == "--set")
+      o.sets.push_back(need(i));
+    else if (a == "--only") {
+      std::stringstream in(need(i));
+      for (std::string part; std::getline(in, part, ',');)
+        if (!part.empty())
+          o.only.push_back(part);
+    }
     else if (a == "--poisson-depths") {
       const std::string v = need(i);
       o.poisson_depths.clear();
@@ -1045,6 +1086,7 @@ main(int argc, char** argv)
   }
   o.command = command;
   try {
+    defaultConfig(o.sets); // a bad --set fails here, before any work
     return run(o);
   }
   catch (const std::exception& e) {

@@ -9,6 +9,7 @@ crass_add_module(core
     src/patch_fit.cpp
     src/height_field_fit.cpp
     src/cylinder_chart.cpp
+    src/dome_chart.cpp
     src/degree_selection.cpp
     src/convex_hull.cpp
     src/point_in_polygon.cpp

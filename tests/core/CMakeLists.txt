@@ -8,6 +8,7 @@ add_executable(test_core
   test_patch_fit.cpp
   test_height_field_fit.cpp
   test_cylinder_chart.cpp
+  test_dome_chart.cpp
   test_normal_cone.cpp
   test_degree_selection.cpp
   test_convex_hull.cpp

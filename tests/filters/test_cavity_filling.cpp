@@ -266,3 +266,79 @@ TEST_CASE("a cavity on a steep dome is a height field over the rim normals' cone
   CHECK(holes == 1);
   CHECK(refused.size() == d.cut->size());
 }
+
+TEST_CASE("a wide cavity on a sphere or in a bowl is a height field over the directions from a centre",
+          "[cavity_filling][steep][dome]")
+{
+  // A cap of half-angle 56 degrees cut out of a sphere (R 100, exact normals): its rim
+  // normals tilt 56 degrees from the cavity plane's normal, past max_rim_tilt and
+  // max_height_field_tilt, round every azimuth (no cylinder). Seen from outside it is a
+  // dome; with the normals turned inward (the inside of a shell) a bowl.
+  const double half_angle = 56.0 * kPi / 180.0;
+  for (const bool bowl : {false, true}) {
+    DYNAMIC_SECTION((bowl ? "bowl" : "dome"))
+    {
+      auto sphere = crass::makeSphere(60000, kRadius);
+      crass::DiscCavity cavity;
+      cavity.normal = Eigen::Vector3d(0.3, -0.5, 1.0).normalized();
+      cavity.centre = kRadius * cavity.normal;
+      cavity.radius = 2.0 * kRadius * std::sin(0.5 * half_angle); // the chord to the rim
+      if (bowl) {
+        for (auto& p : sphere)
+          p.getNormalVector3fMap() = -p.getNormalVector3fMap();
+        cavity.normal = -cavity.normal;
+      }
+      const auto cut = crass::cutCavities(sphere, {cavity});
+      const auto input = cut.kept.makeShared();
+      crass::CavityFilling<pcl::PointNormal> fill;
+      auto parameters = fill.getParameters();
+      parameters.max_cavity_diameter = crass::Length::amd(200.0); // the cap is ~115 AMD wide
+      fill.setParameters(parameters);
+      fill.setInputCloud(input);
+      pcl::PointCloud<pcl::PointNormal> out;
+      fill.filter(out);
+      const double amd = fill.getResolvedAmd();
+      REQUIRE(amd > 0.0);
+      REQUIRE(originalsUntouched(*input, out));
+
+      const crass::CavityReport* cap = nullptr;
+      for (const auto& r : fill.getReport())
+        if ((r.centroid.normalized() - (bowl ? -cavity.normal : cavity.normal)).norm() < 0.1)
+          cap = &r;
+      REQUIRE(cap != nullptr);
+      INFO(crass::toString(cap->status) << ": " << cap->detail);
+      REQUIRE(cap->status == crass::CavityStatus::Filled);
+      CHECK(cap->detail.find(bowl ? "outside the surface" : "inside the surface") != std::string::npos);
+
+      // On the sphere, over the whole cap, at the scan's density, with its normals.
+      const auto& added = fill.getAddedIndices();
+      REQUIRE(added.size() == cap->points_added);
+      const FillScore s = score(out, added, cut.removed, amd);
+      double facing = 0.0; // the new normals face the way the scan's do
+      for (auto i : added) {
+        const auto& p = out[static_cast<std::size_t>(i)];
+        facing += p.getNormalVector3fMap().cast<double>().dot(p.getVector3fMap().cast<double>().normalized());
+      }
+      facing /= double(added.size());
+      const double density = double(added.size()) / double(cut.removed.size());
+      INFO("coverage " << s.coverage << ", mean error " << s.mean_error << " AMD, worst normal " << s.worst_normal
+                       << " deg, density " << density << ", mean facing " << facing);
+      CHECK(s.coverage >= 0.97);
+      CHECK(s.mean_error <= 0.05);
+      CHECK(density >= 0.85);
+      CHECK(density <= 1.2);
+      CHECK(cap->rim_normal_jump_deg <= 3.0);
+      if (bowl)
+        CHECK(facing <= -0.99);
+      else
+        CHECK(facing >= 0.99);
+
+      // max_height_field_tilt 0 refuses it, as it does the steep plane.
+      parameters.max_height_field_tilt = 0.0;
+      fill.setParameters(parameters);
+      pcl::PointCloud<pcl::PointNormal> refused;
+      fill.filter(refused);
+      CHECK(refused.size() == input->size());
+    }
+  }
+}

@@ -197,14 +197,16 @@ fillTable()
         bindField<P>(
             KeySpec{"max_rim_tilt", KeyType::Angle, "30 deg",
                     "band fit gate: largest median angle of the rim normals to the cavity plane's normal; above "
-                    "it the patch is a height field over the cylinder the band wraps round, or, with none, the "
-                    "cavity is not filled"}
+                    "it the patch is a height field over the cylinder the band wraps round, else over a steep "
+                    "plane or a dome (max_height_field_tilt)"}
                 .in(Range::closed(0, kPi)),
             "CavityFillingParameters::max_rim_tilt", &P::max_rim_tilt),
         bindField<P>(KeySpec{"max_height_field_tilt", KeyType::Angle, "45 deg",
                              "band fit gate, past max_rim_tilt with no cylinder: largest angle of 90 % of the rim "
-                             "normals to the axis of the narrowest cone round them; within it the patch is a height "
-                             "field over the plane normal to that axis, above it the cavity is not filled"}
+                             "normals to the axis of the narrowest cone round them (within it the patch is a height "
+                             "field over the plane normal to that axis), else to the directions from the point their "
+                             "normal lines meet nearest (a height field over those directions: a dome or a bowl); "
+                             "above both the cavity is not filled"}
                          .in(Range::closed(0, 0.5 * kPi)),
                      "CavityFillingParameters::max_height_field_tilt", &P::max_height_field_tilt)};
     const ParameterTable<P> patch = nested(patchTable(), &P::patch);

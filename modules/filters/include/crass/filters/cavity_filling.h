@@ -2,6 +2,7 @@
 
 #include <crass/core/bezier_patch.h>
 #include <crass/core/cylinder_chart.h>
+#include <crass/core/dome_chart.h>
 #include <crass/core/length.h>
 #include <crass/core/patch_sampling.h>
 #include <crass/filters/amd_estimation.h>
@@ -139,9 +140,12 @@ struct CavityFillingParameters {
   /// Band fit, where the rim normals turn more than max_rim_tilt and the band wraps
   /// round no cylinder (a fold, a crease, a cavity across a bend): the patch is still a
   /// height field over the plane the rim normals turn least from, when 90 % of them
-  /// lie within this angle of its normal (the narrowest cone round them). Default 45
-  /// degrees (slopes up to 1 at the rim; at 50-57 degrees the 56-103 AMD cavities
-  /// where neck and shoulder meet were filled off the body); 0 refuses such cavities.
+  /// lie within this angle of its normal (the narrowest cone round them); else, on a
+  /// dome or in a bowl (the top of a shoulder), over the directions from the point
+  /// the band's normal lines meet nearest, when 90 % of the rim normals lie within this
+  /// angle of those directions. Default 45 degrees (slopes up to 1 at the rim; a steep
+  /// plane at 50-57 degrees filled the 56-103 AMD cavities where neck and shoulder
+  /// meet off the body); 0 refuses such cavities.
   double max_height_field_tilt = 45.0 / 180.0 * EIGEN_PI;
   /// Emptiness gate: at least this fraction of the patch samples must lie in a gap of
   /// the scan (no input point within 1 AMD, nor within the nearest point's own
@@ -313,15 +317,17 @@ private:
 
   /// A fitted patch, its (u,v) domain and the spacing to sample it at. The patch
   /// lives in the cavity frame (`frame`), or, for a cavity round a neck or a limb, in
-  /// the unrolled chart of a cylinder (`cylinder`).
+  /// the unrolled chart of a cylinder (`cylinder`), or, on a dome or in a bowl, in the
+  /// chart of directions from a centre (`dome`).
   struct FittedPatch {
     BezierPatch patch;
     UvDomain domain;
     double step = 0.0;
     LocalFrame frame;
     std::optional<CylinderChart> cylinder;
+    std::optional<DomeChart> dome;
     /// The side the scan's normals face: along frame z, or (cylinder) +1 outward
-    /// from the axis, -1 inward.
+    /// from the axis, -1 inward; (dome) always chart +z, 1.
     double side = 1.0;
 
     /// Patch coordinates (local frame or chart) of a world point.
@@ -366,6 +372,19 @@ private:
              FittedPatch& fitted,
              std::string& why,
              double& half_angle) const;
+
+  /// Band fit, neither a cylinder nor a steep plane: sets `fitted`'s dome chart when
+  /// the band's normal lines meet near one centre (`band`, `normals` as for
+  /// wrapCylinder, unoriented ones turned to the cavity plane's side) and 90 % of the
+  /// rim normals lie within max_height_field_tilt of the direction from it
+  /// (`half_angle`: their largest angle to it); else false, `why` extended.
+  bool
+  wrapDome(const pcl::Indices& band,
+           const std::vector<Eigen::Vector3d>& normals,
+           const detail::CavityGeometry& geometry,
+           FittedPatch& fitted,
+           std::string& why,
+           double& half_angle) const;
 
   /// The paper's fit (`FitMethod::Paper`); false (report set) when it fails.
   bool

@@ -150,6 +150,44 @@ followsRim(double residual, double limit, double amd, const char* what, CavityRe
   return false;
 }
 
+/// The band points (`band`, sorted) that have a normal (`normals`, zero where
+/// unknown), as 3 x m positions and normals; the normals a point does not own (tangent
+/// planes, without a side) are turned to `side` when it is non-zero.
+template <typename PointT>
+void
+bandWithNormals(const pcl::PointCloud<PointT>& cloud,
+                const pcl::Indices& band,
+                const std::vector<Eigen::Vector3d>& normals,
+                const Eigen::Vector3d& side,
+                Eigen::Matrix3Xd& points,
+                Eigen::Matrix3Xd& unit_normals)
+{
+  points.resize(3, static_cast<Eigen::Index>(band.size()));
+  unit_normals.resize(3, static_cast<Eigen::Index>(band.size()));
+  Eigen::Index m = 0;
+  for (std::size_t k = 0; k < band.size(); ++k)
+    if (normals[k].squaredNorm() > 0.0) {
+      const PointT& p = cloud[ix(band[k])];
+      points.col(m) = positionOf(p);
+      const bool turn = !hasUsableNormal(p) && normals[k].dot(side) < 0.0;
+      unit_normals.col(m) = turn ? Eigen::Vector3d(-normals[k]) : normals[k];
+      ++m;
+    }
+  points.conservativeResize(3, m);
+  unit_normals.conservativeResize(3, m);
+}
+
+/// The normal of band point `i` (zero when `i` is not in the sorted `band` or has
+/// none).
+inline Eigen::Vector3d
+bandNormal(const pcl::Indices& band, const std::vector<Eigen::Vector3d>& normals, pcl::index_t i)
+{
+  const auto at = std::lower_bound(band.begin(), band.end(), i);
+  if (at == band.end() || *at != i)
+    return Eigen::Vector3d::Zero();
+  return normals[ix(at - band.begin())];
+}
+
 } // namespace detail
 
 template <typename PointT>
@@ -238,6 +276,8 @@ template <typename PointT>
 Eigen::Vector3d
 CavityFilling<PointT>::FittedPatch::toPatch(const Eigen::Vector3d& world) const
 {
+  if (dome)
+    return dome->toChart(world);
   return cylinder ? cylinder->toChart(world) : frame.toLocal(world);
 }
 
@@ -248,6 +288,12 @@ CavityFilling<PointT>::FittedPatch::toWorld(const Eigen::Vector3d& local,
                                             Eigen::Vector3d& position,
                                             Eigen::Vector3d& normal) const
 {
+  if (dome) {
+    const double nz = std::abs(local_normal.z()) > 1e-12 ? local_normal.z() : 1e-12;
+    position = dome->toWorld(local);
+    normal = dome->slopesToNormal(local, Eigen::Vector2d(-local_normal.x() / nz, -local_normal.y() / nz));
+    return;
+  }
   if (!cylinder) {
     position = frame.toWorld(local);
     normal = frame.directionToWorld(local_normal);
@@ -281,23 +327,16 @@ CavityFilling<PointT>::wrapCylinder(const pcl::Indices& band,
                                     std::string& why) const
 {
   const auto& cloud = *this->input_;
-  Eigen::Matrix3Xd wp(3, static_cast<Eigen::Index>(band.size()));
-  Eigen::Matrix3Xd wn(3, static_cast<Eigen::Index>(band.size()));
-  Eigen::Index m = 0;
-  for (std::size_t k = 0; k < band.size(); ++k)
-    if (normals[k].squaredNorm() > 0.0) {
-      wp.col(m) = positionOf(cloud[ix(band[k])]);
-      wn.col(m) = normals[k];
-      ++m;
-    }
+  Eigen::Matrix3Xd wp, wn;
+  detail::bandWithNormals(cloud, band, normals, Eigen::Vector3d::Zero(), wp, wn);
   CylinderChart chart;
-  if (!fitCylinderChart(wp.leftCols(m), wn.leftCols(m), g.frame.origin, chart)) {
+  if (!fitCylinderChart(wp, wn, g.frame.origin, chart)) {
     why = "the rim normals turn more than max_rim_tilt from the cavity plane's normal, the band wraps round "
           "no cylinder";
     return false;
   }
   double outward = 0.0;
-  for (Eigen::Index k = 0; k < m; ++k) {
+  for (Eigen::Index k = 0; k < wp.cols(); ++k) {
     const Eigen::Vector3d q = wp.col(k) - chart.origin;
     outward += wn.col(k).dot(q - q.dot(chart.axis) * chart.axis);
   }
@@ -307,10 +346,7 @@ CavityFilling<PointT>::wrapCylinder(const pcl::Indices& band,
   std::size_t usable = 0, steep = 0;
   const double cos_tilt = std::cos(this->parameters_.max_rim_tilt);
   for (pcl::index_t i : g.indices) {
-    const auto at = std::lower_bound(band.begin(), band.end(), i);
-    if (at == band.end() || *at != i)
-      continue;
-    const Eigen::Vector3d& n = normals[ix(at - band.begin())];
+    const Eigen::Vector3d n = detail::bandNormal(band, normals, i);
     if (!(n.squaredNorm() > 0.0))
       continue;
     const Eigen::Vector3d q = positionOf(cloud[ix(i)]) - chart.origin;
@@ -376,6 +412,59 @@ CavityFilling<PointT>::steepPlane(const detail::CavityGeometry& g,
 
 template <typename PointT>
 bool
+CavityFilling<PointT>::wrapDome(const pcl::Indices& band,
+                                const std::vector<Eigen::Vector3d>& normals,
+                                const detail::CavityGeometry& g,
+                                FittedPatch& fitted,
+                                std::string& why,
+                                double& half_angle) const
+{
+  const auto& cloud = *this->input_;
+  // The lines do not care for the normals' side, the chart's side does.
+  Eigen::Matrix3Xd wp, wn;
+  detail::bandWithNormals(cloud, band, normals, g.frame.axes.col(2), wp, wn);
+  double reach = 0.0; // the cavity's radius round its centre
+  for (Eigen::Index k = 0; k < g.world.cols(); ++k)
+    reach = std::max(reach, (g.world.col(k) - g.frame.origin).norm());
+  DomeChart chart;
+  if (!fitDomeChart(wp, wn, g.frame.origin, 0.5 * reach, chart)) {
+    why += "; the normal lines of the band meet in no centre (no dome)";
+    return false;
+  }
+  // The rim at the chart's radius: chart lengths are then lengths on the surface.
+  std::vector<double> distance, angle;
+  for (pcl::index_t i : g.indices) {
+    const PointT& p = cloud[ix(i)];
+    const Eigen::Vector3d n = detail::bandNormal(band, normals, i);
+    if (!(n.squaredNorm() > 0.0))
+      continue;
+    const Eigen::Vector3d d = positionOf(p) - chart.centre;
+    distance.push_back(d.norm());
+    const double along = n.dot(d.normalized()) * chart.side;
+    angle.push_back(std::acos(std::clamp(hasUsableNormal(p) ? along : std::abs(along), -1.0, 1.0)));
+  }
+  if (angle.size() < 3) {
+    why += "; too few rim normals for a dome";
+    return false;
+  }
+  std::sort(angle.begin(), angle.end());
+  half_angle = angle[std::min(angle.size() - 1, (9 * angle.size()) / 10)];
+  const double limit = this->parameters_.max_height_field_tilt;
+  if (!(half_angle <= limit)) {
+    why += "; 90 % of them lie within " + std::to_string(half_angle * 180.0 / EIGEN_PI) +
+           " deg of the directions from the centre their normal lines meet nearest, more than "
+           "max_height_field_tilt: no dome or bowl";
+    return false;
+  }
+  chart.radius = detail::median(distance);
+  fitted.dome = chart;
+  fitted.cylinder.reset();
+  fitted.side = 1.0;
+  return true;
+}
+
+template <typename PointT>
+bool
 CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
                                const PatchParameters& patch,
                                const pcl::search::Search<PointT>& search,
@@ -403,6 +492,7 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
   // height field over the unrolled cylinder the band wraps round, if there is one.
   bool wraps = false;
   double steep_cone = 0.0;                  // the half-angle of steepPlane's cone
+  double dome_cone = 0.0;                   // the same for wrapDome's directions
   std::vector<Eigen::Vector3d> rim_normals; // turned to the cavity plane's side
   {
     std::vector<double> tilt;
@@ -465,10 +555,12 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
 
   fitted.frame = g.frame;
   fitted.cylinder.reset();
+  fitted.dome.reset();
   fitted.side = 1.0;
   if (wraps) {
     std::string why;
-    if (!wrapCylinder(kept_ids, normals, g, fitted, why) && !steepPlane(g, rim_normals, fitted, why, steep_cone)) {
+    if (!wrapCylinder(kept_ids, normals, g, fitted, why) && !steepPlane(g, rim_normals, fitted, why, steep_cone) &&
+        !wrapDome(kept_ids, normals, g, fitted, why, dome_cone)) {
       r.status = CavityStatus::NotHeightField;
       r.detail = why;
       return false;
@@ -496,7 +588,11 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
       // The far side of a thin part (another sheet), or surface too steep for a height
       // field over the chart (the wall of a tube behind an opening), is left out.
       double along = 0.0;
-      if (fitted.cylinder) {
+      if (fitted.dome) {
+        along = n.dot(fitted.dome->direction(q.template head<2>())) * fitted.dome->side;
+        has_slope = fitted.dome->normalToSlopes(q, n, slope);
+      }
+      else if (fitted.cylinder) {
         const double theta = q.x() / fitted.cylinder->radius;
         const Eigen::Vector3d radial = std::cos(theta) * fitted.cylinder->e1 + std::sin(theta) * fitted.cylinder->e2;
         along = n.dot(radial) * fitted.side;
@@ -574,7 +670,11 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
   r.downweighted_points = fit.downweighted;
   r.rms_residual_amd = fit.rms_residual / amd;
   r.detail = fit.note;
-  if (wraps && !fitted.cylinder)
+  if (fitted.dome)
+    r.detail += std::string(r.detail.empty() ? "" : "; ") + "height field over the directions from a centre " +
+                std::to_string(fitted.dome->radius / amd) + " AMD " + (fitted.dome->side > 0.0 ? "inside" : "outside") +
+                " the surface (rim normals within " + std::to_string(dome_cone * 180.0 / EIGEN_PI) + " deg of them)";
+  else if (wraps && !fitted.cylinder)
     r.detail += std::string(r.detail.empty() ? "" : "; ") + "height field over the plane of the rim normals' " +
                 "narrowest cone (" + std::to_string(steep_cone * 180.0 / EIGEN_PI) + " deg)";
   return detail::followsRim(fit.robust_scale, this->parameters_.max_fit_residual.resolve(amd), amd, "residual scale",
