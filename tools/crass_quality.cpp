@@ -7,6 +7,7 @@
 // scan's own mesh. A benchmark, not a test: nothing here asserts a quality.
 
 #include "crass_quality_match.h"
+#include "crass_quality_oracle.h"
 #include "crass_quality_poisson.h"
 
 #include <crass/assess/artificial_cavities.h>
@@ -52,6 +53,8 @@ using crass::ArtificialCavity;
 using Cloud = pcl::PointCloud<pcl::PointNormal>;
 
 namespace {
+
+using crass::quality::estimateAmdOf;
 
 using Clock = std::chrono::steady_clock;
 
@@ -117,6 +120,8 @@ struct CutRow {
   std::string note;
   crass::quality::MatchResult match;
   double coverage = 0.0, spill = 0.0, off_surface = 0.0;
+  /// The oracle's coverage (fresh samples of the true surface; NaN without them).
+  double oracle_coverage = std::numeric_limits<double>::quiet_NaN();
   std::size_t new_points = 0, past_rim = 0;
   double fill_seconds = 0.0;
   /// What the shape error is measured against, and crass's and the baselines' fills.
@@ -360,6 +365,8 @@ printCavities(const std::string& name, const std::string& method, const crass::A
 struct TrueSurface {
   crass::AnalyticSurface analytic;
   crass::SurfaceMesh mesh;
+  /// Fresh samples of the same surface at the scan's sampling (the oracle), or null.
+  const Cloud* fresh = nullptr;
 };
 
 /// Cuts, fills with the defaults and with the Poisson baseline, assesses and matches
@@ -441,6 +448,33 @@ runCut(const std::string& name,
   row.methods.push_back(methodRow("crass", a, row.fill_seconds));
   if (options.details)
     printCavities(name, "crass", a);
+
+  // The oracle: the same cavities cut out of fresh samples of the true surface, whose
+  // removed points are then the fill (normals turned like the scan's).
+  if (surface.fresh) {
+    Cloud turned = *surface.fresh;
+    const auto scan_shared = complete.makeShared();
+    const auto search = crass::makeSearch<pcl::PointNormal>(scan_shared, crass::finiteIndices(complete));
+    pcl::Indices nn;
+    std::vector<float> d2;
+    for (pcl::PointNormal& q : turned)
+      if (search->nearestKSearch(q, 1, nn, d2) == 1 &&
+          q.getNormalVector3fMap().dot(complete[crass::ix(nn[0])].getNormalVector3fMap()) < 0.0f)
+        q.getNormalVector3fMap() = -q.getNormalVector3fMap();
+    const crass::ArtificialCut fresh = crass::cutArtificialCavities(turned, cut.cavities, cut_parameters);
+    Cloud oracle = cut.kept;
+    oracle += fresh.removed;
+    std::vector<int> labels(cut.kept.size(), -1);
+    labels.insert(labels.end(), fresh.removed_cavity.begin(), fresh.removed_cavity.end());
+    crass::AssessmentInput oin = in;
+    oin.filled = &oracle;
+    oin.filled_labels = &labels;
+    const crass::Assessment oa = crass::assessFill(oin, p);
+    row.oracle_coverage = oa.overall.coverage;
+    row.methods.push_back(methodRow("oracle (fresh samples)", oa, 0.0));
+    if (options.details)
+      printCavities(name, "oracle", oa);
+  }
 
   // The baseline sees the cut as the fill did: the same points, the same normals
   // (estimated by the fill where the file has none; the filled cloud starts with them).
@@ -575,6 +609,8 @@ struct AnalyticRow {
   /// `--analytic` spec of the surface; where 30 AMD cavities go; its open rims.
   std::string surface;
   std::vector<Eigen::Vector3d> places, rim;
+  /// The same surface sampled afresh: the cloud turned about its symmetry.
+  Cloud fresh;
 };
 
 std::vector<AnalyticRow>
@@ -588,6 +624,8 @@ analyticRows(const Options& o)
   sphere.cloud = crass::makeSphere(500000, 100.0);
   sphere.surface = "sphere:0,0,0,100";
   sphere.places = {{0.0, 0.0, 100.0}, {0.0, 0.0, -100.0}};
+  sphere.fresh = crass::quality::turnedAbout(sphere.cloud, Eigen::Vector3d::Zero(),
+                                             Eigen::Vector3d(1.0, 2.0, 3.0).normalized(), 0.7, 0.0);
   rows.push_back(sphere);
   AnalyticRow cylinder;
   cylinder.label = "cylinder";
@@ -600,6 +638,8 @@ analyticRows(const Options& o)
   for (const pcl::PointNormal& q : cylinder.cloud)
     if (std::abs(q.z) > 0.5 * length - 1.0)
       cylinder.rim.push_back(crass::positionOf(q));
+  cylinder.fresh = crass::quality::turnedAbout(cylinder.cloud, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 0.3,
+                                               0.2);
   rows.push_back(cylinder);
   return rows;
 }
@@ -614,14 +654,6 @@ randomCavities(const Cloud& cloud, double amd, std::size_t count, double max_rad
   r.gap = 12.0 * amd;
   r.seed = seed;
   return crass::randomArtificialCavities(cloud, r);
-}
-
-double
-estimateAmdOf(const Cloud& cloud)
-{
-  const auto shared = cloud.makeShared();
-  const pcl::Indices all = crass::finiteIndices(cloud);
-  return crass::estimateAmd(cloud, all, *crass::makeSearch<pcl::PointNormal>(shared, all));
 }
 
 /// `v` printed with `format`, "-" when it is not finite.
@@ -646,20 +678,21 @@ cutTable(const std::vector<CutRow>& rows)
 {
   std::ostringstream s;
   s << "| scan | cavities (how) | points | AMD | loops (closed) | cut | found as one closed loop | filled | false "
-       "fills | coverage | spill | off-surface | past open rims | fill time |\n"
-       "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+       "fills | coverage | oracle's coverage | spill | off-surface | past open rims | fill time |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   char amd[32], t[32];
   for (const CutRow& r : rows) {
     if (!r.ok) {
-      s << "| " << r.scan << " | " << r.how << " | | | | | | | | | | | | skipped: " << r.note << " |\n";
+      s << "| " << r.scan << " | " << r.how << " | | | | | | | | | | | | | skipped: " << r.note << " |\n";
       continue;
     }
     std::snprintf(amd, sizeof amd, "%.3g", r.amd);
     std::snprintf(t, sizeof t, "%.1f s", r.fill_seconds);
     s << "| " << r.scan << " | " << r.how << " | " << r.points << " | " << amd << " | " << r.match.loops << " ("
       << r.match.closed << ") | " << r.match.cut << " | " << r.match.found_count << " | " << r.match.filled_count
-      << " | " << r.match.false_fills << " | " << percent(r.coverage) << " | " << percent(r.spill) << " | "
-      << percent(r.off_surface) << " | " << r.past_rim << " | " << t << " |\n";
+      << " | " << r.match.false_fills << " | " << percent(r.coverage) << " | "
+      << (std::isfinite(r.oracle_coverage) ? percent(r.oracle_coverage) : std::string("-")) << " | " << percent(r.spill)
+      << " | " << percent(r.off_surface) << " | " << r.past_rim << " | " << t << " |\n";
   }
   return s.str();
 }
@@ -769,6 +802,14 @@ const char* kDefinitions = R"(## Definitions
 - **Filled**: cut cavities with a loop on their rim that the fill filled.
 - **False fills**: filled loops that lie on no cut cavity's rim.
 - **Coverage**: removed originals with a new point within 1 AMD (`crass assess`).
+- **Oracle** (`oracle (fresh samples)`, and the cut table's oracle's coverage): the same
+  cavities cut out of fresh samples of the true surface, sampled as the scan was, whose
+  removed points are then the fill: the synthetic bodies drawn again with seed 2, the
+  sphere and the cylinder turned about their axes, the scans with faces sampled on their
+  triangles near the cavities (a Poisson-disk sampling by dart throwing at the spacing
+  that gives the scan's AMD; the BPS scan has no faces and no oracle). Its coverage,
+  density and paper metric are the floor a fill's are read against: a random sampling
+  leaves a third of its own points without a neighbour within 1 AMD.
 - **Spill**: share of new points farther than 2 AMD from every removed original.
 - **Off-surface**: share of new points farther than 1 AMD from the true surface, here
   the PCA plane of the 10 nearest removed originals (of the complete scan for spill),
@@ -865,6 +906,16 @@ run(const Options& o)
     Cloud body;
     pcl::copyPointCloud(*crass::loadCloud(body_path).cloud, body);
     fs::remove(body_path);
+    // The oracle's fresh samples: the same body and sampling, another seed.
+    TrueSurface truth;
+    Cloud fresh;
+    const std::string fresh_cmd = shellQuote(o.crass) + " synth body -o " + shellQuote(body_path) + " " + b.synth +
+                                  " --seed 2 --threads " + std::to_string(o.threads) + " --quiet";
+    if (std::system(fresh_cmd.c_str()) == 0) {
+      pcl::copyPointCloud(*crass::loadCloud(body_path).cloud, fresh);
+      fs::remove(body_path);
+      truth.fresh = &fresh;
+    }
     const double amd = estimateAmdOf(body);
     std::vector<ArtificialCavity> cavities = randomCavities(body, amd, b.cavities, 30.0 * amd, 7);
     std::vector<Eigen::Vector3d> places;
@@ -874,7 +925,7 @@ run(const Options& o)
       addPlacedCavities(body, places, 8.0 * amd, 12.0 * amd, 11, cavities);
     const std::string how = "synth body " + b.synth + (b.strip_normals ? ", normals removed" : "") + "; " +
                             std::to_string(b.cavities) + " random" + (o.smoke ? "" : " + landmarks");
-    row = runCut(b.label, how, body, amd, !b.strip_normals, cavities, work, o);
+    row = runCut(b.label, how, body, amd, !b.strip_normals, cavities, work, o, truth);
     cut_rows.push_back(row);
   }
 
@@ -889,6 +940,7 @@ run(const Options& o)
       keepAwayFrom(r.rim, amd, cavities);
       TrueSurface truth;
       truth.analytic = crass::parseAnalyticSurface(r.surface);
+      truth.fresh = &r.fresh;
       cut_rows.push_back(runCut(r.label, r.how, r.cloud, amd, true, cavities, work, o, truth));
     }
 
@@ -926,9 +978,12 @@ run(const Options& o)
                                 (had_normals ? "" : ", normals estimated");
         // Scans with faces: the shape error against the faces themselves.
         TrueSurface truth;
+        Cloud fresh;
         if (!mesh.triangles.empty()) {
           truth.mesh.vertices = &mesh.vertices;
           truth.mesh.triangles = &mesh.triangles;
+          fresh = crass::quality::sampleMeshLike(mesh.vertices, mesh.triangles, cavities, amd, 23);
+          truth.fresh = &fresh;
         }
         cut_rows.push_back(runCut(name, how, scan, amd, had_normals, cavities, work, o, truth));
         if (!mesh.triangles.empty())

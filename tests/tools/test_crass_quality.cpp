@@ -88,9 +88,14 @@ TEST_CASE("crass-quality --smoke writes the quality table", "[cli][quality]")
   CHECK(at["fill time"].find(" s") != std::string::npos);
   CHECK(std::stoul(at["points"]) == 20000);
 
-  // crass and the Poisson baseline side by side, on the same cuts.
+  // The oracle (fresh samples of the same body at its sampling) covers nearly all.
+  REQUIRE(at.count("oracle's coverage"));
+  CHECK(percentOf(at["oracle's coverage"]) >= 90.0);
+  CHECK(percentOf(at["oracle's coverage"]) <= 100.0);
+
+  // crass, the oracle and the Poisson baseline side by side, on the same cuts.
   REQUIRE(!method_header.empty());
-  REQUIRE(method_rows.size() == 2);
+  REQUIRE(method_rows.size() == 3);
   const std::vector<std::string> mh = cells(method_header);
   for (std::size_t k = 0; k < method_rows.size(); ++k) {
     const std::vector<std::string> mv = cells(method_rows[k]);
@@ -99,13 +104,18 @@ TEST_CASE("crass-quality --smoke writes the quality table", "[cli][quality]")
     for (std::size_t j = 0; j < mh.size(); ++j)
       m[mh[j]] = mv[j];
     INFO(method_rows[k]);
-    CHECK(m["method"].rfind(k == 0 ? "crass" : "Poisson d10", 0) == 0);
+    const char* method = k == 0 ? "crass" : k == 1 ? "oracle (fresh samples)" : "Poisson d10";
+    CHECK(m["method"].rfind(method, 0) == 0);
     CHECK(percentOf(m["coverage"]) >= 0.0);
     CHECK(m["time"].find(" s") != std::string::npos);
     for (const char* key : {"shape error: per-cavity median", "mean", "median", "p95", "density"})
       CHECK(!m[key].empty());
   }
-  // The baseline fills every cut cavity of this smooth body.
-  const std::vector<std::string> poisson = cells(method_rows[1]);
+  // The baseline fills every cut cavity of this smooth body, and the oracle's points lie
+  // on it (its shape error against the removed originals' planes is tiny).
+  const std::vector<std::string> poisson = cells(method_rows[2]);
   CHECK(poisson[3] == std::to_string(cut) + " / " + std::to_string(cut));
+  const std::vector<std::string> oracle = cells(method_rows[1]);
+  CHECK(oracle[3] == std::to_string(cut) + " / " + std::to_string(cut));
+  CHECK(std::stod(oracle[6]) < 0.1); // mean shape error, AMD
 }
