@@ -244,3 +244,31 @@ TEST_CASE("fitHeightField refuses bad data with a message", "[height_field]")
   data.points(2, 3) = std::nan("");
   CHECK_FALSE(crass::fitHeightField(data, crass::UvDomain(), crass::HeightFieldFitOptions()).ok);
 }
+
+TEST_CASE("fitHeightField cross-validates with a fold that holds no point or only slopes", "[height_field]")
+{
+  // Fold 3 empty and a fifth fold label nobody asked for: the whole system is still
+  // every row's, and the choice is the same as with the folds relabelled 0-2.
+  Band b = band(sphereCap, 30.0, 34.0, true);
+  for (int& f : b.data.fold)
+    f = f == 3 ? 1 : f;
+  crass::HeightFieldFitOptions options;
+  const crass::HeightFieldFit fit = crass::fitHeightField(b.data, b.domain, options);
+  REQUIRE(fit.ok);
+  CHECK(std::isfinite(fit.held_out_rms));
+  CHECK(holeError(fit, sphereCap, 30.0).second <= 0.03);
+  crass::HeightFieldFitOptions three = options;
+  three.folds = 3;
+  const crass::HeightFieldFit same = crass::fitHeightField(b.data, b.domain, three);
+  REQUIRE(same.ok);
+  CHECK(same.degree_u == fit.degree_u);
+  CHECK(same.smoothing == fit.smoothing);
+  CHECK(std::abs(same.held_out_rms - fit.held_out_rms) <= 1e-9 * fit.held_out_rms);
+  // Rows in no fold (label 4 of 4 folds) count in every training set and in no test.
+  Band extra = b;
+  for (std::size_t k = 0; k < extra.data.fold.size(); k += 7)
+    extra.data.fold[k] = 4;
+  const crass::HeightFieldFit outside = crass::fitHeightField(extra.data, extra.domain, options);
+  REQUIRE(outside.ok);
+  CHECK(holeError(outside, sphereCap, 30.0).second <= 0.03);
+}

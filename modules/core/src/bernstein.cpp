@@ -5,15 +5,39 @@
 
 namespace crass {
 
+namespace {
+
+double
+binomialProduct(int n, int k)
+{
+  double c = 1.0;
+  for (int j = 1; j <= k; ++j)
+    c = c * double(n - k + j) / double(j);
+  return c;
+}
+
+/// C(n, k) for n up to kMaxBezierDegree, computed once (the same values).
+struct BinomialTable {
+  double value[kMaxBezierDegree + 1][kMaxBezierDegree + 1] = {};
+
+  BinomialTable()
+  {
+    for (int n = 0; n <= kMaxBezierDegree; ++n)
+      for (int k = 0; k <= n; ++k)
+        value[n][k] = binomialProduct(n, k);
+  }
+};
+
+const BinomialTable kBinomials;
+
+} // namespace
+
 double
 binomial(int n, int k)
 {
   if (k < 0 || k > n)
     return 0.0;
-  double c = 1.0;
-  for (int j = 1; j <= k; ++j)
-    c = c * double(n - k + j) / double(j);
-  return c;
+  return n <= kMaxBezierDegree ? kBinomials.value[n][k] : binomialProduct(n, k);
 }
 
 double
@@ -24,11 +48,11 @@ bernstein(int degree, int i, double t)
   return binomial(degree, i) * std::pow(t, i) * std::pow(1.0 - t, degree - i);
 }
 
-Eigen::VectorXd
+BernsteinValues
 bernsteinBasis(int degree, double t)
 {
   assert(degree >= 0 && degree <= kMaxBezierDegree);
-  Eigen::VectorXd b(degree + 1);
+  BernsteinValues b(degree + 1);
   // Powers built up once, so each value costs two multiplications.
   double t_pow[kMaxBezierDegree + 1];
   double s_pow[kMaxBezierDegree + 1];
@@ -38,18 +62,19 @@ bernsteinBasis(int degree, double t)
     s_pow[k] = s_pow[k - 1] * (1.0 - t);
   }
   for (int i = 0; i <= degree; ++i)
-    b(i) = binomial(degree, i) * t_pow[i] * s_pow[degree - i];
+    b(i) = kBinomials.value[degree][i] * t_pow[i] * s_pow[degree - i];
   return b;
 }
 
-Eigen::VectorXd
+BernsteinValues
 bernsteinBasisDerivative(int degree, double t)
 {
-  Eigen::VectorXd d = Eigen::VectorXd::Zero(degree + 1);
+  assert(degree >= 0 && degree <= kMaxBezierDegree);
+  BernsteinValues d = BernsteinValues::Zero(degree + 1);
   if (degree == 0)
     return d;
   // d/dt B_i^n = n (B_{i-1}^{n-1} - B_i^{n-1}).
-  const Eigen::VectorXd lower = bernsteinBasis(degree - 1, t);
+  const BernsteinValues lower = bernsteinBasis(degree - 1, t);
   for (int i = 0; i <= degree; ++i) {
     const double left = i > 0 ? lower(i - 1) : 0.0;
     const double right = i < degree ? lower(i) : 0.0;

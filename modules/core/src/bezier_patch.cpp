@@ -21,8 +21,8 @@ BezierPatch::BezierPatch(int degree_u,
 Eigen::Vector3d
 BezierPatch::positionLocal(double u, double v) const
 {
-  const Eigen::VectorXd bu = bernsteinBasis(degree_u_, u);
-  const Eigen::VectorXd bv = bernsteinBasis(degree_v_, v);
+  const BernsteinValues bu = bernsteinBasis(degree_u_, u);
+  const BernsteinValues bv = bernsteinBasis(degree_v_, v);
   Eigen::Vector3d p = Eigen::Vector3d::Zero();
   for (int i = 0; i <= degree_u_; ++i)
     for (int j = 0; j <= degree_v_; ++j)
@@ -33,10 +33,10 @@ BezierPatch::positionLocal(double u, double v) const
 PatchPoint
 BezierPatch::evaluateLocal(double u, double v) const
 {
-  const Eigen::VectorXd bu = bernsteinBasis(degree_u_, u);
-  const Eigen::VectorXd bv = bernsteinBasis(degree_v_, v);
-  const Eigen::VectorXd du = bernsteinBasisDerivative(degree_u_, u);
-  const Eigen::VectorXd dv = bernsteinBasisDerivative(degree_v_, v);
+  const BernsteinValues bu = bernsteinBasis(degree_u_, u);
+  const BernsteinValues bv = bernsteinBasis(degree_v_, v);
+  const BernsteinValues du = bernsteinBasisDerivative(degree_u_, u);
+  const BernsteinValues dv = bernsteinBasisDerivative(degree_v_, v);
   PatchPoint out;
   out.position.setZero();
   out.du.setZero();

@@ -43,13 +43,13 @@ gaussLegendre(int count, std::vector<double>& nodes, std::vector<double>& weight
 }
 
 /// Second derivatives d2/dt2 B_i^n(t).
-Eigen::VectorXd
+BernsteinValues
 bernsteinSecondDerivative(int degree, double t)
 {
-  Eigen::VectorXd d = Eigen::VectorXd::Zero(degree + 1);
+  BernsteinValues d = BernsteinValues::Zero(degree + 1);
   if (degree < 2)
     return d;
-  const Eigen::VectorXd lower = bernsteinBasisDerivative(degree - 1, t);
+  const BernsteinValues lower = bernsteinBasisDerivative(degree - 1, t);
   for (int i = 0; i <= degree; ++i) {
     const double left = i > 0 ? lower(i - 1) : 0.0;
     const double right = i < degree ? lower(i) : 0.0;
@@ -66,7 +66,7 @@ basisGram(int degree, int order)
   gaussLegendre(kMaxBezierDegree + 1, nodes, weights);
   Eigen::MatrixXd g = Eigen::MatrixXd::Zero(degree + 1, degree + 1);
   for (std::size_t q = 0; q < nodes.size(); ++q) {
-    const Eigen::VectorXd b = order == 0   ? bernsteinBasis(degree, nodes[q])
+    const BernsteinValues b = order == 0   ? bernsteinBasis(degree, nodes[q])
                               : order == 1 ? bernsteinBasisDerivative(degree, nodes[q])
                                            : bernsteinSecondDerivative(degree, nodes[q]);
     g.noalias() += weights[q] * b * b.transpose();
@@ -123,8 +123,8 @@ buildSystem(const HeightFieldData& data, const Eigen::Matrix2Xd& uv, const UvDom
   s.slope.reserve(static_cast<std::size_t>(count));
   Eigen::Index r = 0;
   for (Eigen::Index k = 0; k < n; ++k) {
-    const Eigen::VectorXd bu = bernsteinBasis(nu, uv(0, k));
-    const Eigen::VectorXd bv = bernsteinBasis(nv, uv(1, k));
+    const BernsteinValues bu = bernsteinBasis(nu, uv(0, k));
+    const BernsteinValues bv = bernsteinBasis(nv, uv(1, k));
     for (int i = 0; i <= nu; ++i)
       for (int j = 0; j <= nv; ++j)
         s.rows(r, i * (nv + 1) + j) = bu(i) * bv(j);
@@ -134,8 +134,8 @@ buildSystem(const HeightFieldData& data, const Eigen::Matrix2Xd& uv, const UvDom
     ++r;
     if (!slopes || !(data.slope_weights(k) > 0.0))
       continue;
-    const Eigen::VectorXd du = bernsteinBasisDerivative(nu, uv(0, k)) / size.x();
-    const Eigen::VectorXd dv = bernsteinBasisDerivative(nv, uv(1, k)) / size.y();
+    const BernsteinValues du = bernsteinBasisDerivative(nu, uv(0, k)) / size.x();
+    const BernsteinValues dv = bernsteinBasisDerivative(nv, uv(1, k)) / size.y();
     for (int i = 0; i <= nu; ++i)
       for (int j = 0; j <= nv; ++j) {
         s.rows(r, i * (nv + 1) + j) = du(i) * bv(j);
@@ -163,6 +163,11 @@ normalEquations(const DegreeSystem& s,
   Eigen::Index count = 0;
   for (char t : take)
     count += t ? 1 : 0;
+  if (count == 0) { // Eigen's blocked products divide by the depth
+    gram = Eigen::MatrixXd::Zero(unknowns, unknowns);
+    rhs = Eigen::VectorXd::Zero(unknowns);
+    return;
+  }
   Eigen::MatrixXd a(count, unknowns);
   Eigen::VectorXd b(count);
   for (Eigen::Index r = 0, j = 0; r < s.rows.rows(); ++r)
@@ -265,8 +270,15 @@ public:
     FoldSystems out;
     out.degree = degree;
     out.system = &s;
-    const std::vector<char> all(rows, 1);
-    normalEquations(s, w, all, out.gram, out.rhs);
+    // The whole system is the sum of the folds' (and of the rows in none), so the rows
+    // are multiplied out once.
+    std::vector<char> rest(rows, 1);
+    for (std::size_t r = 0; r < rows; ++r) {
+      const int f = data_.fold[static_cast<std::size_t>(s.point[r])];
+      if (f >= 0 && f < options_.folds)
+        rest[r] = 0;
+    }
+    normalEquations(s, w, rest, out.gram, out.rhs);
     for (int f = 0; f < options_.folds; ++f) {
       std::vector<char> held(rows, 0);
       std::vector<Eigen::Index> height_rows;
@@ -276,10 +288,12 @@ public:
           if (!s.slope[r])
             height_rows.push_back(static_cast<Eigen::Index>(r));
         }
-      if (height_rows.empty())
-        continue;
       FoldSystem fold;
       normalEquations(s, w, held, fold.gram, fold.rhs);
+      out.gram += fold.gram;
+      out.rhs += fold.rhs;
+      if (height_rows.empty()) // nothing to predict
+        continue;
       const Eigen::Index count = static_cast<Eigen::Index>(height_rows.size());
       fold.rows.resize(count, s.rows.cols());
       fold.values.resize(count);

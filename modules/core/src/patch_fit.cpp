@@ -35,8 +35,8 @@ fitBezierPatch(int degree_u,
   Eigen::MatrixXd design(count, unknowns);
   Eigen::MatrixXd rhs(count, 3);
   for (Eigen::Index k = 0; k < count; ++k) {
-    const Eigen::VectorXd bu = bernsteinBasis(degree_u, uv(0, k));
-    const Eigen::VectorXd bv = bernsteinBasis(degree_v, uv(1, k));
+    const BernsteinValues bu = bernsteinBasis(degree_u, uv(0, k));
+    const BernsteinValues bv = bernsteinBasis(degree_v, uv(1, k));
     const double w = std::sqrt(weights(k));
     for (int i = 0; i <= degree_u; ++i)
       for (int j = 0; j <= degree_v; ++j)

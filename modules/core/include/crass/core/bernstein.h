@@ -15,13 +15,18 @@ binomial(int n, int k);
 double
 bernstein(int degree, int i, double t);
 
+/// The values of the degree + 1 Bernstein polynomials of one degree: a vector of at
+/// most kMaxBezierDegree + 1 entries that lives on the stack (the fit and the sampling
+/// evaluate millions of them).
+using BernsteinValues = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxBezierDegree + 1, 1>;
+
 /// All degree+1 Bernstein polynomials of `degree` at t (values(i) = B_i^n(t)).
 /// Degree in [0, kMaxBezierDegree]. They sum to one for every t.
-Eigen::VectorXd
+BernsteinValues
 bernsteinBasis(int degree, double t);
 
-/// Derivatives d/dt B_i^n(t) for i = 0..degree.
-Eigen::VectorXd
+/// Derivatives d/dt B_i^n(t) for i = 0..degree, degree in [0, kMaxBezierDegree].
+BernsteinValues
 bernsteinBasisDerivative(int degree, double t);
 
 } // namespace crass

@@ -29,6 +29,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
 
 namespace crass {
 
@@ -836,6 +837,7 @@ CavityFilling<PointT>::siftSamples(const PatchSamples& samples,
   std::vector<float> d2;
   Eigen::Matrix2Xd offsets;
   std::vector<double> angles;
+  std::unordered_map<std::size_t, double> spacing_of; // squared; -1: no second point
   std::size_t empty = 0;
   kept.clear();
   kept.reserve(static_cast<std::size_t>(samples.positions.cols()));
@@ -862,8 +864,14 @@ CavityFilling<PointT>::siftSamples(const PatchSamples& samples,
       continue;
     }
     const std::size_t nearest = ix(nn[0]);
-    const bool spaced = search.nearestKSearch(cloud[nearest], 2, nn, d2) >= 2;
-    const double spacing2 = spaced ? double(d2[1]) : 0.0;
+    // Neighbouring samples share their nearest point: its spacing is looked up once.
+    auto known = spacing_of.find(nearest);
+    if (known == spacing_of.end()) {
+      const bool found = search.nearestKSearch(cloud[nearest], 2, nn, d2) >= 2;
+      known = spacing_of.emplace(nearest, found ? double(d2[1]) : -1.0).first;
+    }
+    const bool spaced = known->second >= 0.0;
+    const double spacing2 = spaced ? known->second : 0.0;
     if (gap2 > amd2 && (!spaced || gap2 > spacing2))
       ++empty;
     if (!robust || !detail::onMeasuredSurface(cloud, search, p, n, gap2, spacing2, rim_maps_.get(), nearest, clearance,
