@@ -82,6 +82,10 @@ struct Options {
   std::vector<std::string> sets;
   /// Only the rows whose label contains one of these (empty: all).
   std::vector<std::string> only;
+  /// Where each scan's hardest filled cavity is drawn (empty: no pictures), and by which
+  /// viewer.
+  std::string pictures;
+  std::string viewer;
   std::string command;
 };
 
@@ -127,6 +131,9 @@ struct CutRow {
   /// What the shape error is measured against, and crass's and the baselines' fills.
   std::string shape_reference;
   std::vector<MethodRow> methods;
+  /// The picture of the hardest filled cavity (file name in Options::pictures) and
+  /// what it shows, or why there is none.
+  std::string picture, picture_caption;
 };
 
 /// One row of the real-holes table.
@@ -361,6 +368,63 @@ printCavities(const std::string& name, const std::string& method, const crass::A
                  c.normal_jump.median);
 }
 
+/// Draws the cut cavity with the largest mean shape error among those crass filled:
+/// `crass fill` writes the filled cloud, its maps and report beside the cut, and the
+/// viewer (under xvfb-run without a display) looks at the cavity along its normal, the
+/// patch over the cut-away truth. Sets the row's picture and caption.
+void
+drawHardest(const std::string& name,
+            const std::string& cut_path,
+            const std::string& truth_path,
+            const std::string& work,
+            const crass::Assessment& a,
+            const std::vector<int>& ids,
+            const std::vector<crass::Cavity>& loops,
+            const Options& options,
+            CutRow& row)
+{
+  const crass::CavityAssessment* worst = nullptr;
+  int loop_id = -1;
+  for (const crass::CavityAssessment& c : a.cavities) {
+    const auto at = std::find(ids.begin(), ids.end(), c.id);
+    if (c.new_points == 0 || !std::isfinite(c.shape_error.mean) || at == ids.end())
+      continue;
+    const std::vector<int>& on = row.match.loops_of[static_cast<std::size_t>(at - ids.begin())];
+    if (on.empty() || (worst && !(c.shape_error.mean > worst->shape_error.mean)))
+      continue;
+    worst = &c;
+    loop_id = loops[static_cast<std::size_t>(on.front())].id;
+  }
+  if (!worst) {
+    row.picture_caption = "no filled cut cavity to draw";
+    return;
+  }
+  const std::string stem = work + "/" + name;
+  const std::string fill = shellQuote(options.crass) + " fill " + shellQuote(cut_path) + " -o " +
+                           shellQuote(stem + "_filled.ply") + " --report " + shellQuote(stem + "_report.json") +
+                           " --set " + shellQuote("outputs.maps=" + stem + "_maps.ply") + " --threads " +
+                           std::to_string(options.threads) + " --quiet >/dev/null 2>&1";
+  const std::string png = name + "_hardest.png";
+  const std::string view = std::string(std::getenv("DISPLAY") ? "" : "xvfb-run -a ") + shellQuote(options.viewer) +
+                           " " + shellQuote(cut_path) + " --maps " + shellQuote(stem + "_maps.ply") + " --report " +
+                           shellQuote(stem + "_report.json") + " --filled " + shellQuote(stem + "_filled.ply") +
+                           " --truth " + shellQuote(truth_path) + " --camera cavity:" + std::to_string(loop_id) +
+                           " --screenshot " + shellQuote((fs::path(options.pictures) / png).string()) +
+                           " --size 640x480 --layer cloud --layer truth --layer patches --labels none >/dev/null 2>&1";
+  if (std::system(fill.c_str()) != 0 || std::system(view.c_str()) != 0) {
+    row.picture_caption = "not drawn: `crass fill` or `" + options.viewer + "` failed";
+    return;
+  }
+  char caption[256];
+  std::snprintf(caption, sizeof caption,
+                "cut cavity %d (%s, %zu points removed), filled as loop %d: coverage %.1f %%, shape error mean %.3f "
+                "AMD (p95 %.3f), %.1f %% of its %zu new points more than 1 AMD off the surface",
+                worst->id, worst->shape.c_str(), worst->removed, loop_id, 100.0 * worst->coverage,
+                worst->shape_error.mean, worst->shape_error.p95, 100.0 * worst->off_surface_share, worst->new_points);
+  row.picture = png;
+  row.picture_caption = caption;
+}
+
 /// The true surface of a scan, when better known than its removed points.
 struct TrueSurface {
   crass::AnalyticSurface analytic;
@@ -402,11 +466,12 @@ runCut(const std::string& name,
   crass::SaveOptions save;
   save.normals = write_normals;
   crass::saveCloud(cut_path, toPipeline(cut.kept, write_normals), save);
-  if (options.keep) { // the removed points beside the cut, for `crass assess --truth`
+  const std::string truth_path = work + "/" + name + "_truth.ply";
+  if (options.keep || !options.pictures.empty()) { // the removed points, for `crass assess --truth`
     crass::SaveOptions truth;
     truth.normals = true;
     truth.cavity = &cut.removed_cavity;
-    crass::saveCloud(work + "/" + name + "_truth.ply", toPipeline(cut.removed, true), truth);
+    crass::saveCloud(truth_path, toPipeline(cut.removed, true), truth);
   }
 
   crass::RunOptions run;
@@ -513,6 +578,8 @@ runCut(const std::string& name,
   row.match = crass::quality::matchLoops(cut.kept, cut.removed, cut.removed_cavity, ids, scan, loops,
                                          state.cavity_reports, state.amd);
   row.ok = true;
+  if (!options.pictures.empty())
+    drawHardest(name, cut_path, truth_path, work, a, ids, loops, options, row);
   if (!options.keep)
     fs::remove(cut_path);
   return row;
@@ -1015,6 +1082,21 @@ run(const Options& o)
      << "Each scan's cuts of the table above, filled by crass's defaults and by the Screened Poisson baseline "
      << "(definitions below), every fill assessed the same way.\n\n"
      << methodTable(cut_rows) << "\n";
+  if (!o.pictures.empty()) {
+    md << "## The hardest cavities\n\n"
+       << "Per scan, the cut cavity crass filled with the largest mean shape error, seen along its normal "
+       << "(`--pictures`): the scan shaded by its normals, the cut-away truth, the patch points.\n\n";
+    const fs::path from = fs::absolute(o.output).parent_path();
+    for (const CutRow& r : cut_rows) {
+      if (!r.ok)
+        continue;
+      md << "- **" << r.scan << "**: " << r.picture_caption << "\n";
+      if (!r.picture.empty())
+        md << "\n  ![" << r.scan << "](" << fs::relative(fs::absolute(o.pictures) / r.picture, from).generic_string()
+           << ")\n";
+    }
+    md << "\n";
+  }
   if (!mesh_rows.empty())
     md << "## Real holes, against the scan's own mesh (`crass assess --mesh`)\n\n"
        << "Each scan uncut, filled with the defaults.\n\n"
@@ -1062,7 +1144,8 @@ main(int argc, char** argv)
                   "                     [--scan-cavities K] [--threads T] [--smoke] [--keep]\n"
                   "                     [--details] [--poisson-depths D[,D...]|none]\n"
                   "                     [--poisson-vertices] [--no-analytic]\n"
-                  "                     [--set KEY=VALUE]... [--only NAME[,NAME...]]\n\n"
+                  "                     [--set KEY=VALUE]... [--only NAME[,NAME...]]\n"
+                  "                     [--pictures DIR [--viewer PATH]]\n\n"
                   "The quality benchmark of issue 9: cuts seeded cavities out of synthetic bodies\n"
                   "(crass synth body, N = 200000 points, one row of 1000000; --big-points 0 drops it)\n"
                   "and every scan of DIR (default ../shared/data or $CRASS_SHARED_DATA), fills them\n"
@@ -1077,7 +1160,9 @@ main(int argc, char** argv)
                   "the same way. An analytic sphere and cylinder (shape error against the exact\n"
                   "surface) come before the real scans; --no-analytic drops them.\n"
                   "--set KEY=VALUE: override the default configuration as crass fill --set does\n"
-                  "(repeatable); --only: the rows whose name contains one of the given parts.\n");
+                  "(repeatable); --only: the rows whose name contains one of the given parts.\n"
+                  "--pictures DIR: draw each scan's hardest filled cavity into DIR with crass-view\n"
+                  "(--viewer, default the build's viewer/crass-view; xvfb-run without a display).\n");
       return 0;
     }
     if (a == "-o")
@@ -1110,6 +1195,10 @@ main(int argc, char** argv)
       o.analytic = false;
     else if (a == "--set")
       o.sets.push_back(need(i));
+    else if (a == "--pictures")
+      o.pictures = need(i);
+    else if (a == "--viewer")
+      o.viewer = need(i);
     else if (a == "--only") {
       std::stringstream in(need(i));
       for (std::string part; std::getline(in, part, ',');)
@@ -1140,8 +1229,15 @@ main(int argc, char** argv)
       command += std::string(" ") + argv[i];
   }
   o.command = command;
+  if (o.viewer.empty())
+    o.viewer = (fs::path(o.crass).parent_path().parent_path() / "viewer" / "crass-view").string();
   try {
     defaultConfig(o.sets); // a bad --set fails here, before any work
+    if (!o.pictures.empty()) {
+      fs::create_directories(o.pictures);
+      if (!fs::exists(o.viewer))
+        throw std::runtime_error("--pictures: no viewer at " + o.viewer + " (build crass-view or give --viewer)");
+    }
     return run(o);
   }
   catch (const std::exception& e) {

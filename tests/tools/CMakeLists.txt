@@ -14,3 +14,8 @@ target_compile_definitions(test_tools PRIVATE
 add_dependencies(test_tools crass crass-quality)
 crass_set_warnings(test_tools)
 catch_discover_tests(test_tools)
+# crass-quality --pictures draws with the viewer, when it is built.
+if(TARGET crass-view)
+  target_compile_definitions(test_tools PRIVATE CRASS_VIEW_BINARY="$<TARGET_FILE:crass-view>")
+  add_dependencies(test_tools crass-view)
+endif()

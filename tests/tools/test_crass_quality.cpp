@@ -119,3 +119,39 @@ TEST_CASE("crass-quality --smoke writes the quality table", "[cli][quality]")
   CHECK(oracle[3] == std::to_string(cut) + " / " + std::to_string(cut));
   CHECK(std::stod(oracle[6]) < 0.1); // mean shape error, AMD
 }
+
+TEST_CASE("crass-quality --pictures refuses a missing viewer before any work", "[cli][quality]")
+{
+  Sandbox box;
+  const auto r = crass::test::runCommand("cd '" + box.path("") +
+                                         "' && '" CRASS_QUALITY_BINARY
+                                         "' --smoke --points 20000 --cavities 2 -o q.md --pictures pics "
+                                         "--viewer ./no-such-viewer");
+  INFO(r.output);
+  CHECK(r.status == 1);
+  CHECK(r.output.find("--pictures: no viewer at ./no-such-viewer") != std::string::npos);
+  CHECK(!std::ifstream(box.path("q.md")));
+}
+
+#ifdef CRASS_VIEW_BINARY
+TEST_CASE("crass-quality --pictures draws the hardest filled cavity and links it", "[cli][quality][viewer]")
+{
+  Sandbox box;
+  const auto r = crass::test::runCommand("cd '" + box.path("") +
+                                         "' && '" CRASS_QUALITY_BINARY
+                                         "' --smoke --points 20000 --cavities 3 --poisson-depths none -o q.md "
+                                         "--pictures pics --viewer '" CRASS_VIEW_BINARY "'");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  std::ifstream png(box.path("pics/body-smoke_hardest.png"), std::ios::binary);
+  REQUIRE(png);
+  const std::string bytes((std::istreambuf_iterator<char>(png)), {});
+  CHECK(bytes.size() > 1000);
+  CHECK(bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0);
+  std::ifstream in(box.path("q.md"));
+  const std::string md((std::istreambuf_iterator<char>(in)), {});
+  CHECK(md.find("## The hardest cavities") != std::string::npos);
+  CHECK(md.find("](pics/body-smoke_hardest.png)") != std::string::npos);
+  CHECK(md.find("shape error mean") != std::string::npos);
+}
+#endif
