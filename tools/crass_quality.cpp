@@ -381,6 +381,7 @@ drawHardest(const std::string& name,
             const std::vector<int>& ids,
             const std::vector<crass::Cavity>& loops,
             const Options& options,
+            bool draw,
             CutRow& row)
 {
   const crass::CavityAssessment* worst = nullptr;
@@ -399,6 +400,17 @@ drawHardest(const std::string& name,
     row.picture_caption = "no filled cut cavity to draw";
     return;
   }
+  char caption[256];
+  std::snprintf(caption, sizeof caption,
+                "cut cavity %d (%s, %zu points removed), filled as loop %d: coverage %.1f %%, shape error mean %.3f "
+                "AMD (p95 %.3f), %.1f %% of its %zu new points more than 1 AMD off the surface",
+                worst->id, worst->shape.c_str(), worst->removed, loop_id, 100.0 * worst->coverage,
+                worst->shape_error.mean, worst->shape_error.p95, 100.0 * worst->off_surface_share, worst->new_points);
+  row.picture_caption = caption;
+  if (!draw) {
+    row.picture_caption += " (a third-party scan: not drawn here, `--pictures` draws generated scans only)";
+    return;
+  }
   const std::string stem = work + "/" + name;
   const std::string fill = shellQuote(options.crass) + " fill " + shellQuote(cut_path) + " -o " +
                            shellQuote(stem + "_filled.ply") + " --report " + shellQuote(stem + "_report.json") +
@@ -412,17 +424,10 @@ drawHardest(const std::string& name,
                            " --screenshot " + shellQuote((fs::path(options.pictures) / png).string()) +
                            " --size 640x480 --layer cloud --layer truth --layer patches --labels none >/dev/null 2>&1";
   if (std::system(fill.c_str()) != 0 || std::system(view.c_str()) != 0) {
-    row.picture_caption = "not drawn: `crass fill` or `" + options.viewer + "` failed";
+    row.picture_caption += " (not drawn: `crass fill` or `" + options.viewer + "` failed)";
     return;
   }
-  char caption[256];
-  std::snprintf(caption, sizeof caption,
-                "cut cavity %d (%s, %zu points removed), filled as loop %d: coverage %.1f %%, shape error mean %.3f "
-                "AMD (p95 %.3f), %.1f %% of its %zu new points more than 1 AMD off the surface",
-                worst->id, worst->shape.c_str(), worst->removed, loop_id, 100.0 * worst->coverage,
-                worst->shape_error.mean, worst->shape_error.p95, 100.0 * worst->off_surface_share, worst->new_points);
   row.picture = png;
-  row.picture_caption = caption;
 }
 
 /// The true surface of a scan, when better known than its removed points.
@@ -431,6 +436,9 @@ struct TrueSurface {
   crass::SurfaceMesh mesh;
   /// Fresh samples of the same surface at the scan's sampling (the oracle), or null.
   const Cloud* fresh = nullptr;
+  /// A third-party scan: its hardest cavity is named, not drawn (a picture of it would
+  /// be a copy of its data, which the project does not ship).
+  bool third_party = false;
 };
 
 /// Cuts, fills with the defaults and with the Poisson baseline, assesses and matches
@@ -579,7 +587,7 @@ runCut(const std::string& name,
                                          state.cavity_reports, state.amd);
   row.ok = true;
   if (!options.pictures.empty())
-    drawHardest(name, cut_path, truth_path, work, a, ids, loops, options, row);
+    drawHardest(name, cut_path, truth_path, work, a, ids, loops, options, !surface.third_party, row);
   if (!options.keep)
     fs::remove(cut_path);
   return row;
@@ -1052,6 +1060,7 @@ run(const Options& o)
           fresh = crass::quality::sampleMeshLike(mesh.vertices, mesh.triangles, cavities, amd, 23);
           truth.fresh = &fresh;
         }
+        truth.third_party = true;
         cut_rows.push_back(runCut(name, how, scan, amd, had_normals, cavities, work, o, truth));
         if (!mesh.triangles.empty())
           mesh_rows.push_back(runMesh(name, f.string(), mesh, o));
@@ -1085,7 +1094,9 @@ run(const Options& o)
   if (!o.pictures.empty()) {
     md << "## The hardest cavities\n\n"
        << "Per scan, the cut cavity crass filled with the largest mean shape error, seen along its normal "
-       << "(`--pictures`): the scan shaded by its normals, the cut-away truth, the patch points.\n\n";
+       << "(`--pictures`): the scan shaded by its normals, the cut-away truth (green), the patch points "
+       << "(where the patch lies over the truth it hides it). The generated scans only: a picture of a "
+       << "third-party scan would be a copy of its data.\n\n";
     const fs::path from = fs::absolute(o.output).parent_path();
     for (const CutRow& r : cut_rows) {
       if (!r.ok)
@@ -1161,7 +1172,7 @@ main(int argc, char** argv)
                   "surface) come before the real scans; --no-analytic drops them.\n"
                   "--set KEY=VALUE: override the default configuration as crass fill --set does\n"
                   "(repeatable); --only: the rows whose name contains one of the given parts.\n"
-                  "--pictures DIR: draw each scan's hardest filled cavity into DIR with crass-view\n"
+                  "--pictures DIR: draw each generated scan's hardest filled cavity into DIR with crass-view\n"
                   "(--viewer, default the build's viewer/crass-view; xvfb-run without a display).\n");
       return 0;
     }
