@@ -52,6 +52,8 @@ pipeline:
     min_empty_fraction: 0.1            # gate: the outline must enclose a hole
     max_rim_tilt: 30 deg               # gate (band fit): median rim normal to the cavity plane's normal
     max_height_field_tilt: 45 deg      # gate (band fit), no cylinder: 90 % of the rim normals within this of one axis
+    small_cavity_diameter: 40 amd      # band fit: cavities this small may have steeper rims (a fold, a ridge)
+    max_small_cavity_tilt: 65 deg      # band fit: ... up to this
     degree: auto                       # N, M, e.g. [2, 2]; auto: per cavity by cross-validation
     max_degree: 6                      # auto: highest degree tried
     boundary_weight: 1.5               # mu_b

@@ -162,9 +162,50 @@ TEST_CASE("a disc cavity on the sphere is filled close to the sphere", "[cavity_
 
 namespace {
 
-/// A rounded cone (a dome whose flanks slope at `slope`, like a shoulder): z = -slope * sqrt(r^2 + w^2) round (30, 30), lifted from a Poisson-disk
-/// sampling of [0, 60]^2, with exact outward normals; the points within 12 of the
-/// apex (in xy) are the cavity.
+/// Lifts a Poisson-disk sampling of [0, 60]^2 onto the height field z = height(x, y),
+/// with exact upward normals from its gradient (z_x, z_y); the points within 12 of (30,
+/// 30) in xy are the cavity (`removed`), the others the scan (`cut`).
+template <typename Height, typename Gradient>
+void
+liftPlane(const Height& height,
+          const Gradient& gradient,
+          pcl::PointCloud<pcl::PointNormal>& cut,
+          pcl::PointCloud<pcl::PointNormal>& removed)
+{
+  const auto flat = crass::test::samplePlane(crass::test::Sampling::Poisson, 60.0, 60.0, {});
+  for (pcl::PointNormal p : *flat) {
+    const double dx = p.x - 30.0, dy = p.y - 30.0;
+    p.z = float(height(p.x, p.y));
+    const Eigen::Vector2d g = gradient(p.x, p.y);
+    const Eigen::Vector3d n = Eigen::Vector3d(-g.x(), -g.y(), 1.0).normalized();
+    p.normal_x = float(n.x());
+    p.normal_y = float(n.y());
+    p.normal_z = float(n.z());
+    (dx * dx + dy * dy < 12.0 * 12.0 ? removed : cut).push_back(p);
+  }
+}
+
+/// Runs `fill` on `cut` into `out` and returns the report of the hole round (30, 30)
+/// (the square's border, centred there too, is the outer rim), or null; every loop
+/// must have been decided.
+const crass::CavityReport*
+fillHole(crass::CavityFilling<pcl::PointNormal>& fill,
+         const pcl::PointCloud<pcl::PointNormal>::Ptr& cut,
+         pcl::PointCloud<pcl::PointNormal>& out)
+{
+  fill.setInputCloud(cut);
+  fill.filter(out);
+  const crass::CavityReport* hole = nullptr;
+  for (const auto& r : fill.getReport()) {
+    CHECK(r.status != crass::CavityStatus::NotAssessed);
+    if ((r.centroid.head<2>() - Eigen::Vector2d(30.0, 30.0)).norm() < 3.0 && r.diameter < 30.0)
+      hole = &r;
+  }
+  return hole;
+}
+
+/// A rounded cone (a dome whose flanks slope at `slope`, like a shoulder): z = -slope *
+/// sqrt(r^2 + w^2) round (30, 30), lifted by liftPlane.
 struct DomeCase {
   pcl::PointCloud<pcl::PointNormal>::Ptr cut{new pcl::PointCloud<pcl::PointNormal>};
   pcl::PointCloud<pcl::PointNormal> removed;
@@ -183,21 +224,12 @@ domeCase(double slope)
 {
   DomeCase d;
   d.slope = slope;
-  const auto flat = crass::test::samplePlane(crass::test::Sampling::Poisson, 60.0, 60.0, {});
-  for (pcl::PointNormal p : *flat) {
-    const double dx = p.x - 30.0, dy = p.y - 30.0;
+  const auto gradient = [&d](double x, double y) {
+    const double dx = x - 30.0, dy = y - 30.0;
     const double s = std::sqrt(dx * dx + dy * dy + d.w * d.w);
-    p.z = float(d.height(p.x, p.y));
-    // grad z = -slope (dx, dy) / s; the upward normal is (-z_x, -z_y, 1).
-    const Eigen::Vector3d n = Eigen::Vector3d(slope * dx / s, slope * dy / s, 1.0).normalized();
-    p.normal_x = float(n.x());
-    p.normal_y = float(n.y());
-    p.normal_z = float(n.z());
-    if (dx * dx + dy * dy < 12.0 * 12.0)
-      d.removed.push_back(p);
-    else
-      d.cut->push_back(p);
-  }
+    return Eigen::Vector2d(-d.slope * dx / s, -d.slope * dy / s);
+  };
+  liftPlane([&d](double x, double y) { return d.height(x, y); }, gradient, *d.cut, d.removed);
   return d;
 }
 
@@ -209,22 +241,11 @@ TEST_CASE("a cavity on a steep dome is a height field over the rim normals' cone
   // plane's normal (past max_rim_tilt), spread round every azimuth (no cylinder).
   const DomeCase d = domeCase(std::tan(46.0 * kPi / 180.0));
   crass::CavityFilling<pcl::PointNormal> fill;
-  fill.setInputCloud(d.cut);
   pcl::PointCloud<pcl::PointNormal> out;
-  fill.filter(out);
+  const crass::CavityReport* dome = fillHole(fill, d.cut, out);
   const double amd = fill.getResolvedAmd();
   REQUIRE(amd > 0.0);
   REQUIRE(originalsUntouched(*d.cut, out));
-  // The hole's loop (the square's border, centred there too, is the outer rim).
-  const auto isHole = [](const crass::CavityReport& r) {
-    return (r.centroid.head<2>() - Eigen::Vector2d(30.0, 30.0)).norm() < 3.0 && r.diameter < 30.0;
-  };
-  const crass::CavityReport* dome = nullptr;
-  for (const auto& r : fill.getReport()) {
-    CHECK(r.status != crass::CavityStatus::NotAssessed); // every loop gets a decision
-    if (isHole(r))
-      dome = &r;
-  }
   REQUIRE(dome != nullptr);
   INFO(crass::toString(dome->status) << ": " << dome->detail);
   REQUIRE(dome->status == crass::CavityStatus::Filled);
@@ -250,20 +271,17 @@ TEST_CASE("a cavity on a steep dome is a height field over the rim normals' cone
   CHECK(density <= 1.2);
   CHECK(dome->rim_normal_jump_deg <= 5.0);
 
-  // Refused when the option says so, and the cloud left as it was.
+  // Refused when the options say so (this cavity is small: the small-cavity tilt
+  // would take it too), and the cloud left as it was.
   auto parameters = fill.getParameters();
   parameters.max_height_field_tilt = 0.0;
+  parameters.max_small_cavity_tilt = 0.0;
   fill.setParameters(parameters);
   pcl::PointCloud<pcl::PointNormal> refused;
-  fill.filter(refused);
-  std::size_t holes = 0;
-  for (const auto& r : fill.getReport())
-    if (isHole(r)) {
-      ++holes;
-      CHECK(r.status == crass::CavityStatus::NotHeightField);
-      CHECK(r.detail.find("max_height_field_tilt") != std::string::npos);
-    }
-  CHECK(holes == 1);
+  const crass::CavityReport* hole = fillHole(fill, d.cut, refused);
+  REQUIRE(hole != nullptr);
+  CHECK(hole->status == crass::CavityStatus::NotHeightField);
+  CHECK(hole->detail.find("max_height_field_tilt") != std::string::npos);
   CHECK(refused.size() == d.cut->size());
 }
 
@@ -340,5 +358,103 @@ TEST_CASE("a wide cavity on a sphere or in a bowl is a height field over the dir
       fill.filter(refused);
       CHECK(refused.size() == input->size());
     }
+  }
+}
+
+namespace {
+
+/// A rounded ridge along y that saddles along it: z = -s sqrt((x - 30)^2 + w^2) +
+/// c (y - 30)^2, lifted by liftPlane.
+struct RidgeCase {
+  pcl::PointCloud<pcl::PointNormal>::Ptr cut{new pcl::PointCloud<pcl::PointNormal>};
+  pcl::PointCloud<pcl::PointNormal> removed;
+  double s = 0.0, w = 3.0, c = 0.01;
+
+  double
+  height(double x, double y) const
+  {
+    return -s * std::sqrt((x - 30.0) * (x - 30.0) + w * w) + c * (y - 30.0) * (y - 30.0);
+  }
+};
+
+RidgeCase
+ridgeCase(double slope)
+{
+  RidgeCase d;
+  d.s = slope;
+  const auto gradient = [&d](double x, double y) {
+    const double dx = x - 30.0;
+    return Eigen::Vector2d(-d.s * dx / std::sqrt(dx * dx + d.w * d.w), 2.0 * d.c * (y - 30.0));
+  };
+  liftPlane([&d](double x, double y) { return d.height(x, y); }, gradient, *d.cut, d.removed);
+  return d;
+}
+
+} // namespace
+
+TEST_CASE("a small cavity over a steep ridge is a height field over its rim normals' cone", "[cavity_filling][steep]")
+{
+  // Flanks at 60 degrees across the ridge, a saddle along it: the rim normals spread
+  // past max_height_field_tilt, round no cylinder, their lines meet in no centre the
+  // rim faces (no dome); the cavity is 24 units across, within small_cavity_diameter.
+  const RidgeCase d = ridgeCase(std::tan(60.0 * kPi / 180.0));
+  crass::CavityFilling<pcl::PointNormal> fill;
+  pcl::PointCloud<pcl::PointNormal> out;
+  const crass::CavityReport* hole = fillHole(fill, d.cut, out);
+  const double amd = fill.getResolvedAmd();
+  REQUIRE(amd > 0.0);
+  REQUIRE(originalsUntouched(*d.cut, out));
+  REQUIRE(hole != nullptr);
+  INFO(crass::toString(hole->status) << ": " << hole->detail << "; " << hole->diameter / amd << " AMD across");
+  REQUIRE(hole->status == crass::CavityStatus::Filled);
+  CHECK(hole->detail.find("narrowest cone") != std::string::npos);
+
+  // The crest runs across the hole, sharper than the patch can know from the rim; the
+  // steep plane follows it as closely as the cavity's own plane would (max_rim_tilt at
+  // 90 degrees keeps every cavity on its own plane), where the defaults refused it.
+  const auto errorOf = [&](const crass::CavityFilling<pcl::PointNormal>& f,
+                           const pcl::PointCloud<pcl::PointNormal>& o) {
+    double e = 0.0;
+    for (auto i : f.getAddedIndices()) {
+      const auto& p = o[static_cast<std::size_t>(i)];
+      e += std::abs(p.z - d.height(p.x, p.y)) / amd;
+    }
+    return f.getAddedIndices().empty() ? 1e9 : e / double(f.getAddedIndices().size());
+  };
+  const double error = errorOf(fill, out);
+  const FillScore covered = score(out, fill.getAddedIndices(), d.removed, amd);
+  crass::CavityFilling<pcl::PointNormal> flat;
+  auto flat_parameters = fill.getParameters();
+  flat_parameters.max_rim_tilt = 0.5 * kPi;
+  flat.setParameters(flat_parameters);
+  flat.setInputCloud(d.cut);
+  pcl::PointCloud<pcl::PointNormal> flat_out;
+  flat.filter(flat_out);
+  const double flat_error = errorOf(flat, flat_out);
+  const FillScore flat_covered = score(flat_out, flat.getAddedIndices(), d.removed, amd);
+  INFO("mean height error " << error << " AMD (cavity plane: " << flat_error << "), coverage " << covered.coverage
+                            << " (" << flat_covered.coverage << ")");
+  CHECK(error <= 0.5); // 0.38 measured
+  CHECK(error <= 1.2 * flat_error);
+  CHECK(covered.coverage >= 0.7); // 0.73
+  CHECK(covered.coverage >= 0.9 * flat_covered.coverage);
+
+  // Wider than small_cavity_diameter, or with the small tilt at 45 degrees, it is
+  // refused, the reason naming the parameter.
+  for (const bool narrow_diameter : {true, false}) {
+    auto parameters = fill.getParameters();
+    if (narrow_diameter)
+      parameters.small_cavity_diameter = crass::Length::amd(0.5 * hole->diameter / amd);
+    else
+      parameters.max_small_cavity_tilt = 45.0 * kPi / 180.0;
+    crass::CavityFilling<pcl::PointNormal> refusing;
+    refusing.setParameters(parameters);
+    pcl::PointCloud<pcl::PointNormal> refused;
+    const crass::CavityReport* again = fillHole(refusing, d.cut, refused);
+    REQUIRE(again != nullptr);
+    INFO(again->detail);
+    CHECK(again->status == crass::CavityStatus::NotHeightField);
+    if (!narrow_diameter)
+      CHECK(again->detail.find("max_small_cavity_tilt") != std::string::npos);
   }
 }

@@ -208,7 +208,17 @@ fillTable()
                              "normal lines meet nearest (a height field over those directions: a dome or a bowl); "
                              "above both the cavity is not filled"}
                          .in(Range::closed(0, 0.5 * kPi)),
-                     "CavityFillingParameters::max_height_field_tilt", &P::max_height_field_tilt)};
+                     "CavityFillingParameters::max_height_field_tilt", &P::max_height_field_tilt),
+        bindField<P>(KeySpec{"small_cavity_diameter", KeyType::Length, "40 amd",
+                             "band fit, a cavity no chart above serves: at most this wide, it is still a height "
+                             "field over the narrowest cone's plane within max_small_cavity_tilt (0: never)"}
+                         .in(Range::closed(0, 100000)),
+                     "CavityFillingParameters::small_cavity_diameter", &P::small_cavity_diameter),
+        bindField<P>(KeySpec{"max_small_cavity_tilt", KeyType::Angle, "65 deg",
+                             "band fit, a cavity within small_cavity_diameter: largest angle of 90 % of the rim "
+                             "normals to the axis of the narrowest cone round them (a rim round a ridge or a fold)"}
+                         .in(Range::closed(0, 0.5 * kPi)),
+                     "CavityFillingParameters::max_small_cavity_tilt", &P::max_small_cavity_tilt)};
     const ParameterTable<P> patch = nested(patchTable(), &P::patch);
     t.insert(t.end(), patch.begin(), patch.end());
     return t;

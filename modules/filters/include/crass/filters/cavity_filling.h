@@ -147,6 +147,17 @@ struct CavityFillingParameters {
   /// plane at 50-57 degrees filled the 56-103 AMD cavities where neck and shoulder
   /// meet off the body); 0 refuses such cavities.
   double max_height_field_tilt = 45.0 / 180.0 * EIGEN_PI;
+  /// Band fit, a cavity at most `small_cavity_diameter` across that neither a
+  /// cylinder, a steep plane within max_height_field_tilt nor a dome serves (a rim
+  /// round a ridge, a fold or a saddle of a detailed scan: an ear, an eyelid, a
+  /// bunny's haunch): still a height field over the narrowest cone's plane when 90 %
+  /// of its rim normals lie within `max_small_cavity_tilt` of the axis. A steep slope
+  /// carries the patch only as far as the cavity is wide; on the wide ones (the dome
+  /// closing a neck, 57 AMD; a decimated bust's flat base, 88 AMD) a steep plane left
+  /// the surface. Defaults 40 AMD and 65 degrees; a diameter of 0 or a tilt of 0 turns
+  /// it off.
+  Length small_cavity_diameter = Length::amd(40.0);
+  double max_small_cavity_tilt = 65.0 / 180.0 * EIGEN_PI;
   /// Emptiness gate: at least this fraction of the patch samples must lie in a gap of
   /// the scan (no input point within 1 AMD, nor within the nearest point's own
   /// nearest-neighbour distance, so sparsely sampled regions are no gaps), or the
@@ -364,14 +375,16 @@ private:
 
   /// Band fit, no cylinder: sets `fitted`'s frame to the plane that the rim normals
   /// turn least from (the narrowest cone round them) when 90 % of them lie within
-  /// max_height_field_tilt of its normal (`half_angle`: their largest angle to it);
-  /// else false, `why` extended.
+  /// `limit` of its normal (`half_angle`: their largest angle to it); else false, `why`
+  /// extended (naming the parameter `limit` comes from).
   bool
   steepPlane(const detail::CavityGeometry& geometry,
              const std::vector<Eigen::Vector3d>& rim_normals,
              FittedPatch& fitted,
              std::string& why,
-             double& half_angle) const;
+             double& half_angle,
+             double limit,
+             const char* limit_name) const;
 
   /// Band fit, neither a cylinder nor a steep plane: sets `fitted`'s dome chart when
   /// the band's normal lines meet near one centre (`band`, `normals` as for

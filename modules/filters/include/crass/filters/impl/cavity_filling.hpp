@@ -178,6 +178,17 @@ bandWithNormals(const pcl::PointCloud<PointT>& cloud,
   unit_normals.conservativeResize(3, m);
 }
 
+/// The cavity's radius round its centre: the farthest rim point from the frame's
+/// origin.
+inline double
+reach(const CavityGeometry& g)
+{
+  double r = 0.0;
+  for (Eigen::Index k = 0; k < g.world.cols(); ++k)
+    r = std::max(r, (g.world.col(k) - g.frame.origin).norm());
+  return r;
+}
+
 /// The normal of band point `i` (zero when `i` is not in the sorted `band` or has
 /// none).
 inline Eigen::Vector3d
@@ -373,18 +384,19 @@ CavityFilling<PointT>::steepPlane(const detail::CavityGeometry& g,
                                   const std::vector<Eigen::Vector3d>& rim_normals,
                                   FittedPatch& fitted,
                                   std::string& why,
-                                  double& half_angle) const
+                                  double& half_angle,
+                                  double limit,
+                                  const char* limit_name) const
 {
   Eigen::Matrix3Xd n(3, static_cast<Eigen::Index>(rim_normals.size()));
   for (std::size_t k = 0; k < rim_normals.size(); ++k)
     n.col(static_cast<Eigen::Index>(k)) = rim_normals[k];
   const NormalCone cone = narrowestNormalCone(n, 0.1);
-  const double limit = this->parameters_.max_height_field_tilt;
   half_angle = cone.half_angle;
   if (!cone.ok || !(cone.half_angle <= limit)) {
     why += "; 90 % of them lie within " +
            (cone.ok ? std::to_string(cone.half_angle * 180.0 / EIGEN_PI) + " deg" : std::string("no cone")) +
-           " of one axis, more than max_height_field_tilt (" + std::to_string(limit * 180.0 / EIGEN_PI) +
+           " of one axis, more than " + limit_name + " (" + std::to_string(limit * 180.0 / EIGEN_PI) +
            " deg): the surface curves away across the cavity";
     return false;
   }
@@ -424,11 +436,8 @@ CavityFilling<PointT>::wrapDome(const pcl::Indices& band,
   // The lines do not care for the normals' side, the chart's side does.
   Eigen::Matrix3Xd wp, wn;
   detail::bandWithNormals(cloud, band, normals, g.frame.axes.col(2), wp, wn);
-  double reach = 0.0; // the cavity's radius round its centre
-  for (Eigen::Index k = 0; k < g.world.cols(); ++k)
-    reach = std::max(reach, (g.world.col(k) - g.frame.origin).norm());
   DomeChart chart;
-  if (!fitDomeChart(wp, wn, g.frame.origin, 0.5 * reach, chart)) {
+  if (!fitDomeChart(wp, wn, g.frame.origin, 0.5 * detail::reach(g), chart)) {
     why += "; the normal lines of the band meet in no centre (no dome)";
     return false;
   }
@@ -560,8 +569,13 @@ CavityFilling<PointT>::fitBand(const detail::CavityGeometry& g,
   fitted.side = 1.0;
   if (wraps) {
     std::string why;
-    if (!wrapCylinder(kept_ids, normals, g, fitted, why) && !steepPlane(g, rim_normals, fitted, why, steep_cone) &&
-        !wrapDome(kept_ids, normals, g, fitted, why, dome_cone)) {
+    const auto& q = this->parameters_;
+    const bool small = 2.0 * detail::reach(g) <= q.small_cavity_diameter.resolve(amd);
+    if (!wrapCylinder(kept_ids, normals, g, fitted, why) &&
+        !steepPlane(g, rim_normals, fitted, why, steep_cone, q.max_height_field_tilt, "max_height_field_tilt") &&
+        !wrapDome(kept_ids, normals, g, fitted, why, dome_cone) &&
+        !(small && steepPlane(g, rim_normals, fitted, why, steep_cone, q.max_small_cavity_tilt,
+                              "max_small_cavity_tilt for a cavity within small_cavity_diameter"))) {
       r.status = CavityStatus::NotHeightField;
       r.detail = why;
       return false;
