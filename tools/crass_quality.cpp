@@ -8,6 +8,7 @@
 
 #include "crass_quality_match.h"
 #include "crass_quality_oracle.h"
+#include "crass_quality_pictures.h"
 #include "crass_quality_poisson.h"
 
 #include <crass/assess/artificial_cavities.h>
@@ -55,6 +56,7 @@ using Cloud = pcl::PointCloud<pcl::PointNormal>;
 namespace {
 
 using crass::quality::estimateAmdOf;
+using crass::quality::shellQuote;
 
 using Clock = std::chrono::steady_clock;
 
@@ -153,15 +155,6 @@ sharedDataDir(const std::string& given)
   if (const char* env = std::getenv("CRASS_SHARED_DATA"))
     return env;
   return CRASS_SHARED_DATA_DIR;
-}
-
-std::string
-shellQuote(const std::string& s)
-{
-  std::string out = "'";
-  for (char c : s)
-    out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
 }
 
 double
@@ -335,6 +328,26 @@ meshRim(const ScanMesh& mesh)
   return rim;
 }
 
+/// Assesses a baseline's fill of the cut: the kept points, then `points` labelled with
+/// the ids of the cavities they fill (`cavity`), measured as crass's fill is (`in`
+/// with only the filled cloud and its labels replaced).
+crass::Assessment
+assessAdded(const crass::AssessmentInput& in,
+            const crass::AssessmentParameters& parameters,
+            const Cloud& kept,
+            const Cloud& points,
+            const std::vector<int>& cavity)
+{
+  Cloud filled = kept;
+  filled += points;
+  std::vector<int> labels(kept.size(), -1);
+  labels.insert(labels.end(), cavity.begin(), cavity.end());
+  crass::AssessmentInput with = in;
+  with.filled = &filled;
+  with.filled_labels = &labels;
+  return crass::assessFill(with, parameters);
+}
+
 /// The measures of one fill that the method table shows.
 MethodRow
 methodRow(const std::string& method, const crass::Assessment& a, double seconds)
@@ -366,68 +379,6 @@ printCavities(const std::string& name, const std::string& method, const crass::A
                  c.frame.origin.z(), c.removed, c.new_points, 100.0 * c.coverage, 100.0 * c.spill_share,
                  100.0 * c.off_surface_share, c.shape_error.mean, c.shape_error.p95, c.sampling_density,
                  c.normal_jump.median);
-}
-
-/// Draws the cut cavity with the largest mean shape error among those crass filled:
-/// `crass fill` writes the filled cloud, its maps and report beside the cut, and the
-/// viewer (under xvfb-run without a display) looks at the cavity along its normal, the
-/// patch over the cut-away truth. Sets the row's picture and caption.
-void
-drawHardest(const std::string& name,
-            const std::string& cut_path,
-            const std::string& truth_path,
-            const std::string& work,
-            const crass::Assessment& a,
-            const std::vector<int>& ids,
-            const std::vector<crass::Cavity>& loops,
-            const Options& options,
-            bool draw,
-            CutRow& row)
-{
-  const crass::CavityAssessment* worst = nullptr;
-  int loop_id = -1;
-  for (const crass::CavityAssessment& c : a.cavities) {
-    const auto at = std::find(ids.begin(), ids.end(), c.id);
-    if (c.new_points == 0 || !std::isfinite(c.shape_error.mean) || at == ids.end())
-      continue;
-    const std::vector<int>& on = row.match.loops_of[static_cast<std::size_t>(at - ids.begin())];
-    if (on.empty() || (worst && !(c.shape_error.mean > worst->shape_error.mean)))
-      continue;
-    worst = &c;
-    loop_id = loops[static_cast<std::size_t>(on.front())].id;
-  }
-  if (!worst) {
-    row.picture_caption = "no filled cut cavity to draw";
-    return;
-  }
-  char caption[256];
-  std::snprintf(caption, sizeof caption,
-                "cut cavity %d (%s, %zu points removed), filled as loop %d: coverage %.1f %%, shape error mean %.3f "
-                "AMD (p95 %.3f), %.1f %% of its %zu new points more than 1 AMD off the surface",
-                worst->id, worst->shape.c_str(), worst->removed, loop_id, 100.0 * worst->coverage,
-                worst->shape_error.mean, worst->shape_error.p95, 100.0 * worst->off_surface_share, worst->new_points);
-  row.picture_caption = caption;
-  if (!draw) {
-    row.picture_caption += " (a third-party scan: not drawn here, `--pictures` draws generated scans only)";
-    return;
-  }
-  const std::string stem = work + "/" + name;
-  const std::string fill = shellQuote(options.crass) + " fill " + shellQuote(cut_path) + " -o " +
-                           shellQuote(stem + "_filled.ply") + " --report " + shellQuote(stem + "_report.json") +
-                           " --set " + shellQuote("outputs.maps=" + stem + "_maps.ply") + " --threads " +
-                           std::to_string(options.threads) + " --quiet >/dev/null 2>&1";
-  const std::string png = name + "_hardest.png";
-  const std::string view = std::string(std::getenv("DISPLAY") ? "" : "xvfb-run -a ") + shellQuote(options.viewer) +
-                           " " + shellQuote(cut_path) + " --maps " + shellQuote(stem + "_maps.ply") + " --report " +
-                           shellQuote(stem + "_report.json") + " --filled " + shellQuote(stem + "_filled.ply") +
-                           " --truth " + shellQuote(truth_path) + " --camera cavity:" + std::to_string(loop_id) +
-                           " --screenshot " + shellQuote((fs::path(options.pictures) / png).string()) +
-                           " --size 640x480 --layer cloud --layer truth --layer patches --labels none >/dev/null 2>&1";
-  if (std::system(fill.c_str()) != 0 || std::system(view.c_str()) != 0) {
-    row.picture_caption += " (not drawn: `crass fill` or `" + options.viewer + "` failed)";
-    return;
-  }
-  row.picture = png;
 }
 
 /// The true surface of a scan, when better known than its removed points.
@@ -535,14 +486,7 @@ runCut(const std::string& name,
           q.getNormalVector3fMap().dot(complete[crass::ix(nn[0])].getNormalVector3fMap()) < 0.0f)
         q.getNormalVector3fMap() = -q.getNormalVector3fMap();
     const crass::ArtificialCut fresh = crass::cutArtificialCavities(turned, cut.cavities, cut_parameters);
-    Cloud oracle = cut.kept;
-    oracle += fresh.removed;
-    std::vector<int> labels(cut.kept.size(), -1);
-    labels.insert(labels.end(), fresh.removed_cavity.begin(), fresh.removed_cavity.end());
-    crass::AssessmentInput oin = in;
-    oin.filled = &oracle;
-    oin.filled_labels = &labels;
-    const crass::Assessment oa = crass::assessFill(oin, p);
+    const crass::Assessment oa = assessAdded(in, p, cut.kept, fresh.removed, fresh.removed_cavity);
     row.oracle_coverage = oa.overall.coverage;
     row.methods.push_back(methodRow("oracle (fresh samples)", oa, 0.0));
     if (options.details)
@@ -560,14 +504,7 @@ runCut(const std::string& name,
     pp.vertices = options.poisson_vertices;
     pp.scan_extent = boundsOf(complete).sizes().maxCoeff();
     const crass::quality::PoissonFill fill = crass::quality::poissonFill(seen, cut.cavities, state.amd, pp);
-    Cloud poisson_filled = cut.kept;
-    poisson_filled += fill.points;
-    std::vector<int> labels(cut.kept.size(), -1);
-    labels.insert(labels.end(), fill.cavity.begin(), fill.cavity.end());
-    crass::AssessmentInput pin = in;
-    pin.filled = &poisson_filled;
-    pin.filled_labels = &labels;
-    const crass::Assessment pa = crass::assessFill(pin, p);
+    const crass::Assessment pa = assessAdded(in, p, cut.kept, fill.points, fill.cavity);
     std::string method = "Poisson d" + std::to_string(depth) + (options.poisson_vertices ? " vertices" : "");
     if (fill.reconstructed)
       method += " (crops at " + std::to_string(fill.crop_depth_min) +
@@ -586,8 +523,13 @@ runCut(const std::string& name,
   row.match = crass::quality::matchLoops(cut.kept, cut.removed, cut.removed_cavity, ids, scan, loops,
                                          state.cavity_reports, state.amd);
   row.ok = true;
-  if (!options.pictures.empty())
-    drawHardest(name, cut_path, truth_path, work, a, ids, loops, options, !surface.third_party, row);
+  if (!options.pictures.empty()) {
+    const crass::quality::PictureTools tools{options.crass, options.viewer, options.pictures, options.threads};
+    const crass::quality::Picture picture = crass::quality::drawHardest(name, cut_path, truth_path, work, a, ids,
+                                                                        row.match, loops, tools, !surface.third_party);
+    row.picture = picture.file;
+    row.picture_caption = picture.caption;
+  }
   if (!options.keep)
     fs::remove(cut_path);
   return row;
