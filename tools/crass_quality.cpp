@@ -129,6 +129,8 @@ struct CutRow {
   /// The oracle's coverage (fresh samples of the true surface; NaN without them).
   double oracle_coverage = std::numeric_limits<double>::quiet_NaN();
   std::size_t new_points = 0, past_rim = 0;
+  /// The scan is a closed surface: no open rim, no past-rim count.
+  bool closed = false;
   double fill_seconds = 0.0;
   /// What the shape error is measured against, and crass's and the baselines' fills.
   std::string shape_reference;
@@ -390,7 +392,69 @@ struct TrueSurface {
   /// A third-party scan: its hardest cavity is named, not drawn (a picture of it would
   /// be a copy of its data, which the project does not ship).
   bool third_party = false;
+  /// A closed surface (the synthetic body, the sphere) has no open rim to fill past.
+  bool closed = false;
 };
+
+/// Where the new points of a fill lie, beyond what assessFill says of them.
+struct NewPointPlaces {
+  /// Per new point (in the filled cloud's order): its loop id, and whether it strays
+  /// off the true surface or past an open rim.
+  std::vector<int> label;
+  std::vector<bool> stray;
+  /// New points past an open rim (none on a closed surface).
+  std::size_t past_rim = 0;
+};
+
+/// On a scan with faces the new points are placed on the complete scan's own mesh
+/// (`crass assess --mesh`): in one of its real holes or within 1 AMD of a face they are
+/// on the surface, else they stray, and past its open rim when also outside its
+/// footprint. That keeps fills of the scan's real holes and of its sampling gaps
+/// (decimated meshes' large triangles) apart from points past the rim, which the
+/// footprint test alone cannot tell from them. Elsewhere a point strays when assessFill
+/// finds it off the surface or past an open rim; a closed surface has none.
+NewPointPlaces
+placeNewPoints(const Cloud& filled,
+               const std::vector<int>& labels,
+               const crass::Assessment& a,
+               const TrueSurface& surface,
+               double amd,
+               unsigned threads)
+{
+  NewPointPlaces out;
+  for (std::size_t i = 0; i < filled.size() && i < labels.size(); ++i)
+    if (labels[i] >= 0 && pcl::isFinite(filled[i]))
+      out.label.push_back(labels[i]);
+  out.stray.assign(out.label.size(), false);
+  if (surface.mesh.triangles && surface.mesh.vertices) {
+    Cloud with = *surface.mesh.vertices;
+    std::vector<int> with_labels(with.size(), -1);
+    for (std::size_t i = 0; i < filled.size() && i < labels.size(); ++i)
+      if (labels[i] >= 0 && pcl::isFinite(filled[i])) {
+        with.push_back(filled[i]);
+        with_labels.push_back(labels[i]);
+      }
+    crass::MeshAssessmentInput in;
+    in.vertices = surface.mesh.vertices;
+    in.triangles = surface.mesh.triangles;
+    in.filled = &with;
+    in.filled_labels = &with_labels;
+    crass::MeshAssessmentParameters p;
+    p.amd = amd;
+    p.threads = threads;
+    const crass::MeshAssessment m = crass::assessMeshFill(in, p);
+    for (std::size_t s = 0; s < m.places.size() && s < out.stray.size(); ++s)
+      out.stray[s] = m.places[s] == crass::MeshPointPlace::FalseFill || m.places[s] == crass::MeshPointPlace::PastRim;
+    out.past_rim = m.past_rim;
+    return out;
+  }
+  for (std::size_t s = 0; s < a.points.size() && s < out.stray.size(); ++s) {
+    const bool past = !surface.closed && a.points[s].past_rim;
+    out.stray[s] = a.points[s].off_surface || past;
+    out.past_rim += past ? 1 : 0;
+  }
+  return out;
+}
 
 /// Cuts, fills with the defaults and with the Poisson baseline, assesses and matches
 /// one scan.
@@ -466,7 +530,6 @@ runCut(const std::string& name,
     plain.surface = crass::SurfaceMesh();
     row.off_surface = crass::assessFill(plain, p).overall.off_surface_share;
   }
-  row.past_rim = a.overall.past_rim;
   row.new_points = a.points.size();
   row.shape_reference = a.shape_reference;
   row.methods.push_back(methodRow("crass", a, row.fill_seconds));
@@ -522,6 +585,10 @@ runCut(const std::string& name,
   const std::vector<crass::Cavity>& loops = state.selection ? state.selection->loops : no_loops;
   row.match = crass::quality::matchLoops(cut.kept, cut.removed, cut.removed_cavity, ids, scan, loops,
                                          state.cavity_reports, state.amd);
+  const NewPointPlaces places = placeNewPoints(filled, state.labels, a, surface, state.amd, options.threads);
+  row.past_rim = places.past_rim;
+  row.closed = surface.closed;
+  crass::quality::splitFalseFills(row.match, places.label, places.stray);
   row.ok = true;
   if (!options.pictures.empty()) {
     const crass::quality::PictureTools tools{options.crass, options.viewer, options.pictures, options.threads};
@@ -695,21 +762,22 @@ cutTable(const std::vector<CutRow>& rows)
 {
   std::ostringstream s;
   s << "| scan | cavities (how) | points | AMD | loops (closed) | cut | found as one closed loop | filled | false "
-       "fills | coverage | oracle's coverage | spill | off-surface | past open rims | fill time |\n"
-       "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+       "fills | gap fills | coverage | oracle's coverage | spill | off-surface | past open rims | fill time |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   char amd[32], t[32];
   for (const CutRow& r : rows) {
     if (!r.ok) {
-      s << "| " << r.scan << " | " << r.how << " | | | | | | | | | | | | | skipped: " << r.note << " |\n";
+      s << "| " << r.scan << " | " << r.how << " | | | | | | | | | | | | | | skipped: " << r.note << " |\n";
       continue;
     }
     std::snprintf(amd, sizeof amd, "%.3g", r.amd);
     std::snprintf(t, sizeof t, "%.1f s", r.fill_seconds);
     s << "| " << r.scan << " | " << r.how << " | " << r.points << " | " << amd << " | " << r.match.loops << " ("
       << r.match.closed << ") | " << r.match.cut << " | " << r.match.found_count << " | " << r.match.filled_count
-      << " | " << r.match.false_fills << " | " << percent(r.coverage) << " | "
+      << " | " << r.match.false_fills << " | " << r.match.gap_fills << " | " << percent(r.coverage) << " | "
       << (std::isfinite(r.oracle_coverage) ? percent(r.oracle_coverage) : std::string("-")) << " | " << percent(r.spill)
-      << " | " << percent(r.off_surface) << " | " << r.past_rim << " | " << t << " |\n";
+      << " | " << percent(r.off_surface) << " | " << (r.closed ? std::string("- (closed)") : std::to_string(r.past_rim))
+      << " | " << t << " |\n";
   }
   return s.str();
 }
@@ -817,7 +885,14 @@ const char* kDefinitions = R"(## Definitions
   that loop is closed, and it comes within 3 AMD of at least 70 % of the cavity's rim
   points (the kept points within 2 AMD of its removed originals).
 - **Filled**: cut cavities with a loop on their rim that the fill filled.
-- **False fills**: filled loops that lie on no cut cavity's rim.
+- **False fills** and **gap fills**: filled loops that lie on no cut cavity's rim. A
+  gap fill is one whose new points (all but 10 %) lie on the true surface: on a scan
+  with faces, inside one of the complete scan's own holes (`crass assess --mesh`: the
+  bunny's base) or within 1 AMD of one of its faces (a gap of the vertex sampling, a
+  decimated mesh's large triangle); elsewhere within 1 AMD of the PCA plane of the 10
+  nearest points of the complete scan and not past an open rim (a random sampling's
+  own gaps, 3-4 AMD wide). The issues allow both; every other filled loop on no cut
+  rim is a false fill.
 - **Coverage**: removed originals with a new point within 1 AMD (`crass assess`).
 - **Oracle** (`oracle (fresh samples)`, and the cut table's oracle's coverage): the same
   cavities cut out of fresh samples of the true surface, sampled as the scan was, whose
@@ -880,8 +955,11 @@ const char* kDefinitions = R"(## Definitions
 - **Past open rims**: new points farther than 2 AMD from every point of the complete
   scan (cut + removed) whose offset to the nearest one lies more in the local PCA plane
   (10 nearest) than along its normal: the surface was extended sideways where nothing
-  was scanned (a partial scan's rim; on scans with real holes, a fill of those holes
-  counts here too).
+  was scanned (a partial scan's rim). On a scan with faces only new points in none of
+  the complete scan's own holes and farther than 1 AMD from its faces count (as
+  `crass assess --mesh` counts them), so fills of its real holes and of its sampling
+  gaps do not; a closed surface (the synthetic bodies, the sphere) has no open rim,
+  and the column says so.
 - **Real holes** (`crass assess --mesh`): the uncut scan is filled and measured against
   its own faces or range grid (triangulated, edges up to 4 times the median grid step).
   Its boundary loops are holes, except the outer rim (the longest loop, when it holds
@@ -925,6 +1003,7 @@ run(const Options& o)
     fs::remove(body_path);
     // The oracle's fresh samples: the same body and sampling, another seed.
     TrueSurface truth;
+    truth.closed = true;
     Cloud fresh;
     const std::string fresh_cmd = shellQuote(o.crass) + " synth body -o " + shellQuote(body_path) + " " + b.synth +
                                   " --seed 2 --threads " + std::to_string(o.threads) + " --quiet";
@@ -958,6 +1037,7 @@ run(const Options& o)
       TrueSurface truth;
       truth.analytic = crass::parseAnalyticSurface(r.surface);
       truth.fresh = &r.fresh;
+      truth.closed = r.rim.empty();
       cut_rows.push_back(runCut(r.label, r.how, r.cloud, amd, true, cavities, work, o, truth));
     }
 

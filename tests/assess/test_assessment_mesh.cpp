@@ -2,6 +2,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include <set>
 
 using namespace crass;
@@ -49,6 +51,38 @@ gridWithHole(int n, int lo, int hi)
       m.triangles.push_back({std::uint32_t(a), std::uint32_t(b), std::uint32_t(d)});
       m.triangles.push_back({std::uint32_t(a), std::uint32_t(d), std::uint32_t(c)});
     }
+  return m;
+}
+
+/// A closed thin slab: two n x n grids 0.2 apart (the lower one wound the other way)
+/// joined round their borders, so that no edge is open.
+GridMesh
+closedSlab(int n)
+{
+  GridMesh m = gridWithHole(n, n, n); // no vertex in [n, n]^2: no hole
+  const auto top = std::uint32_t(m.vertices.size());
+  for (std::uint32_t v = 0; v < top; ++v) {
+    pcl::PointNormal p = m.vertices[v];
+    p.z = -0.2f;
+    m.vertices.push_back(p);
+  }
+  const std::size_t faces = m.triangles.size();
+  for (std::size_t t = 0; t < faces; ++t)
+    m.triangles.push_back({m.triangles[t][0] + top, m.triangles[t][2] + top, m.triangles[t][1] + top});
+  std::vector<std::uint32_t> ring;
+  for (int i = 0; i < n; ++i)
+    ring.push_back(std::uint32_t(i));
+  for (int j = 1; j < n; ++j)
+    ring.push_back(std::uint32_t(j * n + n - 1));
+  for (int i = n - 2; i >= 0; --i)
+    ring.push_back(std::uint32_t((n - 1) * n + i));
+  for (int j = n - 2; j >= 1; --j)
+    ring.push_back(std::uint32_t(j * n));
+  for (std::size_t k = 0; k < ring.size(); ++k) {
+    const std::uint32_t a = ring[k], b = ring[(k + 1) % ring.size()];
+    m.triangles.push_back({b, a, a + top});
+    m.triangles.push_back({b, a + top, b + top});
+  }
   return m;
 }
 
@@ -139,6 +173,18 @@ TEST_CASE("assessMeshFill: a filled hole, false fills on the surface and past th
   CHECK(a.loops[1].coverage > 0.95);
   CHECK(a.false_fill == 10);
   CHECK(a.past_rim == 6);
+  // Each new point's place, in order: the hole's, then 10 on faces, 4 off the surface
+  // and 6 past the rim.
+  REQUIRE(a.places.size() == a.new_points);
+  CHECK(std::count(a.places.begin(), a.places.begin() + std::ptrdiff_t(hole_points), MeshPointPlace::Hole) ==
+        std::ptrdiff_t(hole_points));
+  const auto place = [&](std::size_t k) { return a.places[hole_points + k]; };
+  for (std::size_t k = 0; k < 10; ++k)
+    CHECK(place(k) == MeshPointPlace::Face);
+  for (std::size_t k = 10; k < 14; ++k)
+    CHECK(place(k) == MeshPointPlace::FalseFill);
+  for (std::size_t k = 14; k < 20; ++k)
+    CHECK(place(k) == MeshPointPlace::PastRim);
   CHECK(a.added_share == Approx(double(hole_points + 20) / double(m.vertices.size())));
 
   // Half the hole filled: about half covered.
@@ -177,4 +223,37 @@ TEST_CASE("a mesh with holes only has no outer rim", "[assessment_mesh]")
   REQUIRE(a.loops.size() == 2);
   CHECK(a.loops[0].kind == "hole");
   CHECK(a.holes == 2);
+}
+
+TEST_CASE("assessMeshFill: a closed mesh has no rim to fill past", "[assessment_mesh]")
+{
+  const GridMesh m = closedSlab(20);
+  REQUIRE(meshBoundaryLoops(m.triangles, m.vertices.size()).empty());
+  // Points 3 beyond the slab's edge, in its plane: sideways of the nearest vertices,
+  // which past the edge of an open sheet would be past its rim.
+  Cloud filled = m.vertices;
+  for (int k = 0; k < 5; ++k)
+    filled.push_back(at(22.0, 6.0 + k, -0.1));
+  MeshAssessmentInput in;
+  in.vertices = &m.vertices;
+  in.triangles = &m.triangles;
+  in.filled = &filled;
+  MeshAssessmentParameters p;
+  p.amd = 1.0;
+  MeshAssessment a = assessMeshFill(in, p);
+  CHECK(a.loops.empty());
+  CHECK(a.false_fill == 5);
+  CHECK(a.past_rim == 0);
+  CHECK(std::count(a.places.begin(), a.places.end(), MeshPointPlace::FalseFill) == 5);
+
+  // The top sheet alone is open: the same points lie past its rim.
+  GridMesh sheet = gridWithHole(20, 20, 20);
+  Cloud open = sheet.vertices;
+  for (int k = 0; k < 5; ++k)
+    open.push_back(at(22.0, 6.0 + k, 0.0));
+  in.vertices = &sheet.vertices;
+  in.triangles = &sheet.triangles;
+  in.filled = &open;
+  a = assessMeshFill(in, p);
+  CHECK(a.past_rim == 5);
 }

@@ -1,6 +1,7 @@
 // Smoke test of crass-quality: one tiny synthetic body, the table's columns and sane
 // values (no golden numbers: the figures depend on the fill under test).
 #include "cli_fixture.h"
+#include "crass_quality_match.h"
 
 #include <catch2/catch.hpp>
 
@@ -79,12 +80,13 @@ TEST_CASE("crass-quality --smoke writes the quality table", "[cli][quality]")
   CHECK(std::stoi(at["found as one closed loop"]) <= cut);
   CHECK(std::stoi(at["filled"]) <= cut);
   CHECK(std::stoi(at["false fills"]) >= 0);
+  CHECK(std::stoi(at["gap fills"]) >= 0);
   for (const char* share : {"coverage", "spill", "off-surface"}) {
     INFO(share);
     CHECK(percentOf(at[share]) >= 0.0);
     CHECK(percentOf(at[share]) <= 100.0);
   }
-  CHECK(std::stoi(at["past open rims"]) >= 0);
+  CHECK(at["past open rims"] == "- (closed)"); // the synthetic body is a closed surface
   CHECK(at["fill time"].find(" s") != std::string::npos);
   CHECK(std::stoul(at["points"]) == 20000);
 
@@ -155,3 +157,31 @@ TEST_CASE("crass-quality --pictures draws the hardest filled cavity and links it
   CHECK(md.find("shape error mean") != std::string::npos);
 }
 #endif
+
+TEST_CASE("crass-quality: loops on no cut rim are gap fills when their points stay on the surface", "[quality]")
+{
+  crass::quality::MatchResult r;
+  r.unmatched_filled = {3, 5, 8};
+  r.false_fills = 3;
+  std::vector<int> label;
+  std::vector<bool> stray;
+  const auto add = [&](int id, int count, int strays) {
+    for (int k = 0; k < count; ++k) {
+      label.push_back(id);
+      stray.push_back(k < strays);
+    }
+  };
+  add(1, 30, 30); // a cut cavity's loop: never counted here
+  add(3, 20, 2);  // 10 % stray: a gap fill
+  add(5, 10, 2);  // 20 %: a false fill
+  // loop 8 added no point: it stays a false fill
+  crass::quality::splitFalseFills(r, label, stray);
+  CHECK(r.gap_fills == 1);
+  CHECK(r.false_fills == 2);
+  CHECK(r.gap_fills + r.false_fills == r.unmatched_filled.size());
+  // Every point straying: all false fills.
+  std::fill(stray.begin(), stray.end(), true);
+  crass::quality::splitFalseFills(r, label, stray);
+  CHECK(r.gap_fills == 0);
+  CHECK(r.false_fills == 3);
+}

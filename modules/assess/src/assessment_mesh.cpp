@@ -299,22 +299,27 @@ assessMeshFill(const MeshAssessmentInput& input, const MeshAssessmentParameters&
       if (hole_of[std::size_t(s)] >= 0)
         return;
       face[std::size_t(s)] = faceDistance(p).distance <= on_face;
-      if (!face[std::size_t(s)])
+      // A closed mesh has no open rim to pass: its false fills are off the surface.
+      if (!face[std::size_t(s)] && !loops.empty())
         past[std::size_t(s)] = detail::footprintTest(vertices, search, p, 10, amd, parameters.rim_distance).past_rim;
     });
   }
   errors.rethrow();
+  m.places.resize(fresh.size());
   for (std::size_t s = 0; s < fresh.size(); ++s) {
     if (hole_of[s] >= 0) {
       ++m.in_holes;
       ++m.loops[std::size_t(hole_of[s])].new_points;
+      m.places[s] = MeshPointPlace::Hole;
     }
     else if (face[s]) {
       ++m.on_faces;
+      m.places[s] = MeshPointPlace::Face;
     }
     else {
       ++m.false_fill;
       m.past_rim += past[s] != 0;
+      m.places[s] = past[s] != 0 ? MeshPointPlace::PastRim : MeshPointPlace::FalseFill;
     }
   }
 
