@@ -9,27 +9,28 @@
 namespace crass {
 
 namespace {
-constexpr double kTwoPi = 2.0 * EIGEN_PI;
+// In double: EIGEN_PI is a long double, and arithmetic with it runs on the x87 unit
+// in the loop over every neighbour direction.
+constexpr double kPi = EIGEN_PI;
+constexpr double kHalfPi = 0.5 * kPi;
+constexpr double kTwoPi = 2.0 * kPi;
 constexpr std::size_t kMaxBuckets = 64; // directions per call without a sort
 
 /// Polar angle of (x, y) in [0, 2 pi), not both zero, to within 2e-5 rad: a minimax
 /// polynomial for atan on [0, 1] and octant symmetry. The robust boundary test calls
 /// it 24 times per point, where std::atan2 took an eighth of the whole fill.
-double
+inline double
 polarAngle(double x, double y)
 {
   const double ax = std::abs(x), ay = std::abs(y);
   const bool steep = ay > ax;
-  const double t = steep ? ax / ay : ay / ax;
+  const double t = (steep ? ax : ay) / (steep ? ay : ax);
   const double t2 = t * t;
   double a = t * (0.99997726 +
                   t2 * (-0.33262347 + t2 * (0.19354346 + t2 * (-0.11643287 + t2 * (0.05265332 + t2 * -0.01172120)))));
-  if (steep)
-    a = 0.5 * EIGEN_PI - a;
-  if (x < 0.0)
-    a = EIGEN_PI - a;
-  if (y < 0.0)
-    a = kTwoPi - a;
+  a = steep ? kHalfPi - a : a;
+  a = x < 0.0 ? kPi - a : a;
+  a = y < 0.0 ? kTwoPi - a : a;
   return a >= kTwoPi ? a - kTwoPi : a;
 }
 
@@ -49,13 +50,21 @@ TangentGap
 largestTangentGap(const Eigen::Ref<const Eigen::Matrix2Xd>& offsets, std::vector<double>& scratch)
 {
   TangentGap gap;
-  scratch.clear();
-  for (Eigen::Index k = 0; k < offsets.cols(); ++k) {
-    const double x = offsets(0, k);
-    const double y = offsets(1, k);
-    if (x != 0.0 || y != 0.0)
-      scratch.push_back(polarAngle(x, y));
+  // Every direction's angle first (a zero offset gives NaN, dropped next).
+  const auto count = static_cast<std::size_t>(offsets.cols());
+  scratch.resize(count);
+  const double* xy = offsets.data();
+  const Eigen::Index stride = offsets.outerStride();
+  double* angle = scratch.data();
+  for (std::size_t k = 0; k < count; ++k)
+    angle[k] = polarAngle(xy[std::ptrdiff_t(k) * stride], xy[std::ptrdiff_t(k) * stride + 1]);
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < count; ++k) {
+    const Eigen::Index c = static_cast<Eigen::Index>(k);
+    if (offsets(0, c) != 0.0 || offsets(1, c) != 0.0)
+      angle[kept++] = angle[k];
   }
+  scratch.resize(kept);
   if (scratch.empty())
     return gap;
   double start = 0.0;
@@ -118,13 +127,17 @@ largestTangentGap(const Eigen::Ref<const Eigen::Matrix2Xd>& offsets, std::vector
 double
 emptyCircleRadius(const Eigen::Ref<const Eigen::Matrix2Xd>& offsets, const Eigen::Vector2d& direction, double limit)
 {
-  // The circle of radius r centred at r d contains q when |q|^2 < 2 r (q . d).
+  // The circle of radius r centred at r d contains q when |q|^2 < 2 r (q . d); a
+  // neighbour behind the apex bounds nothing.
   double radius = limit;
+  const double dx = direction.x(), dy = direction.y();
+  const double* xy = offsets.data();
+  const Eigen::Index stride = offsets.outerStride();
   for (Eigen::Index k = 0; k < offsets.cols(); ++k) {
-    const Eigen::Vector2d q = offsets.col(k);
-    const double along = q.dot(direction);
-    if (along > 0.0)
-      radius = std::min(radius, q.squaredNorm() / (2.0 * along));
+    const double x = xy[k * stride], y = xy[k * stride + 1];
+    const double along = x * dx + y * dy;
+    const double bound = (x * x + y * y) / (2.0 * (along > 0.0 ? along : 1.0));
+    radius = along > 0.0 && bound < radius ? bound : radius;
   }
   return radius;
 }

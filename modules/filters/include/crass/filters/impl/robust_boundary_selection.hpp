@@ -67,7 +67,8 @@ measureRim(const pcl::PointCloud<PointT>& cloud,
   const TangentGap gap = largestTangentGap(offsets, scratch);
   m.gap = gap.angle;
   const double reach2 = offsets.colwise().squaredNorm().maxCoeff();
-  m.density_spacing = std::sqrt(0.5 * (2.0 * EIGEN_PI - gap.angle) * reach2 / double(count));
+  constexpr double two_pi = 2.0 * EIGEN_PI; // in double (EIGEN_PI is a long double)
+  m.density_spacing = std::sqrt(0.5 * (two_pi - gap.angle) * reach2 / double(count));
   m.void_direction = gap.bisector.x() * ex + gap.bisector.y() * ey;
   m.empty_circle = emptyCircleRadius(offsets, gap.bisector);
   return m;
