@@ -43,7 +43,7 @@ install(TARGETS crass RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # Its loop matching and its Screened Poisson baseline (PCL's pcl::Poisson, issue 10)
 # sit in a static library, not installed, that the tool tests link too.
 add_library(crass_quality_support STATIC crass_quality_match.cpp crass_quality_oracle.cpp crass_quality_pictures.cpp
-                                         crass_quality_poisson.cpp)
+                                         crass_quality_places.cpp crass_quality_poisson.cpp)
 target_include_directories(crass_quality_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(crass_quality_support PUBLIC crass::filters crass::assess PRIVATE pcl_surface)
 crass_set_warnings(crass_quality_support)

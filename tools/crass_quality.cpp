@@ -9,6 +9,7 @@
 #include "crass_quality_match.h"
 #include "crass_quality_oracle.h"
 #include "crass_quality_pictures.h"
+#include "crass_quality_places.h"
 #include "crass_quality_poisson.h"
 
 #include <crass/assess/artificial_cavities.h>
@@ -131,6 +132,8 @@ struct CutRow {
   std::size_t new_points = 0, past_rim = 0;
   /// The scan is a closed surface: no open rim, no past-rim count.
   bool closed = false;
+  /// The filled loops on no cut rim: false fills and gap fills.
+  crass::quality::FillSplit split;
   double fill_seconds = 0.0;
   /// What the shape error is measured against, and crass's and the baselines' fills.
   std::string shape_reference;
@@ -396,66 +399,6 @@ struct TrueSurface {
   bool closed = false;
 };
 
-/// Where the new points of a fill lie, beyond what assessFill says of them.
-struct NewPointPlaces {
-  /// Per new point (in the filled cloud's order): its loop id, and whether it strays
-  /// off the true surface or past an open rim.
-  std::vector<int> label;
-  std::vector<bool> stray;
-  /// New points past an open rim (none on a closed surface).
-  std::size_t past_rim = 0;
-};
-
-/// On a scan with faces the new points are placed on the complete scan's own mesh
-/// (`crass assess --mesh`): in one of its real holes or within 1 AMD of a face they are
-/// on the surface, else they stray, and past its open rim when also outside its
-/// footprint. That keeps fills of the scan's real holes and of its sampling gaps
-/// (decimated meshes' large triangles) apart from points past the rim, which the
-/// footprint test alone cannot tell from them. Elsewhere a point strays when assessFill
-/// finds it off the surface or past an open rim; a closed surface has none.
-NewPointPlaces
-placeNewPoints(const Cloud& filled,
-               const std::vector<int>& labels,
-               const crass::Assessment& a,
-               const TrueSurface& surface,
-               double amd,
-               unsigned threads)
-{
-  NewPointPlaces out;
-  for (std::size_t i = 0; i < filled.size() && i < labels.size(); ++i)
-    if (labels[i] >= 0 && pcl::isFinite(filled[i]))
-      out.label.push_back(labels[i]);
-  out.stray.assign(out.label.size(), false);
-  if (surface.mesh.triangles && surface.mesh.vertices) {
-    Cloud with = *surface.mesh.vertices;
-    std::vector<int> with_labels(with.size(), -1);
-    for (std::size_t i = 0; i < filled.size() && i < labels.size(); ++i)
-      if (labels[i] >= 0 && pcl::isFinite(filled[i])) {
-        with.push_back(filled[i]);
-        with_labels.push_back(labels[i]);
-      }
-    crass::MeshAssessmentInput in;
-    in.vertices = surface.mesh.vertices;
-    in.triangles = surface.mesh.triangles;
-    in.filled = &with;
-    in.filled_labels = &with_labels;
-    crass::MeshAssessmentParameters p;
-    p.amd = amd;
-    p.threads = threads;
-    const crass::MeshAssessment m = crass::assessMeshFill(in, p);
-    for (std::size_t s = 0; s < m.places.size() && s < out.stray.size(); ++s)
-      out.stray[s] = m.places[s] == crass::MeshPointPlace::FalseFill || m.places[s] == crass::MeshPointPlace::PastRim;
-    out.past_rim = m.past_rim;
-    return out;
-  }
-  for (std::size_t s = 0; s < a.points.size() && s < out.stray.size(); ++s) {
-    const bool past = !surface.closed && a.points[s].past_rim;
-    out.stray[s] = a.points[s].off_surface || past;
-    out.past_rim += past ? 1 : 0;
-  }
-  return out;
-}
-
 /// Cuts, fills with the defaults and with the Poisson baseline, assesses and matches
 /// one scan.
 CutRow
@@ -585,10 +528,11 @@ runCut(const std::string& name,
   const std::vector<crass::Cavity>& loops = state.selection ? state.selection->loops : no_loops;
   row.match = crass::quality::matchLoops(cut.kept, cut.removed, cut.removed_cavity, ids, scan, loops,
                                          state.cavity_reports, state.amd);
-  const NewPointPlaces places = placeNewPoints(filled, state.labels, a, surface, state.amd, options.threads);
+  const crass::quality::NewPointPlaces places = crass::quality::placeNewPoints(
+      filled, state.labels, a.points, surface.mesh, surface.closed, state.amd, options.threads);
   row.past_rim = places.past_rim;
-  row.closed = surface.closed;
-  crass::quality::splitFalseFills(row.match, places.label, places.stray);
+  row.closed = places.closed;
+  row.split = crass::quality::splitFalseFills(row.match, places);
   row.ok = true;
   if (!options.pictures.empty()) {
     const crass::quality::PictureTools tools{options.crass, options.viewer, options.pictures, options.threads};
@@ -774,7 +718,7 @@ cutTable(const std::vector<CutRow>& rows)
     std::snprintf(t, sizeof t, "%.1f s", r.fill_seconds);
     s << "| " << r.scan << " | " << r.how << " | " << r.points << " | " << amd << " | " << r.match.loops << " ("
       << r.match.closed << ") | " << r.match.cut << " | " << r.match.found_count << " | " << r.match.filled_count
-      << " | " << r.match.false_fills << " | " << r.match.gap_fills << " | " << percent(r.coverage) << " | "
+      << " | " << r.split.false_fills << " | " << r.split.gap_fills << " | " << percent(r.coverage) << " | "
       << (std::isfinite(r.oracle_coverage) ? percent(r.oracle_coverage) : std::string("-")) << " | " << percent(r.spill)
       << " | " << percent(r.off_surface) << " | " << (r.closed ? std::string("- (closed)") : std::to_string(r.past_rim))
       << " | " << t << " |\n";
@@ -889,10 +833,11 @@ const char* kDefinitions = R"(## Definitions
   gap fill is one whose new points (all but 10 %) lie on the true surface: on a scan
   with faces, inside one of the complete scan's own holes (`crass assess --mesh`: the
   bunny's base) or within 1 AMD of one of its faces (a gap of the vertex sampling, a
-  decimated mesh's large triangle); elsewhere within 1 AMD of the PCA plane of the 10
-  nearest points of the complete scan and not past an open rim (a random sampling's
-  own gaps, 3-4 AMD wide). The issues allow both; every other filled loop on no cut
-  rim is a false fill.
+  decimated mesh's large triangle); elsewhere not off-surface (as defined below: the
+  analytic surface, else the PCA plane of the nearest removed originals, or of the
+  complete scan for spill) and not past an open rim (a random sampling's own gaps, 3-4
+  AMD wide). The issues allow both; every other filled loop on no cut rim, and one
+  that added no point, is a false fill.
 - **Coverage**: removed originals with a new point within 1 AMD (`crass assess`).
 - **Oracle** (`oracle (fresh samples)`, and the cut table's oracle's coverage): the same
   cavities cut out of fresh samples of the true surface, sampled as the scan was, whose
@@ -958,8 +903,8 @@ const char* kDefinitions = R"(## Definitions
   was scanned (a partial scan's rim). On a scan with faces only new points in none of
   the complete scan's own holes and farther than 1 AMD from its faces count (as
   `crass assess --mesh` counts them), so fills of its real holes and of its sampling
-  gaps do not; a closed surface (the synthetic bodies, the sphere) has no open rim,
-  and the column says so.
+  gaps do not; a closed surface (the synthetic bodies, the sphere, a mesh without
+  open edges such as Igea's or Nefertiti's) has no open rim, and the column says so.
 - **Real holes** (`crass assess --mesh`): the uncut scan is filled and measured against
   its own faces or range grid (triangulated, edges up to 4 times the median grid step).
   Its boundary loops are holes, except the outer rim (the longest loop, when it holds
@@ -970,7 +915,7 @@ const char* kDefinitions = R"(## Definitions
   points in no hole but within 1 AMD of a triangle (they fill a gap of the vertex
   sampling, such as a large triangle of a decimated mesh, on the surface). False-fill
   points: all the others; past open rims: those of them outside the footprint as
-  above, against the mesh's vertices.
+  above, against the mesh's vertices (none on a mesh without open edges).
 )";
 
 int

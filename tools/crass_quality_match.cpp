@@ -117,26 +117,4 @@ matchLoops(const pcl::PointCloud<pcl::PointNormal>& kept,
   return r;
 }
 
-void
-splitFalseFills(MatchResult& r, const std::vector<int>& label, const std::vector<bool>& stray, double stray_share)
-{
-  std::map<int, std::pair<std::size_t, std::size_t>> counts; // loop id: (new points, strays)
-  for (int id : r.unmatched_filled)
-    counts[id] = {0, 0};
-  for (std::size_t s = 0; s < label.size() && s < stray.size(); ++s) {
-    const auto it = counts.find(label[s]);
-    if (it == counts.end())
-      continue;
-    ++it->second.first;
-    it->second.second += stray[s] ? 1 : 0;
-  }
-  r.false_fills = r.gap_fills = 0;
-  for (const auto& [id, c] : counts) {
-    if (c.first > 0 && double(c.second) <= stray_share * double(c.first))
-      ++r.gap_fills;
-    else
-      ++r.false_fills;
-  }
-}
-
 } // namespace crass::quality

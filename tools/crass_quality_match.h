@@ -36,11 +36,9 @@ struct MatchResult {
   std::size_t cut = 0, found_count = 0, filled_count = 0;
   /// Loops reported, closed ones, filled ones on no cut cavity's rim.
   std::size_t loops = 0, closed = 0, false_fills = 0;
-  /// The ids of those filled loops on no cut cavity's rim.
+  /// The ids of those filled loops on no cut cavity's rim (splitFalseFills tells the
+  /// false fills among them from the gap fills).
   std::vector<int> unmatched_filled;
-  /// After splitFalseFills: of those, the ones that filled a gap of the scan's own
-  /// sampling or one of its real holes, on the surface (false_fills keeps the others).
-  std::size_t gap_fills = 0;
 };
 
 /// Matches the fill's loops (`sets`: boundary indices into `scan`; `reports`: their
@@ -56,16 +54,5 @@ matchLoops(const pcl::PointCloud<pcl::PointNormal>& kept,
            const std::vector<CavityReport>& reports,
            double amd,
            const MatchParameters& parameters = MatchParameters());
-
-/// Splits the filled loops on no cut cavity's rim (`r.unmatched_filled`) into false
-/// fills and gap fills: a loop is a gap fill when at most `stray_share` of its new
-/// points stray (`stray[s]`: off the true surface or past an open rim; `label[s]`: the
-/// loop id of new point s); a loop that added no point stays a false fill. Sets
-/// `r.false_fills` and `r.gap_fills`.
-void
-splitFalseFills(MatchResult& r,
-                const std::vector<int>& label,
-                const std::vector<bool>& stray,
-                double stray_share = 0.1);
 
 } // namespace crass::quality

@@ -136,3 +136,24 @@ TEST_CASE("largestTangentGap without a sort agrees with the sorted scan", "[tang
     CHECK(gap.bisector.norm() == Approx(1.0));
   }
 }
+
+TEST_CASE("gap and empty circle read strided offsets as packed ones", "[tangent_gap]")
+{
+  // The offsets as rows 1-2 of a 3 x n matrix (outer stride 3), zero offsets among
+  // them, against the same offsets packed.
+  std::mt19937 rng(11);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<double> scratch;
+  for (int trial = 0; trial < 200; ++trial) {
+    const int n = 3 + trial % 40;
+    Eigen::Matrix3Xd wide(3, n);
+    for (int k = 0; k < n; ++k)
+      wide.col(k) << g(rng), (k % 7 == 0 ? 0.0 : g(rng)), (k % 7 == 0 ? 0.0 : g(rng));
+    const Eigen::Matrix2Xd packed = wide.bottomRows<2>();
+    const crass::TangentGap a = crass::largestTangentGap(wide.bottomRows<2>(), scratch);
+    const crass::TangentGap b = crass::largestTangentGap(packed, scratch);
+    CHECK(a.angle == b.angle);
+    CHECK(a.bisector == b.bisector);
+    CHECK(crass::emptyCircleRadius(wide.bottomRows<2>(), b.bisector) == crass::emptyCircleRadius(packed, b.bisector));
+  }
+}

@@ -1,7 +1,8 @@
 // Smoke test of crass-quality: one tiny synthetic body, the table's columns and sane
 // values (no golden numbers: the figures depend on the fill under test).
+#include "../support/grid_mesh.h"
 #include "cli_fixture.h"
-#include "crass_quality_match.h"
+#include "crass_quality_places.h"
 
 #include <catch2/catch.hpp>
 
@@ -160,28 +161,91 @@ TEST_CASE("crass-quality --pictures draws the hardest filled cavity and links it
 
 TEST_CASE("crass-quality: loops on no cut rim are gap fills when their points stay on the surface", "[quality]")
 {
-  crass::quality::MatchResult r;
-  r.unmatched_filled = {3, 5, 8};
-  r.false_fills = 3;
-  std::vector<int> label;
-  std::vector<bool> stray;
-  const auto add = [&](int id, int count, int strays) {
-    for (int k = 0; k < count; ++k) {
-      label.push_back(id);
-      stray.push_back(k < strays);
-    }
+  crass::quality::MatchResult match;
+  match.unmatched_filled = {3, 5, 8};
+  crass::quality::NewPointPlaces places;
+  const auto add = [&](int loop, int count, int strays) {
+    for (int k = 0; k < count; ++k)
+      places.points.push_back({loop, k < strays});
   };
   add(1, 30, 30); // a cut cavity's loop: never counted here
   add(3, 20, 2);  // 10 % stray: a gap fill
   add(5, 10, 2);  // 20 %: a false fill
   // loop 8 added no point: it stays a false fill
-  crass::quality::splitFalseFills(r, label, stray);
-  CHECK(r.gap_fills == 1);
-  CHECK(r.false_fills == 2);
-  CHECK(r.gap_fills + r.false_fills == r.unmatched_filled.size());
+  crass::quality::FillSplit split = crass::quality::splitFalseFills(match, places);
+  CHECK(split.gap_fills == 1);
+  CHECK(split.false_fills == 2);
   // Every point straying: all false fills.
-  std::fill(stray.begin(), stray.end(), true);
-  crass::quality::splitFalseFills(r, label, stray);
-  CHECK(r.gap_fills == 0);
-  CHECK(r.false_fills == 3);
+  for (auto& p : places.points)
+    p.stray = true;
+  split = crass::quality::splitFalseFills(match, places);
+  CHECK(split.gap_fills == 0);
+  CHECK(split.false_fills == 3);
+}
+
+TEST_CASE("crass-quality: new points placed on the scan's mesh: its holes and faces are surface", "[quality]")
+{
+  // A 30 x 30 sheet at spacing 1 with a square hole (the vertices 10..18 dropped, so
+  // its rim runs round 9..19), triangulated.
+  const crass::test::GridMesh sheet = crass::test::gridWithHole(30, 10, 18);
+  const pcl::PointCloud<pcl::PointNormal>& vertices = sheet.vertices;
+  const std::vector<crass::MeshTriangle>& triangles = sheet.triangles;
+  crass::SurfaceMesh mesh;
+  mesh.vertices = &vertices;
+  mesh.triangles = &triangles;
+
+  // The cut (here: the sheet itself, unlabelled), then new points: loop 1 fills the
+  // real hole, loop 2 lies on faces (0.2 above them), loop 3 floats 3 above, loop 4
+  // lies in the sheet's plane 4 beyond its edge.
+  pcl::PointCloud<pcl::PointNormal> filled = vertices;
+  std::vector<int> labels(filled.size(), -1);
+  const auto add = [&](int loop, const pcl::PointNormal& p) {
+    filled.push_back(p);
+    labels.push_back(loop);
+  };
+  for (double y = 11.5; y <= 17.5; y += 2.0)
+    for (double x = 11.5; x <= 17.5; x += 2.0)
+      add(1, crass::test::pointAt(x, y, 0.0));
+  for (int k = 0; k < 3; ++k)
+    add(2, crass::test::pointAt(3.5 + k, 3.5, 0.2));
+  for (int k = 0; k < 3; ++k)
+    add(3, crass::test::pointAt(4.5 + k, 24.5, 3.0));
+  for (int k = 0; k < 4; ++k)
+    add(4, crass::test::pointAt(33.0, 5.0 + 2 * k, 0.0));
+
+  const crass::quality::NewPointPlaces places = crass::quality::placeNewPoints(filled, labels, {}, mesh, false, 1.0, 1);
+  REQUIRE(places.points.size() == 16 + 3 + 3 + 4);
+  for (const crass::quality::NewPointPlace& p : places.points) {
+    INFO("loop " << p.loop);
+    CHECK(p.stray == (p.loop >= 3));
+  }
+  CHECK(places.past_rim == 4);
+  CHECK_FALSE(places.closed); // the sheet has open edges
+
+  // Loops on no cut rim: the hole's and the faces' are gap fills, the others not.
+  crass::quality::MatchResult match;
+  match.unmatched_filled = {1, 2, 3, 4};
+  const crass::quality::FillSplit split = crass::quality::splitFalseFills(match, places);
+  CHECK(split.gap_fills == 2);
+  CHECK(split.false_fills == 2);
+
+  // Without a mesh the assessment decides; on a closed surface nothing is past a rim.
+  std::vector<crass::NewPointError> assessed(places.points.size());
+  for (std::size_t s = 0; s < assessed.size(); ++s) {
+    assessed[s].off_surface = places.points[s].loop == 3;
+    assessed[s].past_rim = places.points[s].loop == 4;
+  }
+  const crass::quality::NewPointPlaces open = crass::quality::placeNewPoints(filled, labels, assessed,
+                                                                             crass::SurfaceMesh(), false, 1.0, 1);
+  CHECK(open.past_rim == 4);
+  CHECK(open.points[16 + 3].stray);
+  const crass::quality::NewPointPlaces closed = crass::quality::placeNewPoints(filled, labels, assessed,
+                                                                               crass::SurfaceMesh(), true, 1.0, 1);
+  CHECK(closed.closed);
+  CHECK(closed.past_rim == 0);
+  CHECK_FALSE(closed.points.back().stray);
+  // One assessed entry per new point, or a clear error.
+  assessed.pop_back();
+  CHECK_THROWS_AS(crass::quality::placeNewPoints(filled, labels, assessed, crass::SurfaceMesh(), false, 1.0, 1),
+                  std::logic_error);
 }

@@ -118,13 +118,14 @@ struct MeshAssessment {
   /// triangle (they fill a gap of the vertex sampling, such as a large triangle of a
   /// decimated mesh, on the surface); all the others are false fills, of which
   /// `past_rim` lie outside the scan's footprint (farther than rim_distance from every
-  /// vertex, displaced along the surface; none on a closed mesh, which has no rim). in_holes + on_faces + false_fill ==
-  /// new_points.
+  /// vertex, displaced along the surface; none on a closed mesh, which has no rim).
+  /// in_holes + on_faces + false_fill == new_points.
   std::size_t in_holes = 0;
   std::size_t on_faces = 0;
   std::size_t false_fill = 0;
   std::size_t past_rim = 0;
-  /// Per new point, in the order of the filled cloud, where it lies (counted above).
+  /// Per new point (the filled cloud's labelled, else past-the-vertices, finite points,
+  /// in its order), where it lies (counted above).
   std::vector<MeshPointPlace> places;
   /// Holes' covered samples over their samples.
   double coverage = 0.0;
