@@ -386,6 +386,29 @@ printCavities(const std::string& name, const std::string& method, const crass::A
                  c.normal_jump.median);
 }
 
+/// Per cut cavity, on stderr: the loops on its rim and how much of it one loop
+/// follows (what --details shows of the matching).
+void
+printMatches(const std::string& name,
+             const std::vector<int>& ids,
+             const crass::quality::MatchResult& m,
+             const std::vector<crass::Cavity>& reported)
+{
+  for (std::size_t k = 0; k < m.loops_of.size() && k < ids.size(); ++k) {
+    std::string loops;
+    for (int l : m.loops_of[k])
+      loops += (loops.empty() ? "" : ", ") + std::to_string(reported[std::size_t(l)].id);
+    std::fprintf(stderr, "%s match cavity %d: %zu loops on its rim (%s)%s%s\n", name.c_str(), ids[k],
+                 m.loops_of[k].size(), loops.empty() ? "none" : loops.c_str(),
+                 std::isfinite(m.rim_reached[k])
+                     ? (", the loop follows " + std::to_string(int(std::lround(100.0 * m.rim_reached[k]))) +
+                        " % of its rim points")
+                           .c_str()
+                     : "",
+                 m.found[k] ? ", found" : "");
+  }
+}
+
 /// The true surface of a scan, when better known than its removed points.
 struct TrueSurface {
   crass::AnalyticSurface analytic;
@@ -533,6 +556,8 @@ runCut(const std::string& name,
   row.past_rim = places.past_rim;
   row.closed = places.closed;
   row.split = crass::quality::splitFalseFills(row.match, places);
+  if (options.details)
+    printMatches(name, ids, row.match, loops);
   row.ok = true;
   if (!options.pictures.empty()) {
     const crass::quality::PictureTools tools{options.crass, options.viewer, options.pictures, options.threads};
@@ -1131,7 +1156,7 @@ main(int argc, char** argv)
                   "-o (default docs/quality.md) and stdout; scans with faces or a range grid also\n"
                   "get a real-holes row. --smoke: one small body only (for the test suite).\n"
                   "--keep: keep the cut files (and the removed points, NAME_truth.ply); --details: every cut cavity's "
-                  "row on stderr.\n"
+                  "row on stderr,\nand which reported loops lie on its rim (and how much of it one loop follows).\n"
                   "Every cut is also filled by Screened Poisson (PCL's pcl::Poisson on crops around\n"
                   "each cavity) at each of --poisson-depths (default 10; none: no baseline), sampled\n"
                   "at the scan's spacing (--poisson-vertices: the mesh's own vertices), and assessed\n"

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 namespace crass::quality {
@@ -27,6 +28,7 @@ matchLoops(const pcl::PointCloud<pcl::PointNormal>& kept,
   r.cut = n;
   r.loops_of.assign(n, {});
   r.found.assign(n, false);
+  r.rim_reached.assign(n, std::numeric_limits<double>::quiet_NaN());
   r.filled.assign(n, false);
   std::map<int, std::size_t> slot;
   for (std::size_t k = 0; k < n; ++k)
@@ -109,6 +111,7 @@ matchLoops(const pcl::PointCloud<pcl::PointNormal>& kept,
       for (std::size_t i : rim[k])
         if (outline_search->nearestKSearch(kept[i], 1, nn, d2) > 0 && std::sqrt(double(d2[0])) <= near)
           ++reached;
+      r.rim_reached[k] = rim[k].empty() ? 0.0 : double(reached) / double(rim[k].size());
       r.found[k] = closed && !rim[k].empty() && double(reached) >= parameters.rim_share * double(rim[k].size());
     }
     r.found_count += r.found[k];

@@ -31,6 +31,9 @@ struct MatchResult {
   /// whether exactly one of them is closed and follows the whole rim, and whether
   /// one of them was filled.
   std::vector<std::vector<int>> loops_of;
+  /// Per cut cavity with exactly one loop on its rim: the share of its rim points that
+  /// loop comes within rim_distance of (NaN otherwise).
+  std::vector<double> rim_reached;
   std::vector<bool> found;
   std::vector<bool> filled;
   std::size_t cut = 0, found_count = 0, filled_count = 0;

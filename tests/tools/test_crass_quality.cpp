@@ -159,6 +159,41 @@ TEST_CASE("crass-quality --pictures draws the hardest filled cavity and links it
 }
 #endif
 
+TEST_CASE("crass-quality --details tells per cut cavity which loops lie on its rim", "[cli][quality]")
+{
+  Sandbox box;
+  const auto r = crass::test::runCommand(
+      "cd '" + box.path("") +
+      "' && '" CRASS_QUALITY_BINARY "' --smoke --points 20000 --cavities 4 --poisson-depths none --details -o q.md");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  // One match line per cut cavity; the found ones are the table's count.
+  std::istringstream lines(r.output);
+  std::string line;
+  int matches = 0, found = 0;
+  while (std::getline(lines, line))
+    if (line.find(" match cavity ") != std::string::npos) {
+      ++matches;
+      found += line.find(", found") != std::string::npos ? 1 : 0;
+      if (line.find(", found") != std::string::npos)
+        CHECK(line.find("1 loops on its rim") != std::string::npos);
+    }
+  std::ifstream in(box.path("q.md"));
+  std::string header, row;
+  while (std::getline(in, line))
+    if (line.rfind("| scan | cavities", 0) == 0)
+      header = line;
+    else if (line.rfind("| body-smoke", 0) == 0 && row.empty())
+      row = line;
+  const std::vector<std::string> h = cells(header), v = cells(row);
+  REQUIRE(h.size() == v.size());
+  std::map<std::string, std::string> at;
+  for (std::size_t k = 0; k < h.size(); ++k)
+    at[h[k]] = v[k];
+  CHECK(matches == std::stoi(at["cut"]));
+  CHECK(found == std::stoi(at["found as one closed loop"]));
+}
+
 TEST_CASE("crass-quality: loops on no cut rim are gap fills when their points stay on the surface", "[quality]")
 {
   crass::quality::MatchResult match;
