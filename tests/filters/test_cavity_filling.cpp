@@ -186,8 +186,8 @@ liftPlane(const Height& height,
 }
 
 /// Runs `fill` on `cut` into `out` and returns the report of the hole round (30, 30)
-/// (the square's border, centred there too, is the outer rim), or null; every loop
-/// must have been decided.
+/// (the square's border, centred there too, is the outer rim), never null; every loop
+/// must have been decided, an AMD resolved and the originals left untouched.
 const crass::CavityReport*
 fillHole(crass::CavityFilling<pcl::PointNormal>& fill,
          const pcl::PointCloud<pcl::PointNormal>::Ptr& cut,
@@ -201,6 +201,9 @@ fillHole(crass::CavityFilling<pcl::PointNormal>& fill,
     if ((r.centroid.head<2>() - Eigen::Vector2d(30.0, 30.0)).norm() < 3.0 && r.diameter < 30.0)
       hole = &r;
   }
+  REQUIRE(fill.getResolvedAmd() > 0.0);
+  REQUIRE(originalsUntouched(*cut, out));
+  REQUIRE(hole != nullptr);
   return hole;
 }
 
@@ -244,9 +247,6 @@ TEST_CASE("a cavity on a steep dome is a height field over the rim normals' cone
   pcl::PointCloud<pcl::PointNormal> out;
   const crass::CavityReport* dome = fillHole(fill, d.cut, out);
   const double amd = fill.getResolvedAmd();
-  REQUIRE(amd > 0.0);
-  REQUIRE(originalsUntouched(*d.cut, out));
-  REQUIRE(dome != nullptr);
   INFO(crass::toString(dome->status) << ": " << dome->detail);
   REQUIRE(dome->status == crass::CavityStatus::Filled);
   CHECK(dome->detail.find("narrowest cone") != std::string::npos);
@@ -279,7 +279,6 @@ TEST_CASE("a cavity on a steep dome is a height field over the rim normals' cone
   fill.setParameters(parameters);
   pcl::PointCloud<pcl::PointNormal> refused;
   const crass::CavityReport* hole = fillHole(fill, d.cut, refused);
-  REQUIRE(hole != nullptr);
   CHECK(hole->status == crass::CavityStatus::NotHeightField);
   CHECK(hole->detail.find("max_height_field_tilt") != std::string::npos);
   CHECK(refused.size() == d.cut->size());
@@ -402,9 +401,6 @@ TEST_CASE("a small cavity over a steep ridge is a height field over its rim norm
   pcl::PointCloud<pcl::PointNormal> out;
   const crass::CavityReport* hole = fillHole(fill, d.cut, out);
   const double amd = fill.getResolvedAmd();
-  REQUIRE(amd > 0.0);
-  REQUIRE(originalsUntouched(*d.cut, out));
-  REQUIRE(hole != nullptr);
   INFO(crass::toString(hole->status) << ": " << hole->detail << "; " << hole->diameter / amd << " AMD across");
   REQUIRE(hole->status == crass::CavityStatus::Filled);
   CHECK(hole->detail.find("narrowest cone") != std::string::npos);
