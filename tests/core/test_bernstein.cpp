@@ -152,3 +152,31 @@ TEST_CASE("Bernstein derivative matches a central finite difference", "[bernstei
     CHECK(crass::bernsteinBasisDerivative(0, 0.3).cwiseAbs().maxCoeff() == 0.0);
   }
 }
+
+TEST_CASE("degree elevation writes each basis in a higher degree's basis", "[bernstein]")
+{
+  for (int from = 0; from <= crass::kMaxBezierDegree; ++from)
+    for (int to = from; to <= crass::kMaxBezierDegree; ++to) {
+      const Eigen::MatrixXd e = crass::degreeElevation(from, to);
+      REQUIRE(e.rows() == from + 1);
+      REQUIRE(e.cols() == to + 1);
+      // Both bases sum to one, so each column of E sums to one.
+      CHECK((e.colwise().sum().array() - 1.0).abs().maxCoeff() < 1e-12);
+      for (int k = 0; k <= 20; ++k) {
+        const double t = k / 20.0;
+        INFO("from " << from << " to " << to << ", t = " << t);
+        const Eigen::VectorXd low = crass::bernsteinBasis(from, t);
+        const Eigen::VectorXd high = crass::bernsteinBasis(to, t);
+        CHECK((low - e * high).cwiseAbs().maxCoeff() < 1e-13);
+        // The derivatives follow, so slope rows elevate with the same matrix.
+        const Eigen::VectorXd dlow = crass::bernsteinBasisDerivative(from, t);
+        const Eigen::VectorXd dhigh = crass::bernsteinBasisDerivative(to, t);
+        CHECK((dlow - e * dhigh).cwiseAbs().maxCoeff() < 1e-12);
+      }
+    }
+  // Degree 1 to 2: B_0^1 = B_0^2 + B_1^2 / 2.
+  const Eigen::MatrixXd e = crass::degreeElevation(1, 2);
+  CHECK(e(0, 0) == Approx(1.0));
+  CHECK(e(0, 1) == Approx(0.5));
+  CHECK(e(0, 2) == Approx(0.0).margin(1e-15));
+}

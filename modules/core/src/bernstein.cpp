@@ -83,4 +83,15 @@ bernsteinBasisDerivative(int degree, double t)
   return d;
 }
 
+Eigen::MatrixXd
+degreeElevation(int from, int to)
+{
+  assert(from >= 0 && from <= to);
+  Eigen::MatrixXd e = Eigen::MatrixXd::Zero(from + 1, to + 1);
+  for (int i = 0; i <= from; ++i)
+    for (int j = i; j <= i + to - from; ++j)
+      e(i, j) = binomial(from, i) * binomial(to - from, j - i) / binomial(to, j);
+  return e;
+}
+
 } // namespace crass

@@ -265,11 +265,30 @@ public:
       if (f.degree.u == degree.u && f.degree.v == degree.v)
         return f;
     const DegreeSystem& s = system(degree);
-    const Eigen::VectorXd w = rowWeights(s);
-    const std::size_t rows = static_cast<std::size_t>(s.rows.rows());
     FoldSystems out;
     out.degree = degree;
     out.system = &s;
+    if (top_.u >= degree.u && top_.v >= degree.v && (top_.u > degree.u || top_.v > degree.v)) {
+      // A lower degree's basis is the top degree's times an elevation matrix E, so
+      // its normal equations are E G E^T and E b: no pass over the rows.
+      const FoldSystems& top = foldSystems(top_);
+      const Eigen::MatrixXd e = kronecker(degreeElevation(degree.u, top_.u), degreeElevation(degree.v, top_.v));
+      out.gram = e * top.gram * e.transpose();
+      out.rhs = e * top.rhs;
+      for (const FoldSystem& t : top.folds) {
+        FoldSystem fold;
+        fold.gram = e * t.gram * e.transpose();
+        fold.rhs = e * t.rhs;
+        fold.rows = t.rows * e.transpose();
+        fold.values = t.values;
+        fold.weights = t.weights;
+        out.folds.push_back(std::move(fold));
+      }
+      fold_systems_.push_back(std::move(out));
+      return fold_systems_.back();
+    }
+    const Eigen::VectorXd w = rowWeights(s);
+    const std::size_t rows = static_cast<std::size_t>(s.rows.rows());
     // The whole system is the sum of the folds' (and of the rows in none), so the rows
     // are multiplied out once.
     std::vector<char> rest(rows, 1);
@@ -308,6 +327,15 @@ public:
     }
     fold_systems_.push_back(std::move(out));
     return fold_systems_.back();
+  }
+
+  /// The highest degree of the competition: the others' normal equations are
+  /// derived from its own.
+  void
+  setTopDegree(const Degrees& degree)
+  {
+    top_ = degree;
+    fold_systems_.clear();
   }
 
   double
@@ -412,6 +440,7 @@ private:
   Eigen::VectorXd robust_;
   double mean_weight_ = 1.0;
   double scale_ = 0.0;
+  Degrees top_{0, 0};                    // none: every degree's normal equations from its own rows
   std::deque<DegreeSystem> systems_;     // references to its elements stay valid
   std::deque<FoldSystems> fold_systems_; // for the robust weights of the competition
 };
@@ -484,6 +513,7 @@ fitHeightField(const HeightFieldData& data,
       double score;
     };
     std::vector<Candidate> candidates;
+    fitter.setTopDegree(degrees.back());
     double best = std::numeric_limits<double>::infinity();
     for (const Degrees& d : degrees)
       for (double beta : order) {

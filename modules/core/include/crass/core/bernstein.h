@@ -29,4 +29,12 @@ bernsteinBasis(int degree, double t);
 BernsteinValues
 bernsteinBasisDerivative(int degree, double t);
 
+/// The degree elevation from `from` to `to` (0 <= from <= to): the (from + 1) x
+/// (to + 1) matrix E with B_i^from(t) = sum_j E(i, j) B_j^to(t) for every t, so a
+/// curve with control points c of degree `from` has control points E^T c of degree
+/// `to` (Farin, "Curves and Surfaces for CAGD", degree elevation repeated):
+/// E(i, j) = C(from, i) C(to - from, j - i) / C(to, j).
+Eigen::MatrixXd
+degreeElevation(int from, int to);
+
 } // namespace crass
