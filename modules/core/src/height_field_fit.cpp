@@ -183,6 +183,40 @@ normalEquations(const DegreeSystem& s,
   rhs = a.transpose() * b;
 }
 
+/// Brings normal equations built with row weights `from` to the weights `to`: only
+/// the rows whose weight changed (the few a reweighting round moves) are added again,
+/// each with the difference of its weights.
+void
+reweightNormalEquations(const DegreeSystem& s,
+                        const Eigen::VectorXd& from,
+                        const Eigen::VectorXd& to,
+                        Eigen::MatrixXd& gram,
+                        Eigen::VectorXd& rhs)
+{
+  const Eigen::Index unknowns = s.rows.cols();
+  std::vector<Eigen::Index> up, down;
+  for (Eigen::Index r = 0; r < s.rows.rows(); ++r) {
+    if (to(r) > from(r))
+      up.push_back(r);
+    else if (to(r) < from(r))
+      down.push_back(r);
+  }
+  Eigen::MatrixXd lower = gram.triangularView<Eigen::Lower>();
+  for (const auto* rows : {&up, &down}) {
+    if (rows->empty())
+      continue;
+    Eigen::MatrixXd a(static_cast<Eigen::Index>(rows->size()), unknowns);
+    for (std::size_t j = 0; j < rows->size(); ++j) {
+      const Eigen::Index r = (*rows)[j];
+      const double delta = to(r) - from(r);
+      a.row(static_cast<Eigen::Index>(j)) = std::sqrt(std::abs(delta)) * s.rows.row(r);
+      rhs += delta * s.rhs(r) * s.rows.row(r).transpose();
+    }
+    lower.selfadjointView<Eigen::Lower>().rankUpdate(a.transpose(), rows == &up ? 1.0 : -1.0);
+  }
+  gram = lower.selfadjointView<Eigen::Lower>();
+}
+
 /// Solves (gram + lambda R) c = rhs; false when it is not positive definite.
 bool
 solvePenalised(const Eigen::MatrixXd& gram,
@@ -258,46 +292,50 @@ public:
     return systems_.back();
   }
 
-  const FoldSystems&
-  foldSystems(const Degrees& degree)
+  /// The fold systems of `degree` when they are built for the current weights.
+  const FoldSystems*
+  cachedFoldSystems(const Degrees& degree) const
   {
     for (const FoldSystems& f : fold_systems_)
       if (f.degree.u == degree.u && f.degree.v == degree.v)
-        return f;
+        return &f;
+    return nullptr;
+  }
+
+  const FoldSystems&
+  foldSystems(const Degrees& degree)
+  {
+    if (const FoldSystems* cached = cachedFoldSystems(degree))
+      return *cached;
     const DegreeSystem& s = system(degree);
     FoldSystems out;
     out.degree = degree;
     out.system = &s;
-    if (top_.u >= degree.u && top_.v >= degree.v && (top_.u > degree.u || top_.v > degree.v)) {
-      // A lower degree's basis is the top degree's times an elevation matrix E, so
-      // its normal equations are E G E^T and E b: no pass over the rows.
-      const FoldSystems& top = foldSystems(top_);
-      const Eigen::MatrixXd e = kronecker(degreeElevation(degree.u, top_.u), degreeElevation(degree.v, top_.v));
-      out.gram = e * top.gram * e.transpose();
-      out.rhs = e * top.rhs;
-      for (const FoldSystem& t : top.folds) {
-        FoldSystem fold;
-        fold.gram = e * t.gram * e.transpose();
-        fold.rhs = e * t.rhs;
-        fold.rows = t.rows * e.transpose();
-        fold.values = t.values;
-        fold.weights = t.weights;
-        out.folds.push_back(std::move(fold));
-      }
-      fold_systems_.push_back(std::move(out));
-      return fold_systems_.back();
-    }
+    // A lower degree's basis is the top degree's times an elevation matrix E, so its
+    // normal equations are E G E^T and E b, without a pass over the rows.
+    const bool elevated = top_.u >= degree.u && top_.v >= degree.v && (top_.u > degree.u || top_.v > degree.v);
+    const FoldSystems* top = elevated ? &foldSystems(top_) : nullptr;
+    Eigen::MatrixXd e;
+    if (top)
+      e = kronecker(degreeElevation(degree.u, top_.u), degreeElevation(degree.v, top_.v));
     const Eigen::VectorXd w = rowWeights(s);
     const std::size_t rows = static_cast<std::size_t>(s.rows.rows());
-    // The whole system is the sum of the folds' (and of the rows in none), so the rows
-    // are multiplied out once.
-    std::vector<char> rest(rows, 1);
-    for (std::size_t r = 0; r < rows; ++r) {
-      const int f = data_.fold[static_cast<std::size_t>(s.point[r])];
-      if (f >= 0 && f < options_.folds)
-        rest[r] = 0;
+    if (top) {
+      out.gram = e * top->gram * e.transpose();
+      out.rhs = e * top->rhs;
     }
-    normalEquations(s, w, rest, out.gram, out.rhs);
+    else {
+      // The whole system is the sum of the folds' (and of the rows in none), so the
+      // rows are multiplied out once.
+      std::vector<char> rest(rows, 1);
+      for (std::size_t r = 0; r < rows; ++r) {
+        const int f = data_.fold[static_cast<std::size_t>(s.point[r])];
+        if (f >= 0 && f < options_.folds)
+          rest[r] = 0;
+      }
+      normalEquations(s, w, rest, out.gram, out.rhs);
+    }
+    std::size_t next_top = 0; // the top degree's folds: the same non-empty ones, in order
     for (int f = 0; f < options_.folds; ++f) {
       std::vector<char> held(rows, 0);
       std::vector<Eigen::Index> height_rows;
@@ -308,11 +346,18 @@ public:
             height_rows.push_back(static_cast<Eigen::Index>(r));
         }
       FoldSystem fold;
-      normalEquations(s, w, held, fold.gram, fold.rhs);
-      out.gram += fold.gram;
-      out.rhs += fold.rhs;
+      if (!top) {
+        normalEquations(s, w, held, fold.gram, fold.rhs);
+        out.gram += fold.gram;
+        out.rhs += fold.rhs;
+      }
       if (height_rows.empty()) // nothing to predict
         continue;
+      if (top) {
+        const FoldSystem& t = top->folds[next_top++];
+        fold.gram = e * t.gram * e.transpose();
+        fold.rhs = e * t.rhs;
+      }
       const Eigen::Index count = static_cast<Eigen::Index>(height_rows.size());
       fold.rows.resize(count, s.rows.cols());
       fold.values.resize(count);
@@ -362,16 +407,25 @@ public:
   fitAll(const Degrees& degree, double smoothing, int iterations, Eigen::VectorXd& heights)
   {
     const DegreeSystem& s = system(degree);
-    const std::vector<char> all(static_cast<std::size_t>(s.rows.rows()), 1);
+    Eigen::VectorXd weights = rowWeights(s);
+    Eigen::MatrixXd gram;
+    Eigen::VectorXd rhs;
+    if (const FoldSystems* cached = cachedFoldSystems(degree)) {
+      // The competition's normal equations, with the same weights.
+      gram = cached->gram;
+      rhs = cached->rhs;
+    }
+    else
+      normalEquations(s, weights, std::vector<char>(static_cast<std::size_t>(s.rows.rows()), 1), gram, rhs);
     for (int it = 0;; ++it) {
-      Eigen::MatrixXd gram;
-      Eigen::VectorXd rhs;
-      normalEquations(s, rowWeights(s), all, gram, rhs);
       if (!solvePenalised(gram, rhs, s.bending, lambda(smoothing), heights))
         return false;
       if (it >= iterations)
         return true;
       reweight(s, heights);
+      const Eigen::VectorXd next = rowWeights(s);
+      reweightNormalEquations(s, weights, next, gram, rhs);
+      weights = next;
     }
   }
 
