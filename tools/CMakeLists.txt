@@ -42,7 +42,7 @@ install(TARGETS crass RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The quality benchmark of issue 9 (docs/quality.md): `./build/tools/crass-quality`.
 # Its loop matching and its Screened Poisson baseline (PCL's pcl::Poisson, issue 10)
 # sit in a static library, not installed, that the tool tests link too.
-add_library(crass_quality_support STATIC crass_quality_match.cpp crass_quality_oracle.cpp crass_quality_pictures.cpp
+add_library(crass_quality_support STATIC crass_quality_cuts.cpp crass_quality_match.cpp crass_quality_oracle.cpp crass_quality_pictures.cpp
                                          crass_quality_places.cpp crass_quality_poisson.cpp)
 target_include_directories(crass_quality_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(crass_quality_support PUBLIC crass::filters crass::assess PRIVATE pcl_surface)

@@ -6,6 +6,7 @@
 // Markdown file; real holes (mesh boundary loops, range grids) are measured against the
 // scan's own mesh. A benchmark, not a test: nothing here asserts a quality.
 
+#include "crass_quality_cuts.h"
 #include "crass_quality_match.h"
 #include "crass_quality_oracle.h"
 #include "crass_quality_pictures.h"
@@ -281,24 +282,6 @@ foldPlaces(const Cloud& cloud, double amd, std::size_t count, std::uint64_t seed
   return out;
 }
 
-/// Drops cavities that reach within 4 AMD of an open rim of the scan (those rims are
-/// not "surrounded by the scan"), and renumbers.
-void
-keepAwayFrom(const std::vector<Eigen::Vector3d>& rim, double amd, std::vector<ArtificialCavity>& cavities)
-{
-  std::vector<ArtificialCavity> kept;
-  for (const ArtificialCavity& c : cavities) {
-    bool clear = true;
-    for (const Eigen::Vector3d& p : rim)
-      clear = clear && (p - c.centre).norm() > c.reach() + 4.0 * amd;
-    if (clear)
-      kept.push_back(c);
-  }
-  for (std::size_t k = 0; k < kept.size(); ++k)
-    kept[k].id = static_cast<int>(k);
-  cavities = kept;
-}
-
 /// A scan file's mesh: its faces, or its range grid as triangles.
 struct ScanMesh {
   Cloud vertices;
@@ -445,10 +428,13 @@ runCut(const std::string& name,
   cut_parameters.link_distance = 2.5 * amd;
   // Cavities that removed (almost) nothing are no holes: cut again without them.
   crass::ArtificialCut cut = crass::cutArtificialCavities(complete, cavities, cut_parameters);
+  const std::vector<int> thin = crass::quality::thinPartCavities(cut, amd);
   std::vector<ArtificialCavity> real;
   for (const ArtificialCavity& c : cut.cavities)
-    if (c.points >= 12)
+    if (c.points >= 12 && std::find(thin.begin(), thin.end(), c.id) == thin.end())
       real.push_back(c);
+  if (!thin.empty())
+    row.how += "; " + std::to_string(thin.size()) + " across parts thinner than 2 AMD dropped";
   if (real.size() != cut.cavities.size())
     cut = crass::cutArtificialCavities(complete, real, cut_parameters);
   const std::string cut_path = work + "/" + name + "_cut.ply";
@@ -840,8 +826,11 @@ const char* kDefinitions = R"(## Definitions
   (or the upper bound if smaller) at named places: the body's landmarks (navel, abdomen, chest, back, side, hip,
   neck), and on the real scans the 3 points of strongest fold (largest angle between a
   point's normal and its neighbours' within 6 AMD, over 3000 seeded points). Cavities
-  that would overlap, that come within 4 AMD of an open rim of the scan's mesh, or that
-  remove fewer than 12 points are dropped. The cut follows the sheet over links of
+  that would overlap, that come within 4 AMD of an open rim of the scan's mesh, that
+  remove fewer than 12 points, or that are cut across a part thinner than 2 AMD (more
+  than a quarter of their removed points have a kept point within 2 AMD facing away:
+  one side of a hand of the 10,000-point SMPL-X body, whose other side stands where a
+  fill would go, so no hole shows at that spacing) are dropped. The cut follows the sheet over links of
   2.5 AMD (irregular sampling breaks a 1.5 AMD neighbour graph). Seeds are fixed: the same binary gives the
   same table (times aside).
 - **Fill**: `crass::runStages` with the built-in default configuration, exactly what
@@ -1003,7 +992,7 @@ run(const Options& o)
       const double amd = estimateAmdOf(r.cloud);
       std::vector<ArtificialCavity> cavities = randomCavities(r.cloud, amd, o.scan_cavities, 30.0 * amd, 7);
       addPlacedCavities(r.cloud, r.places, 30.0 * amd, 12.0 * amd, 19, cavities);
-      keepAwayFrom(r.rim, amd, cavities);
+      crass::quality::keepAwayFrom(r.rim, amd, cavities);
       TrueSurface truth;
       truth.analytic = crass::parseAnalyticSurface(r.surface);
       truth.fresh = &r.fresh;
@@ -1040,7 +1029,7 @@ run(const Options& o)
         ScanMesh mesh;
         if (f.extension() == ".ply" || f.extension() == ".obj")
           mesh = loadScanMesh(f.string());
-        keepAwayFrom(meshRim(mesh), amd, cavities);
+        crass::quality::keepAwayFrom(meshRim(mesh), amd, cavities);
         const std::string how = std::to_string(o.scan_cavities) + " random + 3 at folds" +
                                 (had_normals ? "" : ", normals estimated");
         // Scans with faces: the shape error against the faces themselves.

@@ -2,6 +2,7 @@
 // values (no golden numbers: the figures depend on the fill under test).
 #include "../support/grid_mesh.h"
 #include "cli_fixture.h"
+#include "crass_quality_cuts.h"
 #include "crass_quality_places.h"
 
 #include <catch2/catch.hpp>
@@ -283,4 +284,85 @@ TEST_CASE("crass-quality: new points placed on the scan's mesh: its holes and fa
   assessed.pop_back();
   CHECK_THROWS_AS(crass::quality::placeNewPoints(filled, labels, assessed, crass::SurfaceMesh(), false, 1.0, 1),
                   std::logic_error);
+}
+
+namespace {
+
+/// Two square sheets of 40 x 40 points at spacing 1, the upper at z = `gap` facing up,
+/// the lower at z = 0 facing down (a plate of thickness `gap` seen from both sides).
+pcl::PointCloud<pcl::PointNormal>
+plate(double gap)
+{
+  pcl::PointCloud<pcl::PointNormal> cloud;
+  for (int side = 0; side < 2; ++side)
+    for (int i = 0; i < 40; ++i)
+      for (int j = 0; j < 40; ++j) {
+        pcl::PointNormal p;
+        p.x = float(i);
+        p.y = float(j);
+        p.z = side == 0 ? float(gap) : 0.0f;
+        p.normal_x = p.normal_y = 0.0f;
+        p.normal_z = side == 0 ? 1.0f : -1.0f;
+        cloud.push_back(p);
+      }
+  return cloud;
+}
+
+/// A disc of radius 6 cut out of the upper sheet of `cloud`, centred at (20, 20, z).
+crass::ArtificialCut
+cutUpperDisc(const pcl::PointCloud<pcl::PointNormal>& cloud, double z)
+{
+  crass::ArtificialCavity c;
+  c.id = 0;
+  c.centre = Eigen::Vector3d(20.0, 20.0, z);
+  c.normal = Eigen::Vector3d::UnitZ();
+  c.radius = c.radius2 = 6.0;
+  crass::CavityCutParameters parameters;
+  parameters.link_distance = 1.5;
+  return crass::cutArtificialCavities(cloud, {c}, parameters);
+}
+
+} // namespace
+
+TEST_CASE("crass-quality: cuts across a part thinner than 2 AMD are told apart", "[quality]")
+{
+  // AMD 1: a plate 1 thick has its far side within 2 AMD of every removed point; one
+  // 5 thick, and a single sheet, have none.
+  const crass::ArtificialCut thin = cutUpperDisc(plate(1.0), 1.0);
+  REQUIRE(thin.cavities.size() == 1);
+  REQUIRE(thin.cavities[0].points > 50);
+  // Only the upper sheet is cut: the lower one faces away from the cavity.
+  for (const pcl::PointNormal& p : thin.removed)
+    REQUIRE(p.z == 1.0f);
+  CHECK(crass::quality::thinPartCavities(thin, 1.0) == std::vector<int>{0});
+
+  const crass::ArtificialCut thick = cutUpperDisc(plate(5.0), 5.0);
+  REQUIRE(thick.cavities.size() == 1);
+  REQUIRE(thick.cavities[0].points > 50);
+  CHECK(crass::quality::thinPartCavities(thick, 1.0).empty());
+  // The same thick plate is thin at a coarser spacing (AMD 3: the far side within 6).
+  CHECK(crass::quality::thinPartCavities(thick, 3.0) == std::vector<int>{0});
+
+  pcl::PointCloud<pcl::PointNormal> sheet = plate(1.0);
+  sheet.resize(1600); // the upper sheet only
+  const crass::ArtificialCut single = cutUpperDisc(sheet, 1.0);
+  REQUIRE(single.cavities[0].points > 50);
+  CHECK(crass::quality::thinPartCavities(single, 1.0).empty());
+}
+
+TEST_CASE("crass-quality: cavities near an open rim are dropped and the rest renumbered", "[quality]")
+{
+  std::vector<crass::ArtificialCavity> cavities(3);
+  for (int k = 0; k < 3; ++k) {
+    cavities[std::size_t(k)].id = 10 + k;
+    cavities[std::size_t(k)].centre = Eigen::Vector3d(30.0 * k, 0.0, 0.0);
+    cavities[std::size_t(k)].radius = cavities[std::size_t(k)].radius2 = 5.0;
+  }
+  // A rim point 8 from the middle cavity's centre: within its reach + 4 AMD (9).
+  crass::quality::keepAwayFrom({Eigen::Vector3d(30.0, 8.0, 0.0)}, 1.0, cavities);
+  REQUIRE(cavities.size() == 2);
+  CHECK(cavities[0].centre.x() == 0.0);
+  CHECK(cavities[1].centre.x() == 60.0);
+  CHECK(cavities[0].id == 0);
+  CHECK(cavities[1].id == 1);
 }
