@@ -232,3 +232,44 @@ TEST_CASE("queries answered cell by cell equal one search per query", "[point_gr
     CHECK(counts[302] == 99); // the NaN query's row untouched
   }
 }
+
+TEST_CASE("a ring search said to fail does fail, and is said so deep in a hole", "[point_grid]")
+{
+  // A 60 x 60 lattice with a hole of radius 15 in its middle.
+  Points points;
+  for (const Eigen::Vector3f& p : lattice(60))
+    if ((p - Eigen::Vector3f(30.0f, 30.0f, 0.0f)).norm() > 15.0f)
+      points.push_back(p);
+  crass::PointGrid grid;
+  grid.build(points, identity(points.size()));
+  const float cell = grid.cellSize();
+  crass::SplitMix64 rng(5);
+  std::vector<crass::GridNeighbour> found;
+  std::size_t said = 0;
+  for (int q = 0; q < 400; ++q) {
+    const Eigen::Vector3f query(float(rng.uniform() * 60.0), float(rng.uniform() * 60.0), float(rng.uniform() * 4 - 2));
+    const double nearest = std::sqrt(
+        double(byDistance(points, identity(points.size()), query).front().squared_distance));
+    for (int ring : {0, 1, 2})
+      for (double fraction : {1.0, 0.999, 0.5}) {
+        // The caller's bound never exceeds the true distance.
+        if (!grid.ringSearchFails(query, ring, fraction * nearest))
+          continue;
+        ++said;
+        INFO("query " << query.transpose() << ", ring " << ring << ", nearest " << nearest);
+        for (std::size_t k : {std::size_t(1), std::size_t(8)})
+          CHECK_FALSE(grid.nearestNear(query, k, found, ring));
+      }
+  }
+  // The middle of the hole is far enough for every ring.
+  CHECK(grid.ringSearchFails(Eigen::Vector3f(30.0f, 30.0f, 0.0f), 1, 14.9));
+  CHECK(said > 50);
+  // Near the points, or with no bound, a ring search may answer.
+  CHECK_FALSE(grid.ringSearchFails(points.front(), 1, 0.0));
+  CHECK_FALSE(grid.ringSearchFails(Eigen::Vector3f(30.0f, 30.0f, 0.0f), 1, 0.5 * double(cell)));
+  // A grid of one cell is searched whole from any query: nothing to give up.
+  crass::PointGrid tiny;
+  tiny.build({{0.0f, 0.0f, 0.0f}}, {0}, 1.0f);
+  CHECK_FALSE(tiny.ringSearchFails(Eigen::Vector3f(50.0f, 0.0f, 0.0f), 1, 49.0));
+  CHECK(tiny.nearestNear(Eigen::Vector3f(50.0f, 0.0f, 0.0f), 1, found, 1));
+}

@@ -67,6 +67,16 @@ TEST_CASE("GridSearch answers as PCL's k-d tree does, near and far from the poin
       for (int k : {1, 2, 12, 25}) {
         CHECK(grid.nearestKSearch(q, k, gi, gd) == tree.nearestKSearch(q, k, ti, td));
         checkSameNeighbours(gi, gd, ti, td);
+        // Told a lower bound on the distance (deep in the hole: straight to the tree),
+        // the same answer, index for index.
+        const double bound = std::sqrt(double(gd.front()));
+        for (double at_least : {0.0, 0.5 * bound, 0.999 * bound}) {
+          pcl::Indices bi;
+          std::vector<float> bd;
+          REQUIRE(grid.nearestKSearchBeyond(q, k, at_least, bi, bd) == int(gi.size()));
+          CHECK(bi == gi);
+          CHECK(bd == gd);
+        }
       }
       for (double r : {0.9, 2.5, 14.0}) {
         grid.radiusSearch(q, r, gi, gd);

@@ -408,6 +408,22 @@ PointGrid::nearestNear(const Eigen::Vector3f& query, std::size_t k, std::vector<
   return true;
 }
 
+bool
+PointGrid::ringSearchFails(const Eigen::Vector3f& query, int ring, double at_least) const
+{
+  if (positions_.empty() || !query.allFinite() || ring < 0)
+    return false;
+  // nearestNear stops at ring r only when it has visited every cell or its k-th
+  // nearest lies within the clearance of the rings searched.
+  const Cell centre = cellOf(query);
+  if (centre.max(extent_ - 1 - centre).maxCoeff() <= ring)
+    return false;
+  for (int r = 0; r <= ring; ++r)
+    if (!(at_least > (1.0 + 1e-5) * double(clearance(query, centre, r)))) // float distances
+      return false;
+  return true;
+}
+
 std::size_t
 PointGrid::nearest(const Eigen::Vector3f& query, std::size_t k, std::vector<GridNeighbour>& out) const
 {

@@ -125,6 +125,12 @@ public:
     return efficient_;
   }
 
+  /// True when `nearestNear(query, k, out, ring)` is sure to give up (return false)
+  /// for any k > 0 given that no point lies closer to `query` than `at_least`: the
+  /// grid has cells past those rings, and no point can lie within the rings' clearance.
+  bool
+  ringSearchFails(const Eigen::Vector3f& query, int ring, double at_least) const;
+
   /// Points per occupied cell the automatic cell size aims at.
   static constexpr float target_occupancy = 6.0f;
 

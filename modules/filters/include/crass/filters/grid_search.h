@@ -50,6 +50,14 @@ public:
                  pcl::Indices& k_indices,
                  std::vector<float>& k_sqr_distances) const override;
 
+  /// As nearestKSearch, for a caller that knows no point lies closer to `point` than
+  /// `at_least` (a sample in the middle of a hole, from its neighbour's distance): when
+  /// that rules out the cells next to the query's, it goes to the k-d tree at once, as
+  /// nearestKSearch would after finding them empty. Same results as nearestKSearch.
+  int
+  nearestKSearchBeyond(
+      const PointT& point, int k, double at_least, pcl::Indices& k_indices, std::vector<float>& k_sqr_distances) const;
+
   int
   radiusSearch(const PointT& point,
                double radius,
@@ -72,6 +80,10 @@ public:
   }
 
 private:
+  /// The k nearest from the k-d tree, ordered as the grid orders them.
+  int
+  treeSearch(const PointT& point, int k, pcl::Indices& k_indices, std::vector<float>& k_sqr_distances) const;
+
   int
   copyOut(const std::vector<GridNeighbour>& found, pcl::Indices& k_indices, std::vector<float>& k_sqr_distances) const;
 

@@ -853,6 +853,11 @@ CavityFilling<PointT>::siftSamples(const PatchSamples& samples,
   std::vector<double> angles;
   std::unordered_map<std::size_t, double> spacing_of; // squared; -1: no second point
   std::size_t empty = 0;
+  // Consecutive samples are neighbours: the previous one's distance to the scan, less
+  // the step, bounds this one's, and the grid then skips the cells it knows empty.
+  const auto* grid = dynamic_cast<const GridSearch<PointT>*>(&search);
+  Eigen::Vector3d previous = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  double previous_gap = 0.0;
   kept.clear();
   kept.reserve(static_cast<std::size_t>(samples.positions.cols()));
   for (Eigen::Index k = 0; k < samples.positions.cols(); ++k) {
@@ -867,12 +872,18 @@ CavityFilling<PointT>::siftSamples(const PatchSamples& samples,
       continue;
     PointT query;
     query.getVector3fMap() = s.position;
-    if (search.nearestKSearch(query, 1, nn, d2) < 1) {
+    const double at_least = previous_gap - (p - previous).norm(); // NaN at first
+    const int found = grid && at_least > 0.0 ? grid->nearestKSearchBeyond(query, 1, at_least, nn, d2)
+                                             : search.nearestKSearch(query, 1, nn, d2);
+    previous = p;
+    previous_gap = 0.0;
+    if (found < 1) {
       ++empty;
       kept.push_back(s);
       continue;
     }
     const double gap2 = double(d2[0]);
+    previous_gap = std::sqrt(gap2);
     if (gap2 <= amd2 && clearance <= 0.0) {
       kept.push_back(s);
       continue;

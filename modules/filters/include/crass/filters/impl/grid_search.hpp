@@ -95,7 +95,30 @@ GridSearch<PointT>::nearestKSearch(const PointT& point,
   const std::size_t wanted = k > 0 ? static_cast<std::size_t>(k) : 0;
   if (grid_.nearestNear(query, wanted, found, 1))
     return copyOut(found, k_indices, k_sqr_distances);
+  return treeSearch(point, k, k_indices, k_sqr_distances);
+}
+
+template <typename PointT>
+int
+GridSearch<PointT>::nearestKSearchBeyond(
+    const PointT& point, int k, double at_least, pcl::Indices& k_indices, std::vector<float>& k_sqr_distances) const
+{
+  // nearestKSearch asks the cells round the query first: when they cannot hold the
+  // answer, straight to the tree.
+  if (k > 0 && grid_.ringSearchFails(Eigen::Vector3f(point.x, point.y, point.z), 1, at_least))
+    return treeSearch(point, k, k_indices, k_sqr_distances);
+  return nearestKSearch(point, k, k_indices, k_sqr_distances);
+}
+
+template <typename PointT>
+int
+GridSearch<PointT>::treeSearch(const PointT& point,
+                               int k,
+                               pcl::Indices& k_indices,
+                               std::vector<float>& k_sqr_distances) const
+{
   // Far from every point: the tree, its answer ordered like the grid's.
+  std::vector<GridNeighbour>& found = detail::gridScratch();
   tree().nearestKSearch(point, k, k_indices, k_sqr_distances);
   found.resize(k_indices.size());
   for (std::size_t j = 0; j < found.size(); ++j)
