@@ -26,7 +26,8 @@ class ConfigError(Error, ValueError):
                  stage: Optional[str] = None, key: Optional[str] = None) -> None: ...
 
 class IoError(Error, OSError):
-    file: str
+    file: Optional[str]
+    def __init__(self, message: str, file: Optional[str] = None) -> None: ...
 
 class RunError(Error, RuntimeError): ...
 

@@ -41,11 +41,13 @@ class ConfigError(Error, ValueError):
 
 class IoError(Error, OSError):
     """A file that cannot be read or written (missing, unreadable, not a point cloud,
-    corrupt, an unknown extension). `file` is the path the message names."""
+    corrupt, an unknown extension). `file` is the path the message names, as the C++
+    library's error carries it (crass::IoError::file); None for a failure of no one
+    file (an unknown format name, standard output)."""
 
-    def __init__(self, message: str):
+    def __init__(self, message: str, file: Optional[str] = None):
         super().__init__(message)
-        self.file = message.partition(": ")[0]
+        self.file = file
 
 
 class RunError(Error, RuntimeError):

@@ -40,6 +40,20 @@ struct ErrorTypes {
 
 /// Raises `type` (crass._errors.ConfigError) for `e`: its message and, as the
 /// attributes file, line, stage and key, its place (None where it names none).
+/// Raises `type` (crass._errors.IoError) for `e`: its message and, as the attribute
+/// file, the file it names (None for a failure of no one file).
+void
+raiseIoError(PyObject* type, const IoError& e)
+{
+  try {
+    const nb::object error = nb::handle(type)(e.what(), e.file().empty() ? nb::none() : nb::cast(e.file()));
+    PyErr_SetObject(type, error.ptr());
+  }
+  catch (nb::python_error& failed) { // building the exception failed: raise that
+    failed.restore();
+  }
+}
+
 void
 raiseConfigError(PyObject* type, const ConfigError& e)
 {
@@ -73,7 +87,7 @@ registerErrors()
           raiseConfigError(t->config, e);
         }
         catch (const IoError& e) {
-          PyErr_SetString(t->io, e.what());
+          raiseIoError(t->io, e);
         }
         catch (const RunError& e) {
           PyErr_SetString(t->run, e.what());

@@ -207,8 +207,14 @@ def test_file_errors_are_the_clis(crass_binary, scan, tmp_path):
         assert cli.stderr == f"crass fill: {e.value}\n"
         assert e.value.file == str(path) and isinstance(e.value, OSError)
         assert not (tmp_path / "o.ply").exists()
-    with pytest.raises(crass.IoError, match=r"\.abc"):
+    with pytest.raises(crass.IoError, match=r"\.abc") as e:
         crass.fill_file(scan, tmp_path / "o.abc")
+    assert e.value.file == str(tmp_path / "o.abc")
+    # A path with ": " in it is named whole.
+    odd = tmp_path / "a: b.ply"
+    with pytest.raises(crass.IoError) as e:
+        crass.fill_file(odd, tmp_path / "o.ply")
+    assert e.value.file == str(odd)
     with pytest.raises(crass.IoError):
         crass.fill_file(scan, tmp_path / "no" / "such" / "dir" / "o.ply")
     with pytest.raises(crass.RunError, match="refusing to write an output over the input"):
@@ -231,7 +237,8 @@ def test_write_cloud_checks_its_arrays(tmp_path):
 def test_errors_survive_pickling():
     """Dask sends a worker's exceptions back pickled."""
     for error in (crass.ConfigError("c.yaml:3: stage 'fill': key 'degree': bad", "c.yaml", 3, "fill", "degree"),
-                  crass.ConfigError("--set 'fill': expected stage.key=value"), crass.IoError("a.ply: bad"),
+                  crass.ConfigError("--set 'fill': expected stage.key=value"), crass.IoError("a.ply: bad", "a.ply"),
+                  crass.IoError("unknown point cloud format 'abc'"),
                   crass.RunError("a.ply: 3 finite points")):
         back = pickle.loads(pickle.dumps(error))
         assert type(back) is type(error) and str(back) == str(error)

@@ -222,3 +222,29 @@ TEST_CASE("saveCloud checks the cavity labels once for every format", "[cloud_io
   const std::string path = dir.file("b.pcd");
   CHECK(ioErrorOf([&] { crass::savePcd(path, cloud, options); }) == path + ": 3 cavity labels for 5 points");
 }
+
+TEST_CASE("an IoError carries the file it names, apart from its message", "[cloud_io]")
+{
+  const std::string missing = "/nonexistent-crass-test/no such: file.ply"; // ": " in the name itself
+  try {
+    crass::loadCloud(missing);
+    FAIL("a missing file loaded");
+  }
+  catch (const crass::IoError& e) {
+    CHECK(e.file() == missing);
+    CHECK(std::string(e.what()).rfind(missing + ": ", 0) == 0);
+  }
+  try {
+    crass::formatFromName("stl");
+    FAIL("an unknown format name was taken");
+  }
+  catch (const crass::IoError& e) {
+    CHECK(e.file().empty()); // no file: the name of a format
+    CHECK_THAT(e.what(), Catch::Contains("'stl'"));
+  }
+  // Copies keep the file.
+  const crass::IoError original("a.ply", "bad header");
+  const crass::IoError copy = original;
+  CHECK(copy.file() == "a.ply");
+  CHECK(std::string(copy.what()) == "a.ply: bad header");
+}

@@ -41,16 +41,16 @@ RunReport
 loadRunReport(const std::string& path)
 {
   if (!std::ifstream(path))
-    throw IoError(path + ": cannot open the report");
+    throw IoError(path, "cannot open the report");
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
   }
   catch (const YAML::Exception& e) {
-    throw IoError(path + ": not a JSON report: line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+    throw IoError(path, "not a JSON report: line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
   if (!root.IsMap() || !root["cavities"] || !root["cavities"].IsSequence())
-    throw IoError(path + ": not a crass run report (no \"cavities\" list)");
+    throw IoError(path, "not a crass run report (no \"cavities\" list)");
 
   RunReport report;
   try {
@@ -98,7 +98,7 @@ loadRunReport(const std::string& path)
     }
   }
   catch (const YAML::Exception& e) {
-    throw IoError(path + ": unexpected value in the report (line " + std::to_string(e.mark.line + 1) + "): " + e.msg);
+    throw IoError(path, "unexpected value in the report (line " + std::to_string(e.mark.line + 1) + "): " + e.msg);
   }
   return report;
 }

@@ -144,11 +144,11 @@ mappedPoints(const LoadedCloud& loaded, const PointMaps& maps, const ViewerInput
   }
   if (maps.size() == finite.size())
     return finite;
-  throw IoError(inputs.maps + ": " + std::to_string(maps.size()) + " points, but " + inputs.cloud + " has " +
-                std::to_string(loaded.cloud->size()) + " (" + std::to_string(finite.size()) +
-                " finite): these are not its maps (or a pre-processing stage changed "
-                "the points; "
-                "view the cloud that stage wrote)");
+  throw IoError(inputs.maps, std::to_string(maps.size()) + " points, but " + inputs.cloud + " has " +
+                                 std::to_string(loaded.cloud->size()) + " (" + std::to_string(finite.size()) +
+                                 " finite): these are not its maps (or a pre-processing stage changed "
+                                 "the points; "
+                                 "view the cloud that stage wrote)");
 }
 
 /// The diagonal of the bounding box of the `used` points (0 for none).
@@ -191,9 +191,9 @@ copyMappedPoints(ViewerData& data,
       ++moved;
   }
   if (from_maps > 0 && !maps.has_normals)
-    throw IoError(inputs.cloud + ": the cloud has no normals (for " + std::to_string(from_maps) +
-                  " points) and neither has " + inputs.maps +
-                  "; give the cloud crass filled (it writes normals), or run without --maps");
+    throw IoError(inputs.cloud, "the cloud has no normals (for " + std::to_string(from_maps) +
+                                    " points) and neither has " + inputs.maps +
+                                    "; give the cloud crass filled (it writes normals), or run without --maps");
   if (from_maps > 0)
     data.notes.push_back("normals of " + std::to_string(from_maps) + " points taken from " + inputs.maps);
   if (moved > 0)
@@ -219,8 +219,8 @@ applyRunReport(ViewerData& data, const ViewerInputs& inputs)
   }
   for (int id : data.cavity)
     if (id >= 0 && !ids.count(id))
-      throw IoError(inputs.report + ": no cavity " + std::to_string(id) + " although " + inputs.maps +
-                    " has one: not the report of the run that wrote these maps");
+      throw IoError(inputs.report, "no cavity " + std::to_string(id) + " although " + inputs.maps +
+                                       " has one: not the report of the run that wrote these maps");
   data.has_status = true;
   data.amd = report.amd;
   data.wedge_angle_threshold = report.wedge_angle_threshold.value_or(kDefaultWedgeAngleThreshold);
@@ -265,8 +265,8 @@ loadFilledCloud(ViewerData& data, const std::string& path)
 {
   const LoadedCloud filled = loadCloud(path);
   if (filled.cavity.empty())
-    throw IoError(path + ": no per-point `cavity` field, so the patch points cannot be told apart (a "
-                         "filled cloud is what `crass fill` writes, as PLY, PCD or XYZ)");
+    throw IoError(path, "no per-point `cavity` field, so the patch points cannot be told apart (a "
+                        "filled cloud is what `crass fill` writes, as PLY, PCD or XYZ)");
   data.patches = emptyCloud();
   data.patch_cavity.clear();
   for (std::size_t i = 0; i < filled.cloud->size(); ++i)

@@ -965,7 +965,7 @@ ViewerScene::writeScreenshot(const std::string& path)
   png->Write();
   vtkUnsignedCharArray* bytes = png->GetResult();
   if (!bytes || bytes->GetNumberOfTuples() == 0)
-    throw IoError(path + ": the PNG could not be encoded");
+    throw IoError(path, "the PNG could not be encoded");
   const char* begin = reinterpret_cast<const char*>(bytes->GetPointer(0));
   const std::streamsize size = static_cast<std::streamsize>(bytes->GetNumberOfTuples() *
                                                             bytes->GetNumberOfComponents());

@@ -32,7 +32,7 @@ Eigen::Vector3d
 readVec(const YAML::Node& n, const std::string& key, const std::string& path)
 {
   if (!n[key] || !n[key].IsSequence() || n[key].size() != 3)
-    throw IoError(path + ": a cavity needs \"" + key + "\": [x, y, z]");
+    throw IoError(path, "a cavity needs \"" + key + "\": [x, y, z]");
   return Eigen::Vector3d(n[key][0].as<double>(), n[key][1].as<double>(), n[key][2].as<double>());
 }
 
@@ -41,7 +41,7 @@ readCavity(const YAML::Node& n, const std::string& path)
 {
   ArtificialCavity c;
   if (!n["id"])
-    throw IoError(path + ": a cavity has no \"id\"");
+    throw IoError(path, "a cavity has no \"id\"");
   c.id = n["id"].as<int>();
   c.shape = cavityShapeFromString(n["shape"] ? n["shape"].as<std::string>() : "disc");
   c.centre = readVec(n, "centre", path);
@@ -93,22 +93,22 @@ readCavityList(const std::string& path)
     root = YAML::LoadFile(path);
   }
   catch (const YAML::Exception& e) {
-    throw IoError(path + ": cannot read the cavity list: " + e.what());
+    throw IoError(path, std::string("cannot read the cavity list: ") + e.what());
   }
   std::vector<ArtificialCavity> out;
   try {
     // A document that is no map (a bare number, a list) has no "cavities" either.
     const YAML::Node cavities = root.IsMap() ? root["cavities"] : YAML::Node();
     if (!cavities || !cavities.IsSequence())
-      throw IoError(path + ": no \"cavities\" array");
+      throw IoError(path, "no \"cavities\" array");
     for (const YAML::Node& n : cavities)
       out.push_back(readCavity(n, path));
   }
   catch (const YAML::Exception& e) {
-    throw IoError(path + ": bad cavity list: " + e.what());
+    throw IoError(path, std::string("bad cavity list: ") + e.what());
   }
   catch (const std::invalid_argument& e) {
-    throw IoError(path + ": " + e.what());
+    throw IoError(path, e.what());
   }
   return out;
 }

@@ -268,7 +268,7 @@ writeFileAtomically(const std::string& path, const std::function<void(std::ostre
   struct stat existing {};
   const bool replaces = ::stat(path.c_str(), &existing) == 0;
   if (replaces && S_ISDIR(existing.st_mode))
-    throw IoError(path + ": is a directory");
+    throw IoError(path, "is a directory");
 
   static std::atomic<unsigned long> serial{0};
   std::mt19937_64 random(static_cast<std::uint64_t>(::getpid()) * 0x9e3779b97f4a7c15ull ^ (serial++ << 20) ^
@@ -286,33 +286,33 @@ writeFileAtomically(const std::string& path, const std::function<void(std::ostre
     if (file.fd < 0 && errno != EEXIST) {
       const int error = errno;
       if (error == ENOENT)
-        throw IoError(path + ": the output directory " + directory + " does not exist");
+        throw IoError(path, "the output directory " + directory + " does not exist");
       if (error == EACCES || error == EROFS || error == EPERM)
-        throw IoError(path + ": the output directory " + directory + " is not writable (" + errnoText(error) + ")");
-      throw IoError(path + ": cannot create a temporary file in " + directory + ": " + errnoText(error));
+        throw IoError(path, "the output directory " + directory + " is not writable (" + errnoText(error) + ")");
+      throw IoError(path, "cannot create a temporary file in " + directory + ": " + errnoText(error));
     }
   }
   if (file.fd < 0)
-    throw IoError(path + ": cannot create a temporary file in " + directory);
+    throw IoError(path, "cannot create a temporary file in " + directory);
 
   const Registration registration(temporary);
   try {
     if (replaces && ::fchmod(file.fd, existing.st_mode & 07777) != 0)
-      throw IoError(path + ": cannot keep the file's mode: " + errnoText(errno));
+      throw IoError(path, "cannot keep the file's mode: " + errnoText(errno));
     {
       DescriptorBuffer buffer(file.fd);
       std::ostream out(&buffer);
       write(out);
       out.flush();
       if (!out || buffer.error() != 0)
-        throw IoError(path + ": write failed: " + errnoText(buffer.error() != 0 ? buffer.error() : EIO));
+        throw IoError(path, "write failed: " + errnoText(buffer.error() != 0 ? buffer.error() : EIO));
     }
     if (::fsync(file.fd) != 0)
-      throw IoError(path + ": fsync failed: " + errnoText(errno));
+      throw IoError(path, "fsync failed: " + errnoText(errno));
     if (::close(file.release()) != 0)
-      throw IoError(path + ": close failed: " + errnoText(errno));
+      throw IoError(path, "close failed: " + errnoText(errno));
     if (::rename(temporary.c_str(), path.c_str()) != 0)
-      throw IoError(path + ": cannot rename the temporary file: " + errnoText(errno));
+      throw IoError(path, "cannot rename the temporary file: " + errnoText(errno));
   }
   catch (...) {
     ::unlink(temporary.c_str());

@@ -35,10 +35,9 @@ formatFromPath(const std::string& path)
     return CloudFormat::Obj;
   if (extension == ".xyz" || extension == ".txt" || extension == ".pts")
     return CloudFormat::Xyz;
-  throw IoError(
-      path + ": " +
-      (extension.empty() ? std::string("no file extension") : "unknown point cloud extension '" + extension + "'") +
-      " (expected .ply, .pcd, .obj, .xyz, .txt or .pts)");
+  throw IoError(path, (extension.empty() ? std::string("no file extension")
+                                         : "unknown point cloud extension '" + extension + "'") +
+                          " (expected .ply, .pcd, .obj, .xyz, .txt or .pts)");
 }
 
 CloudFormat

@@ -34,14 +34,14 @@ FileBuffer::FileBuffer(const std::string& path)
   // O_NONBLOCK: opening a FIFO must not wait for a writer; regular files ignore it.
   Descriptor file{::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK)};
   if (file.fd < 0)
-    throw IoError(path + ": cannot open: " + std::strerror(errno));
+    throw IoError(path, std::string("cannot open: ") + std::strerror(errno));
   struct stat info {};
   if (::fstat(file.fd, &info) != 0)
-    throw IoError(path + ": cannot stat: " + std::strerror(errno));
+    throw IoError(path, std::string("cannot stat: ") + std::strerror(errno));
   if (S_ISDIR(info.st_mode))
-    throw IoError(path + ": is a directory, not a point cloud file");
+    throw IoError(path, "is a directory, not a point cloud file");
   if (!S_ISREG(info.st_mode))
-    throw IoError(path + ": not a regular file");
+    throw IoError(path, "not a regular file");
   size_ = static_cast<std::size_t>(info.st_size);
   // Uninitialised on purpose: every byte is overwritten by read().
   data_.reset(new char[size_ == 0 ? 1 : size_]);
@@ -51,7 +51,7 @@ FileBuffer::FileBuffer(const std::string& path)
     if (got < 0) {
       if (errno == EINTR)
         continue;
-      throw IoError(path + ": read failed: " + std::strerror(errno));
+      throw IoError(path, std::string("read failed: ") + std::strerror(errno));
     }
     if (got == 0) // the file shrank while we read it
       break;
@@ -78,7 +78,7 @@ FileBuffer::readStream(int fd, const std::string& path)
     if (got < 0) {
       if (errno == EINTR)
         continue;
-      throw IoError(path + ": read failed: " + std::strerror(errno));
+      throw IoError(path, std::string("read failed: ") + std::strerror(errno));
     }
     if (got == 0)
       break;

@@ -44,7 +44,7 @@ loadMesh(const std::string& path)
     case CloudFormat::Obj: return detail::loadObjMesh(path);
     default: break;
     }
-    throw IoError(path + ": meshes are read from PLY or OBJ files only");
+    throw IoError(path, "meshes are read from PLY or OBJ files only");
   });
 }
 

@@ -62,9 +62,9 @@ readObj(const std::string& path,
   const detail::FileBuffer file(path);
   const std::string_view data = file.view();
   if (data.empty())
-    throw IoError(path + ": empty file");
+    throw IoError(path, "empty file");
   if (data.find('\0') != std::string_view::npos)
-    throw IoError(path + ": binary data (a NUL byte), not an OBJ file");
+    throw IoError(path, "binary data (a NUL byte), not an OBJ file");
 
   LoadedCloud out;
   out.cloud.reset(new pcl::PointCloud<Point>);

@@ -122,7 +122,7 @@ writeColumns(const std::string& path,
 {
   for (const PlyColumn& column : columns)
     if (count > 0 && !column.data)
-      throw IoError(path + ": the property '" + column.name + "' has no values");
+      throw IoError(path, "the property '" + column.name + "' has no values");
   // Binary data go out in host order, which the format line then names (little
   // endian on every host crass supports).
   const char* encoding = !options.binary                 ? "ascii"

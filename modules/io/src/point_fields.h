@@ -76,7 +76,7 @@ completeLayout(FieldLayout& layout,
   const auto has = [&](Field f) { return bool(seen[static_cast<std::size_t>(f)]); };
   for (const auto& [field, name] : {std::pair{Field::X, "x"}, {Field::Y, "y"}, {Field::Z, "z"}})
     if (!has(field))
-      throw IoError(path + ": the " + what + " has no '" + name + "' " + unit);
+      throw IoError(path, "the " + what + " has no '" + name + "' " + unit);
   layout.has_normals = has(Field::NormalX) && has(Field::NormalY) && has(Field::NormalZ);
   const bool rgb = has(Field::Red) && has(Field::Green) && has(Field::Blue);
   layout.has_colour = rgb || has(Field::PackedRgb);
@@ -325,8 +325,7 @@ inline void
 checkCavityLabels(const std::string& path, std::size_t points, const std::vector<int>* cavity)
 {
   if (cavity && cavity->size() != points)
-    throw IoError(path + ": " + std::to_string(cavity->size()) + " cavity labels for " + std::to_string(points) +
-                  " points");
+    throw IoError(path, std::to_string(cavity->size()) + " cavity labels for " + std::to_string(points) + " points");
 }
 
 /// Runs a reader or writer so that only IoError leaves it: allocation failures and
@@ -342,13 +341,13 @@ guarded(const std::string& path, Function&& function) -> decltype(function())
     throw;
   }
   catch (const std::bad_alloc&) {
-    throw IoError(path + ": out of memory");
+    throw IoError(path, "out of memory");
   }
   catch (const std::exception& error) {
-    throw IoError(path + ": " + error.what());
+    throw IoError(path, error.what());
   }
   catch (...) {
-    throw IoError(path + ": unexpected error");
+    throw IoError(path, "unexpected error");
   }
 }
 

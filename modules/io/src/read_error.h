@@ -11,14 +11,14 @@ namespace crass::detail {
 [[noreturn]] inline void
 fail(const std::string& path, const std::string& what)
 {
-  throw IoError(path + ": " + what);
+  throw IoError(path, what);
 }
 
 /// Throws the reader's one-line error naming the file and the line: "PATH: line N: WHAT".
 [[noreturn]] inline void
 failAt(const std::string& path, std::size_t line, const std::string& what)
 {
-  throw IoError(path + ": line " + std::to_string(line) + ": " + what);
+  throw IoError(path, "line " + std::to_string(line) + ": " + what);
 }
 
 } // namespace crass::detail

@@ -54,9 +54,9 @@ readXyz(const std::string& path)
   const detail::FileBuffer file(path);
   const std::string_view data = file.view();
   if (data.empty())
-    throw IoError(path + ": empty file");
+    throw IoError(path, "empty file");
   if (data.find('\0') != std::string_view::npos)
-    throw IoError(path + ": binary data (a NUL byte), not a text file of points");
+    throw IoError(path, "binary data (a NUL byte), not a text file of points");
 
   LoadedCloud out;
   out.cloud.reset(new pcl::PointCloud<Point>);

@@ -184,8 +184,8 @@ saveMaps(const std::string& path, const pcl::PointCloud<PointT>& points, const M
       continue;
     if (info.group == Group::Selection || info.group == Group::Robust) {
       if (valueCount(info.property, values) != points.size())
-        throw IoError(path + ": " + std::to_string(valueCount(info.property, values)) + " values of " + info.name +
-                      " for " + std::to_string(points.size()) + " points");
+        throw IoError(path, std::to_string(valueCount(info.property, values)) + " values of " + info.name + " for " +
+                                std::to_string(points.size()) + " points");
       options.comment += std::string(first ? "" : ", ") + info.name + " (" + info.meaning + ")";
       first = false;
     }
@@ -216,8 +216,8 @@ loadMaps(const std::string& path)
       missing += std::string(missing.empty() ? "" : ", ") + info.name;
   }
   if (!missing.empty())
-    throw IoError(path + ": not a maps file: no vertex field " + missing +
-                  " (maps come from `crass fill --set outputs.maps=FILE`)");
+    throw IoError(path, "not a maps file: no vertex field " + missing +
+                            " (maps come from `crass fill --set outputs.maps=FILE`)");
 
   PointMaps maps;
   maps.has_normals = row.has(Property::NormalX) && row.has(Property::NormalY) && row.has(Property::NormalZ);

@@ -54,7 +54,7 @@ void
 detail::writeMaps(const std::string& path, const RunState& state)
 {
   if (!state.selection)
-    throw IoError(path + ": no boundary selection ran, so there are no maps to write");
+    throw IoError(path, "no boundary selection ran, so there are no maps to write");
   saveMaps(path, *state.selection->cloud, mapsOf(state));
 }
 

@@ -1,16 +1,36 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <ostream>
 #include <stdexcept>
 #include <string>
 
 namespace crass {
 
-/// An I/O failure; the message names the file.
+/// An I/O failure. Its message names the file ("FILE: what went wrong"), and `file()`
+/// gives the file itself (empty for a failure of no one file, such as an unknown
+/// format name), so that callers need not parse the message.
 class IoError : public std::runtime_error {
 public:
-  using std::runtime_error::runtime_error;
+  /// A failure of no one file: the message as given.
+  explicit IoError(const std::string& message) : std::runtime_error(message) {}
+
+  /// A failure of `file`: the message is "file: what".
+  IoError(const std::string& file, const std::string& what)
+  : std::runtime_error(file + ": " + what), file_(std::make_shared<const std::string>(file))
+  {}
+
+  /// The file the failure is about, or an empty string.
+  const std::string&
+  file() const noexcept
+  {
+    static const std::string none;
+    return file_ ? *file_ : none;
+  }
+
+private:
+  std::shared_ptr<const std::string> file_; // shared: copying an exception must not throw
 };
 
 /// The path that stands for standard output in writeFileAtomically and the writers
