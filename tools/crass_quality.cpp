@@ -828,9 +828,10 @@ const char* kDefinitions = R"(## Definitions
   point's normal and its neighbours' within 6 AMD, over 3000 seeded points). Cavities
   that would overlap, that come within 4 AMD of an open rim of the scan's mesh, that
   remove fewer than 12 points, or that are cut across a part thinner than 2 AMD (more
-  than a quarter of their removed points have a kept point within 2 AMD facing away:
-  one side of a hand of the 10,000-point SMPL-X body, whose other side stands where a
-  fill would go, so no hole shows at that spacing) are dropped. The cut follows the sheet over links of
+  than a quarter of their removed points have a kept point within 2 AMD facing away
+  and more than 0.5 AMD behind them: one side of a hand of the 10,000-point SMPL-X
+  body, whose other side stands where a fill would go, so no hole shows at that
+  spacing) are dropped. The cut follows the sheet over links of
   2.5 AMD (irregular sampling breaks a 1.5 AMD neighbour graph). Seeds are fixed: the same binary gives the
   same table (times aside).
 - **Fill**: `crass::runStages` with the built-in default configuration, exactly what

@@ -43,7 +43,9 @@ thinPartCavities(const ArtificialCut& cut, double amd)
       search->radiusSearch(p, 2.0 * amd, nn, d2);
       for (pcl::index_t j : nn) {
         const pcl::PointNormal& q = cut.kept[static_cast<std::size_t>(j)];
-        if (hasUsableNormal(q) && normalOf(q).dot(normalOf(p)) < 0.0f) {
+        // Facing away and behind it: the far side, not the other face of a crease.
+        const double behind = (positionOf(q) - positionOf(p)).dot(normalOf(p));
+        if (hasUsableNormal(q) && normalOf(q).dot(normalOf(p)) < 0.0f && behind < -0.5 * amd) {
           ++backed;
           break;
         }

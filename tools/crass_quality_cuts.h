@@ -17,7 +17,9 @@ keepAwayFrom(const std::vector<Eigen::Vector3d>& rim, double amd, std::vector<Ar
 
 /// The ids of the cut cavities that lie on a part thinner than 2 AMD: more than a
 /// quarter of their removed points have a kept point within 2 AMD whose normal faces
-/// away from theirs (one side of a hand of the 10,000-point SMPL-X body). At the
+/// away from theirs and that lies more than 0.5 AMD behind them along their normal
+/// (one side of a hand of the 10,000-point SMPL-X body; not the other face of a sharp
+/// ridge beside them). At the
 /// scan's spacing no hole shows there: its far side stands where a fill would go.
 /// Removed points without a normal are not counted.
 std::vector<int>

@@ -42,8 +42,8 @@ class ConfigError(Error, ValueError):
 class IoError(Error, OSError):
     """A file that cannot be read or written (missing, unreadable, not a point cloud,
     corrupt, an unknown extension). `file` is the path the message names, as the C++
-    library's error carries it (crass::IoError::file); None for a failure of no one
-    file (an unknown format name, standard output)."""
+    library's error carries it (crass::IoError::file; "-" shows as /dev/stdin or
+    /dev/stdout); None for a failure of no one file (an unknown format name)."""
 
     def __init__(self, message: str, file: Optional[str] = None):
         super().__init__(message)

@@ -38,8 +38,6 @@ struct ErrorTypes {
   PyObject* run = nullptr;
 };
 
-/// Raises `type` (crass._errors.ConfigError) for `e`: its message and, as the
-/// attributes file, line, stage and key, its place (None where it names none).
 /// Raises `type` (crass._errors.IoError) for `e`: its message and, as the attribute
 /// file, the file it names (None for a failure of no one file).
 void
@@ -52,8 +50,13 @@ raiseIoError(PyObject* type, const IoError& e)
   catch (nb::python_error& failed) { // building the exception failed: raise that
     failed.restore();
   }
+  catch (const std::exception&) { // a C++ cast failed (a path that is no UTF-8): the message alone
+    PyErr_SetString(type, e.what());
+  }
 }
 
+/// Raises `type` (crass._errors.ConfigError) for `e`: its message and, as the
+/// attributes file, line, stage and key, its place (None where it names none).
 void
 raiseConfigError(PyObject* type, const ConfigError& e)
 {

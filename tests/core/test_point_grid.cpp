@@ -265,7 +265,7 @@ TEST_CASE("a ring search said to fail does fail, and is said so deep in a hole",
   CHECK(grid.ringSearchFails(Eigen::Vector3f(30.0f, 30.0f, 0.0f), 1, 14.9));
   CHECK(said > 50);
   // Near the points, or with no bound, a ring search may answer.
-  CHECK_FALSE(grid.ringSearchFails(points.front(), 1, 0.0));
+  CHECK_FALSE(grid.ringSearchFails(points.front() + Eigen::Vector3f(0.3f, 0.0f, 0.0f), 1, 0.3));
   CHECK_FALSE(grid.ringSearchFails(Eigen::Vector3f(30.0f, 30.0f, 0.0f), 1, 0.5 * double(cell)));
   // A grid of one cell is searched whole from any query: nothing to give up.
   crass::PointGrid tiny;

@@ -63,6 +63,7 @@ TEST_CASE("GridSearch answers as PCL's k-d tree does, near and far from the poin
       q.z = float(i % 3) - 1.0f;
       queries.push_back(q);
     }
+    std::size_t shortcuts = 0; // queries the bound sends straight to the tree
     for (const pcl::PointNormal& q : queries) {
       for (int k : {1, 2, 12, 25}) {
         CHECK(grid.nearestKSearch(q, k, gi, gd) == tree.nearestKSearch(q, k, ti, td));
@@ -70,6 +71,8 @@ TEST_CASE("GridSearch answers as PCL's k-d tree does, near and far from the poin
         // Told a lower bound on the distance (deep in the hole: straight to the tree),
         // the same answer, index for index.
         const double bound = std::sqrt(double(gd.front()));
+        if (grid.grid().ringSearchFails(q.getVector3fMap(), 1, 0.999 * bound))
+          ++shortcuts;
         for (double at_least : {0.0, 0.5 * bound, 0.999 * bound}) {
           pcl::Indices bi;
           std::vector<float> bd;
@@ -88,6 +91,7 @@ TEST_CASE("GridSearch answers as PCL's k-d tree does, near and far from the poin
         CHECK(gi.size() == std::min<std::size_t>(5, ti.size()));
       }
     }
+    CHECK(shortcuts > 0); // the middle of the hole
   }
 }
 

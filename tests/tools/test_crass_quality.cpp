@@ -366,3 +366,48 @@ TEST_CASE("crass-quality: cavities near an open rim are dropped and the rest ren
   CHECK(cavities[0].id == 0);
   CHECK(cavities[1].id == 1);
 }
+
+TEST_CASE("crass-quality: the faces of a sharp valley are no thin part", "[quality]")
+{
+  // Two sheets rising at 60 degrees from a valley along y = 0 (their normals 120
+  // degrees apart): a disc cut on one face next to the valley has kept points of the
+  // other face within 2 AMD whose normals face away from its own, in front of it, not
+  // behind, so it is no thin part.
+  const double t = 60.0 * EIGEN_PI / 180.0;
+  pcl::PointCloud<pcl::PointNormal> valley;
+  for (int side : {-1, 1})
+    for (int i = 1; i <= 40; ++i)
+      for (int j = 0; j < 40; ++j) {
+        const double run = 0.5 * (i - 0.5); // up the face
+        pcl::PointNormal p;
+        p.x = float(j);
+        p.y = float(side * run * std::cos(t));
+        p.z = float(run * std::sin(t));
+        p.getNormalVector3fMap() = Eigen::Vector3f(0.0f, float(-side * std::sin(t)), float(std::cos(t)));
+        valley.push_back(p);
+      }
+  crass::ArtificialCavity c;
+  c.id = 0;
+  c.centre = Eigen::Vector3d(20.0, 2.5 * std::cos(t), 2.5 * std::sin(t));
+  c.normal = Eigen::Vector3d(0.0, -std::sin(t), std::cos(t));
+  c.axis = Eigen::Vector3d::UnitX();
+  c.radius = c.radius2 = 3.0;
+  crass::CavityCutParameters parameters;
+  parameters.link_distance = 1.5;
+  const crass::ArtificialCut cut = crass::cutArtificialCavities(valley, {c}, parameters);
+  REQUIRE(cut.cavities[0].points > 20);
+  for (const pcl::PointNormal& r : cut.removed)
+    REQUIRE(r.y > 0.0f); // one face only
+  // Enough of the removed points see the other face within 2, facing away, for the
+  // rule to fire if it asked no more.
+  std::size_t facing_away = 0;
+  for (const pcl::PointNormal& r : cut.removed)
+    for (const pcl::PointNormal& k : cut.kept)
+      if ((k.getVector3fMap() - r.getVector3fMap()).norm() < 2.0f &&
+          k.getNormalVector3fMap().dot(r.getNormalVector3fMap()) < 0.0f) {
+        ++facing_away;
+        break;
+      }
+  REQUIRE(4 * facing_away > cut.removed.size());
+  CHECK(crass::quality::thinPartCavities(cut, 1.0).empty());
+}

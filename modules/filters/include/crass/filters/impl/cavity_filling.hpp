@@ -872,10 +872,15 @@ CavityFilling<PointT>::siftSamples(const PatchSamples& samples,
       continue;
     PointT query;
     query.getVector3fMap() = s.position;
-    const double at_least = previous_gap - (p - previous).norm(); // NaN at first
+    // The searches see the float position: the step between those, less a margin for
+    // float distances at these coordinates.
+    const Eigen::Vector3d at = s.position.template cast<double>();
+    const double slack = 8.0 * double(std::numeric_limits<float>::epsilon()) *
+                         (at.cwiseAbs().maxCoeff() + previous_gap);
+    const double at_least = previous_gap - (at - previous).norm() - slack; // NaN at first
     const int found = grid && at_least > 0.0 ? grid->nearestKSearchBeyond(query, 1, at_least, nn, d2)
                                              : search.nearestKSearch(query, 1, nn, d2);
-    previous = p;
+    previous = at;
     previous_gap = 0.0;
     if (found < 1) {
       ++empty;
@@ -892,8 +897,8 @@ CavityFilling<PointT>::siftSamples(const PatchSamples& samples,
     // Neighbouring samples share their nearest point: its spacing is looked up once.
     auto known = spacing_of.find(nearest);
     if (known == spacing_of.end()) {
-      const bool found = search.nearestKSearch(cloud[nearest], 2, nn, d2) >= 2;
-      known = spacing_of.emplace(nearest, found ? double(d2[1]) : -1.0).first;
+      const bool has_second = search.nearestKSearch(cloud[nearest], 2, nn, d2) >= 2;
+      known = spacing_of.emplace(nearest, has_second ? double(d2[1]) : -1.0).first;
     }
     const bool spaced = known->second >= 0.0;
     const double spacing2 = spaced ? known->second : 0.0;
