@@ -57,7 +57,9 @@ using Cloud = pcl::PointCloud<pcl::PointNormal>;
 
 namespace {
 
+using crass::quality::addPlacedCavities;
 using crass::quality::estimateAmdOf;
+using crass::quality::foldPlaces;
 using crass::quality::shellQuote;
 
 using Clock = std::chrono::steady_clock;
@@ -71,6 +73,9 @@ struct Options {
   std::size_t body_cavities = 30;
   std::size_t big_cavities = 100;
   std::size_t scan_cavities = 8;
+  /// The scans with faces also sampled densely (`body_points` points on their faces),
+  /// as a body scanner would see that shape.
+  std::vector<std::string> dense{"smplx_neutral_body"};
   unsigned threads = 2;
   bool smoke = false;
   bool keep = false;
@@ -224,62 +229,6 @@ double
 diagonal(const Cloud& cloud)
 {
   return boundsOf(cloud).diagonal().norm();
-}
-
-/// Adds cavities at `places` (in order) where they keep `gap` from every other.
-void
-addPlacedCavities(const Cloud& cloud,
-                  const std::vector<Eigen::Vector3d>& places,
-                  double radius,
-                  double gap,
-                  std::uint64_t seed,
-                  std::vector<ArtificialCavity>& cavities)
-{
-  const crass::CavityShape shapes[] = {crass::CavityShape::Blob, crass::CavityShape::Disc, crass::CavityShape::Ellipse};
-  for (std::size_t k = 0; k < places.size(); ++k) {
-    const crass::CavityShape shape = shapes[k % 3];
-    ArtificialCavity c = crass::cavityAt(cloud, places[k], shape, radius, 0.7 * radius, seed + k);
-    bool room = true;
-    for (const ArtificialCavity& o : cavities)
-      room = room && (o.centre - c.centre).norm() >= o.reach() + c.reach() + gap;
-    if (!room)
-      continue;
-    c.id = cavities.empty() ? 0 : cavities.back().id + 1;
-    cavities.push_back(c);
-  }
-}
-
-/// Points where the surface folds most: over a seeded sample, the largest angle
-/// between a point's normal and its neighbours' within 6 AMD, best first.
-std::vector<Eigen::Vector3d>
-foldPlaces(const Cloud& cloud, double amd, std::size_t count, std::uint64_t seed)
-{
-  const auto shared = cloud.makeShared();
-  const pcl::Indices all = crass::finiteIndices(cloud);
-  const auto search = crass::makeSearch<pcl::PointNormal>(shared, all);
-  std::mt19937_64 random(seed);
-  std::vector<std::pair<double, std::size_t>> scored;
-  pcl::Indices nn;
-  std::vector<float> d2;
-  for (std::size_t s = 0; s < 3000 && !all.empty(); ++s) {
-    const std::size_t i = std::size_t(all[random() % all.size()]);
-    if (!crass::hasUsableNormal(cloud[i]))
-      continue;
-    search->radiusSearch(cloud[i], 6.0 * amd, nn, d2);
-    double worst = 1.0;
-    for (pcl::index_t j : nn)
-      if (crass::hasUsableNormal(cloud[std::size_t(j)]))
-        worst = std::min(worst, double(crass::normalOf(cloud[i]).dot(crass::normalOf(cloud[std::size_t(j)]))));
-    scored.emplace_back(worst, i);
-  }
-  std::sort(scored.begin(), scored.end());
-  std::vector<Eigen::Vector3d> out;
-  for (const auto& [score, i] : scored) {
-    if (out.size() == 4 * count)
-      break;
-    out.push_back(crass::positionOf(cloud[i]));
-  }
-  return out;
 }
 
 /// A scan file's mesh: its faces, or its range grid as triangles.
@@ -695,6 +644,36 @@ randomCavities(const Cloud& cloud, double amd, std::size_t count, double max_rad
   return crass::randomArtificialCavities(cloud, r);
 }
 
+/// A scan with faces sampled on its faces at a body scanner's density (`body_points`
+/// points, Poisson-disk, normals from the vertex normals), cut like a synthetic body
+/// (random cavities) plus cavities in its most concave places, where a scanner's view
+/// is occluded, and filled and assessed against the faces.
+CutRow
+runDense(const std::string& name, const ScanMesh& mesh, const std::string& work, const Options& o)
+{
+  const std::string label = name + "-" + std::to_string(o.body_points / 1000) + "k";
+  const Cloud scan = crass::quality::sampleMesh(mesh.vertices, mesh.triangles, o.body_points, 29);
+  const double amd = estimateAmdOf(scan);
+  const double upper = std::min(30.0 * amd, 0.06 * diagonal(scan));
+  std::vector<ArtificialCavity> cavities = randomCavities(scan, amd, o.body_cavities, upper, 7);
+  const std::size_t random = cavities.size();
+  const std::size_t wanted_concave = 5;
+  addPlacedCavities(scan, crass::quality::concavePlaces(scan, 16.0 * amd, wanted_concave, 31),
+                    std::min(8.0 * amd, upper), 12.0 * amd, 37, cavities, wanted_concave);
+  const std::size_t concave = cavities.size() - random;
+  crass::quality::keepAwayFrom(meshRim(mesh), amd, cavities);
+  TrueSurface truth;
+  truth.mesh.vertices = &mesh.vertices;
+  truth.mesh.triangles = &mesh.triangles;
+  const Cloud fresh = crass::quality::sampleMeshLike(mesh.vertices, mesh.triangles, cavities, amd, 23, true);
+  truth.fresh = &fresh;
+  truth.third_party = true;
+  const std::string how = "its faces sampled at " + std::to_string(scan.size()) +
+                          " points (Poisson-disk, vertex normals interpolated); " + std::to_string(random) +
+                          " random + " + std::to_string(concave) + " in concave places";
+  return runCut(label, how, scan, amd, true, cavities, work, o, truth);
+}
+
 /// `v` printed with `format`, "-" when it is not finite.
 std::string
 fixed(double v, const char* format)
@@ -824,8 +803,14 @@ const char* kDefinitions = R"(## Definitions
   shapes cycling disc, ellipse, blob; mean radius 3 AMD to min(30 AMD, 6 % of the scan's
   bounding-box diagonal); outlines at least 12 AMD apart), plus cavities of radius 8 AMD
   (or the upper bound if smaller) at named places: the body's landmarks (navel, abdomen, chest, back, side, hip,
-  neck), and on the real scans the 3 points of strongest fold (largest angle between a
-  point's normal and its neighbours' within 6 AMD, over 3000 seeded points). Cavities
+  neck), and on the real scans the points of strongest fold (largest angle between a
+  point's normal and its neighbours' within 6 AMD, over 3000 seeded points; of the 12
+  strongest, strongest first, each that keeps the gap: the count is in the row). On a
+  scan sampled densely on its faces (`--dense`: the SMPL-X body at 200,000 points,
+  Poisson-disk on the triangles, the vertex normals interpolated), 30 random cavities
+  and 5 in its most concave places (how far out along the normal the centroid of the
+  neighbours within 16 AMD on the same side lies: the armpits, the crotch, the back
+  of the knees, where a scanner's view is occluded). Cavities
   that would overlap, that come within 4 AMD of an open rim of the scan's mesh, that
   remove fewer than 12 points, or that are cut across a part thinner than 2 AMD (more
   than a quarter of their removed points have a kept point within 2 AMD facing away
@@ -1026,12 +1011,14 @@ run(const Options& o)
         const double amd = estimateAmdOf(scan);
         const double upper = std::min(30.0 * amd, 0.06 * diagonal(scan));
         std::vector<ArtificialCavity> cavities = randomCavities(scan, amd, o.scan_cavities, upper, 7);
+        const std::size_t random = cavities.size();
         addPlacedCavities(scan, foldPlaces(scan, amd, 3, 13), std::min(8.0 * amd, upper), 12.0 * amd, 17, cavities);
+        const std::size_t at_folds = cavities.size() - random;
         ScanMesh mesh;
         if (f.extension() == ".ply" || f.extension() == ".obj")
           mesh = loadScanMesh(f.string());
         crass::quality::keepAwayFrom(meshRim(mesh), amd, cavities);
-        const std::string how = std::to_string(o.scan_cavities) + " random + 3 at folds" +
+        const std::string how = std::to_string(random) + " random + " + std::to_string(at_folds) + " at folds" +
                                 (had_normals ? "" : ", normals estimated");
         // Scans with faces: the shape error against the faces themselves.
         TrueSurface truth;
@@ -1046,6 +1033,11 @@ run(const Options& o)
         cut_rows.push_back(runCut(name, how, scan, amd, had_normals, cavities, work, o, truth));
         if (!mesh.triangles.empty())
           mesh_rows.push_back(runMesh(name, f.string(), mesh, o));
+        const bool dense = std::find(o.dense.begin(), o.dense.end(), name) != o.dense.end();
+        if (dense && !mesh.triangles.empty() && o.body_points > 0) {
+          std::fprintf(stderr, "crass-quality: %s, sampled densely\n", name.c_str());
+          cut_rows.push_back(runDense(name, mesh, work, o));
+        }
       }
       catch (const std::exception& e) {
         CutRow row;
@@ -1134,7 +1126,8 @@ main(int argc, char** argv)
     if (a == "--help" || a == "-h") {
       std::printf("usage: crass-quality [-o docs/quality.md] [--data DIR] [--crass PATH] [--points N]\n"
                   "                     [--big-points N] [--cavities K] [--big-cavities K]\n"
-                  "                     [--scan-cavities K] [--threads T] [--smoke] [--keep]\n"
+                  "                     [--scan-cavities K] [--dense NAME[,NAME...]|none]\n"
+                  "                     [--threads T] [--smoke] [--keep]\n"
                   "                     [--details] [--poisson-depths D[,D...]|none]\n"
                   "                     [--poisson-vertices] [--no-analytic]\n"
                   "                     [--set KEY=VALUE]... [--only NAME[,NAME...]]\n"
@@ -1144,7 +1137,9 @@ main(int argc, char** argv)
                   "and every scan of DIR (default ../shared/data or $CRASS_SHARED_DATA), fills them\n"
                   "with crass fill's built-in defaults, assesses, and writes one row per scan to\n"
                   "-o (default docs/quality.md) and stdout; scans with faces or a range grid also\n"
-                  "get a real-holes row. --smoke: one small body only (for the test suite).\n"
+                  "get a real-holes row. --dense: the scans with faces also sampled on their faces at\n"
+                  "N points, as a body scanner would (default smplx_neutral_body; none: no such row).\n"
+                  "--smoke: one small body only (for the test suite).\n"
                   "--keep: keep the cut files (and the removed points, NAME_truth.ply); --details: every cut cavity's "
                   "row on stderr,\nand which reported loops lie on its rim (and how much of it one loop follows).\n"
                   "Every cut is also filled by Screened Poisson (PCL's pcl::Poisson on crops around\n"
@@ -1174,6 +1169,14 @@ main(int argc, char** argv)
       o.big_cavities = count(i);
     else if (a == "--scan-cavities")
       o.scan_cavities = count(i);
+    else if (a == "--dense") {
+      const std::string v = need(i);
+      o.dense.clear();
+      std::stringstream in(v);
+      for (std::string part; v != "none" && std::getline(in, part, ',');)
+        if (!part.empty())
+          o.dense.push_back(part);
+    }
     else if (a == "--threads")
       o.threads = static_cast<unsigned>(count(i));
     else if (a == "--smoke")

@@ -5,10 +5,114 @@
 
 #include <pcl/common/point_tests.h>
 
+#include <algorithm>
 #include <map>
+#include <random>
 #include <utility>
 
 namespace crass::quality {
+
+void
+addPlacedCavities(const pcl::PointCloud<pcl::PointNormal>& cloud,
+                  const std::vector<Eigen::Vector3d>& places,
+                  double radius,
+                  double gap,
+                  std::uint64_t seed,
+                  std::vector<ArtificialCavity>& cavities,
+                  std::size_t limit)
+{
+  std::size_t added = 0;
+  const CavityShape shapes[] = {CavityShape::Blob, CavityShape::Disc, CavityShape::Ellipse};
+  for (std::size_t k = 0; k < places.size() && added < limit; ++k) {
+    const CavityShape shape = shapes[k % 3];
+    ArtificialCavity c = cavityAt(cloud, places[k], shape, radius, 0.7 * radius, seed + k);
+    bool room = true;
+    for (const ArtificialCavity& o : cavities)
+      room = room && (o.centre - c.centre).norm() >= o.reach() + c.reach() + gap;
+    if (!room)
+      continue;
+    c.id = cavities.empty() ? 0 : cavities.back().id + 1;
+    cavities.push_back(c);
+    ++added;
+  }
+}
+
+std::vector<Eigen::Vector3d>
+foldPlaces(const pcl::PointCloud<pcl::PointNormal>& cloud, double amd, std::size_t count, std::uint64_t seed)
+{
+  const auto shared = cloud.makeShared();
+  const pcl::Indices all = finiteIndices(cloud);
+  const auto search = makeSearch<pcl::PointNormal>(shared, all);
+  std::mt19937_64 random(seed);
+  std::vector<std::pair<double, std::size_t>> scored;
+  pcl::Indices nn;
+  std::vector<float> d2;
+  for (std::size_t s = 0; s < 3000 && !all.empty(); ++s) {
+    const std::size_t i = std::size_t(all[random() % all.size()]);
+    if (!hasUsableNormal(cloud[i]))
+      continue;
+    search->radiusSearch(cloud[i], 6.0 * amd, nn, d2);
+    double worst = 1.0;
+    for (pcl::index_t j : nn)
+      if (hasUsableNormal(cloud[std::size_t(j)]))
+        worst = std::min(worst, double(normalOf(cloud[i]).dot(normalOf(cloud[std::size_t(j)]))));
+    scored.emplace_back(worst, i);
+  }
+  std::sort(scored.begin(), scored.end());
+  std::vector<Eigen::Vector3d> out;
+  for (const auto& [score, i] : scored) {
+    if (out.size() == 4 * count)
+      break;
+    out.push_back(positionOf(cloud[i]));
+  }
+  return out;
+}
+
+std::vector<Eigen::Vector3d>
+concavePlaces(const pcl::PointCloud<pcl::PointNormal>& cloud, double radius, std::size_t count, std::uint64_t seed)
+{
+  const auto shared = cloud.makeShared();
+  const pcl::Indices all = finiteIndices(cloud);
+  std::vector<Eigen::Vector3d> out;
+  if (all.empty() || !(radius > 0.0))
+    return out;
+  const auto search = makeSearch<pcl::PointNormal>(shared, all);
+  std::mt19937_64 random(seed);
+  std::vector<std::pair<double, std::size_t>> scored; // (-score, point): most concave first
+  pcl::Indices nn;
+  std::vector<float> d2;
+  for (std::size_t s = 0; s < 3000; ++s) {
+    const std::size_t i = std::size_t(all[random() % all.size()]);
+    if (!hasUsableNormal(cloud[i]))
+      continue;
+    const Eigen::Vector3d p = positionOf(cloud[i]);
+    const Eigen::Vector3d n = normalOf(cloud[i]).normalized();
+    search->radiusSearch(cloud[i], radius, nn, d2);
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    std::size_t used = 0;
+    for (pcl::index_t j : nn) {
+      const pcl::PointNormal& q = cloud[std::size_t(j)];
+      if (!hasUsableNormal(q) || normalOf(q).dot(n) <= 0.0)
+        continue;
+      sum += positionOf(q);
+      ++used;
+    }
+    if (used < 3)
+      continue;
+    const double score = (sum / double(used) - p).dot(n) / radius;
+    if (score > 0.0)
+      scored.emplace_back(-score, i);
+  }
+  std::sort(scored.begin(), scored.end());
+  for (const auto& entry : scored) {
+    if (out.size() == 4 * count)
+      break;
+    const Eigen::Vector3d p = positionOf(cloud[entry.second]);
+    if (std::all_of(out.begin(), out.end(), [&](const Eigen::Vector3d& q) { return (q - p).norm() >= radius; }))
+      out.push_back(p);
+  }
+  return out;
+}
 
 void
 keepAwayFrom(const std::vector<Eigen::Vector3d>& rim, double amd, std::vector<ArtificialCavity>& cavities)

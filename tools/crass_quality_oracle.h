@@ -25,14 +25,25 @@ estimateAmdOf(const pcl::PointCloud<pcl::PointNormal>& cloud);
 /// Random points on the triangles of a mesh (uniform by area, seeded) that lie near a
 /// cavity (within its reach plus `margin` of its centre), kept at least `spacing` apart
 /// in the order drawn, each with its triangle's unit normal (turned to agree with the
-/// mesh's vertex normals where the vertices have them).
+/// mesh's vertex normals where the vertices have them), or with `smooth` the vertex
+/// normals interpolated where all three have one.
 pcl::PointCloud<pcl::PointNormal>
 sampleMeshNear(const pcl::PointCloud<pcl::PointNormal>& vertices,
                const std::vector<MeshTriangle>& triangles,
                const std::vector<ArtificialCavity>& cavities,
                double spacing,
                double margin,
-               std::uint64_t seed);
+               std::uint64_t seed,
+               bool smooth = false);
+
+/// The whole mesh sampled as `sampleMeshNear` does with `smooth` normals, at the
+/// spacing that gives about `count` points (a scanner's dense cloud of a mesh: the
+/// positions on the faces, the normals as smooth as the vertex normals allow).
+pcl::PointCloud<pcl::PointNormal>
+sampleMesh(const pcl::PointCloud<pcl::PointNormal>& vertices,
+           const std::vector<MeshTriangle>& triangles,
+           std::size_t count,
+           std::uint64_t seed);
 
 /// `sampleMeshNear` at the spacing that gives the samples the average minimum distance
 /// `amd` (a first draw at `amd` measures the ratio, a second one corrects it).
@@ -41,7 +52,8 @@ sampleMeshLike(const pcl::PointCloud<pcl::PointNormal>& vertices,
                const std::vector<MeshTriangle>& triangles,
                const std::vector<ArtificialCavity>& cavities,
                double amd,
-               std::uint64_t seed);
+               std::uint64_t seed,
+               bool smooth = false);
 
 /// `cloud` turned by `angle` (radians) about the line through `point` along the unit
 /// `axis` and moved by `shift` along it, normals turned too: on a sphere round `point`

@@ -3,11 +3,14 @@
 #include "../support/grid_mesh.h"
 #include "cli_fixture.h"
 #include "crass_quality_cuts.h"
+#include "crass_quality_oracle.h"
 #include "crass_quality_places.h"
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -410,4 +413,114 @@ TEST_CASE("crass-quality: the faces of a sharp valley are no thin part", "[quali
       }
   REQUIRE(4 * facing_away > cut.removed.size());
   CHECK(crass::quality::thinPartCavities(cut, 1.0).empty());
+}
+
+namespace {
+
+/// Points on a lattice of spacing 0.5 over [0, 40] x [0, 20] of the height field
+/// z = -2 exp(-|p - dent|^2 / 32) + 2 exp(-|p - bump|^2 / 32), with its normals (+z side).
+pcl::PointCloud<pcl::PointNormal>
+dentAndBump(const Eigen::Vector2d& dent, const Eigen::Vector2d& bump)
+{
+  pcl::PointCloud<pcl::PointNormal> cloud;
+  for (int i = 0; i <= 80; ++i)
+    for (int j = 0; j <= 40; ++j) {
+      const Eigen::Vector2d xy(0.5 * i, 0.5 * j);
+      double z = 0.0;
+      Eigen::Vector2d gradient = Eigen::Vector2d::Zero();
+      for (const auto& [centre, height] : {std::pair{dent, -2.0}, std::pair{bump, 2.0}}) {
+        const Eigen::Vector2d d = xy - centre;
+        const double g = height * std::exp(-d.squaredNorm() / 32.0);
+        z += g;
+        gradient += -g * d / 16.0;
+      }
+      pcl::PointNormal p;
+      p.getVector3fMap() = Eigen::Vector3f(float(xy.x()), float(xy.y()), float(z));
+      p.getNormalVector3fMap() = Eigen::Vector3d(-gradient.x(), -gradient.y(), 1.0).normalized().cast<float>();
+      cloud.push_back(p);
+    }
+  return cloud;
+}
+
+} // namespace
+
+TEST_CASE("crass-quality: concave places are found in dents, not on bumps", "[quality]")
+{
+  const Eigen::Vector2d dent(10.0, 10.0), bump(30.0, 10.0);
+  const pcl::PointCloud<pcl::PointNormal> cloud = dentAndBump(dent, bump);
+  const std::vector<Eigen::Vector3d> places = crass::quality::concavePlaces(cloud, 4.0, 2, 5);
+  REQUIRE(!places.empty());
+  // The most concave place is the dent's bottom; none lies on the bump.
+  CHECK((places.front().head<2>() - dent).norm() < 1.5);
+  for (const Eigen::Vector3d& p : places)
+    CHECK((p.head<2>() - bump).norm() > 4.0);
+  // At most 4 x count, at least the radius apart.
+  CHECK(places.size() <= 8);
+  for (std::size_t a = 0; a < places.size(); ++a)
+    for (std::size_t b = a + 1; b < places.size(); ++b)
+      CHECK((places[a] - places[b]).norm() >= 4.0);
+  // A flat sheet has no concave place.
+  pcl::PointCloud<pcl::PointNormal> flat = cloud;
+  for (pcl::PointNormal& p : flat) {
+    p.z = 0.0f;
+    p.getNormalVector3fMap() = Eigen::Vector3f::UnitZ();
+  }
+  CHECK(crass::quality::concavePlaces(flat, 4.0, 2, 5).empty());
+}
+
+TEST_CASE("crass-quality: placed cavities keep their gap and stop at the limit", "[quality]")
+{
+  const pcl::PointCloud<pcl::PointNormal> cloud = dentAndBump({10.0, 10.0}, {30.0, 10.0});
+  const std::vector<Eigen::Vector3d> places = {
+      {5.0, 5.0, 0.0}, {6.0, 5.0, 0.0}, {20.0, 10.0, 0.0}, {35.0, 10.0, 0.0}, {35.0, 5.0, 0.0}};
+  std::vector<crass::ArtificialCavity> all;
+  crass::quality::addPlacedCavities(cloud, places, 2.0, 3.0, 1, all);
+  // The second and the fifth lie too close to one before them.
+  REQUIRE(all.size() == 3);
+  for (std::size_t k = 0; k < all.size(); ++k)
+    CHECK(all[k].id == int(k));
+  std::vector<crass::ArtificialCavity> limited;
+  crass::quality::addPlacedCavities(cloud, places, 2.0, 3.0, 1, limited, 2);
+  REQUIRE(limited.size() == 2);
+  CHECK(limited[0].centre.isApprox(all[0].centre));
+  CHECK(limited[1].centre.isApprox(all[1].centre));
+}
+
+TEST_CASE("crass-quality: a mesh sampled whole, with smooth normals", "[quality]")
+{
+  // The 21 x 21 grid sheet (area 400), its vertex normals tilting with x.
+  crass::test::GridMesh mesh = crass::test::gridWithHole(21, 21, 21);
+  const auto tilt = [](double x) { return Eigen::Vector3d(0.02 * (x - 10.0), 0.0, 1.0).normalized(); };
+  for (pcl::PointNormal& v : mesh.vertices)
+    v.getNormalVector3fMap() = tilt(v.x).cast<float>();
+  const pcl::PointCloud<pcl::PointNormal> cloud = crass::quality::sampleMesh(mesh.vertices, mesh.triangles, 2000, 3);
+  CHECK(cloud.size() > 1800);
+  CHECK(cloud.size() < 2200);
+  double nearest = std::numeric_limits<double>::infinity();
+  for (std::size_t a = 0; a < cloud.size(); a += 7)
+    for (std::size_t b = 0; b < cloud.size(); ++b)
+      if (b != a)
+        nearest = std::min(nearest, double((cloud[a].getVector3fMap() - cloud[b].getVector3fMap()).norm()));
+  // Poisson-disk: no two points closer than a fair share of sqrt(area / count) = 0.45.
+  CHECK(nearest > 0.2);
+  double worst = 0.0;
+  for (const pcl::PointNormal& p : cloud) {
+    REQUIRE(p.z == 0.0f);
+    REQUIRE(p.x >= 0.0f);
+    REQUIRE(p.x <= 20.0f);
+    // The vertex normals interpolated: linear in x along each face, as the tilt is.
+    worst = std::max(worst, std::acos(std::min(1.0, p.getNormalVector3fMap().cast<double>().dot(tilt(p.x)))));
+  }
+  CHECK(worst < 0.2 * EIGEN_PI / 180.0);
+  // Near the cavities only, with face normals: every normal is the sheet's.
+  crass::ArtificialCavity c;
+  c.centre = Eigen::Vector3d(10.0, 10.0, 0.0);
+  c.radius = c.radius2 = 2.0;
+  const pcl::PointCloud<pcl::PointNormal> near = crass::quality::sampleMeshNear(mesh.vertices, mesh.triangles, {c}, 0.5,
+                                                                                1.0, 3);
+  REQUIRE(!near.empty());
+  for (const pcl::PointNormal& p : near) {
+    REQUIRE(std::abs(p.getNormalVector3fMap().z()) == Approx(1.0f));
+    REQUIRE((Eigen::Vector2d(p.x, p.y) - c.centre.head<2>()).norm() < 2.0 + 1.0 + 1.5);
+  }
 }
