@@ -901,9 +901,10 @@ const char* kDefinitions = R"(## Definitions
   scan (cut + removed) whose offset to the nearest one lies more in the local PCA plane
   (10 nearest) than along its normal: the surface was extended sideways where nothing
   was scanned (a partial scan's rim). On a scan with faces only new points in none of
-  the complete scan's own holes and farther than 1 AMD from its faces count (as
-  `crass assess --mesh` counts them), so fills of its real holes and of its sampling
-  gaps do not; a closed surface (the synthetic bodies, the sphere, a mesh without
+  the complete scan's own holes, farther than 2 AMD from its faces and beside the
+  nearest face rather than over it count (as `crass assess --mesh` counts them), so
+  fills of its real holes and of its sampling gaps, and bulges over a face, do not; a
+  closed surface (the synthetic bodies, the sphere, a mesh without
   open edges such as Igea's or Nefertiti's) has no open rim, and the column says so.
 - **Real holes** (`crass assess --mesh`): the uncut scan is filled and measured against
   its own faces or range grid (triangulated, edges up to 4 times the median grid step).
@@ -914,8 +915,9 @@ const char* kDefinitions = R"(## Definitions
   samples (0.5 AMD grid in the plane) with such a point within 1 AMD. On faces: new
   points in no hole but within 1 AMD of a triangle (they fill a gap of the vertex
   sampling, such as a large triangle of a decimated mesh, on the surface). False-fill
-  points: all the others; past open rims: those of them outside the footprint as
-  above, against the mesh's vertices (none on a mesh without open edges).
+  points: all the others; past open rims: those of them farther than 2 AMD from the
+  faces and beside the nearest face (offset more along its plane than along its
+  normal; none on a mesh without open edges).
 )";
 
 int

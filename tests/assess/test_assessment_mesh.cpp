@@ -224,3 +224,32 @@ TEST_CASE("assessMeshFill: a closed mesh has no rim to fill past", "[assessment_
   a = assessMeshFill(in, p);
   CHECK(a.past_rim == 5);
 }
+
+TEST_CASE("assessMeshFill: over the faces of a coarse mesh is not past its rim", "[assessment_mesh]")
+{
+  // A sheet of unit triangles measured at an AMD of 0.25 (a dense sampling of a coarse
+  // mesh): points 0.6 (2.4 AMD) over the middle of its faces are far from every vertex
+  // and sideways of the nearest one, yet over the surface, not past its rim; the same
+  // height 2 beyond its edge is.
+  const GridMesh m = gridWithHole(20, 20, 20);
+  Cloud filled = m.vertices;
+  for (int k = 0; k < 6; ++k)
+    filled.push_back(at(4.5 + 2.0 * k, 8.5, 0.6));
+  for (int k = 0; k < 3; ++k)
+    filled.push_back(at(21.0, 6.5 + 2.0 * k, 0.0));
+  MeshAssessmentInput in;
+  in.vertices = &m.vertices;
+  in.triangles = &m.triangles;
+  in.filled = &filled;
+  MeshAssessmentParameters p;
+  p.amd = 0.25;
+  const MeshAssessment a = assessMeshFill(in, p);
+  CHECK(a.new_points == 9);
+  CHECK(a.on_faces == 0);
+  CHECK(a.false_fill == 9);
+  CHECK(a.past_rim == 3);
+  for (std::size_t s = 0; s < 6; ++s)
+    CHECK(a.places[s] == MeshPointPlace::FalseFill);
+  for (std::size_t s = 6; s < 9; ++s)
+    CHECK(a.places[s] == MeshPointPlace::PastRim);
+}

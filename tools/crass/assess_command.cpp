@@ -142,8 +142,8 @@ assessCommand(const std::vector<std::string>& args)
                 "quarter of the bounding box. Per loop: filled (a new point inside it: in its PCA plane\n"
                 "within the loop, near the plane), coverage (interior samples at 0.5 AMD with a new\n"
                 "point within 1 AMD in the plane); new points in no hole are false fills, and those\n"
-                "of them off the scan's footprint (as past_rim above) lie past the open rim (a closed\n"
-                "mesh has none).\n");
+                "of them farther than 2 AMD from the faces, beside the nearest face rather than over\n"
+                "it, lie past the open rim (a closed mesh has none).\n");
     return kOk;
   }
   if (!a.positional().empty())

@@ -71,6 +71,19 @@ public:
     double distance = std::numeric_limits<double>::infinity();
     double signed_distance = std::numeric_limits<double>::infinity();
     Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+    /// Height of the query over the nearest triangle's plane, signed as above.
+    double height = std::numeric_limits<double>::infinity();
+
+    /// Whether the query lies beside the nearest triangle rather than above it: its
+    /// offset from the triangle's nearest point runs more along the triangle's plane
+    /// than along its normal (past an open edge of the mesh; over a face, or a crease
+    /// of a closed mesh, the offset is mostly along the normal).
+    bool
+    beside() const
+    {
+      const double above = std::abs(height);
+      return std::isfinite(distance) && distance * distance - above * above > above * above;
+    }
   };
 
   /// `vertices` (finite indices searched) and `triangles` must outlive this.
@@ -119,7 +132,8 @@ public:
         if (d < r.distance) {
           r.distance = d;
           r.normal = (b - a).cross(c - a).normalized();
-          r.signed_distance = (p - a).dot(r.normal) < 0.0 ? -d : d;
+          r.height = (p - a).dot(r.normal);
+          r.signed_distance = r.height < 0.0 ? -d : d;
         }
       }
     return r;

@@ -298,10 +298,14 @@ assessMeshFill(const MeshAssessmentInput& input, const MeshAssessmentParameters&
       }
       if (hole_of[std::size_t(s)] >= 0)
         return;
-      face[std::size_t(s)] = faceDistance(p).distance <= on_face;
+      const detail::MeshDistance::Result nearest = faceDistance(p);
+      face[std::size_t(s)] = nearest.distance <= on_face;
       // A closed mesh has no open rim to pass: its false fills are off the surface.
+      // Past an open rim: far from the faces and beside the nearest one, not over it
+      // (measured against the faces, not the vertices: a mesh's vertices may stand
+      // several AMD of a denser sampling of it apart).
       if (!face[std::size_t(s)] && !loops.empty())
-        past[std::size_t(s)] = detail::footprintTest(vertices, search, p, 10, amd, parameters.rim_distance).past_rim;
+        past[std::size_t(s)] = nearest.distance > parameters.rim_distance * amd && nearest.beside();
     });
   }
   errors.rethrow();

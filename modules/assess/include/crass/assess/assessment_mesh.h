@@ -56,8 +56,10 @@ struct MeshAssessmentParameters {
   /// loop's diameter) of that plane.
   double hole_margin = 1.0;
   double slab = 3.0;
-  /// A new point farther than this from every vertex and not in a hole lies past an
-  /// open rim when it is displaced along the tangent plane (as in assessFill).
+  /// A new point farther than this (AMD) from every triangle and not in a hole lies
+  /// past an open rim when it lies beside the nearest triangle rather than over it
+  /// (its offset from the triangle runs more along the triangle's plane than along
+  /// its normal).
   double rim_distance = 2.0;
   /// A new point in no hole but this close to a triangle (AMD) fills a gap of the
   /// vertex sampling on the surface: counted as `on_faces`, not as a false fill.
@@ -118,7 +120,7 @@ struct MeshAssessment {
   /// triangle (they fill a gap of the vertex sampling, such as a large triangle of a
   /// decimated mesh, on the surface); all the others are false fills, of which
   /// `past_rim` lie outside the scan's footprint (farther than rim_distance from every
-  /// vertex, displaced along the surface; none on a closed mesh, which has no rim).
+  /// triangle, beside the nearest one; none on a closed mesh, which has no rim).
   /// in_holes + on_faces + false_fill == new_points.
   std::size_t in_holes = 0;
   std::size_t on_faces = 0;
