@@ -250,3 +250,68 @@ TEST_CASE("a gap in the sampling is filled only on the surface, inside the gap",
     if (r.status == crass::CavityStatus::Filled)
       CHECK((r.kind == crass::CavityKind::Hole || r.kind == crass::CavityKind::SamplingGap));
 }
+
+namespace {
+
+/// The side of a cylinder of radius 10 round the z axis, z in [-30, 30], at spacing
+/// about 0.5 (rings offset by half a step), normals pointing out, without the points
+/// that `cut` (angle round the axis, z) takes.
+template <typename Cut>
+pcl::PointCloud<pcl::PointNormal>::Ptr
+cylinderSide(Cut cut)
+{
+  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointNormal>>();
+  const int around = 126;
+  for (int ring = 0; ring <= 120; ++ring)
+    for (int k = 0; k < around; ++k) {
+      const double a = 2.0 * EIGEN_PI * (k + 0.5 * (ring % 2)) / around - EIGEN_PI;
+      const double z = -30.0 + 0.5 * ring;
+      if (cut(a, z))
+        continue;
+      pcl::PointNormal p;
+      p.getVector3fMap() = Eigen::Vector3f(float(10.0 * std::cos(a)), float(10.0 * std::sin(a)), float(z));
+      p.getNormalVector3fMap() = Eigen::Vector3f(float(std::cos(a)), float(std::sin(a)), 0.0f);
+      cloud->push_back(p);
+    }
+  return cloud;
+}
+
+} // namespace
+
+TEST_CASE("a hole wrapped round a limb is a hole; a tube's open end is an outer rim", "[loop_extraction]")
+{
+  // A hole 240 degrees round the cylinder and 12 long: its rim normals spread past 80
+  // degrees off their mean, as an opening's do, but they face away from the rim's
+  // centre, and they leave a third of the turn round the axis empty.
+  const auto cloud = cylinderSide(
+      [](double a, double z) { return std::abs(a) < 2.0 * EIGEN_PI / 3.0 && std::abs(z) < 6.0; });
+  crass::CavityFilling<pcl::PointNormal> fill;
+  fill.setInputCloud(cloud);
+  pcl::PointCloud<pcl::PointNormal> out;
+  fill.filter(out);
+  std::size_t holes = 0, ends = 0;
+  for (const auto& r : fill.getReport()) {
+    INFO(crass::toString(r.kind) << " " << r.kind_reason << " / " << crass::toString(r.status) << ": " << r.detail);
+    CHECK(r.kind != crass::CavityKind::Opening);
+    if (std::abs(r.centroid.z()) > 25.0) {
+      // The cylinder's two open ends: normals all round the axis, facing away.
+      ++ends;
+      CHECK(r.kind == crass::CavityKind::OuterRim);
+      CHECK(r.points_added == 0);
+    }
+    else if (r.kind == crass::CavityKind::Hole) {
+      ++holes;
+      CHECK(r.status == crass::CavityStatus::Filled);
+    }
+  }
+  CHECK(holes == 1);
+  CHECK(ends == 2);
+  // Filled over the unrolled cylinder: on its surface, inside the cut.
+  REQUIRE(out.size() > cloud->size() + 500);
+  for (std::size_t i = cloud->size(); i < out.size(); ++i) {
+    const Eigen::Vector3f p = out[i].getVector3fMap();
+    CHECK(std::abs(p.head<2>().norm() - 10.0f) < 0.1f);
+    CHECK(std::abs(p.z()) < 6.5f);
+    CHECK(std::abs(std::atan2(p.y(), p.x())) < 2.0f * float(EIGEN_PI) / 3.0f + 0.1f);
+  }
+}

@@ -179,7 +179,8 @@ fillTable()
         custom<P>(
             KeySpec{"max_boundary_normal_angle", KeyType::Angle, "80 deg",
                     "gate: 90 % of the rim normals within this of the cavity plane's normal (robust: fewer "
-                    "mark an opening)"}
+                    "mark an opening when they face the rim's centre; facing away, a hole wrapped round a limb, "
+                    "or the open end of a tube when they turn all round one axis)"}
                 .in(Range::closed(0, kPi)),
             "CavityFillingParameters::max_boundary_normal_angle, LoopExtractionParameters::max_normal_angle",
             [](P& p, const Value& v) { p.max_boundary_normal_angle = p.loops.max_normal_angle = v.number; },

@@ -32,9 +32,19 @@ struct LoopExtractionParameters {
   /// See `max_centroid_gap`. Default 0.5 pi.
   double max_void_gap = 0.5 * EIGEN_PI;
   /// A closed loop is an opening (the surface curls inward, e.g. a mouth) when fewer
-  /// than 90 % of its surface normals lie within this angle of its plane's normal.
+  /// than 90 % of its surface normals lie within this angle of its plane's normal and,
+  /// with oriented normals, they face the rim's centre on the whole (the mean cosine
+  /// of each normal to the direction to the rim's centroid is not negative). Facing
+  /// away from it, the surface goes on round a convex part: see `max_wrap_gap`.
   /// Radians; default 80 degrees.
   double max_normal_angle = 80.0 / 180.0 * EIGEN_PI;
+  /// Such a loop whose normals face away from its centre is the open end of a limb or
+  /// a tube (an outer rim) when they lie normal to one axis (the least eigenvalue of
+  /// sum n n^T at most a quarter of the next) and turn all round it, leaving no
+  /// angular gap wider than this; else it is a hole wrapped round a convex part (a
+  /// limb, the top of a head), which the cavity filling's charts may fill. Radians;
+  /// default 0.5 pi.
+  double max_wrap_gap = 0.5 * EIGEN_PI;
   /// A hole at most this many h across (its rim's median spacing) is a sampling gap.
   /// Default 4.
   double sampling_gap_diameter = 4.0;

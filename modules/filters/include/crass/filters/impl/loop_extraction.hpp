@@ -10,6 +10,8 @@
 
 #include <pcl/console/print.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -319,6 +321,30 @@ LoopExtraction<PointT>::extract(std::vector<Cavity>& cavities)
           ++aligned;
       }
       const double aligned_share = double(aligned) / double(m);
+      // Where the rim normals spread that far, what they face: across the void towards
+      // each other (a mouth, the inside of a tube: an opening), or away from the rim's
+      // centre (the surface goes on round a convex part). Facing away, they either
+      // lie normal to one axis and turn all round it (the open end of a limb or a
+      // tube: an outer rim), or not (a hole wrapped round a limb, the top of a head).
+      double facing = 0.0;
+      double normal_gap = 2.0 * EIGEN_PI;
+      if (oriented && aligned_share < 0.9) {
+        Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+        for (Eigen::Index k = 0; k < m; ++k) {
+          const Eigen::Vector3d to_centre = plane.centroid - loop.position.col(k);
+          if (to_centre.norm() > 0.0)
+            facing += loop.normal.col(k).dot(to_centre.normalized());
+          scatter += loop.normal.col(k) * loop.normal.col(k).transpose();
+        }
+        facing /= double(m);
+        // A tube's normals are normal to its axis: the scatter's least eigenvalue is
+        // small against the next (a dome's normals lie on a cone round its axis).
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> axes(scatter);
+        if (axes.eigenvalues()(0) <= 0.25 * axes.eigenvalues()(1)) {
+          const Eigen::Matrix<double, 2, 3> round = axes.eigenvectors().rightCols<2>().transpose();
+          normal_gap = maxWedgeAngle(round * loop.normal);
+        }
+      }
 
       std::ostringstream why;
       why.precision(3);
@@ -331,7 +357,13 @@ LoopExtraction<PointT>::extract(std::vector<Cavity>& cavities)
         cavity.kind = CavityKind::OuterRim;
         why << "the void lies outside the loop (mean cosine of the void directions to the centre " << inward << ")";
       }
-      else if (aligned_share < 0.9) {
+      else if (aligned_share < 0.9 && oriented && facing < 0.0 && normal_gap < par.max_wrap_gap) {
+        cavity.kind = CavityKind::OuterRim;
+        why << "the rim normals face away from its centre (mean cosine " << -facing
+            << ") all round an axis (largest gap " << normal_gap * 180.0 / EIGEN_PI
+            << " deg): the open end of a limb or a tube";
+      }
+      else if (aligned_share < 0.9 && !(oriented && facing < 0.0)) {
         cavity.kind = CavityKind::Opening;
         why << 100.0 * (1.0 - aligned_share) << " % of the rim normals are more than "
             << par.max_normal_angle * 180.0 / EIGEN_PI << " deg off their mean: the surface curls inward";
