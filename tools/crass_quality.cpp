@@ -372,9 +372,14 @@ runCut(const std::string& name,
   row.how = how;
   row.points = complete.size();
   // Links of 2.5 AMD: on irregular sampling the first ring of neighbours lies near
-  // 1.8 AMD, and the default 1.5 AMD graph falls apart there.
+  // 1.8 AMD, and the default 1.5 AMD graph falls apart there; longer across scan lines.
   crass::CavityCutParameters cut_parameters;
-  cut_parameters.link_distance = 2.5 * amd;
+  cut_parameters.link_distance = crass::quality::cutLinkDistance(complete, amd);
+  if (cut_parameters.link_distance > 2.5 * amd * (1.0 + 1e-9)) {
+    char link[64];
+    std::snprintf(link, sizeof link, "; cut over links of %.1f AMD", cut_parameters.link_distance / amd);
+    row.how += link;
+  }
   // Cavities that removed (almost) nothing are no holes: cut again without them.
   crass::ArtificialCut cut = crass::cutArtificialCavities(complete, cavities, cut_parameters);
   const std::vector<int> thin = crass::quality::thinPartCavities(cut, amd);
@@ -817,7 +822,9 @@ const char* kDefinitions = R"(## Definitions
   and more than 0.5 AMD behind them: one side of a hand of the 10,000-point SMPL-X
   body, whose other side stands where a fill would go, so no hole shows at that
   spacing) are dropped. The cut follows the sheet over links of
-  2.5 AMD (irregular sampling breaks a 1.5 AMD neighbour graph). Seeds are fixed: the same binary gives the
+  2.5 AMD (irregular sampling breaks a 1.5 AMD neighbour graph), or of 1.25 times the
+  median distance to the 8th nearest neighbour where that is longer (scan lines 2.5
+  AMD apart: a shorter link cuts one stretch of one line, a gap no scanner leaves). Seeds are fixed: the same binary gives the
   same table (times aside).
 - **Fill**: `crass::runStages` with the built-in default configuration, exactly what
   `crass fill CUT -o OUT` runs (normals estimated when the cut file has none: the

@@ -6,6 +6,7 @@
 #include <pcl/common/point_tests.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <random>
 #include <utility>
@@ -112,6 +113,29 @@ concavePlaces(const pcl::PointCloud<pcl::PointNormal>& cloud, double radius, std
       out.push_back(p);
   }
   return out;
+}
+
+double
+cutLinkDistance(const pcl::PointCloud<pcl::PointNormal>& cloud, double amd)
+{
+  const pcl::Indices all = finiteIndices(cloud);
+  const double floor = 2.5 * amd;
+  if (all.size() < 9)
+    return floor;
+  const auto search = makeSearch<pcl::PointNormal>(cloud.makeShared(), all);
+  std::mt19937_64 random(19);
+  std::vector<double> eighth;
+  pcl::Indices nn;
+  std::vector<float> d2;
+  for (std::size_t s = 0; s < std::min<std::size_t>(4000, all.size()); ++s) {
+    const pcl::index_t i = all.size() <= 4000 ? all[s] : all[random() % all.size()];
+    if (search->nearestKSearch(cloud[std::size_t(i)], 9, nn, d2) == 9) // itself and 8 more
+      eighth.push_back(std::sqrt(double(d2[8])));
+  }
+  if (eighth.empty())
+    return floor;
+  std::nth_element(eighth.begin(), eighth.begin() + std::ptrdiff_t(eighth.size() / 2), eighth.end());
+  return std::max(floor, 1.25 * eighth[eighth.size() / 2]);
 }
 
 void

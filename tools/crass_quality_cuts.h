@@ -43,6 +43,14 @@ foldPlaces(const pcl::PointCloud<pcl::PointNormal>& cloud, double amd, std::size
 std::vector<Eigen::Vector3d>
 concavePlaces(const pcl::PointCloud<pcl::PointNormal>& cloud, double radius, std::size_t count, std::uint64_t seed);
 
+/// The link of the cut's flood fill over `cloud`: 2.5 AMD (irregular sampling breaks a
+/// 1.5 AMD neighbour graph), or 1.25 times the median distance of a point to its 8th
+/// nearest neighbour where that is longer (scan lines 2.5 AMD apart, whose points are
+/// closer along the line: a shorter link would cut one line's stretch, no hole).
+/// Over a seeded sample of at most 4000 points.
+double
+cutLinkDistance(const pcl::PointCloud<pcl::PointNormal>& cloud, double amd);
+
 /// Drops the cavities that reach within 4 AMD of a point of `rim` (an open rim of the
 /// scan: such rims are not surrounded by the scan) and numbers the others 0, 1, ...
 void

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <set>
 #include <sstream>
 
 using crass::test::Sandbox;
@@ -523,4 +524,41 @@ TEST_CASE("crass-quality: a mesh sampled whole, with smooth normals", "[quality]
     REQUIRE(std::abs(p.getNormalVector3fMap().z()) == Approx(1.0f));
     REQUIRE((Eigen::Vector2d(p.x, p.y) - c.centre.head<2>()).norm() < 2.0 + 1.0 + 1.5);
   }
+}
+
+TEST_CASE("crass-quality: the cut's links reach across scan lines", "[quality]")
+{
+  // A square lattice of spacing 1 (AMD 1): the 8th neighbour at sqrt 2, the link stays
+  // 2.5 AMD. Lines 2.5 apart with points 1 apart along them (AMD 1): the 8th neighbour
+  // lies on the next line, and the link reaches past it.
+  pcl::PointCloud<pcl::PointNormal> lattice, lines;
+  for (int i = 0; i < 60; ++i)
+    for (int j = 0; j < 60; ++j) {
+      pcl::PointNormal p;
+      p.getVector3fMap() = Eigen::Vector3f(float(i), float(j), 0.0f);
+      p.getNormalVector3fMap() = Eigen::Vector3f::UnitZ();
+      lattice.push_back(p);
+      p.y = 2.5f * float(j);
+      lines.push_back(p);
+    }
+  CHECK(crass::quality::cutLinkDistance(lattice, 1.0) == Approx(2.5));
+  const double link = crass::quality::cutLinkDistance(lines, 1.0);
+  CHECK(link > 3.0);
+  CHECK(link < 4.0);
+  // A disc cut over those links takes stretches of several lines, not of one.
+  crass::ArtificialCavity c;
+  c.id = 0;
+  c.centre = Eigen::Vector3d(30.0, 75.0, 0.0);
+  c.normal = Eigen::Vector3d::UnitZ();
+  c.axis = Eigen::Vector3d::UnitX();
+  c.radius = c.radius2 = 6.0;
+  crass::CavityCutParameters parameters;
+  parameters.link_distance = link;
+  const crass::ArtificialCut cut = crass::cutArtificialCavities(lines, {c}, parameters);
+  std::set<float> cut_lines;
+  for (const pcl::PointNormal& p : cut.removed)
+    cut_lines.insert(p.y);
+  CHECK(cut_lines.size() >= 4);
+  parameters.link_distance = 2.4;
+  CHECK(crass::cutArtificialCavities(lines, {c}, parameters).removed.size() < cut.removed.size() / 3);
 }
