@@ -38,6 +38,8 @@ pipeline:
     max_centroid_gap: 0.35 pi   # a loop around its centre is closed even if the walk broke
     max_void_gap: 0.5 pi
     sampling_gap_diameter: 4    # in h: smaller holes are reported as sampling gaps
+    min_facing_away: 0.2        # spread rim normals facing away from the rim: no opening
+    max_wrap_gap: 0.5 pi        # ... all round their axis: a tube's open end, else a wrapped hole
     fill_openings: false        # openings (mouths) are reported, not filled
     min_sample_clearance: 0.5   # in spacings; samples surrounded by measured points are dropped too
     max_fit_residual: 1.5 amd   # patches that miss their rim by more are not filled

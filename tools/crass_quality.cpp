@@ -674,7 +674,7 @@ runDense(const std::string& name, const ScanMesh& mesh, const std::string& work,
   truth.fresh = &fresh;
   truth.third_party = true;
   const std::string how = "its faces sampled at " + std::to_string(scan.size()) +
-                          " points (Poisson-disk, vertex normals interpolated); " + std::to_string(random) +
+                          " points (Poisson-disk, vertex normals interpolated); placed " + std::to_string(random) +
                           " random + " + std::to_string(concave) + " in concave places";
   return runCut(label, how, scan, amd, true, cavities, work, o, truth);
 }
@@ -810,7 +810,8 @@ const char* kDefinitions = R"(## Definitions
   (or the upper bound if smaller) at named places: the body's landmarks (navel, abdomen, chest, back, side, hip,
   neck), and on the real scans the points of strongest fold (largest angle between a
   point's normal and its neighbours' within 6 AMD, over 3000 seeded points; of the 12
-  strongest, strongest first, each that keeps the gap: the count is in the row). On a
+  strongest, strongest first, each that keeps the gap: the row says how many were placed,
+  the cut column how many of them were cut). On a
   scan sampled densely on its faces (`--dense`: the SMPL-X body at 200,000 points,
   Poisson-disk on the triangles, the vertex normals interpolated), 30 random cavities
   and 5 in its most concave places (how far out along the normal the centroid of the
@@ -1027,8 +1028,8 @@ run(const Options& o)
         if (f.extension() == ".ply" || f.extension() == ".obj")
           mesh = loadScanMesh(f.string());
         crass::quality::keepAwayFrom(meshRim(mesh), amd, cavities);
-        const std::string how = std::to_string(random) + " random + " + std::to_string(at_folds) + " at folds" +
-                                (had_normals ? "" : ", normals estimated");
+        const std::string how = "placed " + std::to_string(random) + " random + " + std::to_string(at_folds) +
+                                " at folds" + (had_normals ? "" : ", normals estimated");
         // Scans with faces: the shape error against the faces themselves.
         TrueSurface truth;
         Cloud fresh;

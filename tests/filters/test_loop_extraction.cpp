@@ -315,3 +315,41 @@ TEST_CASE("a hole wrapped round a limb is a hole; a tube's open end is an outer 
     CHECK(std::abs(std::atan2(p.y(), p.x())) < 2.0f * float(EIGEN_PI) / 3.0f + 0.1f);
   }
 }
+
+TEST_CASE("the open ends of a tapered tube are outer rims, never filled", "[loop_extraction]")
+{
+  // A frustum r = 10 + s z, z in [0, 30], sampled about 0.5 apart, normals out: its
+  // rim normals lean 90 - atan(s) degrees off the axis, spread round it and face away
+  // from each end's centre. Steep and gentle tapers alike: no point added.
+  for (double slope : {0.1, 0.3, 0.5}) {
+    auto cloud = std::make_shared<pcl::PointCloud<pcl::PointNormal>>();
+    const double lean = std::sqrt(1.0 + slope * slope);
+    const double step = 0.5 / lean; // along z: 0.5 along the slant
+    for (int ring = 0; ring * step <= 30.0; ++ring) {
+      const double z = ring * step;
+      const double r = 10.0 + slope * z;
+      const int around = static_cast<int>(2.0 * EIGEN_PI * r / 0.5);
+      for (int k = 0; k < around; ++k) {
+        const double a = 2.0 * EIGEN_PI * (k + 0.5 * (ring % 2)) / around;
+        pcl::PointNormal p;
+        p.getVector3fMap() = Eigen::Vector3f(float(r * std::cos(a)), float(r * std::sin(a)), float(z));
+        p.getNormalVector3fMap() = Eigen::Vector3f(float(std::cos(a) / lean), float(std::sin(a) / lean),
+                                                   float(-slope / lean));
+        cloud->push_back(p);
+      }
+    }
+    crass::CavityFilling<pcl::PointNormal> fill;
+    fill.setInputCloud(cloud);
+    pcl::PointCloud<pcl::PointNormal> out;
+    fill.filter(out);
+    INFO("slope " << slope);
+    std::size_t ends = 0;
+    for (const auto& r : fill.getReport()) {
+      INFO(crass::toString(r.kind) << " " << r.kind_reason << " / " << crass::toString(r.status) << ": " << r.detail);
+      CHECK(r.status != crass::CavityStatus::Filled);
+      ends += r.kind == crass::CavityKind::OuterRim;
+    }
+    CHECK(ends == 2);
+    CHECK(out.size() == cloud->size());
+  }
+}

@@ -81,6 +81,9 @@ public:
     bool
     beside() const
     {
+      // A degenerate nearest triangle has no plane: its offset counts as beside it.
+      if (!std::isfinite(height))
+        return std::isfinite(distance);
       const double above = std::abs(height);
       return std::isfinite(distance) && distance * distance - above * above > above * above;
     }

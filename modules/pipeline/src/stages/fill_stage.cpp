@@ -133,6 +133,16 @@ fillTable()
                              "robust, in h: holes at most this wide are reported as sampling gaps (filled)"}
                          .in(Range::above(0, 1000)),
                      "LoopExtractionParameters::sampling_gap_diameter", &P::loops, &L::sampling_gap_diameter),
+        bindField<P>(KeySpec{"min_facing_away", KeyType::Number, "0.2",
+                             "robust: rim normals spread past max_boundary_normal_angle face away from the rim's "
+                             "centre (no opening: a convex part) when their mean cosine to it is at most minus this"}
+                         .in(Range::closed(0, 1)),
+                     "LoopExtractionParameters::min_facing_away", &P::loops, &L::min_facing_away),
+        bindField<P>(KeySpec{"max_wrap_gap", KeyType::Angle, "0.5 pi",
+                             "robust: such normals leaving no wider gap round their axis mark the open end of a limb "
+                             "or a tube (outer rim); a wider gap, a hole wrapped round a limb"}
+                         .in(Range::above(0, 2 * kPi)),
+                     "LoopExtractionParameters::max_wrap_gap", &P::loops, &L::max_wrap_gap),
         bindField<P>(KeySpec{"fill_openings", KeyType::Boolean, "false",
                              "robust: fill openings (the surface curls inward: mouths) too"},
                      "CavityFillingParameters::fill_openings", &P::fill_openings),
@@ -179,8 +189,7 @@ fillTable()
         custom<P>(
             KeySpec{"max_boundary_normal_angle", KeyType::Angle, "80 deg",
                     "gate: 90 % of the rim normals within this of the cavity plane's normal (robust: fewer "
-                    "mark an opening when they face the rim's centre; facing away, a hole wrapped round a limb, "
-                    "or the open end of a tube when they turn all round one axis)"}
+                    "mark an opening, unless they face away from the rim's centre: see min_facing_away)"}
                 .in(Range::closed(0, kPi)),
             "CavityFillingParameters::max_boundary_normal_angle, LoopExtractionParameters::max_normal_angle",
             [](P& p, const Value& v) { p.max_boundary_normal_angle = p.loops.max_normal_angle = v.number; },

@@ -15,8 +15,9 @@ namespace crass {
 enum class CavityKind {
   Hole,         ///< a closed rim around a void inside the surface: filled
   SamplingGap,  ///< a hole only a few local spacings wide (e.g. a large mesh triangle)
-  OuterRim,     ///< the void lies outside the loop: the edge of a partial scan
-  Opening,      ///< closed, void inside, but the surface curls away (a mouth, a tube)
+  OuterRim,     ///< the void lies outside the loop (the edge of a partial scan), or the
+                ///< rim's normals face away all round an axis (the open end of a tube)
+  Opening,      ///< closed, void inside, but the surface curls inward (a mouth, a tube)
   OpenFragment, ///< the rim does not close (an open scan edge, a piece of a rim)
 };
 
@@ -54,7 +55,7 @@ toPointIndices(const std::vector<Cavity>& cavities);
 enum class CavityStatus {
   Filled,         ///< a patch was fitted and sampled
   Open,           ///< the boundary polyline is not closed
-  OuterRim,       ///< the loop is the outer edge of a partial scan (void outside)
+  OuterRim,       ///< the outer edge of a partial scan (void outside) or a tube's open end
   Opening,        ///< an opening where the surface curls inward (filled only on request)
   TooLarge,       ///< diameter above max_cavity_diameter (e.g. the rim of a partial scan)
   NotHeightField, ///< boundary normals too far from the cavity plane's normal

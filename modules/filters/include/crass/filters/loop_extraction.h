@@ -32,17 +32,21 @@ struct LoopExtractionParameters {
   /// See `max_centroid_gap`. Default 0.5 pi.
   double max_void_gap = 0.5 * EIGEN_PI;
   /// A closed loop is an opening (the surface curls inward, e.g. a mouth) when fewer
-  /// than 90 % of its surface normals lie within this angle of its plane's normal and,
-  /// with oriented normals, they face the rim's centre on the whole (the mean cosine
-  /// of each normal to the direction to the rim's centroid is not negative). Facing
-  /// away from it, the surface goes on round a convex part: see `max_wrap_gap`.
-  /// Radians; default 80 degrees.
+  /// than 90 % of its surface normals lie within this angle of its plane's normal,
+  /// unless they face away from the rim's centre (see `min_facing_away`). Radians;
+  /// default 80 degrees.
   double max_normal_angle = 80.0 / 180.0 * EIGEN_PI;
-  /// Such a loop whose normals face away from its centre is the open end of a limb or
-  /// a tube (an outer rim) when they lie normal to one axis (the least eigenvalue of
-  /// sum n n^T at most a quarter of the next) and turn all round it, leaving no
-  /// angular gap wider than this; else it is a hole wrapped round a convex part (a
-  /// limb, the top of a head), which the cavity filling's charts may fill. Radians;
+  /// Such spread rim normals face away from the rim's centre (the surface goes on round
+  /// a convex part, a limb or the top of a head) when the mean cosine of each normal to
+  /// the direction from its point to the rim's centroid is at most minus this, and 90 %
+  /// of the rim points have normals of their own (tangent planes have no side). The
+  /// loop is then no opening: see `max_wrap_gap`. Default 0.2.
+  double min_facing_away = 0.2;
+  /// Rim normals that face away from the rim's centre and, seen along their axis (the
+  /// direction they are most nearly normal to: least eigenvalue of sum n n^T), turn
+  /// all round it leaving no angular gap wider than this, mark the open end of a limb
+  /// or a tube, tapered or not (an outer rim); with a wider gap the loop is a hole
+  /// wrapped round a convex part, which the cavity filling's charts may fill. Radians;
   /// default 0.5 pi.
   double max_wrap_gap = 0.5 * EIGEN_PI;
   /// A hole at most this many h across (its rim's median spacing) is a sampling gap.

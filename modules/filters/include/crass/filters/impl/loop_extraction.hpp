@@ -323,28 +323,30 @@ LoopExtraction<PointT>::extract(std::vector<Cavity>& cavities)
       const double aligned_share = double(aligned) / double(m);
       // Where the rim normals spread that far, what they face: across the void towards
       // each other (a mouth, the inside of a tube: an opening), or away from the rim's
-      // centre (the surface goes on round a convex part). Facing away, they either
-      // lie normal to one axis and turn all round it (the open end of a limb or a
-      // tube: an outer rim), or not (a hole wrapped round a limb, the top of a head).
+      // centre (the surface goes on round a convex part). Facing away, they either turn
+      // all round their axis (the direction they are most nearly normal to: the open
+      // end of a limb or of a tube, tapered or not: an outer rim) or leave a wide gap
+      // round it (a hole wrapped round a limb). Only the points' own normals have a
+      // side: PCA normals of the tangent plane do not say where the surface faces.
+      const bool spread = aligned_share < 0.9;
       double facing = 0.0;
       double normal_gap = 2.0 * EIGEN_PI;
-      if (oriented && aligned_share < 0.9) {
+      std::size_t own = 0;
+      if (oriented && spread) {
         Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
         for (Eigen::Index k = 0; k < m; ++k) {
+          own += hasUsableNormal(cloud[ix(boundary[members[ix(k)]])]) ? 1 : 0;
           const Eigen::Vector3d to_centre = plane.centroid - loop.position.col(k);
           if (to_centre.norm() > 0.0)
             facing += loop.normal.col(k).dot(to_centre.normalized());
           scatter += loop.normal.col(k) * loop.normal.col(k).transpose();
         }
         facing /= double(m);
-        // A tube's normals are normal to its axis: the scatter's least eigenvalue is
-        // small against the next (a dome's normals lie on a cone round its axis).
         const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> axes(scatter);
-        if (axes.eigenvalues()(0) <= 0.25 * axes.eigenvalues()(1)) {
-          const Eigen::Matrix<double, 2, 3> round = axes.eigenvectors().rightCols<2>().transpose();
-          normal_gap = maxWedgeAngle(round * loop.normal);
-        }
+        const Eigen::Matrix<double, 2, 3> round = axes.eigenvectors().rightCols<2>().transpose();
+        normal_gap = maxWedgeAngle(round * loop.normal);
       }
+      const bool away = oriented && spread && double(own) >= 0.9 * double(m) && facing <= -par.min_facing_away;
 
       std::ostringstream why;
       why.precision(3);
@@ -357,13 +359,13 @@ LoopExtraction<PointT>::extract(std::vector<Cavity>& cavities)
         cavity.kind = CavityKind::OuterRim;
         why << "the void lies outside the loop (mean cosine of the void directions to the centre " << inward << ")";
       }
-      else if (aligned_share < 0.9 && oriented && facing < 0.0 && normal_gap < par.max_wrap_gap) {
+      else if (away && normal_gap <= par.max_wrap_gap) {
         cavity.kind = CavityKind::OuterRim;
         why << "the rim normals face away from its centre (mean cosine " << -facing
-            << ") all round an axis (largest gap " << normal_gap * 180.0 / EIGEN_PI
+            << ") all round their axis (largest gap " << normal_gap * 180.0 / EIGEN_PI
             << " deg): the open end of a limb or a tube";
       }
-      else if (aligned_share < 0.9 && !(oriented && facing < 0.0)) {
+      else if (spread && !away) {
         cavity.kind = CavityKind::Opening;
         why << 100.0 * (1.0 - aligned_share) << " % of the rim normals are more than "
             << par.max_normal_angle * 180.0 / EIGEN_PI << " deg off their mean: the surface curls inward";
@@ -372,6 +374,11 @@ LoopExtraction<PointT>::extract(std::vector<Cavity>& cavities)
         cavity.kind = CavityKind::SamplingGap;
         why << "about " << 2.0 * radius / h << " local spacings across";
       }
+      else if (spread)
+        why << 100.0 * (1.0 - aligned_share) << " % of the rim normals are more than "
+            << par.max_normal_angle * 180.0 / EIGEN_PI << " deg off their mean, facing away from its centre (mean "
+            << "cosine " << -facing << ") and leaving a gap of " << normal_gap * 180.0 / EIGEN_PI
+            << " deg round their axis: a hole wrapped round a convex part";
       cavity.reason = why.str();
     });
   }
