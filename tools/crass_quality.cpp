@@ -649,6 +649,49 @@ randomCavities(const Cloud& cloud, double amd, std::size_t count, double max_rad
   return crass::randomArtificialCavities(cloud, r);
 }
 
+/// Seeded cuts of a scan: `random` random cavities (3 AMD to min(30 AMD, 6 % of the
+/// bounding-box diagonal)), then up to `limit` of 8 AMD (or that bound) at `places`,
+/// each where it keeps 12 AMD from the others; how many of each were placed.
+struct PlacedCuts {
+  std::vector<ArtificialCavity> cavities;
+  std::size_t random = 0;
+  std::size_t placed = 0;
+};
+
+PlacedCuts
+placeCuts(const Cloud& scan,
+          double amd,
+          std::size_t random,
+          const std::vector<Eigen::Vector3d>& places,
+          std::uint64_t seed,
+          std::size_t limit = std::numeric_limits<std::size_t>::max())
+{
+  PlacedCuts out;
+  const double upper = std::min(30.0 * amd, 0.06 * diagonal(scan));
+  out.cavities = randomCavities(scan, amd, random, upper, 7);
+  out.random = out.cavities.size();
+  addPlacedCavities(scan, places, std::min(8.0 * amd, upper), 12.0 * amd, seed, out.cavities, limit);
+  out.placed = out.cavities.size() - out.random;
+  return out;
+}
+
+/// The true surface of a third-party scan: its faces, where it has some, and fresh
+/// samples of them round the cavities for the oracle (into `fresh`, which must outlive
+/// the result; `smooth`: the vertex normals interpolated, as the scan was sampled).
+TrueSurface
+facesOf(const ScanMesh& mesh, const std::vector<ArtificialCavity>& cavities, double amd, bool smooth, Cloud& fresh)
+{
+  TrueSurface truth;
+  truth.third_party = true;
+  if (mesh.triangles.empty())
+    return truth;
+  truth.mesh.vertices = &mesh.vertices;
+  truth.mesh.triangles = &mesh.triangles;
+  fresh = crass::quality::sampleMeshLike(mesh.vertices, mesh.triangles, cavities, amd, 23, smooth);
+  truth.fresh = &fresh;
+  return truth;
+}
+
 /// A scan with faces sampled on its faces at a body scanner's density (`body_points`
 /// points, Poisson-disk, normals from the vertex normals), cut like a synthetic body
 /// (random cavities) plus cavities in its most concave places, where a scanner's view
@@ -659,24 +702,16 @@ runDense(const std::string& name, const ScanMesh& mesh, const std::string& work,
   const std::string label = name + "-" + std::to_string(o.body_points / 1000) + "k";
   const Cloud scan = crass::quality::sampleMesh(mesh.vertices, mesh.triangles, o.body_points, 29);
   const double amd = estimateAmdOf(scan);
-  const double upper = std::min(30.0 * amd, 0.06 * diagonal(scan));
-  std::vector<ArtificialCavity> cavities = randomCavities(scan, amd, o.body_cavities, upper, 7);
-  const std::size_t random = cavities.size();
-  const std::size_t wanted_concave = 5;
-  addPlacedCavities(scan, crass::quality::concavePlaces(scan, 16.0 * amd, wanted_concave, 31),
-                    std::min(8.0 * amd, upper), 12.0 * amd, 37, cavities, wanted_concave);
-  const std::size_t concave = cavities.size() - random;
-  crass::quality::keepAwayFrom(meshRim(mesh), amd, cavities);
-  TrueSurface truth;
-  truth.mesh.vertices = &mesh.vertices;
-  truth.mesh.triangles = &mesh.triangles;
-  const Cloud fresh = crass::quality::sampleMeshLike(mesh.vertices, mesh.triangles, cavities, amd, 23, true);
-  truth.fresh = &fresh;
-  truth.third_party = true;
+  const std::size_t concave = 5;
+  PlacedCuts cuts = placeCuts(scan, amd, o.body_cavities, crass::quality::concavePlaces(scan, 16.0 * amd, concave, 31),
+                              37, concave);
+  crass::quality::keepAwayFrom(meshRim(mesh), amd, cuts.cavities);
+  Cloud fresh;
+  const TrueSurface truth = facesOf(mesh, cuts.cavities, amd, true, fresh);
   const std::string how = "its faces sampled at " + std::to_string(scan.size()) +
-                          " points (Poisson-disk, vertex normals interpolated); placed " + std::to_string(random) +
-                          " random + " + std::to_string(concave) + " in concave places";
-  return runCut(label, how, scan, amd, true, cavities, work, o, truth);
+                          " points (Poisson-disk, vertex normals interpolated); placed " + std::to_string(cuts.random) +
+                          " random + " + std::to_string(cuts.placed) + " in concave places";
+  return runCut(label, how, scan, amd, true, cuts.cavities, work, o, truth);
 }
 
 /// `v` printed with `format`, "-" when it is not finite.
@@ -1019,28 +1054,17 @@ run(const Options& o)
         bool had_normals = false;
         const Cloud scan = scanWithNormals(f.string(), had_normals, o);
         const double amd = estimateAmdOf(scan);
-        const double upper = std::min(30.0 * amd, 0.06 * diagonal(scan));
-        std::vector<ArtificialCavity> cavities = randomCavities(scan, amd, o.scan_cavities, upper, 7);
-        const std::size_t random = cavities.size();
-        addPlacedCavities(scan, foldPlaces(scan, amd, 3, 13), std::min(8.0 * amd, upper), 12.0 * amd, 17, cavities);
-        const std::size_t at_folds = cavities.size() - random;
+        PlacedCuts cuts = placeCuts(scan, amd, o.scan_cavities, foldPlaces(scan, amd, 3, 13), 17);
         ScanMesh mesh;
         if (f.extension() == ".ply" || f.extension() == ".obj")
           mesh = loadScanMesh(f.string());
-        crass::quality::keepAwayFrom(meshRim(mesh), amd, cavities);
-        const std::string how = "placed " + std::to_string(random) + " random + " + std::to_string(at_folds) +
+        crass::quality::keepAwayFrom(meshRim(mesh), amd, cuts.cavities);
+        const std::string how = "placed " + std::to_string(cuts.random) + " random + " + std::to_string(cuts.placed) +
                                 " at folds" + (had_normals ? "" : ", normals estimated");
         // Scans with faces: the shape error against the faces themselves.
-        TrueSurface truth;
         Cloud fresh;
-        if (!mesh.triangles.empty()) {
-          truth.mesh.vertices = &mesh.vertices;
-          truth.mesh.triangles = &mesh.triangles;
-          fresh = crass::quality::sampleMeshLike(mesh.vertices, mesh.triangles, cavities, amd, 23);
-          truth.fresh = &fresh;
-        }
-        truth.third_party = true;
-        cut_rows.push_back(runCut(name, how, scan, amd, had_normals, cavities, work, o, truth));
+        const TrueSurface truth = facesOf(mesh, cuts.cavities, amd, false, fresh);
+        cut_rows.push_back(runCut(name, how, scan, amd, had_normals, cuts.cavities, work, o, truth));
         if (!mesh.triangles.empty())
           mesh_rows.push_back(runMesh(name, f.string(), mesh, o));
         const bool dense = std::find(o.dense.begin(), o.dense.end(), name) != o.dense.end();

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <random>
 #include <utility>
@@ -38,28 +39,48 @@ addPlacedCavities(const pcl::PointCloud<pcl::PointNormal>& cloud,
   }
 }
 
-std::vector<Eigen::Vector3d>
-foldPlaces(const pcl::PointCloud<pcl::PointNormal>& cloud, double amd, std::size_t count, std::uint64_t seed)
+namespace {
+
+/// `score` (lower first) of 3000 seeded points of `cloud` with a normal, given their
+/// neighbours within `radius`; points it gives NaN are left out. Sorted, lowest first.
+template <typename Score>
+std::vector<std::pair<double, std::size_t>>
+scoreSeededPoints(const pcl::PointCloud<pcl::PointNormal>& cloud, double radius, std::uint64_t seed, Score score)
 {
-  const auto shared = cloud.makeShared();
-  const pcl::Indices all = finiteIndices(cloud);
-  const auto search = makeSearch<pcl::PointNormal>(shared, all);
-  std::mt19937_64 random(seed);
   std::vector<std::pair<double, std::size_t>> scored;
+  const pcl::Indices all = finiteIndices(cloud);
+  if (all.empty())
+    return scored;
+  const auto search = makeSearch<pcl::PointNormal>(cloud.makeShared(), all);
+  std::mt19937_64 random(seed);
   pcl::Indices nn;
   std::vector<float> d2;
-  for (std::size_t s = 0; s < 3000 && !all.empty(); ++s) {
+  for (std::size_t s = 0; s < 3000; ++s) {
     const std::size_t i = std::size_t(all[random() % all.size()]);
     if (!hasUsableNormal(cloud[i]))
       continue;
-    search->radiusSearch(cloud[i], 6.0 * amd, nn, d2);
+    search->radiusSearch(cloud[i], radius, nn, d2);
+    const double value = score(i, nn);
+    if (!std::isnan(value))
+      scored.emplace_back(value, i);
+  }
+  std::sort(scored.begin(), scored.end());
+  return scored;
+}
+
+} // namespace
+
+std::vector<Eigen::Vector3d>
+foldPlaces(const pcl::PointCloud<pcl::PointNormal>& cloud, double amd, std::size_t count, std::uint64_t seed)
+{
+  // The least cosine between the point's normal and a neighbour's: strongest fold first.
+  const auto scored = scoreSeededPoints(cloud, 6.0 * amd, seed, [&](std::size_t i, const pcl::Indices& nn) {
     double worst = 1.0;
     for (pcl::index_t j : nn)
       if (hasUsableNormal(cloud[std::size_t(j)]))
         worst = std::min(worst, double(normalOf(cloud[i]).dot(normalOf(cloud[std::size_t(j)]))));
-    scored.emplace_back(worst, i);
-  }
-  std::sort(scored.begin(), scored.end());
+    return worst;
+  });
   std::vector<Eigen::Vector3d> out;
   for (const auto& [score, i] : scored) {
     if (out.size() == 4 * count)
@@ -72,23 +93,13 @@ foldPlaces(const pcl::PointCloud<pcl::PointNormal>& cloud, double amd, std::size
 std::vector<Eigen::Vector3d>
 concavePlaces(const pcl::PointCloud<pcl::PointNormal>& cloud, double radius, std::size_t count, std::uint64_t seed)
 {
-  const auto shared = cloud.makeShared();
-  const pcl::Indices all = finiteIndices(cloud);
   std::vector<Eigen::Vector3d> out;
-  if (all.empty() || !(radius > 0.0))
+  if (!(radius > 0.0))
     return out;
-  const auto search = makeSearch<pcl::PointNormal>(shared, all);
-  std::mt19937_64 random(seed);
-  std::vector<std::pair<double, std::size_t>> scored; // (-score, point): most concave first
-  pcl::Indices nn;
-  std::vector<float> d2;
-  for (std::size_t s = 0; s < 3000; ++s) {
-    const std::size_t i = std::size_t(all[random() % all.size()]);
-    if (!hasUsableNormal(cloud[i]))
-      continue;
+  // Minus the concavity, kept where positive: most concave first.
+  const auto scored = scoreSeededPoints(cloud, radius, seed, [&](std::size_t i, const pcl::Indices& nn) {
     const Eigen::Vector3d p = positionOf(cloud[i]);
     const Eigen::Vector3d n = normalOf(cloud[i]).normalized();
-    search->radiusSearch(cloud[i], radius, nn, d2);
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     std::size_t used = 0;
     for (pcl::index_t j : nn) {
@@ -98,13 +109,9 @@ concavePlaces(const pcl::PointCloud<pcl::PointNormal>& cloud, double radius, std
       sum += positionOf(q);
       ++used;
     }
-    if (used < 3)
-      continue;
-    const double score = (sum / double(used) - p).dot(n) / radius;
-    if (score > 0.0)
-      scored.emplace_back(-score, i);
-  }
-  std::sort(scored.begin(), scored.end());
+    const double score = used < 3 ? 0.0 : (sum / double(used) - p).dot(n) / radius;
+    return score > 0.0 ? -score : std::numeric_limits<double>::quiet_NaN();
+  });
   for (const auto& entry : scored) {
     if (out.size() == 4 * count)
       break;
